@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.25)
+project(hollow VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(HOLLOW_WERROR "Treat warnings as errors" OFF)
+option(HOLLOW_TESTS "Build the test suite" ON)
+option(HOLLOW_SHADER_DEBUG "Compile shaders with debug info" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HollowWarnings)
+include(HollowShaders)
+
+find_package(Vulkan REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(OpenEXR REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+find_program(SPIRV_VAL spirv-val)
+
+# Headers compiled both by glslang and by g++: layouts and sampling math live once.
+add_library(hollow_shared_headers INTERFACE)
+target_include_directories(hollow_shared_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shared)
+target_link_libraries(hollow_shared_headers INTERFACE glm::glm)
+target_compile_definitions(hollow_shared_headers INTERFACE GLM_FORCE_XYZW_ONLY)
+
+add_subdirectory(shaders)
+add_subdirectory(precompute)
+add_subdirectory(host)
+add_subdirectory(tools)
+
+if(HOLLOW_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

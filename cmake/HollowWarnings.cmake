@@ -1,0 +1,9 @@
+# Warning policy carried by an INTERFACE target so every Hollow target gets the same flags.
+add_library(hollow_warnings INTERFACE)
+target_compile_options(hollow_warnings INTERFACE
+  -Wall -Wextra -Wshadow -Wnon-virtual-dtor -Wno-missing-field-initializers
+  # Host arithmetic must not fuse where the GPU result is compared against it.
+  -ffp-contract=off)
+if(HOLLOW_WERROR)
+  target_compile_options(hollow_warnings INTERFACE -Werror)
+endif()

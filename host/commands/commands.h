@@ -1,0 +1,14 @@
+// Subcommands of the hollow CLI: each registers its flags on the app and returns the action to run.
+#pragma once
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace hollow {
+
+using Action = std::function<int()>;
+
+Action addRenderCommand(CLI::App& app);
+Action addDevicesCommand(CLI::App& app);
+
+}  // namespace hollow

@@ -1,0 +1,164 @@
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "commands.h"
+#include "error.h"
+#include "render_job.h"
+#include "scene_descriptor.h"
+#include "vk/context.h"
+
+namespace hollow {
+namespace {
+
+struct RenderArgs {
+    std::string scene;
+    std::uint32_t spp = 0;
+    double seconds = 0.0;
+    std::string resolution;
+    std::uint32_t seed = 0;
+    std::uint32_t maxDepth = 0;
+    std::string nee;
+    std::vector<std::string> outputs;
+    std::uint32_t device = 0;
+    bool deviceGiven = false;
+    bool validate = false;
+    bool quiet = false;
+    std::uint32_t maxPathsPerPass = 1u << 20;
+};
+
+void parseResolution(const std::string& text, std::uint32_t& width, std::uint32_t& height) {
+    unsigned w = 0, h = 0;
+    char x = 0;
+    if (std::sscanf(text.c_str(), "%u%c%u", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w == 0 || h == 0 ||
+        w > 16384 || h > 16384) {
+        throw std::runtime_error("--res " + text + ": expected WIDTHxHEIGHT, each 1..16384");
+    }
+    width = w;
+    height = h;
+}
+
+// Command line over descriptor over built-in defaults.
+RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
+    RenderJob job;
+    const RenderSettings& s = scene.settings;
+    WavefrontSettings& w = job.settings;
+    w.width = s.width.value_or(512);
+    w.height = s.height.value_or(512);
+    if (!a.resolution.empty()) {
+        parseResolution(a.resolution, w.width, w.height);
+    }
+    job.spp = a.spp ? a.spp : s.spp.value_or(64);
+    job.seconds = a.seconds;
+    w.maxDepth = a.maxDepth ? a.maxDepth : s.maxDepth.value_or(8);
+    w.seed = a.seed ? a.seed : s.seed.value_or(0);
+    w.nee = a.nee.empty() ? s.nee.value_or(true) : a.nee == "on";
+    w.maxPathsPerPass = a.maxPathsPerPass;
+    w.camera = scene.camera.value_or(defaultCamera(scene));
+    job.quiet = a.quiet;
+    return job;
+}
+
+void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables& tables,
+                  const std::string& device) {
+    double paths = double(r.stats.cameraPaths);
+    double kernelTotal = 0.0;
+    for (double s : r.stats.kernelSeconds) {
+        kernelTotal += s;
+    }
+    std::fprintf(stderr,
+                 "rendered %ux%u, %u spp in %.2f s on %s: %.2f Mpaths/s, %.2f Mrays/s closest, %.2f Mrays/s "
+                 "shadow\n",
+                 job.settings.width, job.settings.height, r.samples, r.seconds, device.c_str(),
+                 paths / r.seconds * 1e-6, double(r.stats.rays) / r.seconds * 1e-6,
+                 double(r.stats.shadowRays) / r.seconds * 1e-6);
+    std::fprintf(stderr, "scene: %zu triangles, %u BVH nodes (built in %.3f s), %zu lights\n",
+                 tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());
+    if (kernelTotal > 0.0) {
+        std::fprintf(stderr, "kernel time:");
+        std::vector<vk::ShaderCode> shaders = wavefrontShaders();
+        for (std::size_t k = 0; k < r.stats.kernelSeconds.size(); ++k) {
+            if (r.stats.kernelSeconds[k] > 0.0) {
+                std::fprintf(stderr, " %s %.3fs (%.0f%%)", shaders[k].name, r.stats.kernelSeconds[k],
+                             100.0 * r.stats.kernelSeconds[k] / kernelTotal);
+            }
+        }
+        std::fprintf(stderr, "\n");
+    }
+    if (r.stats.nonFiniteSamples) {
+        std::fprintf(stderr, "warning: %llu non-finite samples (NaN/Inf) were discarded\n",
+                     static_cast<unsigned long long>(r.stats.nonFiniteSamples));
+    }
+}
+
+int runRender(const RenderArgs& args) {
+    Scene scene = loadSceneFile(args.scene);
+    for (const std::string& w : scene.warnings) {
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
+    }
+    RenderJob job = makeJob(args, scene);
+    std::vector<std::string> tableWarnings;
+    SceneTables tables = buildSceneTables(scene, tableWarnings);
+    for (const std::string& w : tableWarnings) {
+        std::fprintf(stderr, "warning: %s\n", w.c_str());
+    }
+    vk::ContextOptions options;
+    options.validation = args.validate || std::getenv("HOLLOW_VALIDATE") != nullptr;
+    if (args.deviceGiven) {
+        options.deviceIndex = args.device;
+    }
+    vk::ScopedContext context(options);
+    RenderResult result = renderScene(context.get(), tables, job);
+    Image image = filmMean(result.film);
+    std::vector<std::string> outputs = args.outputs;
+    if (outputs.empty()) {
+        outputs = {"render.exr", "render.png"};
+    }
+    for (const std::string& out : outputs) {
+        writeImage(out, image);
+        std::fprintf(stderr, "wrote %s\n", out.c_str());
+    }
+    printSummary(job, result, tables, context.get().info.name);
+    if (std::uint32_t n = context.get().validationMessages.load()) {
+        std::fprintf(stderr, "error: %u Vulkan validation messages\n", n);
+        return 3;
+    }
+    return 0;
+}
+
+}  // namespace
+
+Action addRenderCommand(CLI::App& app) {
+    auto args = std::make_shared<RenderArgs>();
+    CLI::App* cmd = app.add_subcommand("render", "Path-trace a glTF file or a scene descriptor to EXR/PNG");
+    cmd->add_option("scene", args->scene, "Scene: a descriptor (.json) or a glTF (.gltf, .glb)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    auto* spp = cmd->add_option("--spp", args->spp, "Samples per pixel (default: descriptor's, else 64)")
+                    ->check(CLI::Range(1u, 1u << 24));
+    cmd->add_option("--time", args->seconds, "Render whole samples until SECONDS have passed (instead of --spp)")
+        ->check(CLI::PositiveNumber)
+        ->excludes(spp);
+    cmd->add_option("--res", args->resolution, "Film size WIDTHxHEIGHT (default: descriptor's, else 512x512)");
+    cmd->add_option("--seed", args->seed, "Seed of the counter-based RNG; same seed, same image (default 0)");
+    cmd->add_option("--max-depth", args->maxDepth,
+                    "Maximum bounces; 1 = direct light only (default: descriptor's, else 8)")
+        ->check(CLI::Range(1u, 1024u));
+    cmd->add_option("--nee", args->nee,
+                    "Next-event estimation with MIS (on) or plain BSDF path tracing (off) (default on)")
+        ->check(CLI::IsMember({"on", "off"}));
+    cmd->add_option("--out", args->outputs,
+                    "Output image, .exr (linear float) or .png (sRGB, clamped to [0,1]); repeatable "
+                    "(default: render.exr and render.png)");
+    cmd->add_option("--device", args->device, "Vulkan device index from `hollow devices` (default: best GPU)")
+        ->each([args](const std::string&) { args->deviceGiven = true; });
+    cmd->add_option("--max-paths-per-pass", args->maxPathsPerPass,
+                    "Paths in flight per pass; bounds the queue buffers (default 1048576)")
+        ->check(CLI::Range(1024u, 1u << 24));
+    cmd->add_flag("--validate", args->validate,
+                  "Enable the Vulkan validation layer; any message fails the run (exit 3). Also HOLLOW_VALIDATE=1");
+    cmd->add_flag("--quiet", args->quiet, "No progress bar");
+    return [args]() { return runRender(*args); };
+}
+
+}  // namespace hollow

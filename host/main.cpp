@@ -1,0 +1,40 @@
+// hollow: argument parsing and dispatch to the subcommands; every error ends with a message and a
+// non-zero exit code.
+#include <cstdio>
+#include <exception>
+
+#include "commands/commands.h"
+#include "error.h"
+#include "vk/check.h"
+
+int main(int argc, char** argv) {
+    CLI::App app{"Hollow: a Vulkan compute path tracer guided by the skeleton of the empty space"};
+    app.require_subcommand(1);
+    app.set_version_flag("--version", "hollow 0.1.0");
+    std::vector<std::pair<CLI::App*, hollow::Action>> commands;
+    hollow::Action render = hollow::addRenderCommand(app);
+    hollow::Action devices = hollow::addDevicesCommand(app);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    try {
+        if (app.got_subcommand("render")) {
+            return render();
+        }
+        return devices();
+    } catch (const hollow::InputError& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    } catch (const hollow::vk::DeviceLimitError& e) {
+        std::fprintf(stderr, "error: device limit: %s\n", e.what());
+        return 1;
+    } catch (const hollow::vk::VulkanError& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 2;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+}

@@ -1,0 +1,25 @@
+// Image output: linear float EXR and 8-bit sRGB PNG, written to a temporary file and renamed so a crash
+// never leaves a truncated image.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+namespace hollow {
+
+struct Image {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::vector<glm::vec3> pixels;  // linear radiance, row-major from the top
+};
+
+// The format follows the extension (.exr or .png); throws std::runtime_error naming the file.
+void writeImage(const std::string& path, const Image& image);
+Image readExr(const std::string& path);
+
+// sRGB-encoded 8-bit value of a linear value (clamped to [0, 1] after exposure; documented in --help).
+std::uint8_t toSrgb8(float linear);
+
+}  // namespace hollow

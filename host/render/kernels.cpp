@@ -1,0 +1,23 @@
+#include "kernels.h"
+
+#include "evaluate_materials_spv.h"
+#include "generate_camera_rays_spv.h"
+#include "intersect_closest_spv.h"
+#include "prepare_dispatch_spv.h"
+#include "trace_shadow_rays_spv.h"
+#include "trace_test_rays_spv.h"
+#include "update_film_spv.h"
+
+namespace hollow {
+
+std::vector<vk::ShaderCode> wavefrontShaders() {
+#define HOLLOW_SHADER(name) vk::ShaderCode{#name, name##_spv, sizeof(name##_spv)}
+    // Order must match enum Kernel.
+    return {HOLLOW_SHADER(generate_camera_rays), HOLLOW_SHADER(prepare_dispatch),
+            HOLLOW_SHADER(intersect_closest),    HOLLOW_SHADER(evaluate_materials),
+            HOLLOW_SHADER(trace_shadow_rays),    HOLLOW_SHADER(update_film),
+            HOLLOW_SHADER(trace_test_rays)};
+#undef HOLLOW_SHADER
+}
+
+}  // namespace hollow

@@ -1,0 +1,36 @@
+// Storage buffers: device-local memory, mapped directly where the device shares memory with the host
+// (lavapipe, integrated GPUs), otherwise filled and read through staging copies.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "context.h"
+
+namespace hollow::vk {
+
+struct Buffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    void* mapped = nullptr;  // non-null when host-visible and coherent
+    VkDeviceSize size = 0;
+    std::string name;
+};
+
+// Throws DeviceLimitError when size exceeds maxStorageBufferRange or maxMemoryAllocationSize (names the
+// buffer and both numbers). Extra usage bits (indirect, transfer) can be added.
+Buffer createBuffer(Context& ctx, const std::string& name, VkDeviceSize size, VkBufferUsageFlags extraUsage = 0);
+void destroyBuffer(Context& ctx, Buffer& buffer);
+
+void uploadBuffer(Context& ctx, Buffer& buffer, const void* data, VkDeviceSize size);
+void downloadBuffer(Context& ctx, const Buffer& buffer, void* data, VkDeviceSize size);
+
+template <typename T>
+Buffer createBufferWith(Context& ctx, const std::string& name, const std::vector<T>& data) {
+    Buffer b = createBuffer(ctx, name, sizeof(T) * (data.empty() ? 1 : data.size()));
+    if (!data.empty()) {
+        uploadBuffer(ctx, b, data.data(), sizeof(T) * data.size());
+    }
+    return b;
+}
+
+}  // namespace hollow::vk

@@ -1,0 +1,117 @@
+#include "pipelines.h"
+
+#include "check.h"
+
+namespace hollow::vk {
+namespace {
+
+VkPipeline createPipeline(Context& ctx, VkPipelineLayout layout, const ShaderCode& code) {
+    VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    moduleInfo.codeSize = code.bytes;
+    moduleInfo.pCode = code.words;
+    VkShaderModule module;
+    HOLLOW_VK_CHECK(vkCreateShaderModule(ctx.device, &moduleInfo, nullptr, &module));
+    VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    info.stage.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO;
+    info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    info.stage.module = module;
+    info.stage.pName = "main";
+    info.layout = layout;
+    VkPipeline pipeline;
+    VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
+    vkDestroyShaderModule(ctx.device, module, nullptr);
+    HOLLOW_VK_CHECK(r);
+    return pipeline;
+}
+
+}  // namespace
+
+PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uint32_t pushConstantBytes,
+                              const std::vector<ShaderCode>& shaders) {
+    PipelineSet set;
+    std::vector<VkDescriptorSetLayoutBinding> bindings(bindingCount);
+    for (std::uint32_t i = 0; i < bindingCount; ++i) {
+        bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    }
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = bindingCount;
+    setInfo.pBindings = bindings.data();
+    HOLLOW_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &set.setLayout));
+    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &set.setLayout;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &range;
+    HOLLOW_VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &set.layout));
+    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingCount};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = 1;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &poolSize;
+    HOLLOW_VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &set.pool));
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = set.pool;
+    alloc.descriptorSetCount = 1;
+    alloc.pSetLayouts = &set.setLayout;
+    HOLLOW_VK_CHECK(vkAllocateDescriptorSets(ctx.device, &alloc, &set.set));
+    for (const ShaderCode& code : shaders) {
+        set.pipelines.push_back(createPipeline(ctx, set.layout, code));
+        set.names.push_back(code.name);
+    }
+    return set;
+}
+
+void destroyPipelineSet(Context& ctx, PipelineSet& set) {
+    for (VkPipeline p : set.pipelines) {
+        vkDestroyPipeline(ctx.device, p, nullptr);
+    }
+    if (set.pool) vkDestroyDescriptorPool(ctx.device, set.pool, nullptr);
+    if (set.layout) vkDestroyPipelineLayout(ctx.device, set.layout, nullptr);
+    if (set.setLayout) vkDestroyDescriptorSetLayout(ctx.device, set.setLayout, nullptr);
+    set = PipelineSet{};
+}
+
+void bindBuffers(Context& ctx, PipelineSet& set, const std::vector<const Buffer*>& bindings) {
+    std::vector<VkDescriptorBufferInfo> infos(bindings.size());
+    std::vector<VkWriteDescriptorSet> writes(bindings.size());
+    for (std::size_t i = 0; i < bindings.size(); ++i) {
+        if (!bindings[i] || !bindings[i]->buffer) {
+            throw std::logic_error("binding " + std::to_string(i) + " has no buffer");
+        }
+        infos[i] = {bindings[i]->buffer, 0, bindings[i]->size};
+        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[i].dstSet = set.set;
+        writes[i].dstBinding = std::uint32_t(i);
+        writes[i].descriptorCount = 1;
+        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+        writes[i].pBufferInfo = &infos[i];
+    }
+    vkUpdateDescriptorSets(ctx.device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
+}
+
+void bindPipeline(VkCommandBuffer cmd, const PipelineSet& set, std::size_t pipeline) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set.pipelines.at(pipeline));
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set.layout, 0, 1, &set.set, 0, nullptr);
+}
+
+void pushConstants(VkCommandBuffer cmd, const PipelineSet& set, const void* data, std::uint32_t bytes) {
+    vkCmdPushConstants(cmd, set.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, bytes, data);
+}
+
+std::uint32_t groupCount(std::uint32_t threads, std::uint32_t groupSize) {
+    return (threads + groupSize - 1) / groupSize;
+}
+
+void computeBarrier(VkCommandBuffer cmd) {
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT |
+                            VK_ACCESS_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_TRANSFER_WRITE_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_DRAW_INDIRECT_BIT |
+                             VK_PIPELINE_STAGE_TRANSFER_BIT,
+                         0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+}  // namespace hollow::vk

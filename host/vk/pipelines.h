@@ -1,0 +1,41 @@
+// Compute pipelines sharing one descriptor set of storage buffers (binding numbers from layout.h) and
+// one push-constant block, plus the dispatch and barrier helpers every stage uses.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "buffer.h"
+
+namespace hollow::vk {
+
+struct ShaderCode {
+    const char* name;
+    const std::uint32_t* words;
+    std::size_t bytes;
+};
+
+struct PipelineSet {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    VkDescriptorPool pool = VK_NULL_HANDLE;
+    VkDescriptorSet set = VK_NULL_HANDLE;
+    std::vector<VkPipeline> pipelines;  // in the order of the ShaderCode list
+    std::vector<std::string> names;
+};
+
+PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uint32_t pushConstantBytes,
+                              const std::vector<ShaderCode>& shaders);
+void destroyPipelineSet(Context& ctx, PipelineSet& set);
+
+// bindings[i] is bound at binding i; every binding must have a buffer.
+void bindBuffers(Context& ctx, PipelineSet& set, const std::vector<const Buffer*>& bindings);
+
+void bindPipeline(VkCommandBuffer cmd, const PipelineSet& set, std::size_t pipeline);
+void pushConstants(VkCommandBuffer cmd, const PipelineSet& set, const void* data, std::uint32_t bytes);
+std::uint32_t groupCount(std::uint32_t threads, std::uint32_t groupSize);
+
+// Makes every earlier compute and transfer write visible to later compute reads and indirect dispatches.
+void computeBarrier(VkCommandBuffer cmd);
+
+}  // namespace hollow::vk

@@ -1,0 +1,14 @@
+# Scene loading, BVH and (later) the skeleton precompute. No Vulkan dependency: usable on its own.
+add_library(hollow_scene STATIC
+  scene.cpp
+  gltf_accessors.cpp
+  gltf_materials.cpp
+  gltf_load.cpp
+  scene_descriptor.cpp
+  bvh_build.cpp
+  scene_tables.cpp)
+target_include_directories(hollow_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hollow_scene PRIVATE /usr/include/stb)
+target_link_libraries(hollow_scene
+  PUBLIC hollow_shared_headers
+  PRIVATE hollow_warnings TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json)

@@ -1,0 +1,26 @@
+#version 460
+// Closest hit for every ray of the current queue; hits go to the hit queue, misses end their path
+// (scenes have no environment light).
+#extension GL_GOOGLE_include_directive : require
+#include "lib/bindings.glsl"
+#include "lib/bvh.glsl"
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    uint queue = push.depth & 1u;
+    if (i >= counters.rayCount[queue]) {
+        return;
+    }
+    RayWorkItem ray = readRay(queue, i);
+    Hit hit = traceRay(ray.origin, ray.direction, 3.0e38, false);
+    if (hit.triangle == HOLLOW_INVALID_INDEX) {
+        return;
+    }
+    HitWorkItem item;
+    item.ray = i;
+    item.triangle = hit.triangle;
+    item.barycentrics = hit.barycentrics;
+    item.t = hit.t;
+    uint slot = atomicAdd(counters.hitCount, 1u);
+    hitQueue[slot] = item;
+}

@@ -1,0 +1,49 @@
+// Every buffer of the renderer, declared once; all kernels share one pipeline layout.
+#ifndef HOLLOW_BINDINGS_GLSL
+#define HOLLOW_BINDINGS_GLSL
+#extension GL_EXT_scalar_block_layout : require
+#include "layout.h"
+
+layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };
+layout(scalar, binding = BINDING_TRIANGLES) readonly buffer Triangles { Triangle triangles[]; };
+layout(scalar, binding = BINDING_TRIANGLE_SHADING) readonly buffer Shading { TriangleShading shading[]; };
+layout(scalar, binding = BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
+layout(scalar, binding = BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
+layout(scalar, binding = BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
+layout(scalar, binding = BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
+layout(scalar, binding = BINDING_FRAME) readonly buffer Frame { FrameUniforms frame; };
+
+layout(scalar, binding = BINDING_COUNTERS) coherent buffer Counters { QueueCounters counters; };
+layout(scalar, binding = BINDING_RAY_QUEUE_0) buffer RayQueue0 { RayWorkItem rayQueue0[]; };
+layout(scalar, binding = BINDING_RAY_QUEUE_1) buffer RayQueue1 { RayWorkItem rayQueue1[]; };
+layout(scalar, binding = BINDING_HIT_QUEUE) buffer HitQueue { HitWorkItem hitQueue[]; };
+layout(scalar, binding = BINDING_SHADOW_QUEUE) buffer ShadowQueue { ShadowWorkItem shadowQueue[]; };
+layout(scalar, binding = BINDING_PATH_THROUGHPUT) buffer PathThroughput { vec3 pathThroughput[]; };
+layout(scalar, binding = BINDING_PATH_RADIANCE) buffer PathRadiance { vec3 pathRadiance[]; };
+
+layout(scalar, binding = BINDING_FILM_SUM) buffer FilmSum { vec4 filmSum[]; };
+layout(scalar, binding = BINDING_FILM_SQUARES) buffer FilmSquares { vec4 filmSquares[]; };
+
+layout(push_constant, scalar) uniform Push { PushConstants push; };
+
+layout(local_size_x = HOLLOW_WORKGROUP_SIZE) in;
+
+// Ray queues are double-buffered by depth parity (pbrt-v4 wavefront).
+RayWorkItem readRay(uint queue, uint index) {
+    // if/else, not ?:, which glslang 12 miscompiles for buffer structs.
+    if (queue == 0u) {
+        return rayQueue0[index];
+    }
+    return rayQueue1[index];
+}
+
+void pushRay(uint queue, RayWorkItem item) {
+    uint slot = atomicAdd(counters.rayCount[queue], 1u);
+    if (queue == 0u) {
+        rayQueue0[slot] = item;
+    } else {
+        rayQueue1[slot] = item;
+    }
+}
+
+#endif

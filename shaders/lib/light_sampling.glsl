@@ -1,0 +1,93 @@
+// Next-event estimation: pick a light by power through the light list's CDF, then a point on it.
+#ifndef HOLLOW_LIGHT_SAMPLING_GLSL
+#define HOLLOW_LIGHT_SAMPLING_GLSL
+#include "lights.h"
+#include "sampling.h"
+
+struct LightSample {
+    vec3 direction;  // from the shading point toward the light
+    float distance;  // to the sampled point; a large value for directional lights
+    vec3 radiance;   // arriving radiance (or intensity / distance^2 for punctual lights)
+    float pdf;       // solid-angle density, or the selection probability for delta lights
+    bool isDelta;
+};
+
+uint pickLight(float u) {
+    uint lo = 0u;
+    uint hi = frame.lightCount - 1u;
+    while (lo < hi) {
+        uint mid = (lo + hi) / 2u;
+        if (u < lights[mid].cdf) {
+            hi = mid;
+        } else {
+            lo = mid + 1u;
+        }
+    }
+    return lo;
+}
+
+LightSample sampleTriangleLight(Light light, vec3 from, vec2 u) {
+    LightSample ls;
+    Triangle t = triangles[light.triangle];
+    TriangleShading s = shading[light.triangle];
+    vec2 b = sampleUniformTriangle(u);
+    float b0 = 1.0 - b.x - b.y;
+    vec3 p = b0 * t.p0 + b.x * t.p1 + b.y * t.p2;
+    vec3 n = cross(t.p1 - t.p0, t.p2 - t.p0);
+    float area = 0.5 * length(n);
+    n = normalize(n);
+    vec3 toLight = p - from;
+    float dist2 = dot(toLight, toLight);
+    ls.distance = sqrt(dist2);
+    ls.direction = toLight / ls.distance;
+    float cosLight = dot(n, -ls.direction);
+    bool front = cosLight > 0.0;
+    ls.radiance = emittedRadiance(s.material, b0 * s.uv0 + b.x * s.uv1 + b.y * s.uv2, front);
+    ls.pdf = triangleLightPdf(light.pmf, area, abs(cosLight), dist2);
+    ls.isDelta = false;
+    return ls;
+}
+
+LightSample samplePunctualLight(Light light, vec3 from) {
+    LightSample ls;
+    ls.isDelta = true;
+    ls.pdf = light.pmf;
+    if (light.type == HOLLOW_LIGHT_DIRECTIONAL) {
+        ls.direction = -light.direction;
+        ls.distance = 3.0e38;
+        ls.radiance = light.intensity;
+        return ls;
+    }
+    vec3 toLight = light.position - from;
+    float dist2 = dot(toLight, toLight);
+    ls.distance = sqrt(dist2);
+    ls.direction = toLight / ls.distance;
+    ls.radiance = light.intensity / dist2;
+    if (light.type == HOLLOW_LIGHT_SPOT) {
+        ls.radiance *= spotFalloff(dot(-ls.direction, light.direction), light.cosOuter, light.cosInner);
+    }
+    return ls;
+}
+
+LightSample sampleLight(vec3 from, vec3 u) {
+    Light light = lights[pickLight(u.x)];
+    if (light.type == HOLLOW_LIGHT_TRIANGLE) {
+        return sampleTriangleLight(light, from, u.yz);
+    }
+    return samplePunctualLight(light, from);
+}
+
+// Density with which sampleLight would have produced the emitter point hit at distance t.
+float triangleLightPdfAtHit(uint tri, vec3 rayDirection, float t) {
+    uint lightIndex = shading[tri].light;
+    if (lightIndex == HOLLOW_INVALID_INDEX) {
+        return 0.0;
+    }
+    Triangle tr = triangles[tri];
+    vec3 n = cross(tr.p1 - tr.p0, tr.p2 - tr.p0);
+    float area = 0.5 * length(n);
+    float cosLight = abs(dot(normalize(n), rayDirection));
+    return triangleLightPdf(lights[lightIndex].pmf, area, cosLight, t * t);
+}
+
+#endif

@@ -1,0 +1,213 @@
+// Buffer layouts, binding numbers and workgroup sizes shared by the host and every kernel. All buffers use
+// the scalar block layout, so a struct has the same bytes in C++ and GLSL; sizes are asserted in C++.
+#ifndef HOLLOW_LAYOUT_H
+#define HOLLOW_LAYOUT_H
+#include "glsl_cpp.h"
+
+HOLLOW_BEGIN
+
+#define HOLLOW_WORKGROUP_SIZE 64
+#define HOLLOW_BVH_STACK_SIZE 64
+#define HOLLOW_INVALID_INDEX 0xffffffffu
+
+// Scene buffers.
+#define BINDING_BVH_NODES 0
+#define BINDING_TRIANGLES 1
+#define BINDING_TRIANGLE_SHADING 2
+#define BINDING_MATERIALS 3
+#define BINDING_LIGHTS 4
+#define BINDING_TEXTURES 5
+#define BINDING_TEXELS 6
+#define BINDING_FRAME 7
+// Wavefront queues and path state.
+#define BINDING_COUNTERS 8
+#define BINDING_RAY_QUEUE_0 9
+#define BINDING_RAY_QUEUE_1 10
+#define BINDING_HIT_QUEUE 11
+#define BINDING_SHADOW_QUEUE 12
+#define BINDING_PATH_THROUGHPUT 13
+#define BINDING_PATH_RADIANCE 14
+// Film.
+#define BINDING_FILM_SUM 15
+#define BINDING_FILM_SQUARES 16
+// Test kernels.
+#define BINDING_TEST_RAYS 17
+#define BINDING_TEST_HITS 18
+#define HOLLOW_BINDING_COUNT 19
+
+// Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
+struct BvhNode {
+    vec3 boundsMin;
+    uint firstChildOrTriangle; // interior: left child (right = left + 1); leaf: first triangle
+    vec3 boundsMax;
+    uint triangleCount;        // 0 for interior nodes
+};
+HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
+
+// World-space vertices, in BVH leaf order.
+struct Triangle {
+    vec3 p0;
+    vec3 p1;
+    vec3 p2;
+};
+HOLLOW_STATIC_ASSERT_SIZE(Triangle, 36);
+
+struct TriangleShading {
+    vec3 n0;
+    vec3 n1;
+    vec3 n2;
+    vec2 uv0;
+    vec2 uv1;
+    vec2 uv2;
+    uint material;
+    uint light; // index into the light list when the triangle emits, else HOLLOW_INVALID_INDEX
+};
+HOLLOW_STATIC_ASSERT_SIZE(TriangleShading, 68);
+
+#define HOLLOW_NO_TEXTURE 0xffffffffu
+
+struct Material {
+    vec3 baseColor;
+    uint baseColorTexture;
+    vec3 emission; // emissiveFactor * emissiveStrength
+    uint emissiveTexture;
+    vec3 dielectricF0;
+    float specularWeight;
+    float metallic;
+    float roughness;
+    uint metallicRoughnessTexture;
+    uint doubleSided;
+};
+HOLLOW_STATIC_ASSERT_SIZE(Material, 64);
+
+#define HOLLOW_LIGHT_TRIANGLE 0u
+#define HOLLOW_LIGHT_POINT 1u
+#define HOLLOW_LIGHT_SPOT 2u
+#define HOLLOW_LIGHT_DIRECTIONAL 3u
+
+// One entry of the light list. cdf is the inclusive cumulative selection probability (by power), so the
+// list doubles as the sampling table; pmf = cdf[i] - cdf[i-1] is stored to avoid a second read.
+struct Light {
+    uint type;
+    uint triangle;  // HOLLOW_LIGHT_TRIANGLE: index into the triangle buffers
+    float cdf;
+    float pmf;
+    vec3 position;  // point, spot
+    float cosOuter; // spot cone
+    vec3 direction; // spot, directional: direction the light travels
+    float cosInner;
+    vec3 intensity; // point, spot: W/sr (color * intensity); directional: irradiance
+    float pad;
+};
+HOLLOW_STATIC_ASSERT_SIZE(Light, 64);
+
+// Textures are RGBA8 texels packed one uint each into one buffer (lavapipe has no descriptor indexing).
+struct TextureInfo {
+    uint offset;
+    uint width;
+    uint height;
+    uint srgb;
+};
+HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
+
+#define HOLLOW_FLAG_NEE 1u
+
+// Constants of one render, uploaded once.
+struct FrameUniforms {
+    vec3 cameraPosition;
+    float tanHalfFovY;
+    vec3 cameraForward;
+    float aspect;
+    vec3 cameraRight;
+    uint width;
+    vec3 cameraUp;
+    uint height;
+    uint lightCount;
+    uint maxDepth;
+    uint seed;
+    uint flags;
+    uint rouletteDepth;
+    uint pad0;
+    uint pad1;
+    uint pad2;
+};
+HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 96);
+
+// Per-dispatch values.
+struct PushConstants {
+    uint sampleIndex;
+    uint depth;
+    uint pixelOffset;
+    uint pixelCount;
+    uint stage; // prepare_dispatch: which stage comes next (HOLLOW_DISPATCH_*)
+};
+HOLLOW_STATIC_ASSERT_SIZE(PushConstants, 20);
+
+struct DispatchArgs {
+    uint x;
+    uint y;
+    uint z;
+};
+
+#define HOLLOW_DISPATCH_INTERSECT 0
+#define HOLLOW_DISPATCH_SHADE 1
+#define HOLLOW_DISPATCH_SHADOW 2
+
+// Queue sizes, turned into indirect dispatch arguments by prepare_dispatch between stages.
+struct QueueCounters {
+    uint rayCount[2];
+    uint hitCount;
+    uint shadowCount;
+    uint nonFiniteCount;
+    uint totalRays;       // closest-hit rays traced in this pass
+    uint totalShadowRays; // shadow rays traced in this pass
+    uint pad0;
+    DispatchArgs dispatch[3];
+    uint pad1;
+};
+HOLLOW_STATIC_ASSERT_SIZE(QueueCounters, 72);
+
+struct RayWorkItem {
+    vec3 origin;
+    uint pixel;     // index within the pass
+    vec3 direction;
+    float bsdfPdf;  // density of the bounce that made this ray (solid angle); 0 for camera rays
+};
+HOLLOW_STATIC_ASSERT_SIZE(RayWorkItem, 32);
+
+struct HitWorkItem {
+    uint ray;       // index in the current ray queue
+    uint triangle;
+    vec2 barycentrics;
+    float t;
+};
+HOLLOW_STATIC_ASSERT_SIZE(HitWorkItem, 20);
+
+// A shadow ray carries the contribution it adds to its pixel if unoccluded.
+struct ShadowWorkItem {
+    vec3 origin;
+    uint pixel;
+    vec3 direction;
+    float tMax;
+    vec3 radiance;
+};
+HOLLOW_STATIC_ASSERT_SIZE(ShadowWorkItem, 44);
+
+// Ray in, hit out: the standalone traversal kernel used to check the BVH against Embree.
+struct TestRay {
+    vec3 origin;
+    float tMax;
+    vec3 direction;
+    uint anyHit;
+};
+HOLLOW_STATIC_ASSERT_SIZE(TestRay, 32);
+
+struct TestHit {
+    uint triangle; // HOLLOW_INVALID_INDEX on a miss
+    float t;
+    vec2 barycentrics;
+};
+HOLLOW_STATIC_ASSERT_SIZE(TestHit, 16);
+
+HOLLOW_END
+#endif

@@ -1,0 +1,17 @@
+#version 460
+// Any-hit test of every shadow ray; an unoccluded ray adds the light it carries to its pixel.
+#extension GL_GOOGLE_include_directive : require
+#include "lib/bindings.glsl"
+#include "lib/bvh.glsl"
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= counters.shadowCount) {
+        return;
+    }
+    ShadowWorkItem item = shadowQueue[i];
+    Hit hit = traceRay(item.origin, item.direction, item.tMax, true);
+    if (hit.triangle == HOLLOW_INVALID_INDEX) {
+        pathRadiance[item.pixel] += item.radiance;
+    }
+}

@@ -1,0 +1,19 @@
+#version 460
+// Adds each finished path to its pixel's running sums; non-finite samples are counted, never added.
+#extension GL_GOOGLE_include_directive : require
+#include "lib/bindings.glsl"
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= push.pixelCount) {
+        return;
+    }
+    vec3 radiance = pathRadiance[i];
+    if (any(isnan(radiance)) || any(isinf(radiance))) {
+        atomicAdd(counters.nonFiniteCount, 1u);
+        return;
+    }
+    uint pixel = push.pixelOffset + i;
+    filmSum[pixel] += vec4(radiance, 1.0);
+    filmSquares[pixel] += vec4(radiance * radiance, 0.0);
+}

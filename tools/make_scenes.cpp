@@ -1,0 +1,161 @@
+// Generates the scenes in scenes/: cornell-box, corridor-1, corridor-2 and furnace, each as glTF + bin +
+// a descriptor. The outputs are committed; rerun after editing: `build/tools/make_scenes scenes`.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "floor_plan.h"
+#include "gltf_writer.h"
+
+namespace hollow::tools {
+namespace {
+
+using nlohmann::json;
+
+void writeDescriptor(const std::string& dir, const std::string& name, const std::string& comment,
+                     const json& render) {
+    json d = {{"comment", comment}, {"gltf", name + ".gltf"}, {"render", render}};
+    std::ofstream out(dir + "/" + name + ".json");
+    out << d.dump(2) << "\n";
+}
+
+// The classic Cornell box (Goral et al. 1984 measurements, as published by the Cornell program of computer
+// graphics), in metres, with its ceiling light facing down.
+void cornellBox(const std::string& root) {
+    GltfWriter w;
+    std::uint32_t white = w.addMaterial({"white", {0.725f, 0.71f, 0.68f}, {}});
+    std::uint32_t red = w.addMaterial({"red", {0.63f, 0.065f, 0.05f}, {}});
+    std::uint32_t green = w.addMaterial({"green", {0.14f, 0.45f, 0.091f}, {}});
+    std::uint32_t light = w.addMaterial({"light", {0.78f, 0.78f, 0.78f}, {17.0f, 12.0f, 4.0f}});
+    auto quad = [&](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d, std::uint32_t m) {
+        const float s = 0.001f;  // millimetres to metres
+        w.addTriangle(a * s, b * s, c * s, m);
+        w.addTriangle(a * s, c * s, d * s, m);
+    };
+    quad({552.8f, 0, 0}, {0, 0, 0}, {0, 0, 559.2f}, {549.6f, 0, 559.2f}, white);                      // floor
+    quad({556, 548.8f, 0}, {556, 548.8f, 559.2f}, {0, 548.8f, 559.2f}, {0, 548.8f, 0}, white);        // ceiling
+    quad({549.6f, 0, 559.2f}, {0, 0, 559.2f}, {0, 548.8f, 559.2f}, {556, 548.8f, 559.2f}, white);     // back
+    quad({0, 0, 559.2f}, {0, 0, 0}, {0, 548.8f, 0}, {0, 548.8f, 559.2f}, green);                      // right
+    quad({552.8f, 0, 0}, {549.6f, 0, 559.2f}, {556, 548.8f, 559.2f}, {556, 548.8f, 0}, red);          // left
+    // Just below the ceiling so the two never coincide.
+    quad({343, 548.7f, 227}, {343, 548.7f, 332}, {213, 548.7f, 332}, {213, 548.7f, 227}, light);
+    const glm::vec3 shortBlock[5][4] = {
+        {{130, 165, 65}, {82, 165, 225}, {240, 165, 272}, {290, 165, 114}},
+        {{290, 0, 114}, {290, 165, 114}, {240, 165, 272}, {240, 0, 272}},
+        {{130, 0, 65}, {130, 165, 65}, {290, 165, 114}, {290, 0, 114}},
+        {{82, 0, 225}, {82, 165, 225}, {130, 165, 65}, {130, 0, 65}},
+        {{240, 0, 272}, {240, 165, 272}, {82, 165, 225}, {82, 0, 225}}};
+    const glm::vec3 tallBlock[5][4] = {
+        {{423, 330, 247}, {265, 330, 296}, {314, 330, 456}, {472, 330, 406}},
+        {{423, 0, 247}, {423, 330, 247}, {472, 330, 406}, {472, 0, 406}},
+        {{472, 0, 406}, {472, 330, 406}, {314, 330, 456}, {314, 0, 456}},
+        {{314, 0, 456}, {314, 330, 456}, {265, 330, 296}, {265, 0, 296}},
+        {{265, 0, 296}, {265, 330, 296}, {423, 330, 247}, {423, 0, 247}}};
+    for (const auto& q : shortBlock) quad(q[0], q[1], q[2], q[3], white);
+    for (const auto& q : tallBlock) quad(q[0], q[1], q[2], q[3], white);
+    w.setCamera({0.278f, 0.273f, -0.8f}, {0.278f, 0.273f, 0.0f}, {0, 1, 0}, 39.3077f, 1.0f);
+    std::string dir = root + "/cornell-box";
+    std::filesystem::create_directories(dir);
+    w.write(dir, "cornell-box");
+    writeDescriptor(dir, "cornell-box", "Classic Cornell box, Lambert walls, 17/12/4 ceiling light",
+                    {{"width", 512}, {"height", 512}, {"spp", 64}, {"max_depth", 8}});
+    std::printf("cornell-box: %zu triangles\n", w.triangleCount());
+}
+
+FloorPlan solidPlan(int cols, int rows) {
+    FloorPlan p;
+    p.rows.assign(std::size_t(rows), std::string(std::size_t(cols), '#'));
+    return p;
+}
+
+// Inclusive cell rectangle.
+void fill(FloorPlan& p, int col0, int row0, int col1, int row1, char c) {
+    for (int r = row0; r <= row1; ++r) {
+        for (int col = col0; col <= col1; ++col) {
+            p.rows[std::size_t(r)][std::size_t(col)] = c;
+        }
+    }
+}
+
+// The lit side room: its light sits behind a partition, so no line of sight from the corridor reaches it
+// (through the door a ray must run nearly straight across the room to clear the partition's gap, and then
+// it cannot turn steeply enough to reach the light's part of the ceiling).
+void addSideRoom(FloorPlan& p, int col0) {
+    fill(p, col0, 1, col0 + 9, 16, '.');
+    fill(p, col0, 10, col0 + 6, 10, '#');       // partition, open at its far end
+    fill(p, col0 + 4, 2, col0 + 8, 4, 'L');     // 2.5 m x 1.5 m ceiling light
+    fill(p, col0 - 1, 14, col0 - 1, 15, 'd');   // 1 m door in the corridor's wall
+}
+
+void writeCorridor(const std::string& root, const std::string& name, const FloorPlan& plan, glm::vec3 eye,
+                   glm::vec3 target, const std::string& comment) {
+    GltfWriter w;
+    PlanMaterials m;
+    m.floor = w.addMaterial({"floor", {0.5f, 0.5f, 0.5f}, {}});
+    m.wall = w.addMaterial({"wall", {0.7f, 0.7f, 0.7f}, {}});
+    m.ceiling = w.addMaterial({"ceiling", {0.7f, 0.7f, 0.7f}, {}});
+    m.light = w.addMaterial({"light", {0.0f, 0.0f, 0.0f}, {40.0f, 38.0f, 34.0f}});
+    addFloorPlan(w, plan, m);
+    w.setCamera(eye, target, {0, 1, 0}, 60.0f, 1.0f);
+    std::string dir = root + "/" + name;
+    std::filesystem::create_directories(dir);
+    w.write(dir, name);
+    writeDescriptor(dir, name, comment, {{"width", 512}, {"height", 512}, {"spp", 64}, {"max_depth", 12}});
+    std::printf("%s: %zu triangles\n", name.c_str(), w.triangleCount());
+}
+
+void corridor1(const std::string& root) {
+    FloorPlan p = solidPlan(17, 46);
+    fill(p, 1, 13, 4, 44, '.');  // 2 m x 16 m corridor
+    addSideRoom(p, 6);
+    writeCorridor(root, "corridor-1", p, {1.5f, 1.5f, 22.0f}, {1.5f, 1.2f, 6.5f},
+                  "Closed corridor lit only through a door from a side room whose light it cannot see");
+}
+
+void corridor2(const std::string& root) {
+    FloorPlan p = solidPlan(37, 62);
+    fill(p, 1, 26, 4, 60, '.');    // first leg, camera end
+    fill(p, 1, 26, 24, 29, '.');   // first turn
+    fill(p, 21, 13, 24, 29, '.');  // second turn, toward the door
+    addSideRoom(p, 26);
+    writeCorridor(root, "corridor-2", p, {1.5f, 1.5f, 30.0f}, {1.5f, 1.2f, 13.0f},
+                  "Longer corridor with two turns, lit the same way as corridor-1");
+}
+
+// Every surface emits Le = 1 and reflects with Lambert albedo 0.5: the radiance is Le / (1 - a) = 2.
+void furnace(const std::string& root) {
+    GltfWriter w;
+    std::uint32_t m = w.addMaterial({"furnace", {0.5f, 0.5f, 0.5f}, {1.0f, 1.0f, 1.0f}});
+    FloorPlan p = solidPlan(7, 5);
+    fill(p, 1, 1, 5, 3, '.');
+    addFloorPlan(w, p, {m, m, m, m});
+    w.setCamera({0.8f, 1.2f, 1.25f}, {3.0f, 1.0f, 1.25f}, {0, 1, 0}, 70.0f, 1.0f);
+    std::string dir = root + "/furnace";
+    std::filesystem::create_directories(dir);
+    w.write(dir, "furnace");
+    writeDescriptor(dir, "furnace", "Closed box, every wall Le = 1 and albedo 0.5: expected radiance 2 everywhere",
+                    {{"width", 64}, {"height", 64}, {"spp", 64}, {"max_depth", 64}});
+    std::printf("furnace: %zu triangles\n", w.triangleCount());
+}
+
+}  // namespace
+}  // namespace hollow::tools
+
+int main(int argc, char** argv) {
+    if (argc != 2) {
+        std::fprintf(stderr, "usage: make_scenes OUTPUT_DIR (normally the repository's scenes/)\n");
+        return 1;
+    }
+    try {
+        hollow::tools::cornellBox(argv[1]);
+        hollow::tools::corridor1(argv[1]);
+        hollow::tools::corridor2(argv[1]);
+        hollow::tools::furnace(argv[1]);
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "error: %s\n", e.what());
+        return 1;
+    }
+    return 0;
+}

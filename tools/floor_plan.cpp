@@ -11,7 +11,8 @@ bool open(const FloorPlan& plan, int col, int row) {
 }
 
 float ceilingOf(const FloorPlan& plan, int col, int row) {
-    return plan.rows[std::size_t(row)][std::size_t(col)] == 'd' ? plan.doorHeight : plan.height;
+    char c = plan.rows[std::size_t(row)][std::size_t(col)];
+    return c == 'd' ? plan.doorHeight : c == 'L' ? plan.height + plan.wellDepth : plan.height;
 }
 
 // Wall pieces on the cell's side toward (dc, dr), from the neighbour's ceiling (0 if solid) up to ours.
@@ -24,12 +25,20 @@ void addSide(GltfWriter& w, const FloorPlan& plan, int col, int row, int dc, int
     const float c = plan.cell;
     glm::vec3 base(float(col) * c, bottom, float(row) * c);
     glm::vec3 up(0.0f, top - bottom, 0.0f);
+    glm::vec3 along;
     if (dc != 0) {
         base.x += dc > 0 ? c : 0.0f;
-        w.addQuad(base, glm::vec3(0, 0, c), up, material);
+        along = glm::vec3(0, 0, c);
     } else {
         base.z += dr > 0 ? c : 0.0f;
-        w.addQuad(base, up, glm::vec3(c, 0, 0), material);
+        along = glm::vec3(c, 0, 0);
+    }
+    // Front faces point into the open cell (it matters for one-sided emitters such as the furnace).
+    glm::vec3 inward = -glm::vec3(float(dc), 0.0f, float(dr));
+    if (glm::dot(glm::cross(along, up), inward) > 0.0f) {
+        w.addQuad(base, along, up, material);
+    } else {
+        w.addQuad(base, up, along, material);
     }
 }
 

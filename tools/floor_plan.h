@@ -1,6 +1,7 @@
 // Builds closed interiors from an ASCII floor plan on a square grid, so corridors, doors and rooms are
-// easy to read and edit. Cells: '#' solid, '.' room, 'd' doorway (lower ceiling, the lintel), 'L' room
-// cell whose ceiling is the area light. Rows run along +z, columns along +x.
+// easy to read and edit. Cells: '#' solid, '.' room, 'd' doorway (lower ceiling, the lintel), 'L' a
+// light well: the ceiling rises by wellDepth and its top is the area light. Rows run along +z, columns
+// along +x.
 #pragma once
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ struct FloorPlan {
     float cell = 0.5f;
     float height = 2.5f;
     float doorHeight = 2.0f;
+    float wellDepth = 1.0f;
 };
 
 struct PlanMaterials {

@@ -79,13 +79,14 @@ void fill(FloorPlan& p, int col0, int row0, int col1, int row1, char c) {
     }
 }
 
-// The lit side room: its light sits behind a partition, so no line of sight from the corridor reaches it
-// (through the door a ray must run nearly straight across the room to clear the partition's gap, and then
-// it cannot turn steeply enough to reach the light's part of the ceiling).
+// The lit side room. Its light is the top of a 1 m deep light well far from the door, so no line of
+// sight from the corridor reaches it: a ray through the door (top 2.0 m) that rises steeply enough to
+// climb the well inside its 1.5 m footprint would hit the 2.5 m ceiling before reaching the well. With
+// the well's near edge at horizontal distance a and far edge at b from the door, the condition is
+// a > b * 2.5 / 3.5; here a = 5.8 m, b <= 7.5 m. A test checks it with random rays.
 void addSideRoom(FloorPlan& p, int col0) {
-    fill(p, col0, 1, col0 + 9, 16, '.');
-    fill(p, col0, 10, col0 + 6, 10, '#');       // partition, open at its far end
-    fill(p, col0 + 4, 2, col0 + 8, 4, 'L');     // 2.5 m x 1.5 m ceiling light
+    fill(p, col0, 1, col0 + 9, 16, '.');        // 5 m x 8 m room
+    fill(p, col0 + 6, 2, col0 + 8, 4, 'L');     // 1.5 m x 1.5 m light well in the far corner
     fill(p, col0 - 1, 14, col0 - 1, 15, 'd');   // 1 m door in the corridor's wall
 }
 
@@ -96,7 +97,7 @@ void writeCorridor(const std::string& root, const std::string& name, const Floor
     m.floor = w.addMaterial({"floor", {0.5f, 0.5f, 0.5f}, {}});
     m.wall = w.addMaterial({"wall", {0.7f, 0.7f, 0.7f}, {}});
     m.ceiling = w.addMaterial({"ceiling", {0.7f, 0.7f, 0.7f}, {}});
-    m.light = w.addMaterial({"light", {0.0f, 0.0f, 0.0f}, {40.0f, 38.0f, 34.0f}});
+    m.light = w.addMaterial({"light", {0.0f, 0.0f, 0.0f}, {2000.0f, 1900.0f, 1700.0f}});
     addFloorPlan(w, plan, m);
     w.setCamera(eye, target, {0, 1, 0}, 60.0f, 1.0f);
     std::string dir = root + "/" + name;
@@ -115,12 +116,12 @@ void corridor1(const std::string& root) {
 }
 
 void corridor2(const std::string& root) {
-    FloorPlan p = solidPlan(37, 62);
-    fill(p, 1, 26, 4, 60, '.');    // first leg, camera end
-    fill(p, 1, 26, 24, 29, '.');   // first turn
-    fill(p, 21, 13, 24, 29, '.');  // second turn, toward the door
-    addSideRoom(p, 26);
-    writeCorridor(root, "corridor-2", p, {1.5f, 1.5f, 30.0f}, {1.5f, 1.2f, 13.0f},
+    FloorPlan p = solidPlan(29, 52);
+    fill(p, 1, 26, 4, 50, '.');    // first leg, 12.5 m, camera end
+    fill(p, 1, 26, 16, 29, '.');   // first turn, 8 m
+    fill(p, 13, 13, 16, 29, '.');  // second turn, 8.5 m to the door
+    addSideRoom(p, 18);
+    writeCorridor(root, "corridor-2", p, {1.5f, 1.5f, 24.8f}, {1.5f, 1.2f, 13.0f},
                   "Longer corridor with two turns, lit the same way as corridor-1");
 }
 

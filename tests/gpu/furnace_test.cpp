@@ -1,0 +1,26 @@
+// A closed box whose walls all emit Le and reflect with Lambert albedo a has radiance Le / (1 - a)
+// everywhere, for every unbiased estimator: the test of energy conservation and MIS weights.
+#include "gpu_test.h"
+
+namespace hollow::test {
+namespace {
+
+class Furnace : public GpuTest, public ::testing::WithParamInterface<bool> {};
+
+TEST_P(Furnace, MeanEqualsLeOverOneMinusAlbedo) {
+    const double le = 1.0, albedo = 0.5, expected = le / (1.0 - albedo);
+    // With depth 64, the truncated series misses albedo^65 ~ 3e-20 of the answer.
+    RenderResult r = renderForTest(ctx(), repoScene("furnace"), 32, 32, 64, 64, GetParam(), 7);
+    FilmStats s = blockStats(r.film, 0, 0, 32, 32, -1);
+    ASSERT_GT(s.standardError, 0.0);
+    EXPECT_NEAR(s.mean, expected, 3.0 * s.standardError)
+        << "standard error " << s.standardError << " with NEE " << (GetParam() ? "on" : "off");
+    EXPECT_LT(s.standardError, 0.01 * expected) << "too few samples for the test to mean anything";
+    EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(NeeOnAndOff, Furnace, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "NeeOn" : "NeeOff"; });
+
+}  // namespace
+}  // namespace hollow::test

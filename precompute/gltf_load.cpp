@@ -218,7 +218,8 @@ private:
             }
             glm::vec3 flat = glm::cross(p[1] - p[0], p[2] - p[0]);
             if (!(glm::length(flat) > 0.0f)) {
-                continue;  // degenerate: can never be hit
+                scene_.degenerateTriangles++;  // zero area: can never be hit
+                continue;
             }
             for (int k = 0; k < 3; ++k) {
                 scene_.positions.push_back(p[k]);
@@ -332,6 +333,10 @@ Scene loadGltf(const std::string& path) {
     SceneBuilder builder(model, path, scene);
     for (int root : rootNodes(model, path)) {
         builder.visit(root, glm::mat4(1.0f), 0);
+    }
+    if (scene.degenerateTriangles) {
+        scene.warnings.push_back(path + ": " + std::to_string(scene.degenerateTriangles) +
+                                 " zero-area triangles dropped");
     }
     if (scene.triangleCount() == 0) {
         throw InputError(path, "meshes", "the scene has no triangles");

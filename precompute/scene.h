@@ -73,6 +73,7 @@ struct Scene {
     std::optional<Camera> camera;
     RenderSettings settings;
     std::vector<std::string> warnings;
+    std::size_t degenerateTriangles = 0;  // zero-area triangles dropped by the loader (never hit)
 
     std::size_t triangleCount() const { return triangleMaterials.size(); }
 };

@@ -268,6 +268,9 @@ Scene loadDescriptor(const std::string& path) {
         throw InputError(path, "gltf", "expected a file name");
     }
     std::filesystem::path gltfPath = std::filesystem::path(path).parent_path() / gltf.get<std::string>();
+    if (!std::filesystem::exists(gltfPath)) {
+        throw InputError(path, "gltf", "'" + gltfPath.string() + "' does not exist");
+    }
     Scene scene = loadGltf(gltfPath.string());
     std::size_t gltfMaterials = scene.materials.size();
     if (j.contains("material_override")) {

@@ -1,0 +1,126 @@
+// The GPU BVH traversal (watertight triangle test, SAH BVH) must find the same hits as Embree.
+#include <random>
+
+#include "embree_scene.h"
+#include "gpu_test.h"
+
+namespace hollow::test {
+namespace {
+
+// A soup of random triangles of very different sizes, plus an emitter so the scene tables build.
+Scene randomTriangleScene(std::uint32_t count, std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    Scene s;
+    s.sourceFile = "random triangles";
+    Material emitter;
+    emitter.emission = glm::vec3(1.0f);
+    s.materials.push_back(emitter);
+    for (std::uint32_t t = 0; t < count; ++t) {
+        glm::vec3 center(unit(rng), unit(rng), unit(rng));
+        float size = 0.3f * std::pow(unit(rng), 3.0f) + 1e-3f;
+        for (int k = 0; k < 3; ++k) {
+            glm::vec3 p = center + size * (glm::vec3(unit(rng), unit(rng), unit(rng)) - 0.5f);
+            s.positions.push_back(p);
+            s.normals.push_back(glm::vec3(0, 0, 1));
+            s.uvs.push_back(glm::vec2(0.0f));
+        }
+        s.triangleMaterials.push_back(0);
+    }
+    return s;
+}
+
+struct Comparison {
+    std::size_t rays = 0;
+    std::size_t hits = 0;  // among the closest-hit rays (three in four)
+    std::size_t mismatches = 0;
+};
+
+// Rays from random points of the (slightly enlarged) bounds in uniform random directions; every fourth
+// ray is an any-hit query with a random tMax.
+Comparison compareWithEmbree(vk::Context& ctx, const Scene& scene, std::size_t rayCount, std::uint32_t seed) {
+    std::vector<std::string> warnings;
+    SceneTables tables = buildSceneTables(scene, warnings);
+    EmbreeScene embree(scene);
+    Bounds b = sceneBounds(scene);
+    glm::vec3 lo = b.min - 0.1f * b.extent(), hi = b.max + 0.1f * b.extent();
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::normal_distribution<float> normal(0.0f, 1.0f);
+    std::vector<gpu::TestRay> rays(rayCount);
+    for (std::size_t i = 0; i < rayCount; ++i) {
+        rays[i].origin = lo + (hi - lo) * glm::vec3(unit(rng), unit(rng), unit(rng));
+        rays[i].direction = glm::normalize(glm::vec3(normal(rng), normal(rng), normal(rng)));
+        rays[i].anyHit = i % 4 == 3 ? 1u : 0u;
+        rays[i].tMax = rays[i].anyHit ? glm::length(hi - lo) * unit(rng) : 3.0e38f;
+    }
+    GpuScene gpuScene = uploadScene(ctx, tables);
+    WavefrontSettings settings;
+    settings.width = settings.height = 1;
+    settings.camera = defaultCamera(scene);
+    std::vector<gpu::TestHit> hits;
+    {
+        WavefrontIntegrator integrator(ctx, gpuScene, settings);
+        hits = integrator.traceRays(rays);
+    }
+    destroyScene(ctx, gpuScene);
+    Comparison c;
+    c.rays = rayCount;
+    for (std::size_t i = 0; i < rayCount; ++i) {
+        const gpu::TestRay& r = rays[i];
+        bool gpuHit = hits[i].triangle != HOLLOW_INVALID_INDEX;
+        if (r.anyHit) {
+            c.mismatches += gpuHit != embree.occluded(r.origin, r.direction, r.tMax);
+            continue;
+        }
+        std::optional<EmbreeHit> e = embree.intersect(r.origin, r.direction, r.tMax);
+        c.hits += gpuHit;
+        if (gpuHit != e.has_value()) {
+            ++c.mismatches;
+            continue;
+        }
+        if (!gpuHit) {
+            continue;
+        }
+        // A different triangle is only acceptable as a tie at the same distance (a shared edge).
+        bool sameTriangle = tables.triangleOrder[hits[i].triangle] == e->triangle;
+        bool sameT = std::abs(hits[i].t - e->t) <= 1e-4f * std::max(1.0f, e->t);
+        bool sameUv = !sameTriangle || glm::length(hits[i].barycentrics - e->barycentrics) < 1e-3f;
+        c.mismatches += !(sameT && sameUv);
+    }
+    return c;
+}
+
+class BvhVsEmbree : public GpuTest {};
+
+// Rays that graze a silhouette edge can round to hit in one implementation and miss in the other;
+// anything beyond one in ten thousand is a traversal bug.
+constexpr double kMaxMismatchFraction = 1e-4;
+
+TEST_F(BvhVsEmbree, RandomTriangleSoup) {
+    Comparison c = compareWithEmbree(ctx(), randomTriangleScene(5000, 11), 40000, 12);
+    EXPECT_GT(c.hits, c.rays / 10) << "too few hits for the comparison to mean anything";
+    EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays)) << c.mismatches << " mismatches";
+}
+
+TEST_F(BvhVsEmbree, CornellBox) {
+    Scene scene = loadSceneFile(repoScene("cornell-box"));
+    Comparison c = compareWithEmbree(ctx(), scene, 20000, 13);
+    EXPECT_GT(c.hits, c.rays * 3 / 8) << "under half of the closest-hit rays hit";
+    EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays)) << c.mismatches << " mismatches";
+}
+
+TEST_F(BvhVsEmbree, Sponza) {
+    std::string path = sharedScene("sponza_lod4_decimated/sponza_s_lod4.glb");
+    if (path.empty()) {
+        GTEST_SKIP() << "../shared/scenes/sponza_lod4_decimated is absent";
+    }
+    Scene scene = loadSceneFile(path);
+    scene.punctualLights.push_back(PunctualLight{});  // the tables need a light; rays ignore it
+    Comparison c = compareWithEmbree(ctx(), scene, 40000, 14);
+    EXPECT_GT(c.hits, c.rays * 3 / 8) << "under half of the closest-hit rays hit";
+    EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays)) << c.mismatches << " mismatches";
+}
+
+}  // namespace
+}  // namespace hollow::test

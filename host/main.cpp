@@ -11,13 +11,13 @@ int main(int argc, char** argv) {
     CLI::App app{"Hollow: a Vulkan compute path tracer guided by the skeleton of the empty space"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "hollow 0.1.0");
-    std::vector<std::pair<CLI::App*, hollow::Action>> commands;
     hollow::Action render = hollow::addRenderCommand(app);
     hollow::Action devices = hollow::addDevicesCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        // --help and --version exit 0; any usage error exits 2, like other Unix tools.
+        return app.exit(e) == 0 ? 0 : 2;
     }
     try {
         if (app.got_subcommand("render")) {

@@ -10,7 +10,9 @@ set(HOLLOW_TEST_ENV
 add_executable(hollow_gpu_tests
   gpu/gpu_test.cpp
   gpu/furnace_test.cpp
-  gpu/bvh_embree_test.cpp)
+  gpu/bvh_embree_test.cpp
+  gpu/nee_convergence_test.cpp
+  gpu/environment_test.cpp)
 target_link_libraries(hollow_gpu_tests PRIVATE hollow_render hollow_warnings GTest::gtest_main)
 target_compile_definitions(hollow_gpu_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_gpu_tests
@@ -23,3 +25,37 @@ add_executable(hollow_tests
 target_link_libraries(hollow_tests PRIVATE hollow_scene hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hollow_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_tests PROPERTIES LABELS cpu TIMEOUT 300 DISCOVERY_TIMEOUT 60)
+
+# Command-line behaviour: clean errors that name the file and element, never a crash.
+set(HOLLOW_BIN $<TARGET_FILE:hollow>)
+set(EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_failure.sh)
+set(BAD_INPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/bad_input)
+file(MAKE_DIRECTORY ${BAD_INPUT_DIR})
+file(WRITE ${BAD_INPUT_DIR}/broken.json "{\"gltf\": ")
+file(WRITE ${BAD_INPUT_DIR}/wrong_type.json "{\"gltf\": \"../../../scenes/furnace/furnace.gltf\", \"render\": {\"spp\": -3}}")
+set(ASSIMP_GLTF /usr/share/assimp/models/glTF2)
+function(hollow_cli_failure name regex)
+  add_test(NAME cli.${name} COMMAND ${EXPECT_FAILURE} ${regex} ${HOLLOW_BIN} ${ARGN})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli TIMEOUT 120 ENVIRONMENT "${HOLLOW_TEST_ENV}")
+endfunction()
+hollow_cli_failure(missing_file "does not exist" render --spp 1 /nonexistent/scene.gltf)
+hollow_cli_failure(broken_json "broken.json: json: parse error" render --spp 1 ${BAD_INPUT_DIR}/broken.json)
+hollow_cli_failure(wrong_type "wrong_type.json: render.spp: expected an integer" render --spp 1 ${BAD_INPUT_DIR}/wrong_type.json)
+hollow_cli_failure(bad_resolution "--res 0x5" render --res 0x5 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(bad_output_extension "output must end in .exr or .png" render --spp 1 --res 8x8 --out x.jpg ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+if(EXISTS ${ASSIMP_GLTF})
+  hollow_cli_failure(index_out_of_range "IndexOutOfRange.gltf: meshes\\[0\\].primitives\\[0\\]: index 255" render --spp 1 ${ASSIMP_GLTF}/IndexOutOfRange/IndexOutOfRange.gltf)
+  hollow_cli_failure(missing_bin "BoxTextured.gltf: gltf: File not found" render --spp 1 ${ASSIMP_GLTF}/MissingBin/BoxTextured.gltf)
+  hollow_cli_failure(infinite_positions "BoxWithInfinites.glb: accessors\\[2\\]: element 0 is not finite" render --spp 1 ${ASSIMP_GLTF}/BoxWithInfinites-glTF-Binary/BoxWithInfinites.glb)
+  hollow_cli_failure(recursive_nodes "RecursiveNodes.gltf: nodes\\[0\\]: node hierarchy has a cycle" render --spp 1 ${ASSIMP_GLTF}/RecursiveNodes/RecursiveNodes.gltf)
+  hollow_cli_failure(no_light "Box.*: lights: the scene has no light" render --spp 1 ${ASSIMP_GLTF}/BoxTextured-glTF/BoxTextured.gltf)
+endif()
+
+add_test(NAME cli.render_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_smoke.sh ${HOLLOW_BIN}
+  ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+set_tests_properties(cli.render_smoke PROPERTIES LABELS "cli;gpu" TIMEOUT 300 ENVIRONMENT "${HOLLOW_TEST_ENV}")
+
+# --help documents every flag of `render`.
+add_test(NAME cli.render_help COMMAND ${HOLLOW_BIN} render --help)
+set_tests_properties(cli.render_help PROPERTIES LABELS cli
+  PASS_REGULAR_EXPRESSION "--spp.*--time.*--res.*--seed.*--max-depth.*--nee.*--out.*--device.*--max-paths-per-pass.*--validate.*--quiet")

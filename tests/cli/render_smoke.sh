@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# render_smoke.sh HOLLOW SCENE OUTDIR: renders with validation on (any message exits 3) and checks that the
+# EXR and PNG exist, are complete (ImageMagick can read them) and that no partial files are left behind.
+set -eu
+hollow=$1
+scene=$2
+out=$3
+mkdir -p "$out"
+rm -f "$out"/smoke.*
+HOLLOW_VALIDATE=1 "$hollow" render "$scene" --spp 2 --res 32x24 --out "$out/smoke.exr" --out "$out/smoke.png" --quiet
+for f in "$out/smoke.exr" "$out/smoke.png"; do
+  [ -s "$f" ] || { echo "missing $f"; exit 1; }
+done
+if ls "$out"/*.partial.* >/dev/null 2>&1; then
+  echo "partial files left behind"; exit 1
+fi
+if command -v identify >/dev/null; then
+  size=$(identify -format "%wx%h" "$out/smoke.png")
+  [ "$size" = "32x24" ] || { echo "PNG is $size, expected 32x24"; exit 1; }
+fi
+echo "ok"

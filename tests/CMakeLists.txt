@@ -21,7 +21,9 @@ gtest_discover_tests(hollow_gpu_tests
 
 # CPU-only tests: scene loading, layouts, sampling math.
 add_executable(hollow_tests
-  scene_load_test.cpp)
+  scene_load_test.cpp
+  generated_scenes_test.cpp
+  bsdf_test.cpp)
 target_link_libraries(hollow_tests PRIVATE hollow_scene hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hollow_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_tests PROPERTIES LABELS cpu TIMEOUT 300 DISCOVERY_TIMEOUT 60)

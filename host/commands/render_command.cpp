@@ -78,10 +78,16 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
         std::fprintf(stderr, "kernel time:");
         std::vector<vk::ShaderCode> shaders = wavefrontShaders();
         for (std::size_t k = 0; k < r.stats.kernelSeconds.size(); ++k) {
-            if (r.stats.kernelSeconds[k] > 0.0) {
-                std::fprintf(stderr, " %s %.3fs (%.0f%%)", shaders[k].name, r.stats.kernelSeconds[k],
-                             100.0 * r.stats.kernelSeconds[k] / kernelTotal);
+            double seconds = r.stats.kernelSeconds[k];
+            if (seconds <= 0.0) {
+                continue;
             }
+            std::fprintf(stderr, " %s %.3fs (%.0f%%", shaders[k].name, seconds, 100.0 * seconds / kernelTotal);
+            if (k == kIntersectClosest || k == kTraceShadowRays) {
+                double rays = double(k == kIntersectClosest ? r.stats.rays : r.stats.shadowRays);
+                std::fprintf(stderr, ", %.2f Mrays/s", rays / seconds * 1e-6);
+            }
+            std::fprintf(stderr, ")");
         }
         std::fprintf(stderr, "\n");
     }

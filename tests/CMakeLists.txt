@@ -12,7 +12,8 @@ add_executable(hollow_gpu_tests
   gpu/furnace_test.cpp
   gpu/bvh_embree_test.cpp
   gpu/nee_convergence_test.cpp
-  gpu/environment_test.cpp)
+  gpu/environment_test.cpp
+  gpu/determinism_test.cpp)
 target_link_libraries(hollow_gpu_tests PRIVATE hollow_render hollow_warnings GTest::gtest_main)
 target_compile_definitions(hollow_gpu_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_gpu_tests
@@ -23,7 +24,8 @@ gtest_discover_tests(hollow_gpu_tests
 add_executable(hollow_tests
   scene_load_test.cpp
   generated_scenes_test.cpp
-  bsdf_test.cpp)
+  bsdf_test.cpp
+  layout_test.cpp)
 target_link_libraries(hollow_tests PRIVATE hollow_scene hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hollow_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_tests PROPERTIES LABELS cpu TIMEOUT 300 DISCOVERY_TIMEOUT 60)

@@ -17,6 +17,7 @@ struct RenderArgs {
     double seconds = 0.0;
     std::string resolution;
     std::uint32_t seed = 0;
+    bool seedGiven = false;
     std::uint32_t maxDepth = 0;
     std::string nee;
     std::vector<std::string> outputs;
@@ -51,7 +52,7 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     job.spp = a.spp ? a.spp : s.spp.value_or(64);
     job.seconds = a.seconds;
     w.maxDepth = a.maxDepth ? a.maxDepth : s.maxDepth.value_or(8);
-    w.seed = a.seed ? a.seed : s.seed.value_or(0);
+    w.seed = a.seedGiven ? a.seed : s.seed.value_or(0);
     w.nee = a.nee.empty() ? s.nee.value_or(true) : a.nee == "on";
     w.maxPathsPerPass = a.maxPathsPerPass;
     w.camera = scene.camera.value_or(defaultCamera(scene));
@@ -146,7 +147,8 @@ Action addRenderCommand(CLI::App& app) {
         ->check(CLI::PositiveNumber)
         ->excludes(spp);
     cmd->add_option("--res", args->resolution, "Film size WIDTHxHEIGHT (default: descriptor's, else 512x512)");
-    cmd->add_option("--seed", args->seed, "Seed of the counter-based RNG; same seed, same image (default 0)");
+    cmd->add_option("--seed", args->seed, "Seed of the counter-based RNG; same seed, same image (default 0)")
+        ->each([args](const std::string&) { args->seedGiven = true; });
     cmd->add_option("--max-depth", args->maxDepth,
                     "Maximum bounces; 1 = direct light only (default: descriptor's, else 8)")
         ->check(CLI::Range(1u, 1024u));

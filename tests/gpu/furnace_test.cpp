@@ -20,7 +20,7 @@ TEST_P(Furnace, MeanEqualsLeOverOneMinusAlbedo) {
 }
 
 INSTANTIATE_TEST_SUITE_P(NeeOnAndOff, Furnace, ::testing::Bool(),
-                         [](const ::testing::TestParamInfo<bool>& info) { return info.param ? "NeeOn" : "NeeOff"; });
+                         [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "NeeOn" : "NeeOff"; });
 
 }  // namespace
 }  // namespace hollow::test

@@ -2,6 +2,7 @@
 // fails the test. Without a device the test is skipped visibly, except under CI=true where that fails.
 #pragma once
 #include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <string>
 

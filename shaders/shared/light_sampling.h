@@ -1,23 +1,29 @@
 // Next-event estimation: pick a light by power through the light list's CDF, then a point on it.
-#ifndef HOLLOW_LIGHT_SAMPLING_GLSL
-#define HOLLOW_LIGHT_SAMPLING_GLSL
+// Needs the scene accessors described in surface.h, plus sceneLight(i) and sceneLightCount().
+#ifndef HOLLOW_LIGHT_SAMPLING_H
+#define HOLLOW_LIGHT_SAMPLING_H
 #include "lights.h"
 #include "sampling.h"
+#include "surface.h"
+
+HOLLOW_BEGIN
 
 struct LightSample {
     vec3 direction;  // from the shading point toward the light
-    float distance;  // to the sampled point; a large value for directional lights
+    float distance;  // to the sampled point; HOLLOW_INFINITE_DISTANCE for directional lights
     vec3 radiance;   // arriving radiance (or intensity / distance^2 for punctual lights)
     float pdf;       // solid-angle density, or the selection probability for delta lights
     bool isDelta;
 };
 
-uint pickLight(float u) {
+#define HOLLOW_INFINITE_DISTANCE 3.0e38f
+
+HOLLOW_FN uint pickLight(float u) {
     uint lo = 0u;
-    uint hi = frame.lightCount - 1u;
+    uint hi = sceneLightCount() - 1u;
     while (lo < hi) {
         uint mid = (lo + hi) / 2u;
-        if (u < lights[mid].cdf) {
+        if (u < sceneLight(mid).cdf) {
             hi = mid;
         } else {
             lo = mid + 1u;
@@ -26,35 +32,34 @@ uint pickLight(float u) {
     return lo;
 }
 
-LightSample sampleTriangleLight(Light light, vec3 from, vec2 u) {
+HOLLOW_FN LightSample sampleTriangleLight(Light light, vec3 from, vec2 u) {
     LightSample ls;
-    Triangle t = triangles[light.triangle];
-    TriangleShading s = shading[light.triangle];
+    Triangle t = sceneTriangle(light.triangle);
+    TriangleShading s = sceneShading(light.triangle);
     vec2 b = sampleUniformTriangle(u);
-    float b0 = 1.0 - b.x - b.y;
+    float b0 = 1.0f - b.x - b.y;
     vec3 p = b0 * t.p0 + b.x * t.p1 + b.y * t.p2;
     vec3 n = cross(t.p1 - t.p0, t.p2 - t.p0);
-    float area = 0.5 * length(n);
+    float area = 0.5f * length(n);
     n = normalize(n);
     vec3 toLight = p - from;
     float dist2 = dot(toLight, toLight);
     ls.distance = sqrt(dist2);
     ls.direction = toLight / ls.distance;
     float cosLight = dot(n, -ls.direction);
-    bool front = cosLight > 0.0;
-    ls.radiance = emittedRadiance(s.material, b0 * s.uv0 + b.x * s.uv1 + b.y * s.uv2, front);
+    ls.radiance = emittedRadiance(s.material, b0 * s.uv0 + b.x * s.uv1 + b.y * s.uv2, cosLight > 0.0f);
     ls.pdf = triangleLightPdf(light.pmf, area, abs(cosLight), dist2);
     ls.isDelta = false;
     return ls;
 }
 
-LightSample samplePunctualLight(Light light, vec3 from) {
+HOLLOW_FN LightSample samplePunctualLight(Light light, vec3 from) {
     LightSample ls;
     ls.isDelta = true;
     ls.pdf = light.pmf;
     if (light.type == HOLLOW_LIGHT_DIRECTIONAL) {
         ls.direction = -light.direction;
-        ls.distance = 3.0e38;
+        ls.distance = HOLLOW_INFINITE_DISTANCE;
         ls.radiance = light.intensity;
         return ls;
     }
@@ -69,25 +74,26 @@ LightSample samplePunctualLight(Light light, vec3 from) {
     return ls;
 }
 
-LightSample sampleLight(vec3 from, vec3 u) {
-    Light light = lights[pickLight(u.x)];
+HOLLOW_FN LightSample sampleLight(vec3 from, vec3 u) {
+    Light light = sceneLight(pickLight(u.x));
     if (light.type == HOLLOW_LIGHT_TRIANGLE) {
-        return sampleTriangleLight(light, from, u.yz);
+        return sampleTriangleLight(light, from, vec2(u.y, u.z));
     }
     return samplePunctualLight(light, from);
 }
 
 // Density with which sampleLight would have produced the emitter point hit at distance t.
-float triangleLightPdfAtHit(uint tri, vec3 rayDirection, float t) {
-    uint lightIndex = shading[tri].light;
+HOLLOW_FN float triangleLightPdfAtHit(uint tri, vec3 rayDirection, float t) {
+    uint lightIndex = sceneShading(tri).light;
     if (lightIndex == HOLLOW_INVALID_INDEX) {
-        return 0.0;
+        return 0.0f;
     }
-    Triangle tr = triangles[tri];
+    Triangle tr = sceneTriangle(tri);
     vec3 n = cross(tr.p1 - tr.p0, tr.p2 - tr.p0);
-    float area = 0.5 * length(n);
+    float area = 0.5f * length(n);
     float cosLight = abs(dot(normalize(n), rayDirection));
-    return triangleLightPdf(lights[lightIndex].pmf, area, cosLight, t * t);
+    return triangleLightPdf(sceneLight(lightIndex).pmf, area, cosLight, t * t);
 }
 
+HOLLOW_END
 #endif

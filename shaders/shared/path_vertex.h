@@ -1,0 +1,132 @@
+// One path vertex of the estimator, shared by the GPU shade kernel and the CPU backend: emission at the
+// hit (MIS-weighted against light sampling), one light sample (a shadow ray that adds its radiance if
+// unoccluded), and the BSDF-sampled continuation with Russian roulette.
+#ifndef HOLLOW_PATH_VERTEX_H
+#define HOLLOW_PATH_VERTEX_H
+#include "intersect.h"
+#include "light_sampling.h"
+#include "rng.h"
+#include "surface.h"
+
+HOLLOW_BEGIN
+
+struct PathHit {
+    uint triangle;
+    vec2 barycentrics;
+    float t;
+    vec3 rayDirection;
+    float bsdfPdf;     // density of the bounce that made the ray; 0 for camera rays
+    vec3 throughput;
+    uint depth;        // bounces before this hit
+    uint pixel;        // film pixel, for the random numbers
+    uint sampleIndex;
+};
+
+struct VertexResult {
+    vec3 emitted;         // added to the path's radiance now
+    bool shadowRay;       // a light sample to test
+    vec3 shadowOrigin;
+    vec3 shadowDirection;
+    float shadowTMax;
+    vec3 shadowRadiance;  // added if the shadow ray is unoccluded
+    bool continues;       // a continuation ray
+    vec3 nextOrigin;
+    vec3 nextDirection;
+    float nextBsdfPdf;
+    vec3 nextThroughput;
+};
+
+HOLLOW_FN bool neeEnabled(FrameUniforms frame) { return (frame.flags & HOLLOW_FLAG_NEE) != 0u; }
+
+HOLLOW_FN vec3 emissionAtHit(FrameUniforms frame, PathHit hit, Surface surf) {
+    vec3 le = emittedRadiance(surf.material, surf.uv, surf.frontFace);
+    if (maxComponent(le) <= 0.0f) {
+        return vec3(0.0f);
+    }
+    float weight = 1.0f;
+    if (neeEnabled(frame) && hit.bsdfPdf > 0.0f) {
+        weight = powerHeuristic(hit.bsdfPdf, triangleLightPdfAtHit(hit.triangle, hit.rayDirection, hit.t));
+    }
+    return hit.throughput * le * weight;
+}
+
+HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
+                                 HOLLOW_INOUT(VertexResult) result) {
+    vec3 u = vec3(random4(hit.pixel, hit.sampleIndex, frame.seed,
+                          rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)));
+    LightSample ls = sampleLight(surf.position, u);
+    if (ls.pdf <= 0.0f || maxComponent(ls.radiance) <= 0.0f || dot(ls.direction, surf.geometricNormal) <= 0.0f) {
+        return;
+    }
+    vec3 n = surf.shadingNormal;
+    vec3 wo = toLocal(-hit.rayDirection, t, b, n);
+    vec3 wi = toLocal(ls.direction, t, b, n);
+    vec3 f = bsdfEval(bsdf, wo, wi) * abs(wi.z);
+    if (maxComponent(f) <= 0.0f) {
+        return;
+    }
+    float weight = ls.isDelta ? 1.0f : powerHeuristic(ls.pdf, bsdfPdf(bsdf, wo, wi));
+    result.shadowRay = true;
+    result.shadowOrigin = offsetRayOrigin(surf.position, surf.geometricNormal);
+    result.shadowDirection = ls.direction;
+    // Stop short of the sampled point so the emitter itself does not occlude it.
+    result.shadowTMax = ls.distance >= HOLLOW_INFINITE_DISTANCE ? ls.distance : ls.distance * (1.0f - 1e-4f);
+    result.shadowRadiance = hit.throughput * f * ls.radiance * (weight / ls.pdf);
+}
+
+HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
+                            HOLLOW_INOUT(VertexResult) result) {
+    vec4 u = random4(hit.pixel, hit.sampleIndex, frame.seed, rngDimension(hit.depth, HOLLOW_RNG_STREAM_BSDF));
+    vec3 n = surf.shadingNormal;
+    vec3 wo = toLocal(-hit.rayDirection, t, b, n);
+    vec3 wiLocal;
+    float pdf;
+    if (!bsdfSample(bsdf, wo, vec3(u), wiLocal, pdf)) {
+        return;
+    }
+    vec3 wi = toWorld(wiLocal, t, b, n);
+    // A direction below the true surface would leak through it.
+    if (dot(wi, surf.geometricNormal) <= 0.0f) {
+        return;
+    }
+    vec3 beta = hit.throughput * bsdfEval(bsdf, wo, wiLocal) * (abs(wiLocal.z) / pdf);
+    if (hit.depth + 1u >= frame.rouletteDepth) {
+        // Survive with probability min(1, q): MIS weights can push throughput above 1.
+        float survive = min(1.0f, maxComponent(beta));
+        if (u.w >= survive) {
+            return;
+        }
+        beta /= survive;
+    }
+    if (maxComponent(beta) <= 0.0f) {
+        return;
+    }
+    result.continues = true;
+    result.nextOrigin = offsetRayOrigin(surf.position, surf.geometricNormal);
+    result.nextDirection = wi;
+    result.nextBsdfPdf = pdf;
+    result.nextThroughput = beta;
+}
+
+HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit) {
+    VertexResult result;
+    result.shadowRay = false;
+    result.continues = false;
+    Surface surf = makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
+    result.emitted = emissionAtHit(frame, hit, surf);
+    if (hit.depth >= frame.maxDepth) {
+        return result;
+    }
+    BsdfParams bsdf = materialBsdf(surf.material, surf.uv);
+    vec3 t;
+    vec3 b;
+    orthonormalBasis(surf.shadingNormal, t, b);
+    if (neeEnabled(frame) && frame.lightCount > 0u) {
+        sampleDirectLight(frame, hit, surf, bsdf, t, b, result);
+    }
+    continuePath(frame, hit, surf, bsdf, t, b, result);
+    return result;
+}
+
+HOLLOW_END
+#endif

@@ -1,4 +1,5 @@
-# Vulkan host: device and resources (vk/), the wavefront renderer (render/), and the hollow CLI.
+# The host: Vulkan device and resources (vk/), the wavefront renderer (render/), the CPU reference backend
+# (cpu/), and the hollow CLI.
 add_library(hollow_vk STATIC
   vk/check.cpp
   vk/context.cpp
@@ -8,17 +9,28 @@ add_library(hollow_vk STATIC
 target_include_directories(hollow_vk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hollow_vk PUBLIC Vulkan::Vulkan PRIVATE hollow_warnings)
 
+# Film, output and settings shared by both backends; no Vulkan.
+add_library(hollow_film STATIC
+  render/film.cpp
+  render/film_io.cpp
+  render/integrator_settings.cpp
+  render/progress.cpp)
+target_include_directories(hollow_film PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
+target_link_libraries(hollow_film PUBLIC hollow_scene PRIVATE hollow_warnings OpenEXR::OpenEXR PkgConfig::STB)
+
+add_library(hollow_cpu STATIC cpu/cpu_integrator.cpp)
+target_include_directories(hollow_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
+target_link_libraries(hollow_cpu PUBLIC hollow_film PRIVATE hollow_warnings TBB::tbb)
+
 add_library(hollow_render STATIC
   render/kernels.cpp
   render/gpu_scene.cpp
   render/wavefront.cpp
-  render/film_io.cpp
-  render/progress.cpp
   render/render_job.cpp)
 target_include_directories(hollow_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(hollow_render
-  PUBLIC hollow_vk hollow_scene
-  PRIVATE hollow_warnings hollow_shaders OpenEXR::OpenEXR PkgConfig::STB)
+  PUBLIC hollow_vk hollow_film hollow_cpu
+  PRIVATE hollow_warnings hollow_shaders)
 
 add_executable(hollow
   main.cpp

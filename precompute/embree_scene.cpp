@@ -18,7 +18,7 @@ void checkDevice(RTCDevice device, const char* what) {
 
 }  // namespace
 
-EmbreeScene::EmbreeScene(const Scene& scene) {
+EmbreeScene::EmbreeScene(const std::vector<glm::vec3>& positions) {
     device_ = rtcNewDevice(nullptr);
     if (!device_) {
         throw std::runtime_error("Embree: rtcNewDevice failed with error " +
@@ -26,16 +26,16 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
     }
     scene_ = rtcNewScene(device_);
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    std::size_t n = scene.triangleCount();
+    std::size_t n = positions.size() / 3;
     auto* vertices = static_cast<float*>(
         rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
     auto* indices = static_cast<std::uint32_t*>(
         rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), n));
     checkDevice(device_, "allocating geometry buffers");
     for (std::size_t i = 0; i < 3 * n; ++i) {
-        vertices[3 * i] = scene.positions[i].x;
-        vertices[3 * i + 1] = scene.positions[i].y;
-        vertices[3 * i + 2] = scene.positions[i].z;
+        vertices[3 * i] = positions[i].x;
+        vertices[3 * i + 1] = positions[i].y;
+        vertices[3 * i + 2] = positions[i].z;
         indices[i] = std::uint32_t(i);
     }
     rtcCommitGeometry(geom);

@@ -18,7 +18,9 @@ struct EmbreeHit {
 
 class EmbreeScene {
 public:
-    explicit EmbreeScene(const Scene& scene);
+    explicit EmbreeScene(const Scene& scene) : EmbreeScene(scene.positions) {}
+    // A triangle soup: three positions per triangle; hits report the triangle's index in it.
+    explicit EmbreeScene(const std::vector<glm::vec3>& positions);
     ~EmbreeScene();
     EmbreeScene(const EmbreeScene&) = delete;
     EmbreeScene& operator=(const EmbreeScene&) = delete;

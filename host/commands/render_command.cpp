@@ -1,9 +1,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
+#include <thread>
 
 #include "commands.h"
 #include "error.h"
+#include "kernels.h"
 #include "render_job.h"
 #include "scene_descriptor.h"
 #include "vk/context.h"
@@ -20,6 +23,7 @@ struct RenderArgs {
     bool seedGiven = false;
     std::uint32_t maxDepth = 0;
     std::string nee;
+    std::string backend = "gpu";
     std::vector<std::string> outputs;
     std::uint32_t device = 0;
     bool deviceGiven = false;
@@ -43,7 +47,7 @@ void parseResolution(const std::string& text, std::uint32_t& width, std::uint32_
 RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     RenderJob job;
     const RenderSettings& s = scene.settings;
-    WavefrontSettings& w = job.settings;
+    IntegratorSettings& w = job.settings;
     w.width = s.width.value_or(512);
     w.height = s.height.value_or(512);
     if (!a.resolution.empty()) {
@@ -57,6 +61,7 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     w.maxPathsPerPass = a.maxPathsPerPass;
     w.camera = scene.camera.value_or(defaultCamera(scene));
     job.quiet = a.quiet;
+    job.backend = a.backend == "cpu" ? Backend::Cpu : Backend::Gpu;
     return job;
 }
 
@@ -64,7 +69,7 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                   const std::string& device) {
     double paths = double(r.stats.cameraPaths);
     double kernelTotal = 0.0;
-    for (double s : r.stats.kernelSeconds) {
+    for (double s : r.stats.kernelSeconds) {  // empty on the CPU backend
         kernelTotal += s;
     }
     std::fprintf(stderr,
@@ -109,13 +114,18 @@ int runRender(const RenderArgs& args) {
     for (const std::string& w : tableWarnings) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());
     }
-    vk::ContextOptions options;
-    options.validation = args.validate || std::getenv("HOLLOW_VALIDATE") != nullptr;
-    if (args.deviceGiven) {
-        options.deviceIndex = args.device;
+    std::unique_ptr<vk::ScopedContext> context;
+    std::string device = "CPU (Embree, " + std::to_string(std::thread::hardware_concurrency()) + " threads)";
+    if (job.backend == Backend::Gpu) {
+        vk::ContextOptions options;
+        options.validation = args.validate || std::getenv("HOLLOW_VALIDATE") != nullptr;
+        if (args.deviceGiven) {
+            options.deviceIndex = args.device;
+        }
+        context = std::make_unique<vk::ScopedContext>(options);
+        device = context->get().info.name;
     }
-    vk::ScopedContext context(options);
-    RenderResult result = renderScene(context.get(), tables, job);
+    RenderResult result = renderScene(context ? &context->get() : nullptr, tables, job);
     Image image = filmMean(result.film);
     std::vector<std::string> outputs = args.outputs;
     if (outputs.empty()) {
@@ -125,8 +135,8 @@ int runRender(const RenderArgs& args) {
         writeImage(out, image);
         std::fprintf(stderr, "wrote %s\n", out.c_str());
     }
-    printSummary(job, result, tables, context.get().info.name);
-    if (std::uint32_t n = context.get().validationMessages.load()) {
+    printSummary(job, result, tables, device);
+    if (std::uint32_t n = context ? context->get().validationMessages.load() : 0u) {
         std::fprintf(stderr, "error: %u Vulkan validation messages\n", n);
         return 3;
     }
@@ -158,6 +168,10 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--out", args->outputs,
                     "Output image, .exr (linear float) or .png (sRGB, clamped to [0,1]); repeatable "
                     "(default: render.exr and render.png)");
+    cmd->add_option("--backend", args->backend,
+                    "gpu: Vulkan compute wavefront kernels; cpu: the Embree + TBB reference, same estimator and "
+                    "random numbers (default gpu)")
+        ->check(CLI::IsMember({"gpu", "cpu"}));
     cmd->add_option("--device", args->device, "Vulkan device index from `hollow devices` (default: best GPU)")
         ->each([args](const std::string&) { args->deviceGiven = true; });
     cmd->add_option("--max-paths-per-pass", args->maxPathsPerPass,

@@ -1,14 +1,18 @@
-// One render from scene tables to film: uploads the scene, runs samples until the sample count or the
-// time budget is reached, and reports progress.
+// One render from scene tables to film on either backend: runs samples until the sample count or the time
+// budget is reached, and reports progress.
 #pragma once
-#include "film_io.h"
+#include "film.h"
+#include "integrator_settings.h"
 #include "scene_tables.h"
-#include "wavefront.h"
+#include "vk/context.h"
 
 namespace hollow {
 
+enum class Backend { Gpu, Cpu };
+
 struct RenderJob {
-    WavefrontSettings settings;
+    IntegratorSettings settings;
+    Backend backend = Backend::Gpu;
     std::uint32_t spp = 64;
     double seconds = 0.0;  // > 0: render whole samples until this much time has passed (spp is ignored)
     bool quiet = false;
@@ -16,14 +20,12 @@ struct RenderJob {
 
 struct RenderResult {
     FilmSums film;
-    WavefrontStats stats;
+    RenderStats stats;
     std::uint32_t samples = 0;
     double seconds = 0.0;
 };
 
-RenderResult renderScene(vk::Context& ctx, const SceneTables& tables, const RenderJob& job);
-
-// Per-pixel mean radiance (sum / sample count).
-Image filmMean(const FilmSums& film);
+// ctx is only used (and required) by the GPU backend.
+RenderResult renderScene(vk::Context* ctx, const SceneTables& tables, const RenderJob& job);
 
 }  // namespace hollow

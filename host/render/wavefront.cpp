@@ -17,33 +17,13 @@ std::uint32_t timestampCapacity(std::uint32_t maxDepth) { return 2 * (2 + 6 * (m
 
 }  // namespace
 
-gpu::FrameUniforms makeFrameUniforms(const WavefrontSettings& s, std::uint32_t lightCount) {
-    gpu::FrameUniforms f{};
-    const Camera& c = s.camera;
-    glm::vec3 forward = glm::normalize(c.forward);
-    glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
-    f.cameraPosition = c.position;
-    f.cameraForward = forward;
-    f.cameraRight = right;
-    f.cameraUp = glm::cross(right, forward);
-    f.tanHalfFovY = std::tan(0.5f * c.yfov);
-    f.aspect = float(s.width) / float(s.height);
-    f.width = s.width;
-    f.height = s.height;
-    f.lightCount = lightCount;
-    f.maxDepth = s.maxDepth;
-    f.seed = s.seed;
-    f.flags = s.nee ? HOLLOW_FLAG_NEE : 0u;
-    f.rouletteDepth = s.rouletteDepth;
-    return f;
-}
-
-WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene, const WavefrontSettings& settings)
+WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene, const IntegratorSettings& settings)
     : ctx_(ctx),
       scene_(scene),
       settings_(settings),
       passCapacity_(std::min<std::uint32_t>(settings.width * settings.height, settings.maxPathsPerPass)),
       timer_(ctx, timestampCapacity(settings.maxDepth)) {
+    stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
         pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders());
         createBuffers();

@@ -3,6 +3,7 @@
 
 #include "embree_scene.h"
 #include "gpu_test.h"
+#include "wavefront.h"
 
 namespace hollow::test {
 namespace {
@@ -55,7 +56,7 @@ Comparison compareWithEmbree(vk::Context& ctx, const Scene& scene, std::size_t r
         rays[i].tMax = rays[i].anyHit ? glm::length(hi - lo) * unit(rng) : 3.0e38f;
     }
     GpuScene gpuScene = uploadScene(ctx, tables);
-    WavefrontSettings settings;
+    IntegratorSettings settings;
     settings.width = settings.height = 1;
     settings.camera = defaultCamera(scene);
     std::vector<gpu::TestHit> hits;

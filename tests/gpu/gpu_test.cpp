@@ -90,7 +90,7 @@ RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::
     job.settings.camera = scene.camera.value_or(defaultCamera(scene));
     job.spp = spp;
     job.quiet = true;
-    return renderScene(ctx, tables, job);
+    return renderScene(&ctx, tables, job);
 }
 
 }  // namespace hollow::test

@@ -1,0 +1,106 @@
+#include "cpu_integrator.h"
+
+#include <atomic>
+
+#include <tbb/blocked_range.h>
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+#include "scene_access.h"
+
+namespace hollow {
+namespace {
+
+std::vector<glm::vec3> tablePositions(const SceneTables& t) {
+    std::vector<glm::vec3> p;
+    p.reserve(3 * t.triangles.size());
+    for (const gpu::Triangle& tri : t.triangles) {
+        p.insert(p.end(), {tri.p0, tri.p1, tri.p2});
+    }
+    return p;
+}
+
+}  // namespace
+
+struct CpuIntegrator::PathCounts {
+    std::uint64_t rays = 0;
+    std::uint64_t shadowRays = 0;
+    std::uint64_t nonFinite = 0;
+};
+
+CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings& settings)
+    : tables_(tables),
+      settings_(settings),
+      frame_(makeFrameUniforms(settings, std::uint32_t(tables.lights.size()))),
+      embree_(std::make_unique<EmbreeScene>(tablePositions(tables))) {
+    if (gpu::boundSceneTables() != nullptr) {
+        throw std::logic_error("only one CPU render at a time per process");
+    }
+    gpu::boundSceneTables() = &tables_;
+    film_.width = settings.width;
+    film_.height = settings.height;
+    film_.sum.assign(std::size_t(settings.width) * settings.height, glm::vec4(0.0f));
+    film_.squares = film_.sum;
+}
+
+CpuIntegrator::~CpuIntegrator() { gpu::boundSceneTables() = nullptr; }
+
+// The wavefront depth loop for one path, in the same order: extend, shade, shadow.
+glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts) const {
+    glm::vec3 radiance(0.0f);
+    gpu::PathHit hit;
+    hit.rayDirection = gpu::cameraRayDirection(frame_, pixel, sampleIndex);
+    hit.bsdfPdf = 0.0f;
+    hit.throughput = glm::vec3(1.0f);
+    hit.pixel = pixel;
+    hit.sampleIndex = sampleIndex;
+    glm::vec3 origin = frame_.cameraPosition;
+    for (std::uint32_t depth = 0; depth <= settings_.maxDepth; ++depth) {
+        counts.rays++;
+        std::optional<EmbreeHit> h = embree_->intersect(origin, hit.rayDirection, 3.0e38f);
+        if (!h) {
+            break;
+        }
+        hit.triangle = h->triangle;
+        hit.barycentrics = h->barycentrics;
+        hit.t = h->t;
+        hit.depth = depth;
+        gpu::VertexResult r = gpu::shadePathVertex(frame_, hit);
+        radiance += r.emitted;
+        if (r.shadowRay) {
+            counts.shadowRays++;
+            if (!embree_->occluded(r.shadowOrigin, r.shadowDirection, r.shadowTMax)) {
+                radiance += r.shadowRadiance;
+            }
+        }
+        if (!r.continues) {
+            break;
+        }
+        origin = r.nextOrigin;
+        hit.rayDirection = r.nextDirection;
+        hit.bsdfPdf = r.nextBsdfPdf;
+        hit.throughput = r.nextThroughput;
+    }
+    return radiance;
+}
+
+void CpuIntegrator::renderSample(std::uint32_t sampleIndex) {
+    tbb::combinable<PathCounts> counts;
+    const std::uint32_t pixels = settings_.width * settings_.height;
+    // Each pixel is written by one task and its random numbers depend only on (pixel, sample): the
+    // result does not depend on the thread count or schedule.
+    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, pixels, 256), [&](const tbb::blocked_range<std::uint32_t>& r) {
+        PathCounts& local = counts.local();
+        for (std::uint32_t p = r.begin(); p != r.end(); ++p) {
+            addSample(film_, p, tracePath(p, sampleIndex, local), local.nonFinite);
+        }
+    });
+    counts.combine_each([&](const PathCounts& c) {
+        stats_.rays += c.rays;
+        stats_.shadowRays += c.shadowRays;
+        stats_.nonFiniteSamples += c.nonFinite;
+    });
+    stats_.cameraPaths += pixels;
+}
+
+}  // namespace hollow

@@ -1,0 +1,26 @@
+// The scene accessors the shared shading headers expect (see shaders/shared/surface.h), reading the CPU
+// copy of the scene tables. One CPU render at a time per process: the tables are bound globally, the way
+// the GPU binds its buffers.
+#pragma once
+#include "scene_tables.h"
+
+namespace hollow::gpu {
+
+inline const SceneTables*& boundSceneTables() {
+    static const SceneTables* tables = nullptr;
+    return tables;
+}
+
+inline Triangle sceneTriangle(uint i) { return boundSceneTables()->triangles[i]; }
+inline TriangleShading sceneShading(uint i) { return boundSceneTables()->shading[i]; }
+inline Material sceneMaterial(uint i) { return boundSceneTables()->materials[i]; }
+inline Light sceneLight(uint i) { return boundSceneTables()->lights[i]; }
+inline uint sceneLightCount() { return uint(boundSceneTables()->lights.size()); }
+inline TextureInfo sceneTexture(uint i) { return boundSceneTables()->textures[i]; }
+
+}  // namespace hollow::gpu
+
+#define HOLLOW_FETCH_TEXEL(i) (::hollow::gpu::boundSceneTables()->texels[i])
+
+#include "camera.h"
+#include "path_vertex.h"

@@ -1,0 +1,41 @@
+// Per-pixel running sums both backends produce, and the statistics every renderer reports.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "film_io.h"
+
+namespace hollow {
+
+// rgb sums in xyz and the sample count in w; squares (xyz) for the per-pixel variance.
+struct FilmSums {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::vector<glm::vec4> sum;
+    std::vector<glm::vec4> squares;
+};
+
+struct RenderStats {
+    std::uint64_t cameraPaths = 0;
+    std::uint64_t rays = 0;  // closest-hit rays, camera rays included
+    std::uint64_t shadowRays = 0;
+    std::uint64_t nonFiniteSamples = 0;
+    std::vector<double> kernelSeconds;  // GPU only, indexed by Kernel
+};
+
+// Adds one path's radiance to pixel i, or counts it when it is not finite (it never reaches the film).
+inline void addSample(FilmSums& film, std::size_t i, glm::vec3 radiance, std::uint64_t& nonFinite) {
+    if (!std::isfinite(radiance.x) || !std::isfinite(radiance.y) || !std::isfinite(radiance.z)) {
+        ++nonFinite;
+        return;
+    }
+    film.sum[i] += glm::vec4(radiance, 1.0f);
+    film.squares[i] += glm::vec4(radiance * radiance, 0.0f);
+}
+
+// Per-pixel mean radiance (sum / sample count).
+Image filmMean(const FilmSums& film);
+
+}  // namespace hollow

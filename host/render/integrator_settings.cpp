@@ -1,0 +1,28 @@
+#include "integrator_settings.h"
+
+#include <cmath>
+
+namespace hollow {
+
+gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t lightCount) {
+    gpu::FrameUniforms f{};
+    const Camera& c = s.camera;
+    glm::vec3 forward = glm::normalize(c.forward);
+    glm::vec3 right = glm::normalize(glm::cross(forward, c.up));
+    f.cameraPosition = c.position;
+    f.cameraForward = forward;
+    f.cameraRight = right;
+    f.cameraUp = glm::cross(right, forward);
+    f.tanHalfFovY = std::tan(0.5f * c.yfov);
+    f.aspect = float(s.width) / float(s.height);
+    f.width = s.width;
+    f.height = s.height;
+    f.lightCount = lightCount;
+    f.maxDepth = s.maxDepth;
+    f.seed = s.seed;
+    f.flags = s.nee ? HOLLOW_FLAG_NEE : 0u;
+    f.rouletteDepth = s.rouletteDepth;
+    return f;
+}
+
+}  // namespace hollow

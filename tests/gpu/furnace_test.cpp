@@ -5,22 +5,32 @@
 namespace hollow::test {
 namespace {
 
-class Furnace : public GpuTest, public ::testing::WithParamInterface<bool> {};
+struct FurnaceCase {
+    Backend backend;
+    bool nee;
+};
+
+class Furnace : public GpuTest, public ::testing::WithParamInterface<FurnaceCase> {};
 
 TEST_P(Furnace, MeanEqualsLeOverOneMinusAlbedo) {
     const double le = 1.0, albedo = 0.5, expected = le / (1.0 - albedo);
     // With depth 64, the truncated series misses albedo^65 ~ 3e-20 of the answer.
-    RenderResult r = renderForTest(ctx(), repoScene("furnace"), 32, 32, 64, 64, GetParam(), 7);
+    RenderResult r = renderForTest(ctx(), repoScene("furnace"), 32, 32, 64, 64, GetParam().nee, 7, GetParam().backend);
     FilmStats s = blockStats(r.film, 0, 0, 32, 32, -1);
     ASSERT_GT(s.standardError, 0.0);
     EXPECT_NEAR(s.mean, expected, 3.0 * s.standardError)
-        << "standard error " << s.standardError << " with NEE " << (GetParam() ? "on" : "off");
+        << "standard error " << s.standardError;
     EXPECT_LT(s.standardError, 0.01 * expected) << "too few samples for the test to mean anything";
     EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
 }
 
-INSTANTIATE_TEST_SUITE_P(NeeOnAndOff, Furnace, ::testing::Bool(),
-                         [](const ::testing::TestParamInfo<bool>& p) { return p.param ? "NeeOn" : "NeeOff"; });
+INSTANTIATE_TEST_SUITE_P(BothBackends, Furnace,
+                         ::testing::Values(FurnaceCase{Backend::Gpu, true}, FurnaceCase{Backend::Gpu, false},
+                                           FurnaceCase{Backend::Cpu, true}, FurnaceCase{Backend::Cpu, false}),
+                         [](const ::testing::TestParamInfo<FurnaceCase>& p) {
+                             return std::string(p.param.backend == Backend::Gpu ? "Gpu" : "Cpu") +
+                                    (p.param.nee ? "NeeOn" : "NeeOff");
+                         });
 
 }  // namespace
 }  // namespace hollow::test

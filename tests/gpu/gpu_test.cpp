@@ -77,7 +77,7 @@ FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, s
 
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
-                           std::uint32_t seed) {
+                           std::uint32_t seed, Backend backend) {
     Scene scene = loadSceneFile(scenePath);
     std::vector<std::string> warnings;
     SceneTables tables = buildSceneTables(scene, warnings);
@@ -89,6 +89,7 @@ RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::
     job.settings.seed = seed;
     job.settings.camera = scene.camera.value_or(defaultCamera(scene));
     job.spp = spp;
+    job.backend = backend;
     job.quiet = true;
     return renderScene(&ctx, tables, job);
 }

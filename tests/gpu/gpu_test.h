@@ -39,6 +39,6 @@ FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, s
 
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
-                           std::uint32_t seed);
+                           std::uint32_t seed, Backend backend = Backend::Gpu);
 
 }  // namespace hollow::test

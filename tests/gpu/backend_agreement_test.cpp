@@ -1,0 +1,57 @@
+// The CPU reference and the GPU wavefront kernels run the same estimator with the same random numbers:
+// their images agree per block within noise, and at one sample most pixels agree to float precision.
+#include "gpu_test.h"
+
+namespace hollow::test {
+namespace {
+
+class BackendAgreement : public GpuTest {};
+
+double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks) {
+    double worst = 0.0;
+    const std::uint32_t step = a.width / blocks;
+    for (std::uint32_t by = 0; by < blocks; ++by) {
+        for (std::uint32_t bx = 0; bx < blocks; ++bx) {
+            for (int c = 0; c < 3; ++c) {
+                FilmStats sa = blockStats(a, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
+                FilmStats sb = blockStats(b, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
+                double se = std::hypot(sa.standardError, sb.standardError);
+                if (se > 0.0) {
+                    worst = std::max(worst, std::abs(sa.mean - sb.mean) / se);
+                }
+            }
+        }
+    }
+    return worst;
+}
+
+// Different seeds, so the two estimates are independent and the block test is fair.
+void expectSameImage(vk::Context& ctx, const std::string& scene, std::uint32_t spp, std::uint32_t maxDepth) {
+    RenderResult gpuImage = renderForTest(ctx, scene, 64, 64, spp, maxDepth, true, 21, Backend::Gpu);
+    RenderResult cpuImage = renderForTest(ctx, scene, 64, 64, spp, maxDepth, true, 22, Backend::Cpu);
+    double z = largestBlockZ(gpuImage.film, cpuImage.film, 4);
+    std::printf("%s: largest block z, GPU vs CPU: %.2f\n", scene.c_str(), z);
+    EXPECT_LT(z, 3.0);
+}
+
+TEST_F(BackendAgreement, CornellBox) { expectSameImage(ctx(), repoScene("cornell-box"), 128, 8); }
+
+TEST_F(BackendAgreement, CorridorOne) { expectSameImage(ctx(), repoScene("corridor-1"), 64, 12); }
+
+TEST_F(BackendAgreement, SameRandomNumbersSamePaths) {
+    const std::string scene = repoScene("cornell-box");
+    RenderResult g = renderForTest(ctx(), scene, 64, 64, 1, 8, true, 5, Backend::Gpu);
+    RenderResult c = renderForTest(ctx(), scene, 64, 64, 1, 8, true, 5, Backend::Cpu);
+    std::size_t close = 0;
+    for (std::size_t i = 0; i < g.film.sum.size(); ++i) {
+        glm::vec3 a(g.film.sum[i]), b(c.film.sum[i]);
+        close += glm::length(a - b) <= 1e-3f * (1.0f + glm::length(a));
+    }
+    double fraction = double(close) / double(g.film.sum.size());
+    std::printf("pixels equal to 1e-3 at 1 spp: %.1f%%\n", 100.0 * fraction);
+    // Paths diverge only where Embree's and our intersection rounding differ enough to flip a decision.
+    EXPECT_GT(fraction, 0.9);
+}
+
+}  // namespace
+}  // namespace hollow::test

@@ -35,5 +35,6 @@ target_link_libraries(hollow_render
 add_executable(hollow
   main.cpp
   commands/render_command.cpp
-  commands/devices_command.cpp)
+  commands/devices_command.cpp
+  commands/throughput_command.cpp)
 target_link_libraries(hollow PRIVATE hollow_render hollow_warnings CLI11::CLI11)

@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "hollow 0.1.0");
     hollow::Action render = hollow::addRenderCommand(app);
     hollow::Action devices = hollow::addDevicesCommand(app);
+    hollow::Action throughput = hollow::addThroughputCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -22,6 +23,9 @@ int main(int argc, char** argv) {
     try {
         if (app.got_subcommand("render")) {
             return render();
+        }
+        if (app.got_subcommand("throughput")) {
+            return throughput();
         }
         return devices();
     } catch (const hollow::InputError& e) {

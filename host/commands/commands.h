@@ -10,5 +10,6 @@ using Action = std::function<int()>;
 
 Action addRenderCommand(CLI::App& app);
 Action addDevicesCommand(CLI::App& app);
+Action addThroughputCommand(CLI::App& app);
 
 }  // namespace hollow

@@ -27,6 +27,7 @@ Hit traceRay(vec3 origin, vec3 direction, float tMax, bool anyHit) {
     vec3 invDir = safeInverse(direction);
 
     uint stack[HOLLOW_BVH_STACK_SIZE];
+    float stackEntry[HOLLOW_BVH_STACK_SIZE];
     uint stackSize = 0u;
     uint node = 0u;
     if (intersectBox(origin, invDir, bvhNodes[0].boundsMin, bvhNodes[0].boundsMax, tMax) < 0.0) {
@@ -60,7 +61,9 @@ Hit traceRay(vec3 origin, vec3 direction, float tMax, bool anyHit) {
             if (hitLeft && hitRight) {
                 uint nearChild = tLeft <= tRight ? left : right;
                 uint farChild = tLeft <= tRight ? right : left;
-                stack[stackSize++] = farChild;
+                stack[stackSize] = farChild;
+                stackEntry[stackSize] = max(tLeft, tRight);
+                ++stackSize;
                 node = nearChild;
                 continue;
             }
@@ -69,10 +72,16 @@ Hit traceRay(vec3 origin, vec3 direction, float tMax, bool anyHit) {
                 continue;
             }
         }
-        if (stackSize == 0u) {
+        // Pop the next far child that can still hold a closer hit.
+        bool found = false;
+        while (stackSize > 0u && !found) {
+            --stackSize;
+            found = stackEntry[stackSize] <= hit.t;
+            node = stack[stackSize];
+        }
+        if (!found) {
             break;
         }
-        node = stack[--stackSize];
     }
     return hit;
 }

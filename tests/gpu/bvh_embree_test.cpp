@@ -104,6 +104,13 @@ TEST_F(BvhVsEmbree, RandomTriangleSoup) {
     EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays)) << c.mismatches << " mismatches";
 }
 
+// Three triangles fit one leaf: the root is a leaf and gets an empty sibling.
+TEST_F(BvhVsEmbree, SingleLeafScene) {
+    Comparison c = compareWithEmbree(ctx(), randomTriangleScene(3, 15), 4000, 16);
+    EXPECT_GT(c.hits, 0u);
+    EXPECT_EQ(c.mismatches, 0u);
+}
+
 TEST_F(BvhVsEmbree, CornellBox) {
     Scene scene = loadSceneFile(repoScene("cornell-box"));
     Comparison c = compareWithEmbree(ctx(), scene, 20000, 13);

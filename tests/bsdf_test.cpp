@@ -89,6 +89,25 @@ TEST(Bsdf, PdfIntegratesToSamplingSuccessRate) {
     }
 }
 
+TEST(Bsdf, SampledPdfEqualsPdfFunction) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (float metallic : {0.0f, 1.0f}) {
+        for (float roughness : {0.1f, 0.6f}) {
+            BsdfParams p = params(metallic, roughness, 1.0f);
+            for (int i = 0; i < 2000; ++i) {
+                vec3 wo = fromAngles(0.05f + 0.95f * unit(rng), 6.0f * unit(rng));
+                vec3 wi;
+                float pdf;
+                if (bsdfSample(p, wo, vec3(unit(rng), unit(rng), unit(rng)), wi, pdf)) {
+                    ASSERT_NEAR(pdf, bsdfPdf(p, wo, wi), 1e-5f * std::max(1.0f, pdf));
+                    ASSERT_GT(wi.z, 0.0f);
+                }
+            }
+        }
+    }
+}
+
 // Single-scattering GGX loses energy, never gains it: a white metal reflects at most everything.
 TEST(Bsdf, MetalNeverCreatesEnergy) {
     for (float roughness : {0.1f, 0.5f, 1.0f}) {

@@ -7,9 +7,13 @@ add_library(hollow_scene STATIC
   scene_descriptor.cpp
   bvh_build.cpp
   scene_tables.cpp
-  embree_scene.cpp)
+  embree_scene.cpp
+  voxelize.cpp
+  distance_transform.cpp
+  simple_points.cpp
+  thinning.cpp)
 target_include_directories(hollow_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hollow_scene PRIVATE /usr/include/stb)
 target_link_libraries(hollow_scene
   PUBLIC hollow_shared_headers
-  PRIVATE hollow_warnings TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json embree)
+  PRIVATE hollow_warnings TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json embree TBB::tbb)

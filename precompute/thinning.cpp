@@ -1,0 +1,227 @@
+#include "thinning.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <tbb/combinable.h>
+#include <tbb/parallel_for.h>
+
+namespace hollow {
+namespace {
+
+constexpr std::uint8_t kObject = 1, kLocked = 2, kQueued = 4;
+
+struct Neighbourhood {
+    std::array<std::ptrdiff_t, 26> offset{};
+    explicit Neighbourhood(const GridShape& s) {
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx)
+                    if (dx || dy || dz)
+                        offset[std::size_t(neighbourBit(dx, dy, dz))] =
+                            (std::ptrdiff_t(dz) * s.size.y + dy) * s.size.x + dx;
+    }
+};
+
+int parityOf(const GridShape& s, std::size_t i) {
+    glm::ivec3 c = s.coords(i);
+    return (c.x & 1) | ((c.y & 1) << 1) | ((c.z & 1) << 2);
+}
+
+class Thinning {
+public:
+    Thinning(const ByteGrid& voidCells, const std::vector<float>& d2, const SimplePointTable& table,
+             const ThinningOptions& o)
+        : shape_(voidCells.shape), nb_(voidCells.shape), table_(table), options_(o) {
+        state_.shape = shape_;
+        state_.cells = voidCells.cells;  // kObject where void
+        radius_.resize(d2.size());
+        gate_.resize(d2.size());
+        birth_.assign(d2.size(), 0);
+        for (std::size_t i = 0; i < d2.size(); ++i) {
+            radius_[i] = std::sqrt(d2[i]);
+            gate_[i] = std::uint16_t(std::min(65000.0f, std::ceil(o.kappa * radius_[i])));
+        }
+    }
+
+    ThinningResult run() {
+        seedBorder();
+        std::vector<std::size_t> touched;
+        int s = 0;
+        for (;; ++s) {
+            std::vector<std::size_t> candidates = gather(s, touched);
+            if (candidates.empty() && s > maxGate_) {
+                break;
+            }
+            std::vector<char> removable = snapshot(candidates, s);
+            touched = deleteBySubfield(candidates, removable, s);
+        }
+        ThinningResult r;
+        r.rounds = s;
+        r.tests = tests_;
+        r.skeleton.shape = shape_;
+        r.skeleton.cells.resize(state_.cells.size());
+        for (std::size_t i = 0; i < state_.cells.size(); ++i) {
+            r.skeleton.cells[i] = state_.cells[i] & kObject;
+            r.voxels += r.skeleton.cells[i];
+        }
+        return r;
+    }
+
+private:
+    void queue(std::size_t i) {
+        if (state_.cells[i] & kQueued) {
+            return;
+        }
+        state_.cells[i] |= kQueued;
+        if (buckets_.size() <= gate_[i]) {
+            buckets_.resize(std::size_t(gate_[i]) + 1);
+        }
+        buckets_[gate_[i]].push_back(i);
+        maxGate_ = std::max(maxGate_, int(gate_[i]));
+    }
+
+    // Void voxels with a solid face neighbour start the peeling, each at its gate.
+    void seedBorder() {
+        const std::ptrdiff_t faces[6] = {1, -1, shape_.size.x, -shape_.size.x,
+                                         std::ptrdiff_t(shape_.size.x) * shape_.size.y,
+                                         -std::ptrdiff_t(shape_.size.x) * shape_.size.y};
+        for (std::size_t i = 0; i < state_.cells.size(); ++i) {
+            if (!(state_.cells[i] & kObject)) {
+                continue;
+            }
+            for (std::ptrdiff_t f : faces) {
+                if (!(state_.cells[std::size_t(std::ptrdiff_t(i) + f)] & kObject)) {
+                    queue(i);
+                    break;
+                }
+            }
+        }
+    }
+
+    // This round's candidates: the bucket of gate s plus the neighbours of last round's deletions, in
+    // index order so the result does not depend on scheduling.
+    std::vector<std::size_t> gather(int s, std::vector<std::size_t>& touched) {
+        std::vector<std::size_t> c = std::move(touched);
+        if (std::size_t(s) < buckets_.size()) {
+            for (std::size_t i : buckets_[std::size_t(s)]) {
+                state_.cells[i] &= std::uint8_t(~kQueued);
+                c.push_back(i);
+            }
+            std::vector<std::size_t>().swap(buckets_[std::size_t(s)]);
+        }
+        std::sort(c.begin(), c.end());
+        c.erase(std::unique(c.begin(), c.end()), c.end());
+        c.erase(std::remove_if(c.begin(), c.end(), [&](std::size_t i) {
+                    return (state_.cells[i] & (kObject | kLocked)) != kObject;
+                }), c.end());
+        return c;
+    }
+
+    std::uint32_t mask(std::size_t i) const {
+        std::uint32_t m = 0;
+        for (int b = 0; b < 26; ++b) {
+            m |= std::uint32_t(state_.cells[std::size_t(std::ptrdiff_t(i) + nb_.offset[std::size_t(b)])] & kObject) << b;
+        }
+        return m;
+    }
+
+    // Simplicity at the start of the round, curve births, and the lifetime lock.
+    std::vector<char> snapshot(const std::vector<std::size_t>& c, int s) {
+        std::vector<char> removable(c.size(), 0);
+        tbb::parallel_for(std::size_t(0), c.size(), [&](std::size_t k) {
+            std::size_t i = c[k];
+            std::uint32_t m = mask(i);
+            bool simple = table_.simple(m);
+            if (table_.isthmus(m) && birth_[i] == 0) {
+                birth_[i] = std::uint16_t(s + 1);
+            }
+            if (simple && birth_[i] != 0) {
+                float lifetime = float(s + 1 - birth_[i]);
+                if (lifetime >= std::max(float(options_.minLifetime), options_.beta * radius_[i])) {
+                    state_.cells[i] |= kLocked;
+                    simple = false;
+                }
+            }
+            removable[k] = simple;
+        });
+        tests_ += c.size();
+        return removable;
+    }
+
+    std::vector<std::size_t> deleteBySubfield(const std::vector<std::size_t>& c, const std::vector<char>& removable,
+                                              int s) {
+        std::vector<std::size_t> deleted;
+        std::vector<int> parity(c.size());
+        for (std::size_t k = 0; k < c.size(); ++k) {
+            parity[k] = parityOf(shape_, c[k]);
+        }
+        for (int p = 0; p < 8; ++p) {
+            // No two voxels of one parity are 26-adjacent and each test reads only other parities, so the
+            // deletions of one subfield are independent and equal some sequence of simple deletions.
+            tbb::combinable<std::vector<std::size_t>> local;
+            tbb::parallel_for(std::size_t(0), c.size(), [&](std::size_t k) {
+                std::size_t i = c[k];
+                if (parity[k] != p || !removable[k] || gate_[i] > s) {
+                    return;
+                }
+                if (table_.simple(mask(i))) {
+                    state_.cells[i] &= std::uint8_t(~kObject);
+                    local.local().push_back(i);
+                }
+            });
+            local.combine_each([&](const std::vector<std::size_t>& v) { deleted.insert(deleted.end(), v.begin(), v.end()); });
+        }
+        // Voxels waiting for their gate go to its bucket; neighbours of deletions are next round's candidates.
+        for (std::size_t k = 0; k < c.size(); ++k) {
+            if (removable[k] && gate_[c[k]] > s && (state_.cells[c[k]] & kObject)) {
+                queue(c[k]);
+            }
+        }
+        std::vector<std::size_t> touched;
+        for (std::size_t i : deleted) {
+            for (std::ptrdiff_t off : nb_.offset) {
+                std::size_t n = std::size_t(std::ptrdiff_t(i) + off);
+                if ((state_.cells[n] & (kObject | kLocked)) == kObject) {
+                    touched.push_back(n);
+                }
+            }
+        }
+        return touched;
+    }
+
+    GridShape shape_;
+    Neighbourhood nb_;
+    const SimplePointTable& table_;
+    ThinningOptions options_;
+    ByteGrid state_;
+    std::vector<float> radius_;
+    std::vector<std::uint16_t> gate_;
+    std::vector<std::uint16_t> birth_;
+    std::vector<std::vector<std::size_t>> buckets_;
+    int maxGate_ = 0;
+    std::size_t tests_ = 0;
+};
+
+}  // namespace
+
+std::uint32_t neighbourhoodMask(const ByteGrid& grid, std::size_t i, std::uint8_t objectBit) {
+    glm::ivec3 c = grid.shape.coords(i);
+    std::uint32_t m = 0;
+    for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                glm::ivec3 n = c + glm::ivec3(dx, dy, dz);
+                if ((dx || dy || dz) && grid.shape.contains(n) && (grid.at(n.x, n.y, n.z) & objectBit)) {
+                    m |= 1u << neighbourBit(dx, dy, dz);
+                }
+            }
+    return m;
+}
+
+ThinningResult thinToCurves(const ByteGrid& voidCells, const std::vector<float>& distance2,
+                            const SimplePointTable& table, const ThinningOptions& options) {
+    return Thinning(voidCells, distance2, table, options).run();
+}
+
+}  // namespace hollow

@@ -1,0 +1,234 @@
+// The skeleton precompute on synthetic voids with known answers: local topology, distance transform,
+// and curve thinning that keeps the void's components and tunnels.
+#include <queue>
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include "distance_transform.h"
+#include "simple_points.h"
+#include "thinning.h"
+
+namespace hollow {
+namespace {
+
+// A grid of the given size, all solid; carve() opens boxes of void (inclusive corners).
+ByteGrid solidGrid(int x, int y, int z) {
+    ByteGrid g;
+    g.shape.size = {x, y, z};
+    g.cells.assign(g.shape.cellCount(), 0);
+    return g;
+}
+
+void carve(ByteGrid& g, glm::ivec3 lo, glm::ivec3 hi, std::uint8_t value = 1) {
+    for (int z = lo.z; z <= hi.z; ++z)
+        for (int y = lo.y; y <= hi.y; ++y)
+            for (int x = lo.x; x <= hi.x; ++x) g.at(x, y, z) = value;
+}
+
+struct Betti {
+    int b0 = 0, b1 = 0, b2 = 0;
+};
+
+// Independent of the thinning: b0 from 26-components, b2 from 6-components of the complement that do not
+// touch the border, b1 = b0 + b2 - chi with chi = V - E + F - C of the union of closed unit cubes.
+Betti betti(const ByteGrid& g) {
+    const GridShape& s = g.shape;
+    auto on = [&](int x, int y, int z) { return s.contains({x, y, z}) && g.at(x, y, z); };
+    auto components = [&](bool object, int connectivity, bool skipBorder) {
+        std::vector<char> seen(s.cellCount(), 0);
+        int count = 0;
+        for (std::size_t i = 0; i < s.cellCount(); ++i) {
+            if (seen[i] || bool(g.cells[i]) != object) continue;
+            bool border = false;
+            std::queue<std::size_t> q;
+            q.push(i);
+            seen[i] = 1;
+            while (!q.empty()) {
+                glm::ivec3 c = s.coords(q.front());
+                q.pop();
+                border |= c.x == 0 || c.y == 0 || c.z == 0 || c.x == s.size.x - 1 || c.y == s.size.y - 1 ||
+                          c.z == s.size.z - 1;
+                for (int dz = -1; dz <= 1; ++dz)
+                    for (int dy = -1; dy <= 1; ++dy)
+                        for (int dx = -1; dx <= 1; ++dx) {
+                            int l1 = std::abs(dx) + std::abs(dy) + std::abs(dz);
+                            if (l1 == 0 || (connectivity == 6 && l1 > 1)) continue;
+                            glm::ivec3 n = c + glm::ivec3(dx, dy, dz);
+                            if (!s.contains(n)) continue;
+                            std::size_t ni = s.index(n.x, n.y, n.z);
+                            if (!seen[ni] && bool(g.cells[ni]) == object) {
+                                seen[ni] = 1;
+                                q.push(ni);
+                            }
+                        }
+            }
+            count += !(skipBorder && border);
+        }
+        return count;
+    };
+    // chi of the cubical complex: count lattice vertices, edges, squares touched by object cubes.
+    long long v = 0, e = 0, f = 0, c = 0;
+    for (int z = 0; z <= s.size.z; ++z)
+        for (int y = 0; y <= s.size.y; ++y)
+            for (int x = 0; x <= s.size.x; ++x) {
+                auto any = [&](int ax, int ay, int az) {  // cubes around the element, ranges of 1 or 2
+                    for (int k = z - az; k <= z; ++k)
+                        for (int j = y - ay; j <= y; ++j)
+                            for (int i = x - ax; i <= x; ++i)
+                                if (on(i, j, k)) return true;
+                    return false;
+                };
+                v += any(1, 1, 1);
+                e += any(0, 1, 1) + any(1, 0, 1) + any(1, 1, 0);
+                f += any(0, 0, 1) + any(0, 1, 0) + any(1, 0, 0);
+                c += on(x, y, z);
+            }
+    Betti b;
+    b.b0 = components(true, 26, false);
+    b.b2 = components(false, 6, true);
+    b.b1 = int(b.b0 + b.b2 - (v - e + f - c));
+    return b;
+}
+
+ThinningResult skeletonOf(const ByteGrid& v) {
+    static SimplePointTable table;
+    return thinToCurves(v, squaredDistanceToSolid(v), table, ThinningOptions{});
+}
+
+// Voxels by number of 26-neighbours in the skeleton.
+struct Degrees {
+    int ends = 0, regular = 0, junctions = 0, isolated = 0;
+};
+
+Degrees degrees(const ByteGrid& k) {
+    Degrees d;
+    for (std::size_t i = 0; i < k.cells.size(); ++i) {
+        if (!k.cells[i]) continue;
+        int n = __builtin_popcount(neighbourhoodMask(k, i));
+        (n == 0 ? d.isolated : n == 1 ? d.ends : n == 2 ? d.regular : d.junctions)++;
+    }
+    return d;
+}
+
+void expectSameTopology(const ByteGrid& v, const ByteGrid& k) {
+    Betti a = betti(v), b = betti(k);
+    EXPECT_EQ(a.b0, b.b0);
+    EXPECT_EQ(a.b1, b.b1);
+    EXPECT_EQ(a.b2, b.b2);
+}
+
+TEST(SimplePoints, SpotChecks) {
+    EXPECT_FALSE(localTopology(0).simple()) << "an isolated voxel is not simple";
+    EXPECT_FALSE(localTopology(0x3ffffff).simple()) << "the inside of a block is not simple";
+    std::uint32_t end = 1u << neighbourBit(1, 0, 0);
+    EXPECT_TRUE(localTopology(end).simple()) << "the end of a line is simple";
+    std::uint32_t middle = end | (1u << neighbourBit(-1, 0, 0));
+    EXPECT_FALSE(localTopology(middle).simple());
+    EXPECT_TRUE(localTopology(middle).isthmus()) << "the middle of a line is a 1-D isthmus";
+    // A voxel of a flat 3x3 sheet's centre: removing it would open a hole (T6bar = 2).
+    std::uint32_t sheet = 0;
+    for (int dx = -1; dx <= 1; ++dx)
+        for (int dy = -1; dy <= 1; ++dy)
+            if (dx || dy) sheet |= 1u << neighbourBit(dx, dy, 0);
+    EXPECT_EQ(localTopology(sheet).t6bar, 2);
+}
+
+TEST(DistanceTransform, MatchesBruteForce) {
+    ByteGrid g = solidGrid(14, 11, 9);
+    carve(g, {1, 1, 1}, {12, 9, 7});
+    carve(g, {5, 4, 3}, {6, 5, 4}, 0);
+    std::vector<float> d2 = squaredDistanceToSolid(g);
+    for (std::size_t i = 0; i < g.cells.size(); ++i) {
+        float best = 1e30f;
+        glm::ivec3 c = g.shape.coords(i);
+        for (std::size_t j = 0; j < g.cells.size(); ++j) {
+            if (!g.cells[j]) {
+                glm::vec3 d = glm::vec3(g.shape.coords(j) - c);
+                best = std::min(best, glm::dot(d, d));
+            }
+        }
+        ASSERT_EQ(d2[i], g.cells[i] ? best : 0.0f) << "cell " << i;
+    }
+}
+
+TEST(Thinning, StraightCorridorIsOneCentredChain) {
+    ByteGrid v = solidGrid(104, 24, 24);
+    carve(v, {2, 2, 2}, {101, 21, 21});  // 100 x 20 x 20, centre line y = z = 11.5
+    ThinningResult k = skeletonOf(v);
+    Degrees d = degrees(k.skeleton);
+    EXPECT_EQ(d.ends, 2);
+    EXPECT_EQ(d.junctions, 0);
+    EXPECT_GT(d.regular, 40);
+    for (std::size_t i = 0; i < k.skeleton.cells.size(); ++i) {
+        if (k.skeleton.cells[i]) {
+            glm::ivec3 c = k.skeleton.shape.coords(i);
+            EXPECT_LE(std::abs(c.y - 11.5f), 1.0f);
+            EXPECT_LE(std::abs(c.z - 11.5f), 1.0f);
+        }
+    }
+    expectSameTopology(v, k.skeleton);
+}
+
+TEST(Thinning, LShapedCorridorIsOneChainWithABend) {
+    ByteGrid v = solidGrid(64, 64, 16);
+    carve(v, {2, 2, 2}, {61, 13, 13});
+    carve(v, {2, 2, 2}, {13, 61, 13});
+    ThinningResult k = skeletonOf(v);
+    Degrees d = degrees(k.skeleton);
+    EXPECT_EQ(d.ends, 2);
+    EXPECT_EQ(d.junctions, 0) << "no spur toward the outer corner";
+    expectSameTopology(v, k.skeleton);
+}
+
+TEST(Thinning, RoomWithPillarKeepsOneCycle) {
+    ByteGrid v = solidGrid(44, 44, 16);
+    carve(v, {2, 2, 2}, {41, 41, 13});
+    carve(v, {18, 18, 2}, {25, 25, 13}, 0);  // floor-to-ceiling pillar
+    ThinningResult k = skeletonOf(v);
+    Betti b = betti(k.skeleton);
+    EXPECT_EQ(b.b0, 1);
+    EXPECT_EQ(b.b1, 1);
+    expectSameTopology(v, k.skeleton);
+    EXPECT_EQ(degrees(k.skeleton).ends, 0) << "spurs would end somewhere";
+}
+
+TEST(Thinning, TwoRoomsJoinedByTwoDoorsMakeOneCycle) {
+    ByteGrid v = solidGrid(70, 34, 16);
+    carve(v, {2, 2, 2}, {31, 31, 13});
+    carve(v, {38, 2, 2}, {67, 31, 13});
+    carve(v, {32, 6, 2}, {37, 10, 10});   // door 1
+    carve(v, {32, 22, 2}, {37, 26, 10});  // door 2
+    ThinningResult k = skeletonOf(v);
+    EXPECT_EQ(betti(k.skeleton).b1, 1);
+    expectSameTopology(v, k.skeleton);
+}
+
+TEST(Thinning, SeparateVoidsStaySeparate) {
+    ByteGrid v = solidGrid(40, 20, 20);
+    carve(v, {2, 2, 2}, {17, 17, 17});
+    carve(v, {22, 2, 2}, {37, 17, 17});
+    ThinningResult k = skeletonOf(v);
+    EXPECT_EQ(betti(k.skeleton).b0, 2);
+}
+
+TEST(Thinning, SameResultWithOneAndTwoThreads) {
+    ByteGrid v = solidGrid(44, 44, 16);
+    carve(v, {2, 2, 2}, {41, 41, 13});
+    carve(v, {10, 18, 2}, {15, 25, 13}, 0);
+    carve(v, {28, 8, 2}, {31, 30, 13}, 0);
+    ThinningResult one, two;
+    {
+        tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+        one = skeletonOf(v);
+    }
+    {
+        tbb::global_control c(tbb::global_control::max_allowed_parallelism, 2);
+        two = skeletonOf(v);
+    }
+    EXPECT_EQ(one.skeleton.cells, two.skeleton.cells);
+    EXPECT_EQ(betti(one.skeleton).b1, 2);
+}
+
+}  // namespace
+}  // namespace hollow

@@ -11,7 +11,8 @@ add_library(hollow_scene STATIC
   voxelize.cpp
   distance_transform.cpp
   simple_points.cpp
-  thinning.cpp)
+  thinning.cpp
+  skeleton_graph.cpp)
 target_include_directories(hollow_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hollow_scene PRIVATE /usr/include/stb)
 target_link_libraries(hollow_scene

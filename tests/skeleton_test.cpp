@@ -7,6 +7,7 @@
 
 #include "distance_transform.h"
 #include "simple_points.h"
+#include "skeleton_graph.h"
 #include "thinning.h"
 
 namespace hollow {
@@ -111,11 +112,18 @@ Degrees degrees(const ByteGrid& k) {
     return d;
 }
 
+// The skeleton and its graph have the void's components and independent cycles; nodes lie in the void.
 void expectSameTopology(const ByteGrid& v, const ByteGrid& k) {
     Betti a = betti(v), b = betti(k);
     EXPECT_EQ(a.b0, b.b0);
     EXPECT_EQ(a.b1, b.b1);
     EXPECT_EQ(a.b2, b.b2);
+    SkeletonGraph g = buildSkeletonGraph(k, squaredDistanceToSolid(v), 4.0f);
+    EXPECT_EQ(int(g.components), a.b0);
+    EXPECT_EQ(g.cycles(), a.b1);
+    for (const SkeletonNode& n : g.nodes) {
+        EXPECT_TRUE(v.cells[n.voxel]) << "node inside geometry";
+    }
 }
 
 TEST(SimplePoints, SpotChecks) {

@@ -36,5 +36,6 @@ add_executable(hollow
   main.cpp
   commands/render_command.cpp
   commands/devices_command.cpp
-  commands/throughput_command.cpp)
-target_link_libraries(hollow PRIVATE hollow_render hollow_warnings CLI11::CLI11)
+  commands/throughput_command.cpp
+  commands/skeleton_commands.cpp)
+target_link_libraries(hollow PRIVATE hollow_render hollow_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

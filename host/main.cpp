@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
     hollow::Action render = hollow::addRenderCommand(app);
     hollow::Action devices = hollow::addDevicesCommand(app);
     hollow::Action throughput = hollow::addThroughputCommand(app);
+    hollow::Action precompute = hollow::addPrecomputeCommand(app);
+    hollow::Action skeleton = hollow::addSkeletonCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -26,6 +28,12 @@ int main(int argc, char** argv) {
         }
         if (app.got_subcommand("throughput")) {
             return throughput();
+        }
+        if (app.got_subcommand("precompute")) {
+            return precompute();
+        }
+        if (app.got_subcommand("skeleton")) {
+            return skeleton();
         }
         return devices();
     } catch (const hollow::InputError& e) {

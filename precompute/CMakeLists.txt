@@ -12,7 +12,10 @@ add_library(hollow_scene STATIC
   distance_transform.cpp
   simple_points.cpp
   thinning.cpp
-  skeleton_graph.cpp)
+  skeleton_graph.cpp
+  nearest_node_grid.cpp
+  importance_points.cpp
+  skeleton_precompute.cpp)
 target_include_directories(hollow_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hollow_scene PRIVATE /usr/include/stb)
 target_link_libraries(hollow_scene

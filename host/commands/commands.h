@@ -11,5 +11,7 @@ using Action = std::function<int()>;
 Action addRenderCommand(CLI::App& app);
 Action addDevicesCommand(CLI::App& app);
 Action addThroughputCommand(CLI::App& app);
+Action addPrecomputeCommand(CLI::App& app);
+Action addSkeletonCommand(CLI::App& app);
 
 }  // namespace hollow

@@ -1,0 +1,152 @@
+// `hollow precompute` (the skeleton stage's statistics, time and memory) and `hollow skeleton` (the graph
+// and importance points as PLY).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "scene_descriptor.h"
+#include "skeleton_precompute.h"
+
+namespace hollow {
+namespace {
+
+struct SkeletonArgs {
+    std::string scene;
+    int gridMax = 500;
+    float voxelSize = 0.0f;
+    int dilation = 0;
+    bool json = false;
+    std::string plyOut;
+    std::string importanceOut;
+};
+
+void addGridOptions(CLI::App* cmd, SkeletonArgs& a) {
+    cmd->add_option("scene", a.scene, "Scene descriptor (.json) or glTF")->required()->check(CLI::ExistingFile);
+    auto* grid = cmd->add_option("--grid-max", a.gridMax, "Cells on the longest axis (default 500, the paper's Sponza)")
+                     ->check(CLI::Range(8, 4096));
+    cmd->add_option("--voxel-size", a.voxelSize, "Cell size in scene units, instead of --grid-max")
+        ->check(CLI::PositiveNumber)
+        ->excludes(grid);
+    cmd->add_option("--dilation", a.dilation, "Thicken surfaces by this many cells to close cracks (default 0)")
+        ->check(CLI::Range(0, 4));
+}
+
+SkeletonPrecompute run(const SkeletonArgs& a) {
+    Scene scene = loadSceneFile(a.scene);
+    SkeletonOptions options;
+    options.voxelize.gridMax = a.gridMax;
+    options.voxelize.voxelSize = a.voxelSize;
+    options.voxelize.dilation = a.dilation;
+    return precomputeSkeleton(scene, options);
+}
+
+nlohmann::json report(const SkeletonPrecompute& r) {
+    nlohmann::json stages = nlohmann::json::array();
+    double total = 0.0;
+    for (const StageReport& s : r.stages) {
+        stages.push_back({{"stage", s.name}, {"seconds", s.seconds}, {"bytes", s.bytes}});
+        total += s.seconds;
+    }
+    return {{"grid", {r.grid.size.x, r.grid.size.y, r.grid.size.z}},
+            {"cell_size", r.grid.cellSize},
+            {"light", r.light.description},
+            {"lights_in_scene", r.light.lightCount},
+            {"void_cells", r.voidCells},
+            {"dropped_void_components", r.droppedComponents},
+            {"skeleton_voxels", r.skeletonVoxels},
+            {"thinning_rounds", r.thinningRounds},
+            {"nodes", r.graph.nodes.size()},
+            {"edges", r.graph.edges.size()},
+            {"components", r.graph.components},
+            {"independent_cycles", r.graph.cycles()},
+            {"nearest_node_grid_bytes", r.nearestNode.deviceBytes()},
+            {"visibility_tests", r.importance.visibilityTests},
+            {"stages", stages},
+            {"total_seconds", total}};
+}
+
+void printReport(const nlohmann::json& j) {
+    std::printf("grid %dx%dx%d (cell %.4g), light: %s (%zu lights in the scene; the most powerful is used)\n",
+                j["grid"][0].get<int>(), j["grid"][1].get<int>(), j["grid"][2].get<int>(),
+                j["cell_size"].get<double>(), j["light"].get<std::string>().c_str(),
+                j["lights_in_scene"].get<std::size_t>());
+    std::printf("void cells %zu (%zu unreachable void components dropped), skeleton voxels %zu, %d rounds\n",
+                j["void_cells"].get<std::size_t>(), j["dropped_void_components"].get<std::size_t>(),
+                j["skeleton_voxels"].get<std::size_t>(), j["thinning_rounds"].get<int>());
+    std::printf("graph: %zu nodes, %zu edges, %u components, %lld independent cycles\n",
+                j["nodes"].get<std::size_t>(), j["edges"].get<std::size_t>(), j["components"].get<unsigned>(),
+                static_cast<long long>(j["independent_cycles"].get<std::int64_t>()));
+    for (const auto& s : j["stages"]) {
+        std::printf("  %-20s %8.3f s %10.1f MB\n", s["stage"].get<std::string>().c_str(), s["seconds"].get<double>(),
+                    double(s["bytes"].get<std::size_t>()) / 1e6);
+    }
+    std::printf("  %-20s %8.3f s\n", "total", j["total_seconds"].get<double>());
+}
+
+void writePly(const std::string& path, const std::vector<glm::vec3>& vertices,
+              const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
+    std::string temp = path + ".partial";
+    {
+        std::ofstream out(temp);
+        out << "ply\nformat ascii 1.0\nelement vertex " << vertices.size() << "\nproperty float x\nproperty float y\n"
+            << "property float z\nelement edge " << edges.size() << "\nproperty int vertex1\nproperty int vertex2\n"
+            << "end_header\n";
+        for (const glm::vec3& v : vertices) out << v.x << ' ' << v.y << ' ' << v.z << '\n';
+        for (const auto& [a, b] : edges) out << a << ' ' << b << '\n';
+        if (!out) throw std::runtime_error(path + ": cannot write PLY");
+    }
+    std::filesystem::rename(temp, path);
+}
+
+}  // namespace
+
+Action addPrecomputeCommand(CLI::App& app) {
+    auto args = std::make_shared<SkeletonArgs>();
+    CLI::App* cmd = app.add_subcommand("precompute", "Build the void's skeleton, nearest-node grid and importance "
+                                                     "points; print sizes, time and memory per stage");
+    addGridOptions(cmd, *args);
+    cmd->add_flag("--json", args->json, "Print the report as JSON");
+    return [args]() {
+        nlohmann::json j = report(run(*args));
+        if (args->json) {
+            std::printf("%s\n", j.dump(2).c_str());
+        } else {
+            printReport(j);
+        }
+        return 0;
+    };
+}
+
+Action addSkeletonCommand(CLI::App& app) {
+    auto args = std::make_shared<SkeletonArgs>();
+    CLI::App* cmd = app.add_subcommand("skeleton", "Write the skeleton graph (and node -> importance point segments) as PLY");
+    addGridOptions(cmd, *args);
+    cmd->add_option("--out", args->plyOut, "Graph as PLY: vertices x y z, edges vertex1 vertex2")->required();
+    cmd->add_option("--importance", args->importanceOut, "Segments node -> importance point as PLY");
+    return [args]() {
+        SkeletonPrecompute r = run(*args);
+        std::vector<glm::vec3> positions;
+        for (const SkeletonNode& n : r.graph.nodes) positions.push_back(n.position);
+        std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+        for (const SkeletonEdge& e : r.graph.edges) edges.push_back({e.a, e.b});
+        writePly(args->plyOut, positions, edges);
+        std::printf("wrote %s: %zu nodes, %zu edges\n", args->plyOut.c_str(), positions.size(), edges.size());
+        if (!args->importanceOut.empty()) {
+            std::vector<glm::vec3> v;
+            std::vector<std::pair<std::uint32_t, std::uint32_t>> segments;
+            for (std::size_t i = 0; i < positions.size(); ++i) {
+                segments.push_back({std::uint32_t(v.size()), std::uint32_t(v.size() + 1)});
+                v.push_back(positions[i]);
+                v.push_back(r.importance.points[i]);
+            }
+            writePly(args->importanceOut, v, segments);
+            std::printf("wrote %s\n", args->importanceOut.c_str());
+        }
+        return 0;
+    };
+}
+
+}  // namespace hollow

@@ -1,0 +1,24 @@
+// For every cell, the skeleton node reachable through the void with the fewest 26-steps (so never the node
+// of the next room through a wall: a conservative voxelization is 26-separating). Solid cells take the
+// node of the nearest labelled cell, i.e. of the void next to them.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "skeleton_graph.h"
+#include "voxel_grid.h"
+
+namespace hollow {
+
+struct NearestNodeGrid {
+    GridShape shape;
+    std::vector<std::uint32_t> node;  // per cell
+    // Bytes per cell when uploaded: 2 while node ids fit in 16 bits (Sponza at 500 cells: 65 MB), else 4.
+    std::uint32_t bytesPerCell() const;
+    std::size_t deviceBytes() const { return node.size() * bytesPerCell(); }
+    std::uint32_t nodeCount = 0;
+};
+
+NearestNodeGrid buildNearestNodeGrid(const ByteGrid& voidCells, const SkeletonGraph& graph);
+
+}  // namespace hollow

@@ -1,0 +1,53 @@
+// The paper's CPU stage end to end: voxelize, keep the void the light reaches, distance transform, curve
+// skeleton, graph, nearest-node grid, importance points; with the time and memory of every stage.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "importance_points.h"
+#include "nearest_node_grid.h"
+#include "scene.h"
+#include "skeleton_graph.h"
+#include "thinning.h"
+#include "voxelize.h"
+
+namespace hollow {
+
+struct SkeletonOptions {
+    VoxelizeOptions voxelize;
+    ThinningOptions thinning;
+    float nodeSpacing = 4.0f;  // cells of arc length between graph nodes
+};
+
+struct StageReport {
+    std::string name;
+    double seconds = 0.0;
+    std::size_t bytes = 0;  // the stage's main arrays
+};
+
+// The light the skeleton is built for: the most powerful one (emissive surfaces of one material count
+// as one light).
+struct PrimaryLight {
+    glm::vec3 position{0.0f};  // just off the emitting surface, on its emitting side
+    std::string description;
+    std::size_t lightCount = 0;
+};
+
+struct SkeletonPrecompute {
+    GridShape grid;
+    PrimaryLight light;
+    std::size_t voidCells = 0;
+    std::size_t droppedComponents = 0;
+    std::size_t skeletonVoxels = 0;
+    int thinningRounds = 0;
+    SkeletonGraph graph;
+    NearestNodeGrid nearestNode;
+    ImportancePoints importance;
+    std::vector<StageReport> stages;
+};
+
+// Throws InputError for a scene without void at the light, a light outside the grid, a grid too large.
+PrimaryLight primaryLight(const Scene& scene, float offset);
+SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions& options);
+
+}  // namespace hollow

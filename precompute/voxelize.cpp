@@ -133,7 +133,9 @@ ByteGrid voxelizeSurfaces(const Scene& scene, const GridShape& shape, int dilati
     ByteGrid g;
     g.shape = shape;
     g.cells.assign(shape.cellCount(), 0);
-    const glm::vec3 half(0.5f * shape.cellSize);
+    // Slightly enlarged boxes: a surface lying exactly on a cell boundary (a scene's outer wall is on one by
+    // construction of the padding) must mark a cell on at least one side despite rounding.
+    const glm::vec3 half(0.5f * shape.cellSize * (1.0f + 1e-3f));
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, scene.triangleCount(), 512),
                       [&](const tbb::blocked_range<std::size_t>& r) {
         for (std::size_t t = r.begin(); t != r.end(); ++t) {

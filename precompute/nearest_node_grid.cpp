@@ -1,5 +1,7 @@
 #include "nearest_node_grid.h"
 
+#include "grid_neighbours.h"
+
 namespace hollow {
 namespace {
 
@@ -9,20 +11,15 @@ constexpr std::uint32_t kUnlabelled = 0xffffffffu;
 template <typename Allowed>
 void propagate(const GridShape& s, std::vector<std::uint32_t>& label, std::vector<std::uint32_t>& queue,
                Allowed allowed) {
+    GridNeighbours nb(s);
     for (std::size_t head = 0; head < queue.size(); ++head) {
         std::size_t i = queue[head];
-        glm::ivec3 c = s.coords(i);
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) {
-                    glm::ivec3 n = c + glm::ivec3(dx, dy, dz);
-                    if (!(dx || dy || dz) || !s.contains(n)) continue;
-                    std::size_t ni = s.index(n.x, n.y, n.z);
-                    if (label[ni] == kUnlabelled && allowed(ni)) {
-                        label[ni] = label[i];
-                        queue.push_back(std::uint32_t(ni));
-                    }
-                }
+        nb.forEach26(i, [&](std::size_t n) {
+            if (label[n] == kUnlabelled && allowed(n)) {
+                label[n] = label[i];
+                queue.push_back(std::uint32_t(n));
+            }
+        });
     }
 }
 

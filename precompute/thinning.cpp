@@ -1,6 +1,8 @@
 #include "thinning.h"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 
 #include <tbb/combinable.h>
@@ -9,7 +11,7 @@
 namespace hollow {
 namespace {
 
-constexpr std::uint8_t kObject = 1, kLocked = 2, kQueued = 4;
+constexpr std::uint8_t kObject = 1, kLocked = 2, kQueued = 4, kTouched = 8;
 
 struct Neighbourhood {
     std::array<std::ptrdiff_t, 26> offset{};
@@ -99,23 +101,30 @@ private:
         }
     }
 
-    // This round's candidates: the bucket of gate s plus the neighbours of last round's deletions, in
-    // index order so the result does not depend on scheduling.
+    // This round's candidates: the bucket of gate s plus the neighbours of last round's deletions (already
+    // unique). Their order does not matter: every decision of a round reads only the state at its start or
+    // voxels of other parities, so the result is the same for any order and thread count.
     std::vector<std::size_t> gather(int s, std::vector<std::size_t>& touched) {
-        std::vector<std::size_t> c = std::move(touched);
+        std::vector<std::size_t> c = std::move(touched);  // each carries the touched bit
         if (std::size_t(s) < buckets_.size()) {
             for (std::size_t i : buckets_[std::size_t(s)]) {
                 state_.cells[i] &= std::uint8_t(~kQueued);
-                c.push_back(i);
+                if (!(state_.cells[i] & kTouched)) {
+                    state_.cells[i] |= kTouched;
+                    c.push_back(i);
+                }
             }
             std::vector<std::size_t>().swap(buckets_[std::size_t(s)]);
         }
-        std::sort(c.begin(), c.end());
-        c.erase(std::unique(c.begin(), c.end()), c.end());
-        c.erase(std::remove_if(c.begin(), c.end(), [&](std::size_t i) {
-                    return (state_.cells[i] & (kObject | kLocked)) != kObject;
-                }), c.end());
-        return c;
+        std::vector<std::size_t> out;
+        out.reserve(c.size());
+        for (std::size_t i : c) {
+            state_.cells[i] &= std::uint8_t(~kTouched);
+            if ((state_.cells[i] & (kObject | kLocked)) == kObject) {
+                out.push_back(i);
+            }
+        }
+        return out;
     }
 
     std::uint32_t mask(std::size_t i) const {
@@ -151,43 +160,45 @@ private:
 
     std::vector<std::size_t> deleteBySubfield(const std::vector<std::size_t>& c, const std::vector<char>& removable,
                                               int s) {
-        std::vector<std::size_t> deleted;
-        std::vector<int> parity(c.size());
+        std::array<std::vector<std::size_t>, 8> byParity;
         for (std::size_t k = 0; k < c.size(); ++k) {
-            parity[k] = parityOf(shape_, c[k]);
+            std::size_t i = c[k];
+            if (removable[k] && gate_[i] <= s) {
+                byParity[std::size_t(parityOf(shape_, i))].push_back(i);
+            } else if (removable[k]) {
+                queue(i);  // waits for its gate
+            }
         }
-        for (int p = 0; p < 8; ++p) {
+        tbb::combinable<std::vector<std::size_t>> deleted;
+        for (const std::vector<std::size_t>& subfield : byParity) {
             // No two voxels of one parity are 26-adjacent and each test reads only other parities, so the
             // deletions of one subfield are independent and equal some sequence of simple deletions.
-            tbb::combinable<std::vector<std::size_t>> local;
-            tbb::parallel_for(std::size_t(0), c.size(), [&](std::size_t k) {
-                std::size_t i = c[k];
-                if (parity[k] != p || !removable[k] || gate_[i] > s) {
-                    return;
-                }
+            tbb::parallel_for(std::size_t(0), subfield.size(), [&](std::size_t k) {
+                std::size_t i = subfield[k];
                 if (table_.simple(mask(i))) {
                     state_.cells[i] &= std::uint8_t(~kObject);
-                    local.local().push_back(i);
+                    deleted.local().push_back(i);
                 }
             });
-            local.combine_each([&](const std::vector<std::size_t>& v) { deleted.insert(deleted.end(), v.begin(), v.end()); });
         }
-        // Voxels waiting for their gate go to its bucket; neighbours of deletions are next round's candidates.
-        for (std::size_t k = 0; k < c.size(); ++k) {
-            if (removable[k] && gate_[c[k]] > s && (state_.cells[c[k]] & kObject)) {
-                queue(c[k]);
-            }
-        }
-        std::vector<std::size_t> touched;
-        for (std::size_t i : deleted) {
-            for (std::ptrdiff_t off : nb_.offset) {
-                std::size_t n = std::size_t(std::ptrdiff_t(i) + off);
-                if ((state_.cells[n] & (kObject | kLocked)) == kObject) {
-                    touched.push_back(n);
+        // Neighbours of deletions are next round's candidates, each once (the touched bit).
+        tbb::combinable<std::vector<std::size_t>> touched;
+        deleted.combine_each([&](const std::vector<std::size_t>& list) {
+            tbb::parallel_for(std::size_t(0), list.size(), [&](std::size_t k) {
+                for (std::ptrdiff_t off : nb_.offset) {
+                    std::size_t n = std::size_t(std::ptrdiff_t(list[k]) + off);
+                    std::atomic_ref<std::uint8_t> cell(state_.cells[n]);
+                    std::uint8_t before = cell.load(std::memory_order_relaxed);
+                    if ((before & (kObject | kLocked | kTouched)) == kObject &&
+                        !(cell.fetch_or(kTouched, std::memory_order_relaxed) & kTouched)) {
+                        touched.local().push_back(n);
+                    }
                 }
-            }
-        }
-        return touched;
+            });
+        });
+        std::vector<std::size_t> out;
+        touched.combine_each([&](const std::vector<std::size_t>& v) { out.insert(out.end(), v.begin(), v.end()); });
+        return out;
     }
 
     GridShape shape_;

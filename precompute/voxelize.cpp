@@ -8,6 +8,7 @@
 #include <tbb/parallel_for.h>
 
 #include "error.h"
+#include "grid_neighbours.h"
 
 namespace hollow {
 namespace {
@@ -58,33 +59,21 @@ void dilateAxis(ByteGrid& g, int axis) {
     g.cells = std::move(out);
 }
 
-const glm::ivec3 kFaceNeighbours[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-
 // 6-connected fill of value-0 cells of `solid` from `seed`, writing `label` into `labels`.
-std::size_t floodFill(const ByteGrid& solid, std::vector<std::uint32_t>& labels, glm::ivec3 seed, std::uint32_t label) {
-    std::vector<std::size_t> queue = {solid.shape.index(seed.x, seed.y, seed.z)};
-    labels[queue[0]] = label;
-    std::size_t count = 0;
+std::size_t floodFill(const ByteGrid& solid, const GridNeighbours& nb, std::vector<std::uint32_t>& labels,
+                      std::size_t seed, std::uint32_t label, std::vector<std::uint32_t>& queue) {
+    queue.clear();
+    queue.push_back(std::uint32_t(seed));
+    labels[seed] = label;
     for (std::size_t head = 0; head < queue.size(); ++head) {
-        ++count;
-        glm::ivec3 c = solid.shape.coords(queue[head]);
-        for (const glm::ivec3& d : kFaceNeighbours) {
-            glm::ivec3 n = c + d;
-            if (!solid.shape.contains(n)) {
-                continue;
+        nb.forEach6(queue[head], [&](std::size_t n) {
+            if (!solid.cells[n] && labels[n] == 0) {
+                labels[n] = label;
+                queue.push_back(std::uint32_t(n));
             }
-            std::size_t ni = solid.shape.index(n.x, n.y, n.z);
-            if (!solid.cells[ni] && labels[ni] == 0) {
-                labels[ni] = label;
-                queue.push_back(ni);
-            }
-        }
-        if (queue.size() > (std::size_t(1) << 20) && head > queue.size() / 2) {
-            queue.erase(queue.begin(), queue.begin() + std::ptrdiff_t(head + 1));
-            head = std::size_t(-1);
-        }
+        });
     }
-    return count;
+    return queue.size();
 }
 
 }  // namespace
@@ -192,13 +181,15 @@ VoidInfo reachableVoid(const ByteGrid& solid, glm::vec3 seedPoint, int searchRad
                                            " cells of the light: the scene has no void there");
     }
     std::vector<std::uint32_t> labels(shape.cellCount(), 0);
+    std::vector<std::uint32_t> queue;
+    GridNeighbours nb(shape);
     VoidInfo info;
     info.seed = seed;
-    info.voidCount = floodFill(solid, labels, seed, 1);
+    info.voidCount = floodFill(solid, nb, labels, shape.index(seed.x, seed.y, seed.z), 1, queue);
     std::uint32_t next = 2;
     for (std::size_t i = 0; i < labels.size(); ++i) {
         if (!solid.cells[i] && labels[i] == 0) {
-            info.droppedCells += floodFill(solid, labels, shape.coords(i), next++);
+            info.droppedCells += floodFill(solid, nb, labels, i, next++, queue);
             info.droppedComponents++;
         }
     }

@@ -96,6 +96,7 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     ThinningResult k = thinToCurves(v.voidCells, d2, table, options.thinning);
     r.skeletonVoxels = k.voxels;
     r.thinningRounds = k.rounds;
+    r.punctures = k.punctures;
     // State byte, gate and birth (u16), radius (f32) per cell, plus the lazily touched table pages.
     r.stages.push_back({"curve thinning", clock.lap(), d2.size() * 9});
 

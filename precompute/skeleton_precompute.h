@@ -40,6 +40,7 @@ struct SkeletonPrecompute {
     std::size_t droppedComponents = 0;
     std::size_t skeletonVoxels = 0;
     int thinningRounds = 0;
+    std::size_t punctures = 0;
     SkeletonGraph graph;
     NearestNodeGrid nearestNode;
     ImportancePoints importance;

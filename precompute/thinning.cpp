@@ -1,6 +1,9 @@
 #include "thinning.h"
 
+#include "grid_neighbours.h"
+
 #include <algorithm>
+#include <array>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -50,16 +53,23 @@ public:
         seedBorder();
         std::vector<std::size_t> touched;
         int s = 0;
+        std::size_t punctures = 0;
         for (;; ++s) {
             std::vector<std::size_t> candidates = gather(s, touched);
             if (candidates.empty() && s > maxGate_) {
-                break;
+                // Closed shells around cavities cannot thin to curves: open each one, then go on.
+                touched = punctureCavities(punctures);
+                if (touched.empty()) {
+                    break;
+                }
+                continue;
             }
             std::vector<char> removable = snapshot(candidates, s);
             touched = deleteBySubfield(candidates, removable, s);
         }
         ThinningResult r;
         r.rounds = s;
+        r.punctures = punctures;
         r.tests = tests_;
         r.skeleton.shape = shape_;
         r.skeleton.cells.resize(state_.cells.size());
@@ -71,6 +81,77 @@ public:
     }
 
 private:
+    // Labels the background's 6-components; every one that does not reach the grid's border is a cavity
+    // (design note section 3.4). In index order, deletes each skeleton voxel that touches a cavity and a
+    // different background component, merging them (union-find, so a deletion never joins a component
+    // with itself, which would open a tunnel). Returns the deleted voxels' neighbours to re-examine.
+    std::vector<std::size_t> punctureCavities(std::size_t& punctures) {
+        const std::uint32_t none = 0xffffffffu;
+        std::vector<std::uint32_t> label(state_.cells.size(), none);
+        std::vector<std::uint32_t> parent;
+        std::vector<char> reachesBorder;
+        std::vector<std::uint32_t> queue;
+        GridNeighbours nb(shape_);
+        for (std::size_t i = 0; i < state_.cells.size(); ++i) {
+            if ((state_.cells[i] & kObject) || label[i] != none) continue;
+            std::uint32_t id = std::uint32_t(parent.size());
+            parent.push_back(id);
+            reachesBorder.push_back(0);
+            queue.assign(1, std::uint32_t(i));
+            label[i] = id;
+            for (std::size_t h = 0; h < queue.size(); ++h) {
+                glm::ivec3 c = shape_.coords(queue[h]);
+                reachesBorder[id] |= c.x == 0 || c.y == 0 || c.z == 0 || c.x == shape_.size.x - 1 ||
+                                     c.y == shape_.size.y - 1 || c.z == shape_.size.z - 1;
+                nb.forEach6(queue[h], [&](std::size_t n) {
+                    if (!(state_.cells[n] & kObject) && label[n] == none) {
+                        label[n] = id;
+                        queue.push_back(std::uint32_t(n));
+                    }
+                });
+            }
+        }
+        auto find = [&](std::uint32_t x) {
+            while (parent[x] != x) x = parent[x] = parent[parent[x]];
+            return x;
+        };
+        std::vector<std::size_t> deleted;
+        for (std::size_t i = 0; i < state_.cells.size(); ++i) {
+            if (!(state_.cells[i] & kObject)) continue;
+            std::array<std::uint32_t, 6> roots{};
+            std::size_t count = 0;
+            bool cavity = false;
+            nb.forEach6(i, [&](std::size_t n) {
+                if (label[n] == none) return;
+                std::uint32_t r = find(label[n]);
+                if (std::find(roots.begin(), roots.begin() + std::ptrdiff_t(count), r) == roots.begin() + std::ptrdiff_t(count)) {
+                    roots[count++] = r;
+                    cavity |= !reachesBorder[r];
+                }
+            });
+            if (count < 2 || !cavity) continue;
+            for (std::size_t k = 1; k < count; ++k) {
+                reachesBorder[roots[0]] |= reachesBorder[roots[k]];
+                parent[roots[k]] = roots[0];
+            }
+            state_.cells[i] &= std::uint8_t(~kObject);
+            label[i] = roots[0];
+            deleted.push_back(i);
+        }
+        punctures += deleted.size();
+        std::vector<std::size_t> touched;
+        for (std::size_t i : deleted) {
+            for (std::ptrdiff_t off : nb_.offset) {
+                std::size_t n = std::size_t(std::ptrdiff_t(i) + off);
+                if ((state_.cells[n] & (kObject | kLocked | kTouched)) == kObject) {
+                    state_.cells[n] |= kTouched;
+                    touched.push_back(n);
+                }
+            }
+        }
+        return touched;
+    }
+
     void queue(std::size_t i) {
         if (state_.cells[i] & kQueued) {
             return;

@@ -6,7 +6,9 @@
 // - a voxel may go only once the clock passes kappa * R(x) (R = distance to the walls), so the peeling
 //   follows the Euclidean distance and the skeleton is centred;
 // - a voxel that has been a curve voxel for at least max(n0, beta * R(x)) rounds is locked: branches
-//   shorter than their radius (spurs from wall bumps) vanish, real routes stay.
+//   shorter than their radius (spurs from wall bumps) vanish, real routes stay;
+// - a closed shell around a cavity (an object floating in the void) is opened once by one voxel, merging
+//   the cavity with the background, and thinning goes on (design note section 3.4).
 #pragma once
 #include <vector>
 
@@ -26,6 +28,7 @@ struct ThinningResult {
     std::size_t voxels = 0;
     int rounds = 0;
     std::size_t tests = 0;
+    std::size_t punctures = 0;  // voxels removed to open closed shells around cavities
 };
 
 // voidCells: 1 = void; distance2: squaredDistanceToSolid(voidCells). The void must not touch the grid's

@@ -122,6 +122,7 @@ void expectSameTopology(const ByteGrid& v, const ByteGrid& k) {
     EXPECT_EQ(a.b0, b.b0);
     EXPECT_EQ(a.b1, b.b1);
     EXPECT_EQ(a.b2, b.b2);
+    EXPECT_EQ(b.b2, 0) << "a curve skeleton has no cavities";
     SkeletonGraph g = buildSkeletonGraph(k, squaredDistanceToSolid(v), 4.0f);
     EXPECT_EQ(int(g.components), a.b0);
     EXPECT_EQ(g.cycles(), a.b1);
@@ -214,6 +215,22 @@ TEST(Thinning, TwoRoomsJoinedByTwoDoorsMakeOneCycle) {
     ThinningResult k = skeletonOf(v);
     EXPECT_EQ(betti(k.skeleton).b1, 1);
     expectSameTopology(v, k.skeleton);
+}
+
+// A floating cube makes a cavity; the shell around it is punctured once and thins to curves (b2 = 0).
+TEST(Thinning, FloatingCubeIsPunctured) {
+    ByteGrid v = solidGrid(40, 40, 40);
+    carve(v, {2, 2, 2}, {37, 37, 37});
+    carve(v, {16, 16, 16}, {23, 23, 23}, 0);
+    Betti before = betti(v);
+    EXPECT_EQ(before.b2, 1);
+    ThinningResult k = skeletonOf(v);
+    Betti after = betti(k.skeleton);
+    EXPECT_EQ(after.b0, 1);
+    EXPECT_EQ(after.b1, 0);
+    EXPECT_EQ(after.b2, 0);
+    EXPECT_EQ(k.punctures, 1u);
+    EXPECT_LT(k.voxels, 200u) << "a shell would have thousands of voxels";
 }
 
 TEST(Thinning, SeparateVoidsStaySeparate) {

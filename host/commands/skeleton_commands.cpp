@@ -58,6 +58,7 @@ nlohmann::json report(const SkeletonPrecompute& r) {
             {"dropped_void_components", r.droppedComponents},
             {"skeleton_voxels", r.skeletonVoxels},
             {"thinning_rounds", r.thinningRounds},
+            {"cavity_punctures", r.punctures},
             {"nodes", r.graph.nodes.size()},
             {"edges", r.graph.edges.size()},
             {"components", r.graph.components},
@@ -73,9 +74,11 @@ void printReport(const nlohmann::json& j) {
                 j["grid"][0].get<int>(), j["grid"][1].get<int>(), j["grid"][2].get<int>(),
                 j["cell_size"].get<double>(), j["light"].get<std::string>().c_str(),
                 j["lights_in_scene"].get<std::size_t>());
-    std::printf("void cells %zu (%zu unreachable void components dropped), skeleton voxels %zu, %d rounds\n",
+    std::printf("void cells %zu (%zu unreachable void components dropped), skeleton voxels %zu, %d rounds, "
+                "%zu cavity punctures\n",
                 j["void_cells"].get<std::size_t>(), j["dropped_void_components"].get<std::size_t>(),
-                j["skeleton_voxels"].get<std::size_t>(), j["thinning_rounds"].get<int>());
+                j["skeleton_voxels"].get<std::size_t>(), j["thinning_rounds"].get<int>(),
+                j["cavity_punctures"].get<std::size_t>());
     std::printf("graph: %zu nodes, %zu edges, %u components, %lld independent cycles\n",
                 j["nodes"].get<std::size_t>(), j["edges"].get<std::size_t>(), j["components"].get<unsigned>(),
                 static_cast<long long>(j["independent_cycles"].get<std::int64_t>()));

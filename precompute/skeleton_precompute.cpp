@@ -1,5 +1,6 @@
 #include "skeleton_precompute.h"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 
@@ -23,6 +24,44 @@ public:
 private:
     std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
 };
+
+// The void at 1/scale resolution: a coarse cell is void only if all its fine cells are, so a coarse void
+// path is a fine void path and walls never open.
+ByteGrid coarsenVoid(const ByteGrid& fine, int scale) {
+    ByteGrid coarse;
+    coarse.shape.origin = fine.shape.origin;
+    coarse.shape.cellSize = fine.shape.cellSize * float(scale);
+    coarse.shape.size = (fine.shape.size + scale - 1) / scale;
+    coarse.cells.assign(coarse.shape.cellCount(), 0);
+    for (int z = 1; z < coarse.shape.size.z - 1; ++z)
+        for (int y = 1; y < coarse.shape.size.y - 1; ++y)
+            for (int x = 1; x < coarse.shape.size.x - 1; ++x) {
+                bool all = true;
+                for (int k = 0; k < scale * scale * scale && all; ++k) {
+                    glm::ivec3 f = glm::ivec3(x, y, z) * scale + glm::ivec3(k % scale, (k / scale) % scale, k / (scale * scale));
+                    all = fine.shape.contains(f) && fine.at(f.x, f.y, f.z);
+                }
+                coarse.at(x, y, z) = all ? 1 : 0;
+            }
+    return coarse;
+}
+
+// Coarsening can pinch narrow passages shut; keep the coarse component of the light, as for the fine void.
+ByteGrid keepLightComponent(const ByteGrid& coarseVoid, glm::vec3 light, const std::string& file, std::size_t& dropped) {
+    ByteGrid solid = coarseVoid;
+    for (std::uint8_t& c : solid.cells) c = c ? 0 : 1;
+    VoidInfo v = reachableVoid(solid, light, 4, file);
+    dropped = v.droppedComponents;
+    return std::move(v.voidCells);
+}
+
+// Graph nodes found on the coarse grid point at a fine void cell of their block (all of them are void).
+void refineNodes(SkeletonGraph& graph, const GridShape& coarse, const GridShape& fine, int scale) {
+    for (SkeletonNode& n : graph.nodes) {
+        glm::ivec3 f = coarse.coords(n.voxel) * scale;
+        n.voxel = std::uint32_t(fine.index(f.x, f.y, f.z));
+    }
+}
 
 struct EmitterGroup {
     double power = 0.0;
@@ -89,11 +128,18 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     std::vector<std::uint8_t>().swap(solid.cells);
     r.stages.push_back({"void flood fill", clock.lap(), v.voidCells.cells.size() * 5});
 
-    std::vector<float> d2 = squaredDistanceToSolid(v.voidCells);
+    r.skeletonScale = options.skeletonScale > 0 ? options.skeletonScale
+                                                : (std::max({r.grid.size.x, r.grid.size.y, r.grid.size.z}) > 300 ? 2 : 1);
+    ByteGrid skeletonVoid = v.voidCells;
+    if (r.skeletonScale > 1) {
+        skeletonVoid = keepLightComponent(coarsenVoid(v.voidCells, r.skeletonScale), r.light.position,
+                                          scene.sourceFile, r.coarseDroppedComponents);
+    }
+    std::vector<float> d2 = squaredDistanceToSolid(skeletonVoid);
     r.stages.push_back({"distance transform", clock.lap(), d2.size() * sizeof(float)});
 
     SimplePointTable table;
-    ThinningResult k = thinToCurves(v.voidCells, d2, table, options.thinning);
+    ThinningResult k = thinToCurves(skeletonVoid, d2, table, options.thinning);
     r.skeletonVoxels = k.voxels;
     r.thinningRounds = k.rounds;
     r.punctures = k.punctures;
@@ -101,6 +147,9 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     r.stages.push_back({"curve thinning", clock.lap(), d2.size() * 9});
 
     r.graph = buildSkeletonGraph(k.skeleton, d2, options.nodeSpacing);
+    if (r.skeletonScale > 1) {
+        refineNodes(r.graph, skeletonVoid.shape, r.grid, r.skeletonScale);
+    }
     r.stages.push_back({"graph", clock.lap(), r.graph.nodes.size() * sizeof(SkeletonNode) +
                                                   r.graph.edges.size() * sizeof(SkeletonEdge)});
     if (r.graph.nodes.empty()) {

@@ -16,7 +16,10 @@ namespace hollow {
 struct SkeletonOptions {
     VoxelizeOptions voxelize;
     ThinningOptions thinning;
-    float nodeSpacing = 4.0f;  // cells of arc length between graph nodes
+    float nodeSpacing = 4.0f;  // skeleton cells of arc length between graph nodes
+    // The skeleton is computed on a grid this many times coarser (0: 2 when the grid's longest side
+    // exceeds 300 cells, else 1); the void and the nearest-node grid keep the full resolution.
+    int skeletonScale = 0;
 };
 
 struct StageReport {
@@ -41,6 +44,8 @@ struct SkeletonPrecompute {
     std::size_t skeletonVoxels = 0;
     int thinningRounds = 0;
     std::size_t punctures = 0;
+    int skeletonScale = 1;
+    std::size_t coarseDroppedComponents = 0;  // void pieces cut off by coarsening (scale > 1)
     SkeletonGraph graph;
     NearestNodeGrid nearestNode;
     ImportancePoints importance;

@@ -9,7 +9,7 @@ namespace hollow {
 struct VoxelizeOptions {
     int gridMax = 500;          // cells on the longest axis (the paper's Sponza setting)
     float voxelSize = 0.0f;     // > 0: use this cell size instead of gridMax
-    int dilation = 0;           // 26-dilate the surface by this many cells (closes cracks in leaky meshes)
+    int dilation = 1;           // 26-dilate the surface by this many cells (closes cracks in leaky meshes)
     std::size_t maxCells = std::size_t(1) << 31;  // refuse grids beyond this (memory)
 };
 

@@ -17,7 +17,8 @@ struct SkeletonArgs {
     std::string scene;
     int gridMax = 500;
     float voxelSize = 0.0f;
-    int dilation = 0;
+    int dilation = 1;
+    int skeletonScale = 0;
     bool json = false;
     std::string plyOut;
     std::string importanceOut;
@@ -30,8 +31,11 @@ void addGridOptions(CLI::App* cmd, SkeletonArgs& a) {
     cmd->add_option("--voxel-size", a.voxelSize, "Cell size in scene units, instead of --grid-max")
         ->check(CLI::PositiveNumber)
         ->excludes(grid);
-    cmd->add_option("--dilation", a.dilation, "Thicken surfaces by this many cells to close cracks (default 0)")
+    cmd->add_option("--dilation", a.dilation, "Thicken surfaces by this many cells to close cracks in non-watertight meshes (default 1)")
         ->check(CLI::Range(0, 4));
+    cmd->add_option("--skeleton-scale", a.skeletonScale,
+                    "Thin on a grid this many times coarser (default: 2 above 300 cells on the longest side, else 1)")
+        ->check(CLI::Range(1, 4));
 }
 
 SkeletonPrecompute run(const SkeletonArgs& a) {
@@ -40,6 +44,7 @@ SkeletonPrecompute run(const SkeletonArgs& a) {
     options.voxelize.gridMax = a.gridMax;
     options.voxelize.voxelSize = a.voxelSize;
     options.voxelize.dilation = a.dilation;
+    options.skeletonScale = a.skeletonScale;
     return precomputeSkeleton(scene, options);
 }
 
@@ -59,6 +64,8 @@ nlohmann::json report(const SkeletonPrecompute& r) {
             {"skeleton_voxels", r.skeletonVoxels},
             {"thinning_rounds", r.thinningRounds},
             {"cavity_punctures", r.punctures},
+            {"skeleton_scale", r.skeletonScale},
+            {"coarse_dropped_components", r.coarseDroppedComponents},
             {"nodes", r.graph.nodes.size()},
             {"edges", r.graph.edges.size()},
             {"components", r.graph.components},
@@ -79,6 +86,8 @@ void printReport(const nlohmann::json& j) {
                 j["void_cells"].get<std::size_t>(), j["dropped_void_components"].get<std::size_t>(),
                 j["skeleton_voxels"].get<std::size_t>(), j["thinning_rounds"].get<int>(),
                 j["cavity_punctures"].get<std::size_t>());
+    std::printf("skeleton computed at 1/%d resolution (%zu void pieces cut off by coarsening)\n",
+                j["skeleton_scale"].get<int>(), j["coarse_dropped_components"].get<std::size_t>());
     std::printf("graph: %zu nodes, %zu edges, %u components, %lld independent cycles\n",
                 j["nodes"].get<std::size_t>(), j["edges"].get<std::size_t>(), j["components"].get<unsigned>(),
                 static_cast<long long>(j["independent_cycles"].get<std::int64_t>()));

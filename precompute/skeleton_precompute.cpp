@@ -126,7 +126,7 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     r.voidCells = v.voidCount;
     r.droppedComponents = v.droppedComponents;
     std::vector<std::uint8_t>().swap(solid.cells);
-    r.stages.push_back({"void flood fill", clock.lap(), v.voidCells.cells.size() * 5});
+    r.stages.push_back({"void flood fill", clock.lap(), v.voidCells.cells.size()});
 
     r.skeletonScale = options.skeletonScale > 0 ? options.skeletonScale
                                                 : (std::max({r.grid.size.x, r.grid.size.y, r.grid.size.z}) > 300 ? 2 : 1);

@@ -2,13 +2,12 @@
 
 #include <algorithm>
 #include <atomic>
-#include <deque>
+#include <numeric>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include "error.h"
-#include "grid_neighbours.h"
 
 namespace hollow {
 namespace {
@@ -59,22 +58,97 @@ void dilateAxis(ByteGrid& g, int axis) {
     g.cells = std::move(out);
 }
 
-// 6-connected fill of value-0 cells of `solid` from `seed`, writing `label` into `labels`.
-std::size_t floodFill(const ByteGrid& solid, const GridNeighbours& nb, std::vector<std::uint32_t>& labels,
-                      std::size_t seed, std::uint32_t label, std::vector<std::uint32_t>& queue) {
-    queue.clear();
-    queue.push_back(std::uint32_t(seed));
-    labels[seed] = label;
-    for (std::size_t head = 0; head < queue.size(); ++head) {
-        nb.forEach6(queue[head], [&](std::size_t n) {
-            if (!solid.cells[n] && labels[n] == 0) {
-                labels[n] = label;
-                queue.push_back(std::uint32_t(n));
+// 6-connected components of the empty cells, labelled through runs along x: runs in neighbouring rows
+// (y +- 1 or z +- 1) that share an x are joined with union-find. Linear in cells, cache friendly.
+class RunComponents {
+public:
+    explicit RunComponents(const ByteGrid& solid) : shape_(solid.shape) {
+        const glm::ivec3 n = shape_.size;
+        rowStart_.resize(std::size_t(n.y) * n.z + 1);
+        for (int z = 0; z < n.z; ++z) {
+            for (int y = 0; y < n.y; ++y) {
+                rowStart_[std::size_t(z) * n.y + y] = std::uint32_t(runs_.size());
+                const std::uint8_t* row = &solid.cells[shape_.index(0, y, z)];
+                for (int x = 0; x < n.x;) {
+                    if (row[x]) { ++x; continue; }
+                    int x0 = x;
+                    while (x < n.x && !row[x]) ++x;
+                    runs_.push_back({x0, x});
+                }
             }
-        });
+        }
+        rowStart_.back() = std::uint32_t(runs_.size());
+        parent_.resize(runs_.size());
+        std::iota(parent_.begin(), parent_.end(), 0u);
+        for (int z = 0; z < n.z; ++z) {
+            for (int y = 0; y < n.y; ++y) {
+                if (y + 1 < n.y) joinRows(row(y, z), row(y + 1, z));
+                if (z + 1 < n.z) joinRows(row(y, z), row(y, z + 1));
+            }
+        }
     }
-    return queue.size();
-}
+
+    std::uint32_t runAt(glm::ivec3 c) const {
+        std::size_t r = row(c.y, c.z);
+        for (std::uint32_t k = rowStart_[r]; k < rowStart_[r + 1]; ++k) {
+            if (runs_[k].x0 <= c.x && c.x < runs_[k].x1) return k;
+        }
+        return kNoRun;
+    }
+
+    std::uint32_t find(std::uint32_t x) {
+        while (parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+        return x;
+    }
+
+    // Writes 1 into `out` for the cells of `root`'s component; counts the other components and cells.
+    std::size_t extract(std::uint32_t root, ByteGrid& out, std::size_t& otherComponents, std::size_t& otherCells) {
+        std::size_t count = 0;
+        std::vector<char> seenRoot(runs_.size(), 0);
+        for (std::size_t r = 0; r + 1 < rowStart_.size(); ++r) {
+            int y = int(r % std::size_t(shape_.size.y)), z = int(r / std::size_t(shape_.size.y));
+            for (std::uint32_t k = rowStart_[r]; k < rowStart_[r + 1]; ++k) {
+                std::uint32_t kr = find(k);
+                std::size_t len = std::size_t(runs_[k].x1 - runs_[k].x0);
+                if (kr == root) {
+                    std::fill_n(&out.cells[shape_.index(runs_[k].x0, y, z)], len, std::uint8_t(1));
+                    count += len;
+                    continue;
+                }
+                otherCells += len;
+                if (!seenRoot[kr]) {
+                    seenRoot[kr] = 1;
+                    ++otherComponents;
+                }
+            }
+        }
+        return count;
+    }
+
+    static constexpr std::uint32_t kNoRun = 0xffffffffu;
+
+private:
+    struct Run {
+        int x0, x1;  // [x0, x1)
+    };
+
+    std::size_t row(int y, int z) const { return std::size_t(z) * std::size_t(shape_.size.y) + std::size_t(y); }
+
+    void joinRows(std::size_t a, std::size_t b) {
+        std::uint32_t i = rowStart_[a], j = rowStart_[b];
+        while (i < rowStart_[a + 1] && j < rowStart_[b + 1]) {
+            if (runs_[i].x0 < runs_[j].x1 && runs_[j].x0 < runs_[i].x1) {
+                parent_[find(i)] = find(j);
+            }
+            if (runs_[i].x1 < runs_[j].x1) ++i; else ++j;
+        }
+    }
+
+    GridShape shape_;
+    std::vector<Run> runs_;
+    std::vector<std::uint32_t> rowStart_;
+    std::vector<std::uint32_t> parent_;
+};
 
 }  // namespace
 
@@ -180,24 +254,13 @@ VoidInfo reachableVoid(const ByteGrid& solid, glm::vec3 seedPoint, int searchRad
         throw InputError(file, "void", "no empty cell within " + std::to_string(searchRadius) +
                                            " cells of the light: the scene has no void there");
     }
-    std::vector<std::uint32_t> labels(shape.cellCount(), 0);
-    std::vector<std::uint32_t> queue;
-    GridNeighbours nb(shape);
+    RunComponents components(solid);
     VoidInfo info;
     info.seed = seed;
-    info.voidCount = floodFill(solid, nb, labels, shape.index(seed.x, seed.y, seed.z), 1, queue);
-    std::uint32_t next = 2;
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-        if (!solid.cells[i] && labels[i] == 0) {
-            info.droppedCells += floodFill(solid, nb, labels, i, next++, queue);
-            info.droppedComponents++;
-        }
-    }
     info.voidCells.shape = shape;
-    info.voidCells.cells.resize(labels.size());
-    for (std::size_t i = 0; i < labels.size(); ++i) {
-        info.voidCells.cells[i] = labels[i] == 1 ? 1 : 0;
-    }
+    info.voidCells.cells.assign(shape.cellCount(), 0);
+    std::uint32_t root = components.find(components.runAt(seed));
+    info.voidCount = components.extract(root, info.voidCells, info.droppedComponents, info.droppedCells);
     return info;
 }
 

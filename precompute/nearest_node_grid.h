@@ -19,6 +19,9 @@ struct NearestNodeGrid {
     std::uint32_t nodeCount = 0;
 };
 
-NearestNodeGrid buildNearestNodeGrid(const ByteGrid& voidCells, const SkeletonGraph& graph);
+// coarseVoid (optional): the void at 1/scale resolution the skeleton was computed on; labelling it first
+// and then only the fine cells along the walls is much faster on large grids.
+NearestNodeGrid buildNearestNodeGrid(const ByteGrid& voidCells, const SkeletonGraph& graph,
+                                     const ByteGrid* coarseVoid = nullptr, int scale = 1);
 
 }  // namespace hollow

@@ -156,7 +156,8 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
         throw InputError(scene.sourceFile, "skeleton", "the void reachable from the light has no skeleton");
     }
 
-    r.nearestNode = buildNearestNodeGrid(v.voidCells, r.graph);
+    r.nearestNode = buildNearestNodeGrid(v.voidCells, r.graph, r.skeletonScale > 1 ? &skeletonVoid : nullptr,
+                                         r.skeletonScale);
     r.stages.push_back({"nearest-node grid", clock.lap(), r.nearestNode.deviceBytes()});
 
     EmbreeScene embree(scene);

@@ -285,9 +285,15 @@ Scene corridorOne() { return loadSceneFile(std::string(HOLLOW_SOURCE_DIR) + "/sc
 
 // The corridor runs along z from 22.5 down to its door at z in [7, 8]: every corridor node's importance
 // point pulls toward the door.
-TEST(SkeletonPipeline, CorridorOneImportancePointsLeadToTheDoor) {
+class CorridorPipeline : public ::testing::TestWithParam<int> {};
+
+// Both at full resolution and with the skeleton thinned at half resolution.
+INSTANTIATE_TEST_SUITE_P(SkeletonScale, CorridorPipeline, ::testing::Values(1, 2));
+
+TEST_P(CorridorPipeline, ImportancePointsLeadToTheDoor) {
     SkeletonOptions o;
     o.voxelize.gridMax = 250;
+    o.skeletonScale = GetParam();
     SkeletonPrecompute r = precomputeSkeleton(corridorOne(), o);
     int checked = 0;
     for (std::size_t i = 0; i < r.graph.nodes.size(); ++i) {
@@ -309,9 +315,10 @@ TEST(SkeletonPipeline, CorridorOneImportancePointsLeadToTheDoor) {
     EXPECT_LT(nodeAt.x, 2.5f) << "a corridor cell must not map to the room behind the wall";
 }
 
-TEST(SkeletonPipeline, SameResultWithOneAndTwoThreads) {
+TEST_P(CorridorPipeline, SameResultWithOneAndTwoThreads) {
     SkeletonOptions o;
     o.voxelize.gridMax = 160;
+    o.skeletonScale = GetParam();
     SkeletonPrecompute a, b;
     {
         tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "render_job.h"
+#include "skeleton_overlay.h"
 #include "scene_descriptor.h"
 #include "skeleton_precompute.h"
 
@@ -22,6 +24,8 @@ struct SkeletonArgs {
     bool json = false;
     std::string plyOut;
     std::string importanceOut;
+    std::string pngOut;
+    std::uint32_t pngSpp = 16;
 };
 
 void addGridOptions(CLI::App* cmd, SkeletonArgs& a) {
@@ -38,8 +42,7 @@ void addGridOptions(CLI::App* cmd, SkeletonArgs& a) {
         ->check(CLI::Range(1, 4));
 }
 
-SkeletonPrecompute run(const SkeletonArgs& a) {
-    Scene scene = loadSceneFile(a.scene);
+SkeletonPrecompute run(const SkeletonArgs& a, const Scene& scene) {
     SkeletonOptions options;
     options.voxelize.gridMax = a.gridMax;
     options.voxelize.voxelSize = a.voxelSize;
@@ -113,6 +116,23 @@ void writePly(const std::string& path, const std::vector<glm::vec3>& vertices,
     std::filesystem::rename(temp, path);
 }
 
+void writeOverlay(const SkeletonArgs& a, const Scene& scene, const SkeletonPrecompute& r) {
+    std::vector<std::string> warnings;
+    SceneTables tables = buildSceneTables(scene, warnings);
+    RenderJob job;
+    job.backend = Backend::Cpu;
+    job.spp = a.pngSpp;
+    job.quiet = true;
+    job.settings.width = scene.settings.width.value_or(512);
+    job.settings.height = scene.settings.height.value_or(512);
+    job.settings.maxDepth = scene.settings.maxDepth.value_or(8);
+    job.settings.camera = scene.camera.value_or(defaultCamera(scene));
+    Image image = filmMean(renderScene(nullptr, tables, job).film);
+    drawSkeletonOverlay(image, job.settings, r.graph, a.importanceOut.empty() ? nullptr : &r.importance.points);
+    writeImage(a.pngOut, image);
+    std::printf("wrote %s\n", a.pngOut.c_str());
+}
+
 }  // namespace
 
 Action addPrecomputeCommand(CLI::App& app) {
@@ -122,7 +142,7 @@ Action addPrecomputeCommand(CLI::App& app) {
     addGridOptions(cmd, *args);
     cmd->add_flag("--json", args->json, "Print the report as JSON");
     return [args]() {
-        nlohmann::json j = report(run(*args));
+        nlohmann::json j = report(run(*args, loadSceneFile(args->scene)));
         if (args->json) {
             std::printf("%s\n", j.dump(2).c_str());
         } else {
@@ -138,8 +158,14 @@ Action addSkeletonCommand(CLI::App& app) {
     addGridOptions(cmd, *args);
     cmd->add_option("--out", args->plyOut, "Graph as PLY: vertices x y z, edges vertex1 vertex2")->required();
     cmd->add_option("--importance", args->importanceOut, "Segments node -> importance point as PLY");
+    cmd->add_option("--png", args->pngOut,
+                    "Draw the graph (yellow), and with --importance the node -> importance point segments "
+                    "(cyan), over a CPU render of the scene through its camera");
+    cmd->add_option("--png-spp", args->pngSpp, "Samples per pixel of that render (default 16)")
+        ->check(CLI::Range(1u, 4096u));
     return [args]() {
-        SkeletonPrecompute r = run(*args);
+        Scene scene = loadSceneFile(args->scene);
+        SkeletonPrecompute r = run(*args, scene);
         std::vector<glm::vec3> positions;
         for (const SkeletonNode& n : r.graph.nodes) positions.push_back(n.position);
         std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
@@ -156,6 +182,9 @@ Action addSkeletonCommand(CLI::App& app) {
             }
             writePly(args->importanceOut, v, segments);
             std::printf("wrote %s\n", args->importanceOut.c_str());
+        }
+        if (!args->pngOut.empty()) {
+            writeOverlay(*args, scene, r);
         }
         return 0;
     };

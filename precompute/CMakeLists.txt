@@ -15,7 +15,8 @@ add_library(hollow_scene STATIC
   skeleton_graph.cpp
   nearest_node_grid.cpp
   importance_points.cpp
-  skeleton_precompute.cpp)
+  skeleton_precompute.cpp
+  skeleton_cache.cpp)
 target_include_directories(hollow_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hollow_scene PRIVATE /usr/include/stb)
 target_link_libraries(hollow_scene

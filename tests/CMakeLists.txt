@@ -66,3 +66,12 @@ set_tests_properties(cli.render_smoke PROPERTIES LABELS "cli;gpu" TIMEOUT 300 EN
 add_test(NAME cli.render_help COMMAND ${HOLLOW_BIN} render --help)
 set_tests_properties(cli.render_help PROPERTIES LABELS cli
   PASS_REGULAR_EXPRESSION "--spp.*--time.*--res.*--seed.*--max-depth.*--nee.*--out.*--device.*--max-paths-per-pass.*--validate.*--quiet")
+
+# The skeleton commands produce their report and PLY files.
+add_test(NAME cli.precompute_json COMMAND ${HOLLOW_BIN} precompute ${PROJECT_SOURCE_DIR}/scenes/corridor-1/corridor-1.json
+  --grid-max 64 --json --no-cache)
+set_tests_properties(cli.precompute_json PROPERTIES LABELS cli TIMEOUT 120
+  PASS_REGULAR_EXPRESSION "\"independent_cycles\": 0")
+add_test(NAME cli.skeleton_ply COMMAND ${HOLLOW_BIN} skeleton ${PROJECT_SOURCE_DIR}/scenes/corridor-1/corridor-1.json
+  --grid-max 64 --no-cache --out ${CMAKE_CURRENT_BINARY_DIR}/corridor-1.ply --importance ${CMAKE_CURRENT_BINARY_DIR}/corridor-1-imp.ply)
+set_tests_properties(cli.skeleton_ply PROPERTIES LABELS cli TIMEOUT 120 PASS_REGULAR_EXPRESSION "wrote .*corridor-1-imp.ply")

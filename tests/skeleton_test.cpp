@@ -1,6 +1,7 @@
 // The skeleton precompute on synthetic voids with known answers: local topology, distance transform,
 // and curve thinning that keeps the void's components and tunnels.
 #include <queue>
+#include <unistd.h>
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
@@ -13,6 +14,9 @@
 #include "voxelize.h"
 #include "error.h"
 #include "skeleton_precompute.h"
+#include "skeleton_cache.h"
+#include <filesystem>
+#include <fstream>
 
 namespace hollow {
 namespace {
@@ -357,6 +361,54 @@ TEST(SkeletonPipeline, BadInputIsReported) {
     Scene dark = scene;
     for (Material& m : dark.materials) m.emission = glm::vec3(0.0f);
     EXPECT_THROW(precomputeSkeleton(dark, o), InputError) << "no light";
+}
+
+TEST(SkeletonCache, RoundTripStaleAndCorrupt) {
+    Scene scene = corridorOne();
+    SkeletonOptions o;
+    o.voxelize.gridMax = 96;
+    std::string dir = (std::filesystem::temp_directory_path() / ("hollow_cache_test_" + std::to_string(::getpid()))).string();
+    std::filesystem::remove_all(dir);
+    std::string status;
+    SkeletonPrecompute first = cachedSkeleton(scene, o, dir, status);
+    EXPECT_NE(status.find("computed (no cache file)"), std::string::npos) << status;
+    SkeletonPrecompute second = cachedSkeleton(scene, o, dir, status);
+    EXPECT_NE(status.find("loaded from cache"), std::string::npos) << status;
+    EXPECT_EQ(first.nearestNode.node, second.nearestNode.node);
+    ASSERT_EQ(first.importance.points.size(), second.importance.points.size());
+    EXPECT_EQ(first.importance.points[3], second.importance.points[3]);
+    EXPECT_EQ(first.graph.edges.size(), second.graph.edges.size());
+
+    // Other parameters: another key, so another entry.
+    SkeletonOptions other = o;
+    other.nodeSpacing = 6.0f;
+    EXPECT_NE(skeletonCacheKey(scene, o), skeletonCacheKey(scene, other));
+    std::string why;
+    std::uint64_t key = skeletonCacheKey(scene, o);
+    char name[32];
+    std::snprintf(name, sizeof(name), "%016llx.skel", static_cast<unsigned long long>(key));
+    std::string path = dir + "/" + name;
+    EXPECT_FALSE(readSkeletonCache(path, key + 1, why).has_value());
+    EXPECT_NE(why.find("stale"), std::string::npos) << why;
+
+    // A flipped byte in the payload and a truncated file are both detected, then rebuilt.
+    {
+        std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+        f.seekp(200);
+        char c = 0;
+        f.read(&c, 1);
+        f.seekp(200);
+        c = char(c ^ 0x5a);
+        f.write(&c, 1);
+    }
+    EXPECT_FALSE(readSkeletonCache(path, key, why).has_value());
+    EXPECT_NE(why.find("corrupt"), std::string::npos) << why;
+    std::filesystem::resize_file(path, 20);
+    EXPECT_FALSE(readSkeletonCache(path, key, why).has_value());
+    cachedSkeleton(scene, o, dir, status);
+    EXPECT_NE(status.find("computed"), std::string::npos) << status;
+    EXPECT_TRUE(readSkeletonCache(path, key, why).has_value()) << why;
+    std::filesystem::remove_all(dir);
 }
 
 // A light inside solid matter with no empty cell near it: no void to build a skeleton of.

@@ -10,6 +10,7 @@
 #include "render_job.h"
 #include "skeleton_overlay.h"
 #include "scene_descriptor.h"
+#include "skeleton_cache.h"
 #include "skeleton_precompute.h"
 
 namespace hollow {
@@ -21,6 +22,8 @@ struct SkeletonArgs {
     float voxelSize = 0.0f;
     int dilation = 1;
     int skeletonScale = 0;
+    bool noCache = false;
+    std::string cacheDir = defaultCacheDirectory();
     bool json = false;
     std::string plyOut;
     std::string importanceOut;
@@ -40,6 +43,9 @@ void addGridOptions(CLI::App* cmd, SkeletonArgs& a) {
     cmd->add_option("--skeleton-scale", a.skeletonScale,
                     "Thin on a grid this many times coarser (default: 2 above 300 cells on the longest side, else 1)")
         ->check(CLI::Range(1, 4));
+    cmd->add_flag("--no-cache", a.noCache, "Recompute even when a valid cached result exists (and do not store it)");
+    cmd->add_option("--cache-dir", a.cacheDir,
+                    "Cache folder (default $HOLLOW_CACHE_DIR, else $XDG_CACHE_HOME/hollow, else ~/.cache/hollow)");
 }
 
 SkeletonPrecompute run(const SkeletonArgs& a, const Scene& scene) {
@@ -48,7 +54,13 @@ SkeletonPrecompute run(const SkeletonArgs& a, const Scene& scene) {
     options.voxelize.voxelSize = a.voxelSize;
     options.voxelize.dilation = a.dilation;
     options.skeletonScale = a.skeletonScale;
-    return precomputeSkeleton(scene, options);
+    if (a.noCache) {
+        return precomputeSkeleton(scene, options);
+    }
+    std::string status;
+    SkeletonPrecompute r = cachedSkeleton(scene, options, a.cacheDir, status);
+    std::fprintf(stderr, "skeleton: %s\n", status.c_str());
+    return r;
 }
 
 nlohmann::json report(const SkeletonPrecompute& r) {

@@ -4,20 +4,14 @@
 
 #include <gtest/gtest.h>
 
-#include "bsdf.h"
+#include "bsdf_params.h"
 #include "sampling.h"
 
 namespace hollow::gpu {
 namespace {
 
 BsdfParams params(float metallic, float roughness, float specularWeight) {
-    BsdfParams p;
-    p.baseColor = vec3(0.8f, 0.6f, 0.4f);
-    p.metallic = metallic;
-    p.dielectricF0 = vec3(0.04f);
-    p.specularWeight = specularWeight;
-    p.alpha = std::max(roughness * roughness, HOLLOW_MIN_ALPHA);
-    return p;
+    return testBsdf(vec3(0.8f, 0.6f, 0.4f), metallic, roughness, specularWeight);
 }
 
 vec3 fromAngles(float cosTheta, float phi) {

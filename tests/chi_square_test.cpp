@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bsdf.h"
+#include "bsdf_params.h"
 #include "sampling.h"
 
 namespace hollow::gpu {
@@ -125,13 +125,7 @@ double chiSquarePValue(const std::function<bool(vec3, vec3&)>& sample, const std
 double significance() { return 1.0 - std::pow(1.0 - 0.01, 1.0 / kTests); }
 
 BsdfParams params(float metallic, float roughness, float specularWeight) {
-    BsdfParams p;
-    p.baseColor = vec3(0.7f, 0.5f, 0.3f);
-    p.metallic = metallic;
-    p.dielectricF0 = vec3(0.04f);
-    p.specularWeight = specularWeight;
-    p.alpha = std::max(roughness * roughness, HOLLOW_MIN_ALPHA);
-    return p;
+    return testBsdf(vec3(0.7f, 0.5f, 0.3f), metallic, roughness, specularWeight);
 }
 
 void expectBsdfFits(BsdfParams p, float cosO, unsigned seed) {

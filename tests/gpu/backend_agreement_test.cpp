@@ -7,24 +7,6 @@ namespace {
 
 class BackendAgreement : public GpuTest {};
 
-double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks) {
-    double worst = 0.0;
-    const std::uint32_t step = a.width / blocks;
-    for (std::uint32_t by = 0; by < blocks; ++by) {
-        for (std::uint32_t bx = 0; bx < blocks; ++bx) {
-            for (int c = 0; c < 3; ++c) {
-                FilmStats sa = blockStats(a, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
-                FilmStats sb = blockStats(b, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
-                double se = std::hypot(sa.standardError, sb.standardError);
-                if (se > 0.0) {
-                    worst = std::max(worst, std::abs(sa.mean - sb.mean) / se);
-                }
-            }
-        }
-    }
-    return worst;
-}
-
 // Different seeds, so the two estimates are independent and the block test is fair.
 void expectSameImage(vk::Context& ctx, const std::string& scene, std::uint32_t spp, std::uint32_t maxDepth) {
     RenderResult gpuImage = renderForTest(ctx, scene, 64, 64, spp, maxDepth, true, 21, Backend::Gpu);

@@ -10,6 +10,10 @@ struct FurnaceCase {
     bool nee;
 };
 
+void PrintTo(const FurnaceCase& c, std::ostream* os) {
+    *os << (c.backend == Backend::Gpu ? "gpu" : "cpu") << ", NEE " << (c.nee ? "on" : "off");
+}
+
 class Furnace : public GpuTest, public ::testing::WithParamInterface<FurnaceCase> {};
 
 TEST_P(Furnace, MeanEqualsLeOverOneMinusAlbedo) {

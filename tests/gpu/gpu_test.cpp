@@ -75,6 +75,24 @@ FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, s
     return stats;
 }
 
+double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks) {
+    double worst = 0.0;
+    const std::uint32_t step = a.width / blocks;
+    for (std::uint32_t by = 0; by < blocks; ++by) {
+        for (std::uint32_t bx = 0; bx < blocks; ++bx) {
+            for (int c = 0; c < 3; ++c) {
+                FilmStats sa = blockStats(a, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
+                FilmStats sb = blockStats(b, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
+                double se = std::hypot(sa.standardError, sb.standardError);
+                if (se > 0.0) {
+                    worst = std::max(worst, std::abs(sa.mean - sb.mean) / se);
+                }
+            }
+        }
+    }
+    return worst;
+}
+
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
                            std::uint32_t seed, Backend backend) {

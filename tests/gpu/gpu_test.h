@@ -37,6 +37,10 @@ struct FilmStats {
 FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, std::uint32_t x1, std::uint32_t y1,
                      int channel);
 
+// The largest |difference| / standard error over blocks x blocks blocks and the three channels: two
+// independent renders of the same image stay below 3.
+double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks);
+
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
                            std::uint32_t seed, Backend backend = Backend::Gpu);

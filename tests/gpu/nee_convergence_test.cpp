@@ -9,36 +9,17 @@ namespace {
 constexpr std::uint32_t kSize = 64;
 constexpr std::uint32_t kBlocks = 4;  // 4 x 4 blocks of 16 x 16 pixels
 
-// The largest |difference| / standard error over all blocks and channels.
-double largestBlockZ(const FilmSums& a, const FilmSums& b) {
-    double worst = 0.0;
-    const std::uint32_t step = kSize / kBlocks;
-    for (std::uint32_t by = 0; by < kBlocks; ++by) {
-        for (std::uint32_t bx = 0; bx < kBlocks; ++bx) {
-            for (int c = 0; c < 3; ++c) {
-                FilmStats sa = blockStats(a, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
-                FilmStats sb = blockStats(b, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
-                double se = std::sqrt(sa.standardError * sa.standardError + sb.standardError * sb.standardError);
-                if (se > 0.0) {
-                    worst = std::max(worst, std::abs(sa.mean - sb.mean) / se);
-                }
-            }
-        }
-    }
-    return worst;
-}
-
 class NeeConvergence : public GpuTest {};
 
 TEST_F(NeeConvergence, CornellBoxNeeOnEqualsNeeOff) {
     const std::string scene = repoScene("cornell-box");
     RenderResult withNee = renderForTest(ctx(), scene, kSize, kSize, 128, 8, true, 1);
     RenderResult withoutNee = renderForTest(ctx(), scene, kSize, kSize, 512, 8, false, 2);
-    double z = largestBlockZ(withNee.film, withoutNee.film);
+    double z = largestBlockZ(withNee.film, withoutNee.film, kBlocks);
     std::printf("largest block z, NEE on vs off: %.2f\n", z);
     EXPECT_LT(z, 3.0);
     RenderResult directOnly = renderForTest(ctx(), scene, kSize, kSize, 128, 1, true, 3);
-    double zDirect = largestBlockZ(withNee.film, directOnly.film);
+    double zDirect = largestBlockZ(withNee.film, directOnly.film, kBlocks);
     std::printf("largest block z, full vs direct only: %.2f\n", zDirect);
     EXPECT_GT(zDirect, 3.0) << "the comparison cannot see missing bounces";
 }

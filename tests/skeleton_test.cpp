@@ -187,6 +187,28 @@ TEST(Thinning, StraightCorridorIsOneCentredChain) {
     expectSameTopology(v, k.skeleton);
 }
 
+// Bumps on the walls make spurs; the lifetime filter removes them. Without it (every curve voxel locked
+// as soon as it is born: an endpoint-preserving thinning) the spurs stay, which shows the test can fail.
+TEST(Thinning, LifetimeFilterRemovesSpursFromBumpyWalls) {
+    ByteGrid v = solidGrid(124, 44, 44);
+    carve(v, {2, 2, 2}, {121, 41, 41});  // 120 x 40 x 40
+    for (int i = 0; i < 12; ++i) {
+        int x = 8 + 9 * i;
+        carve(v, {x, 2, 2 + (i % 3) * 12}, {x + 3, 5, 5 + (i % 3) * 12}, 0);      // bumps on the floor
+        carve(v, {x + 4, 38, 20}, {x + 7, 41, 23}, 0);                             // and the ceiling
+    }
+    SimplePointTable table;
+    std::vector<float> d2 = squaredDistanceToSolid(v);
+    ThinningResult filtered = thinToCurves(v, d2, table, ThinningOptions{});
+    ThinningOptions keepAll;
+    keepAll.beta = 0.0f;
+    keepAll.minLifetime = 0;
+    ThinningResult unfiltered = thinToCurves(v, d2, table, keepAll);
+    EXPECT_EQ(degrees(filtered.skeleton).ends, 2);
+    EXPECT_GT(degrees(unfiltered.skeleton).ends, 2) << "the bumps should make spurs without the filter";
+    expectSameTopology(v, filtered.skeleton);
+}
+
 TEST(Thinning, LShapedCorridorIsOneChainWithABend) {
     ByteGrid v = solidGrid(64, 64, 16);
     carve(v, {2, 2, 2}, {61, 13, 13});

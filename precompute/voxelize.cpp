@@ -22,37 +22,32 @@ bool separatedOnAxis(glm::vec3 axis, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2, g
 }
 
 void markBorderSolid(ByteGrid& g) {
-    const glm::ivec3 s = g.shape.size;
-    for (int z = 0; z < s.z; ++z) {
-        for (int y = 0; y < s.y; ++y) {
-            for (int x = 0; x < s.x; ++x) {
-                if (x == 0 || y == 0 || z == 0 || x == s.x - 1 || y == s.y - 1 || z == s.z - 1) {
-                    g.at(x, y, z) = 1;
-                }
+    const glm::ivec3 n = g.shape.size;
+    for (int z = 0; z < n.z; ++z) {
+        for (int y = 0; y < n.y; ++y) {
+            if (z == 0 || y == 0 || z == n.z - 1 || y == n.y - 1) {
+                std::fill_n(&g.cells[g.shape.index(0, y, z)], std::size_t(n.x), std::uint8_t(1));
+            } else {
+                g.at(0, y, z) = 1;
+                g.at(n.x - 1, y, z) = 1;
             }
         }
     }
 }
 
-// One separable pass of a 3-cell max filter along `axis`; three passes make a 26-dilation.
-void dilateAxis(ByteGrid& g, int axis) {
+// One pass of a 3-cell max filter along the axis of index stride `stride`; three passes make a
+// 26-dilation. Neighbours that wrap across a row or slice only ever feed border cells, which are solid.
+void dilateAxis(ByteGrid& g, std::size_t stride) {
     std::vector<std::uint8_t> out = g.cells;
-    const glm::ivec3 s = g.shape.size;
-    tbb::parallel_for(0, s.z, [&](int z) {
-        for (int y = 0; y < s.y; ++y) {
-            for (int x = 0; x < s.x; ++x) {
-                glm::ivec3 c(x, y, z);
-                if (g.cells[g.shape.index(x, y, z)]) {
-                    continue;
-                }
-                for (int d = -1; d <= 1; d += 2) {
-                    glm::ivec3 n = c;
-                    n[axis] += d;
-                    if (g.shape.contains(n) && g.cells[g.shape.index(n.x, n.y, n.z)]) {
-                        out[g.shape.index(x, y, z)] = 1;
-                    }
-                }
-            }
+    const std::size_t n = g.cells.size();
+    if (n <= 2 * stride) {
+        return;
+    }
+    const std::uint8_t* in = g.cells.data();
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(stride, n - stride, 1 << 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+        for (std::size_t i = r.begin(); i != r.end(); ++i) {
+            out[i] = in[i - stride] | in[i] | in[i + stride];
         }
     });
     g.cells = std::move(out);
@@ -155,7 +150,16 @@ private:
 bool triangleOverlapsBox(glm::vec3 center, glm::vec3 halfSize, glm::vec3 a, glm::vec3 b, glm::vec3 c) {
     glm::vec3 v0 = a - center, v1 = b - center, v2 = c - center;
     glm::vec3 edges[3] = {v1 - v0, v2 - v1, v0 - v2};
+    // The triangle's plane first: it rejects most cells of a large triangle's bounding box.
+    if (separatedOnAxis(glm::cross(edges[0], edges[1]), v0, v1, v2, halfSize)) {
+        return false;
+    }
     const glm::vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    for (const glm::vec3& u : axes) {
+        if (separatedOnAxis(u, v0, v1, v2, halfSize)) {
+            return false;
+        }
+    }
     for (const glm::vec3& e : edges) {
         for (const glm::vec3& u : axes) {
             glm::vec3 axis = glm::cross(u, e);
@@ -164,13 +168,7 @@ bool triangleOverlapsBox(glm::vec3 center, glm::vec3 halfSize, glm::vec3 a, glm:
             }
         }
     }
-    for (const glm::vec3& u : axes) {
-        if (separatedOnAxis(u, v0, v1, v2, halfSize)) {
-            return false;
-        }
-    }
-    glm::vec3 normal = glm::cross(edges[0], edges[1]);
-    return !separatedOnAxis(normal, v0, v1, v2, halfSize);
+    return true;
 }
 
 GridShape makeGridShape(const Scene& scene, const VoxelizeOptions& options) {
@@ -217,9 +215,10 @@ ByteGrid voxelizeSurfaces(const Scene& scene, const GridShape& shape, int dilati
             }
         }
     });
+    const std::size_t strides[3] = {1, std::size_t(shape.size.x), std::size_t(shape.size.x) * std::size_t(shape.size.y)};
     for (int i = 0; i < dilation; ++i) {
-        for (int axis = 0; axis < 3; ++axis) {
-            dilateAxis(g, axis);
+        for (std::size_t stride : strides) {
+            dilateAxis(g, stride);
         }
     }
     markBorderSolid(g);

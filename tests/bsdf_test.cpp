@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "bsdf_params.h"
+#include "skeleton_sampling.h"
 #include "sampling.h"
 
 namespace hollow::gpu {
@@ -54,6 +55,22 @@ double successFraction(const BsdfParams& p, vec3 wo, int samples, unsigned seed)
 TEST(Sampling, CosineHemispherePdfIntegratesToOne) {
     BsdfParams lambert = params(0.0f, 1.0f, 0.0f);
     EXPECT_NEAR(integrate(lambert, vec3(0, 0, 1), 512).first, 1.0, 1e-3);
+}
+
+// The skeleton lobe with the corrected (s + 1) normalization integrates to 1 over the sphere; the paper's
+// (s + 2) would give (s + 2) / (s + 1).
+TEST(Sampling, SkeletonLobePdfIntegratesToOne) {
+    for (float s : {0.0f, 2.0f, 8.0f, 32.0f}) {
+        double sum = 0.0;
+        const int n = 2000;
+        for (int i = 0; i < n; ++i) {
+            double x = (i + 0.5) / n;  // cos theta = 1 - x^2 for resolution near the axis
+            double cosTheta = 1.0 - x * x;
+            double weight = 2.0 * x / n;  // d(cos theta)
+            sum += skeletonLobePdf(vec3(0, 0, 1), s, fromAngles(float(cosTheta), 0.0f)) * weight * 2.0 * HOLLOW_PI;
+        }
+        EXPECT_NEAR(sum, 1.0, 1e-3) << "s = " << s;
+    }
 }
 
 TEST(Bsdf, LambertReflectsItsAlbedo) {

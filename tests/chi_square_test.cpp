@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "bsdf_params.h"
+#include "skeleton_sampling.h"
 #include "sampling.h"
 
 namespace hollow::gpu {
@@ -16,7 +17,7 @@ namespace {
 constexpr int kThetaBins = 16;  // over [0, pi]
 constexpr int kPhiBins = 32;    // over [0, 2 pi]
 constexpr int kSamples = 1000000;
-constexpr int kTests = 11;      // TEST cases below compared against significance(), for the correction
+constexpr int kTests = 14;      // TEST cases below compared against significance(), for the correction
 
 // Regularized upper incomplete gamma Q(a, x) (series for x < a + 1, continued fraction otherwise), as in
 // Numerical Recipes section 6.2; the chi-square survival function is Q(dof / 2, chi2 / 2).
@@ -163,6 +164,20 @@ TEST(ChiSquare, MetalMedium) { expectBsdfFits(params(1.0f, 0.5f, 1.0f), 0.9f, 8)
 TEST(ChiSquare, MetalGlossyGrazing) { expectBsdfFits(params(1.0f, 0.4f, 1.0f), 0.2f, 9); }
 TEST(ChiSquare, HalfMetal) { expectBsdfFits(params(0.5f, 0.6f, 1.0f), 0.5f, 10); }
 TEST(ChiSquare, NormalIncidence) { expectBsdfFits(params(0.3f, 0.7f, 1.0f), 1.0f, 11); }
+class SkeletonLobeChiSquare : public ::testing::TestWithParam<float> {};
+
+TEST_P(SkeletonLobeChiSquare, FitsItsPdf) {
+    const float s = GetParam();
+    const vec3 axis = normalize(vec3(0.3f, -0.4f, 0.8f));
+    double pValue = chiSquarePValue([&](vec3 u, vec3& w) {
+        w = sampleSkeletonLobe(axis, s, vec2(u.x, u.y));
+        return true;
+    }, [&](vec3 w) { return skeletonLobePdf(axis, s, w); }, 20 + unsigned(s));
+    EXPECT_GT(pValue, significance()) << "s = " << s;
+}
+
+INSTANTIATE_TEST_SUITE_P(Exponents, SkeletonLobeChiSquare, ::testing::Values(2.0f, 8.0f, 32.0f));
+
 TEST(ChiSquare, UniformTriangle) {
     // Triangle sampling mapped onto the sphere's octant through a fixed triangle, to reuse the binning.
     double pValue = chiSquarePValue([](vec3 u, vec3& w) {

@@ -58,6 +58,8 @@ struct Camera {
 struct RenderSettings {
     std::optional<std::uint32_t> width, height, spp, maxDepth, seed;
     std::optional<bool> nee;
+    std::optional<float> skeletonProbability;  // c_skel
+    std::optional<float> skeletonExponent;     // s
 };
 
 struct Scene {

@@ -232,13 +232,22 @@ void readMaterialOverride(const Reader& r, const json& j, Scene& scene, std::siz
 }
 
 void readRenderSettings(const Reader& r, const json& j, Scene& scene) {
-    r.allowOnly(j, "render", {"width", "height", "spp", "max_depth", "seed", "nee"});
+    r.allowOnly(j, "render", {"width", "height", "spp", "max_depth", "seed", "nee", "c_skel", "skeleton_exponent"});
     RenderSettings& s = scene.settings;
     if (j.contains("width")) s.width = r.count(j["width"], "render.width", 1);
     if (j.contains("height")) s.height = r.count(j["height"], "render.height", 1);
     if (j.contains("spp")) s.spp = r.count(j["spp"], "render.spp", 1);
     if (j.contains("max_depth")) s.maxDepth = r.count(j["max_depth"], "render.max_depth", 0);
     if (j.contains("seed")) s.seed = r.count(j["seed"], "render.seed", 0);
+    if (j.contains("c_skel")) {
+        float c = r.number(j["c_skel"], "render.c_skel");
+        if (c < 0.0f || c > 1.0f) throw InputError(r.file(), "render.c_skel", "expected a probability in [0, 1]");
+        s.skeletonProbability = c;
+    }
+    if (j.contains("skeleton_exponent")) {
+        s.skeletonExponent = r.number(j["skeleton_exponent"], "render.skeleton_exponent");
+        if (*s.skeletonExponent < 0.0f) throw InputError(r.file(), "render.skeleton_exponent", "expected s >= 0");
+    }
     if (j.contains("nee")) {
         if (!j["nee"].is_boolean()) {
             throw InputError(r.file(), "render.nee", "expected true or false");

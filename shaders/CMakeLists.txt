@@ -5,4 +5,5 @@ hollow_add_shaders(TARGET hollow_shaders SOURCES
   evaluate_materials.comp
   trace_shadow_rays.comp
   update_film.comp
-  trace_test_rays.comp)
+  trace_test_rays.comp
+  trace_guide_rays.comp)

@@ -23,7 +23,13 @@ void main() {
     hit.depth = push.depth;
     hit.pixel = push.pixelOffset + ray.pixel;
     hit.sampleIndex = push.sampleIndex;
-    VertexResult result = shadePathVertex(frame, hit);
+    GuideWorkItem guide;
+    guide.axis = vec3(0.0, 0.0, 1.0);
+    guide.probability = 0.0;
+    if ((frame.flags & HOLLOW_FLAG_GUIDE) != 0u) {
+        guide = guides[i];
+    }
+    VertexResult result = shadePathVertex(frame, hit, guide);
     pathRadiance[ray.pixel] += result.emitted;
     if (result.shadowRay) {
         ShadowWorkItem shadow;

@@ -2,6 +2,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "commands.h"
@@ -9,6 +10,7 @@
 #include "kernels.h"
 #include "render_job.h"
 #include "scene_descriptor.h"
+#include "skeleton_cache.h"
 #include "vk/context.h"
 
 namespace hollow {
@@ -24,6 +26,9 @@ struct RenderArgs {
     std::uint32_t maxDepth = 0;
     std::string nee;
     std::string backend = "gpu";
+    std::string sampler = "mis";
+    float cSkel = -1.0f;
+    float exponent = -1.0f;
     std::vector<std::string> outputs;
     std::uint32_t device = 0;
     bool deviceGiven = false;
@@ -103,12 +108,38 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
     }
 }
 
+// The skeleton for --sampler skeleton|mis (from the cache when valid). A scene the skeleton cannot be built
+// for (no positioned light, no void) renders with BSDF sampling, with a warning saying why.
+void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std::optional<SkeletonPrecompute>& holder) {
+    if (a.sampler == "bsdf") {
+        return;
+    }
+    SkeletonOptions options;
+    try {
+        std::string status;
+        holder = cachedSkeleton(scene, options, defaultCacheDirectory(), status);
+        if (!a.quiet) std::fprintf(stderr, "skeleton: %s\n", status.c_str());
+    } catch (const InputError& e) {
+        std::fprintf(stderr, "warning: no skeleton (%s); rendering with --sampler bsdf\n", e.what());
+        return;
+    }
+    SkeletonGuide& g = job.settings.guide;
+    g.skeleton = &*holder;
+    g.probability = a.sampler == "skeleton" ? 1.0f
+                    : a.cSkel >= 0.0f       ? a.cSkel
+                                            : scene.settings.skeletonProbability.value_or(0.5f);
+    g.exponent = a.exponent >= 0.0f ? a.exponent : scene.settings.skeletonExponent.value_or(8.0f);
+    g.lookupOffset = (float(options.voxelize.dilation) + 0.5f) * holder->grid.cellSize;
+}
+
 int runRender(const RenderArgs& args) {
     Scene scene = loadSceneFile(args.scene);
     for (const std::string& w : scene.warnings) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());
     }
     RenderJob job = makeJob(args, scene);
+    std::optional<SkeletonPrecompute> skeleton;
+    attachSkeleton(args, scene, job, skeleton);
     std::vector<std::string> tableWarnings;
     SceneTables tables = buildSceneTables(scene, tableWarnings);
     for (const std::string& w : tableWarnings) {
@@ -172,6 +203,18 @@ Action addRenderCommand(CLI::App& app) {
                     "gpu: Vulkan compute wavefront kernels; cpu: the Embree + TBB reference, same estimator and "
                     "random numbers (default gpu)")
         ->check(CLI::IsMember({"gpu", "cpu"}));
+    cmd->add_option("--sampler", args->sampler,
+                    "Bounce sampling: bsdf; skeleton (the paper's method, c = 1: biased near surfaces the lobe "
+                    "misses); mis (one-sample balance heuristic of the lobe, probability c, and the BSDF) "
+                    "(default mis)")
+        ->check(CLI::IsMember({"bsdf", "skeleton", "mis"}));
+    cmd->add_option("--c-skel", args->cSkel,
+                    "Probability c of sampling the skeleton lobe with --sampler mis (default: descriptor's "
+                    "render.c_skel, else 0.5)")
+        ->check(CLI::Range(0.0f, 1.0f));
+    cmd->add_option("--s", args->exponent,
+                    "Exponent s of the cos^s skeleton lobe (default: descriptor's render.skeleton_exponent, else 8)")
+        ->check(CLI::Range(0.0f, 10000.0f));
     cmd->add_option("--device", args->device, "Vulkan device index from `hollow devices` (default: best GPU)")
         ->each([args](const std::string&) { args->deviceGiven = true; });
     cmd->add_option("--max-paths-per-pass", args->maxPathsPerPass,

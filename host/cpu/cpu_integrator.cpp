@@ -37,13 +37,35 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
         throw std::logic_error("only one CPU render at a time per process");
     }
     gpu::boundSceneTables() = &tables_;
+    gpu::boundSkeleton() = settings.guide.enabled() ? settings.guide.skeleton : nullptr;
     film_.width = settings.width;
     film_.height = settings.height;
     film_.sum.assign(std::size_t(settings.width) * settings.height, glm::vec4(0.0f));
     film_.squares = film_.sum;
 }
 
-CpuIntegrator::~CpuIntegrator() { gpu::boundSceneTables() = nullptr; }
+CpuIntegrator::~CpuIntegrator() {
+    gpu::boundSceneTables() = nullptr;
+    gpu::boundSkeleton() = nullptr;
+}
+
+// The trace_guide_rays kernel on the CPU: c at this vertex, zero unless the importance point is visible.
+gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::PathHit& hit) const {
+    gpu::GuideWorkItem guide;
+    guide.axis = glm::vec3(0.0f, 0.0f, 1.0f);
+    guide.probability = 0.0f;
+    if (!settings_.guide.enabled()) {
+        return guide;
+    }
+    gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
+    gpu::GuideCandidate c = gpu::skeletonGuideCandidate(frame_, surf);
+    guide.axis = c.axis;
+    if (c.probability > 0.0f) {
+        glm::vec3 origin = gpu::offsetRayOrigin(surf.position, surf.geometricNormal);
+        guide.probability = embree_->occluded(origin, c.axis, c.distance * (1.0f - 1e-4f)) ? 0.0f : c.probability;
+    }
+    return guide;
+}
 
 // The wavefront depth loop for one path, in the same order: extend, shade, shadow.
 glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts) const {
@@ -65,7 +87,7 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
         hit.barycentrics = h->barycentrics;
         hit.t = h->t;
         hit.depth = depth;
-        gpu::VertexResult r = gpu::shadePathVertex(frame_, hit);
+        gpu::VertexResult r = gpu::shadePathVertex(frame_, hit, guideAt(hit));
         radiance += r.emitted;
         if (r.shadowRay) {
             counts.shadowRays++;

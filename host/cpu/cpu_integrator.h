@@ -7,6 +7,7 @@
 #include "film.h"
 #include "integrator_settings.h"
 #include "scene_tables.h"
+#include "scene_access.h"
 
 namespace hollow {
 
@@ -24,6 +25,7 @@ public:
 private:
     struct PathCounts;
     glm::vec3 tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts) const;
+    gpu::GuideWorkItem guideAt(const gpu::PathHit& hit) const;
 
     const SceneTables& tables_;
     IntegratorSettings settings_;

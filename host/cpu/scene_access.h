@@ -3,6 +3,7 @@
 // the GPU binds its buffers.
 #pragma once
 #include "scene_tables.h"
+#include "skeleton_precompute.h"
 
 namespace hollow::gpu {
 
@@ -18,9 +19,18 @@ inline Light sceneLight(uint i) { return boundSceneTables()->lights[i]; }
 inline uint sceneLightCount() { return uint(boundSceneTables()->lights.size()); }
 inline TextureInfo sceneTexture(uint i) { return boundSceneTables()->textures[i]; }
 
+inline const SkeletonPrecompute*& boundSkeleton() {
+    static const SkeletonPrecompute* skeleton = nullptr;
+    return skeleton;
+}
+
+inline vec3 skeletonImportancePoint(uint node) { return boundSkeleton()->importance.points[node]; }
+inline uint skeletonNodeAt(uint cell) { return boundSkeleton()->nearestNode.node[cell]; }
+
 }  // namespace hollow::gpu
 
 #define HOLLOW_FETCH_TEXEL(i) (::hollow::gpu::boundSceneTables()->texels[i])
 
 #include "camera.h"
 #include "path_vertex.h"
+#include "skeleton_guide.h"

@@ -22,6 +22,20 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t 
     f.seed = s.seed;
     f.flags = s.nee ? HOLLOW_FLAG_NEE : 0u;
     f.rouletteDepth = s.rouletteDepth;
+    if (s.guide.enabled()) {
+        const SkeletonPrecompute& k = *s.guide.skeleton;
+        f.flags |= HOLLOW_FLAG_GUIDE;
+        f.skeletonNodeCount = std::uint32_t(k.graph.nodes.size());
+        if (k.nearestNode.bytesPerCell() == 4) {
+            f.flags |= HOLLOW_FLAG_WIDE_NODE_IDS;
+        }
+        f.guideProbability = s.guide.probability;
+        f.guideExponent = s.guide.exponent;
+        f.skeletonOrigin = k.grid.origin;
+        f.skeletonCellSize = k.grid.cellSize;
+        f.skeletonSize = glm::uvec3(k.grid.size);
+        f.guideLookupOffset = s.guide.lookupOffset;
+    }
     return f;
 }
 

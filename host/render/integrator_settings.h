@@ -4,8 +4,18 @@
 
 #include "layout.h"
 #include "scene.h"
+#include "skeleton_precompute.h"
 
 namespace hollow {
+
+// Skeleton guiding: off unless a skeleton is given and probability > 0.
+struct SkeletonGuide {
+    const SkeletonPrecompute* skeleton = nullptr;
+    float probability = 0.0f;  // c; 1 is the paper's skeleton-only method
+    float exponent = 8.0f;     // s
+    float lookupOffset = 0.0f; // world distance off the surface where the nearest-node grid is read
+    bool enabled() const { return skeleton != nullptr && probability > 0.0f; }
+};
 
 struct IntegratorSettings {
     std::uint32_t width = 512;
@@ -16,6 +26,7 @@ struct IntegratorSettings {
     std::uint32_t rouletteDepth = 3;           // Russian roulette from this bounce on
     std::uint32_t maxPathsPerPass = 1u << 20;  // GPU: bounds the queue buffers
     Camera camera;
+    SkeletonGuide guide;
 };
 
 gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, std::uint32_t lightCount);

@@ -5,6 +5,7 @@
 #include "intersect_closest_spv.h"
 #include "prepare_dispatch_spv.h"
 #include "trace_shadow_rays_spv.h"
+#include "trace_guide_rays_spv.h"
 #include "trace_test_rays_spv.h"
 #include "update_film_spv.h"
 
@@ -16,7 +17,7 @@ std::vector<vk::ShaderCode> wavefrontShaders() {
     return {HOLLOW_SHADER(generate_camera_rays), HOLLOW_SHADER(prepare_dispatch),
             HOLLOW_SHADER(intersect_closest),    HOLLOW_SHADER(evaluate_materials),
             HOLLOW_SHADER(trace_shadow_rays),    HOLLOW_SHADER(update_film),
-            HOLLOW_SHADER(trace_test_rays)};
+            HOLLOW_SHADER(trace_test_rays),      HOLLOW_SHADER(trace_guide_rays)};
 #undef HOLLOW_SHADER
 }
 

@@ -14,6 +14,7 @@ enum Kernel : std::size_t {
     kTraceShadowRays,
     kUpdateFilm,
     kTraceTestRays,
+    kTraceGuideRays,
     kKernelCount
 };
 

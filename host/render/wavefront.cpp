@@ -12,8 +12,8 @@ constexpr VkDeviceSize dispatchOffset(int stage) {
     return offsetof(gpu::QueueCounters, dispatch) + sizeof(gpu::DispatchArgs) * VkDeviceSize(stage);
 }
 
-// Enough queries for every dispatch of one pass: camera + film + 6 per depth, two timestamps each.
-std::uint32_t timestampCapacity(std::uint32_t maxDepth) { return 2 * (2 + 6 * (maxDepth + 1)) + 8; }
+// Enough queries for every dispatch of one pass: camera + film + 8 per depth, two timestamps each.
+std::uint32_t timestampCapacity(std::uint32_t maxDepth) { return 2 * (2 + 8 * (maxDepth + 1)) + 8; }
 
 }  // namespace
 
@@ -76,15 +76,44 @@ void WavefrontIntegrator::createBuffers() {
     filmSum_ = vk::createBuffer(ctx_, "film sums", pixels * sizeof(glm::vec4));
     filmSquares_ = vk::createBuffer(ctx_, "film squares", pixels * sizeof(glm::vec4));
     testDummy_ = vk::createBuffer(ctx_, "unused test binding", sizeof(gpu::TestRay));
+    createSkeletonBuffers();
     vk::submitAndWait(ctx_, [&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, filmSum_.buffer, 0, VK_WHOLE_SIZE, 0);
         vkCmdFillBuffer(cmd, filmSquares_.buffer, 0, VK_WHOLE_SIZE, 0);
     });
 }
 
+// Importance points and the nearest-node grid (16-bit ids, two per word, while they fit), plus one guide
+// per hit; 16-byte placeholders when guiding is off.
+void WavefrontIntegrator::createSkeletonBuffers() {
+    if (!settings_.guide.enabled()) {
+        importancePoints_ = vk::createBuffer(ctx_, "importance points (unused)", 16);
+        nearestNodeGrid_ = vk::createBuffer(ctx_, "nearest-node grid (unused)", 16);
+        guides_ = vk::createBuffer(ctx_, "guides (unused)", 16);
+        return;
+    }
+    const SkeletonPrecompute& k = *settings_.guide.skeleton;
+    importancePoints_ = vk::createBufferWith(ctx_, "importance points", k.importance.points);
+    const std::vector<std::uint32_t>& ids = k.nearestNode.node;
+    std::vector<std::uint32_t> words;
+    if (k.nearestNode.bytesPerCell() == 4) {
+        words = ids;
+    } else {
+        words.assign((ids.size() + 1) / 2, 0xffffffffu);
+        for (std::size_t i = 0; i < ids.size(); ++i) {
+            std::uint32_t id = ids[i] < 0xffffu ? ids[i] : 0xffffu;
+            std::uint32_t shift = std::uint32_t(i & 1) * 16u;
+            words[i >> 1] = (words[i >> 1] & ~(0xffffu << shift)) | (id << shift);
+        }
+    }
+    nearestNodeGrid_ = vk::createBufferWith(ctx_, "nearest-node grid", words);
+    guides_ = vk::createBuffer(ctx_, "guides", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideWorkItem));
+}
+
 void WavefrontIntegrator::destroyBuffers() {
     for (vk::Buffer* b : {&frame_, &counters_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
-                          &throughput_, &radiance_, &filmSum_, &filmSquares_, &testDummy_}) {
+                          &throughput_, &radiance_, &filmSum_, &filmSquares_, &testDummy_, &importancePoints_,
+                          &nearestNodeGrid_, &guides_}) {
         vk::destroyBuffer(ctx_, *b);
     }
 }
@@ -110,6 +139,9 @@ void WavefrontIntegrator::bindAll(const vk::Buffer& testRays, const vk::Buffer& 
     b[BINDING_FILM_SQUARES] = &filmSquares_;
     b[BINDING_TEST_RAYS] = &testRays;
     b[BINDING_TEST_HITS] = &testHits;
+    b[BINDING_IMPORTANCE_POINTS] = &importancePoints_;
+    b[BINDING_NEAREST_NODE_GRID] = &nearestNodeGrid_;
+    b[BINDING_GUIDES] = &guides_;
     vk::bindBuffers(ctx_, pipelines_, b);
 }
 
@@ -144,6 +176,9 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 8, 0);
     vk::computeBarrier(cmd);
     dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
+    if (settings_.guide.enabled()) {
+        dispatchIndirect(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
+    }
     dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
     dispatchIndirect(cmd, kTraceShadowRays, push, HOLLOW_DISPATCH_SHADOW);
 }

@@ -31,6 +31,7 @@ public:
 private:
     void release();
     void createBuffers();
+    void createSkeletonBuffers();
     void destroyBuffers();
     void recordPass(VkCommandBuffer cmd, std::uint32_t sampleIndex, std::uint32_t pixelOffset,
                     std::uint32_t pixelCount);
@@ -47,6 +48,7 @@ private:
     vk::PipelineSet pipelines_;
     vk::Buffer frame_, counters_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;
     vk::Buffer filmSum_, filmSquares_, testDummy_;
+    vk::Buffer importancePoints_, nearestNodeGrid_, guides_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
     vk::KernelTimer timer_;

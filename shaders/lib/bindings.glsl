@@ -24,6 +24,10 @@ layout(scalar, binding = BINDING_PATH_RADIANCE) buffer PathRadiance { vec3 pathR
 layout(scalar, binding = BINDING_FILM_SUM) buffer FilmSum { vec4 filmSum[]; };
 layout(scalar, binding = BINDING_FILM_SQUARES) buffer FilmSquares { vec4 filmSquares[]; };
 
+layout(scalar, binding = BINDING_IMPORTANCE_POINTS) readonly buffer ImportancePoints { vec3 importancePoints[]; };
+layout(scalar, binding = BINDING_NEAREST_NODE_GRID) readonly buffer NearestNodeGrid { uint nearestNodeWords[]; };
+layout(scalar, binding = BINDING_GUIDES) buffer Guides { GuideWorkItem guides[]; };
+
 layout(push_constant, scalar) uniform Push { PushConstants push; };
 
 layout(local_size_x = HOLLOW_WORKGROUP_SIZE) in;

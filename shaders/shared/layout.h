@@ -33,7 +33,11 @@ HOLLOW_BEGIN
 // Test kernels.
 #define BINDING_TEST_RAYS 17
 #define BINDING_TEST_HITS 18
-#define HOLLOW_BINDING_COUNT 19
+// Skeleton guiding.
+#define BINDING_IMPORTANCE_POINTS 19
+#define BINDING_NEAREST_NODE_GRID 20
+#define BINDING_GUIDES 21
+#define HOLLOW_BINDING_COUNT 22
 
 // Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
 struct BvhNode {
@@ -111,6 +115,8 @@ struct TextureInfo {
 HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 
 #define HOLLOW_FLAG_NEE 1u
+#define HOLLOW_FLAG_GUIDE 2u        // skeleton guiding on (c > 0 where the skeleton allows)
+#define HOLLOW_FLAG_WIDE_NODE_IDS 4u // nearest-node grid holds 32-bit ids (else two 16-bit ids per word)
 
 // Constants of one render, uploaded once.
 struct FrameUniforms {
@@ -127,11 +133,15 @@ struct FrameUniforms {
     uint seed;
     uint flags;
     uint rouletteDepth;
-    uint pad0;
-    uint pad1;
-    uint pad2;
+    uint skeletonNodeCount;
+    float guideProbability; // c: probability of sampling the skeleton lobe where it is usable
+    float guideExponent;    // s: the lobe's cos^s exponent
+    vec3 skeletonOrigin;    // nearest-node grid: world position of cell (0, 0, 0)'s corner
+    float skeletonCellSize;
+    uvec3 skeletonSize;
+    float guideLookupOffset; // the grid is read at x + n * offset, on the side the ray came from
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 96);
+HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 128);
 
 // Per-dispatch values.
 struct PushConstants {
@@ -192,6 +202,14 @@ struct ShadowWorkItem {
     vec3 radiance;
 };
 HOLLOW_STATIC_ASSERT_SIZE(ShadowWorkItem, 44);
+
+// Per hit: the skeleton lobe's axis and the probability c of sampling it there (0 where the lobe is
+// below the surface, its importance point is hidden, or there is no skeleton).
+struct GuideWorkItem {
+    vec3 axis;
+    float probability;
+};
+HOLLOW_STATIC_ASSERT_SIZE(GuideWorkItem, 16);
 
 // Ray in, hit out: the standalone traversal kernel used to check the BVH against Embree.
 struct TestRay {

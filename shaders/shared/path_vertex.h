@@ -1,11 +1,13 @@
 // One path vertex of the estimator, shared by the GPU shade kernel and the CPU backend: emission at the
 // hit (MIS-weighted against light sampling), one light sample (a shadow ray that adds its radiance if
-// unoccluded), and the BSDF-sampled continuation with Russian roulette.
+// unoccluded), and the continuation with Russian roulette, drawn from the one-sample mixture of the
+// skeleton lobe (probability c) and the BSDF (1 - c), weighted by the mixture density.
 #ifndef HOLLOW_PATH_VERTEX_H
 #define HOLLOW_PATH_VERTEX_H
 #include "intersect.h"
 #include "light_sampling.h"
 #include "rng.h"
+#include "skeleton_sampling.h"
 #include "surface.h"
 
 HOLLOW_BEGIN
@@ -50,8 +52,17 @@ HOLLOW_FN vec3 emissionAtHit(FrameUniforms frame, PathHit hit, Surface surf) {
     return hit.throughput * le * weight;
 }
 
+// Density of direction wi (world) under the vertex's sampling mixture; wo and wiLocal in the shading frame.
+HOLLOW_FN float directionPdf(FrameUniforms frame, GuideWorkItem guide, BsdfParams bsdf, vec3 wo, vec3 wiLocal, vec3 wi) {
+    float pBsdf = bsdfPdf(bsdf, wo, wiLocal);
+    if (guide.probability <= 0.0f) {
+        return pBsdf;
+    }
+    return skeletonMixturePdf(guide.probability, skeletonLobePdf(guide.axis, frame.guideExponent, wi), pBsdf);
+}
+
 HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
-                                 HOLLOW_INOUT(VertexResult) result) {
+                                 GuideWorkItem guide, HOLLOW_INOUT(VertexResult) result) {
     vec3 u = vec3(random4(hit.pixel, hit.sampleIndex, frame.seed,
                           rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)));
     LightSample ls = sampleLight(surf.position, u);
@@ -65,7 +76,8 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
     if (maxComponent(f) <= 0.0f) {
         return;
     }
-    float weight = ls.isDelta ? 1.0f : powerHeuristic(ls.pdf, bsdfPdf(bsdf, wo, wi));
+    // Emitter hits are weighted against the density that actually drew the direction: the mixture.
+    float weight = ls.isDelta ? 1.0f : powerHeuristic(ls.pdf, directionPdf(frame, guide, bsdf, wo, wi, ls.direction));
     result.shadowRay = true;
     result.shadowOrigin = offsetRayOrigin(surf.position, surf.geometricNormal);
     result.shadowDirection = ls.direction;
@@ -75,16 +87,28 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
 }
 
 HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
-                            HOLLOW_INOUT(VertexResult) result) {
+                            GuideWorkItem guide, HOLLOW_INOUT(VertexResult) result) {
     vec4 u = random4(hit.pixel, hit.sampleIndex, frame.seed, rngDimension(hit.depth, HOLLOW_RNG_STREAM_BSDF));
     vec3 n = surf.shadingNormal;
     vec3 wo = toLocal(-hit.rayDirection, t, b, n);
     vec3 wiLocal;
+    vec3 wi;
     float pdf;
-    if (!bsdfSample(bsdf, wo, vec3(u), wiLocal, pdf)) {
+    vec4 g = random4(hit.pixel, hit.sampleIndex, frame.seed, rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
+    if (guide.probability > 0.0f && g.x < guide.probability) {
+        wi = sampleSkeletonLobe(guide.axis, frame.guideExponent, vec2(g.y, g.z));
+        wiLocal = toLocal(wi, t, b, n);
+    } else {
+        if (!bsdfSample(bsdf, wo, vec3(u), wiLocal, pdf)) {
+            return;
+        }
+        wi = toWorld(wiLocal, t, b, n);
+    }
+    // Both strategies' densities for whichever drew the direction (balance heuristic, one sample).
+    pdf = directionPdf(frame, guide, bsdf, wo, wiLocal, wi);
+    if (!(pdf > 0.0f) || wiLocal.z <= 0.0f) {
         return;
     }
-    vec3 wi = toWorld(wiLocal, t, b, n);
     // A direction below the true surface would leak through it.
     if (dot(wi, surf.geometricNormal) <= 0.0f) {
         return;
@@ -108,7 +132,7 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     result.nextThroughput = beta;
 }
 
-HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit) {
+HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, GuideWorkItem guide) {
     VertexResult result;
     result.shadowRay = false;
     result.continues = false;
@@ -122,9 +146,9 @@ HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit) {
     vec3 b;
     orthonormalBasis(surf.shadingNormal, t, b);
     if (neeEnabled(frame) && frame.lightCount > 0u) {
-        sampleDirectLight(frame, hit, surf, bsdf, t, b, result);
+        sampleDirectLight(frame, hit, surf, bsdf, t, b, guide, result);
     }
-    continuePath(frame, hit, surf, bsdf, t, b, result);
+    continuePath(frame, hit, surf, bsdf, t, b, guide, result);
     return result;
 }
 

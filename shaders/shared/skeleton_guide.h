@@ -1,0 +1,50 @@
+// Where the skeleton points at a surface point: the nearest node's importance point, looked up in the
+// nearest-node grid just off the surface on the side the ray came from (method.md section 3). The
+// includer provides skeletonNodeAt(cellIndex) (HOLLOW_INVALID_INDEX when none) and
+// skeletonImportancePoint(node). The caller still has to test that the importance point is visible.
+#ifndef HOLLOW_SKELETON_GUIDE_H
+#define HOLLOW_SKELETON_GUIDE_H
+#include "layout.h"
+#include "surface.h"
+
+HOLLOW_BEGIN
+
+struct GuideCandidate {
+    vec3 axis;
+    float distance;     // to the importance point; 0 when there is no usable candidate
+    float probability;  // c before the visibility test
+};
+
+HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface surf) {
+    GuideCandidate g;
+    g.axis = surf.geometricNormal;
+    g.distance = 0.0f;
+    g.probability = 0.0f;
+    if ((frame.flags & HOLLOW_FLAG_GUIDE) == 0u || frame.skeletonNodeCount == 0u) {
+        return g;
+    }
+    vec3 p = surf.position + surf.geometricNormal * frame.guideLookupOffset;
+    vec3 cell = floor((p - frame.skeletonOrigin) / frame.skeletonCellSize);
+    if (cell.x < 0.0f || cell.y < 0.0f || cell.z < 0.0f || cell.x >= float(frame.skeletonSize.x) ||
+        cell.y >= float(frame.skeletonSize.y) || cell.z >= float(frame.skeletonSize.z)) {
+        return g;
+    }
+    uint index = (uint(cell.z) * frame.skeletonSize.y + uint(cell.y)) * frame.skeletonSize.x + uint(cell.x);
+    uint node = skeletonNodeAt(index);
+    if (node == HOLLOW_INVALID_INDEX || node >= frame.skeletonNodeCount) {
+        return g;
+    }
+    vec3 toTarget = skeletonImportancePoint(node) - surf.position;
+    float len = length(toTarget);
+    // Fallback to the BSDF where the importance point is behind the surface.
+    if (!(len > 0.0f) || dot(toTarget, surf.geometricNormal) <= 0.0f) {
+        return g;
+    }
+    g.axis = toTarget / len;
+    g.distance = len;
+    g.probability = frame.guideProbability;
+    return g;
+}
+
+HOLLOW_END
+#endif

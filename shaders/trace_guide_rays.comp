@@ -1,0 +1,29 @@
+#version 460
+// Per hit, before shading: the skeleton lobe's axis toward the nearest node's importance point, and c —
+// zero unless that point is above the surface and visible from it (an any-hit ray). c depends on the
+// vertex only, never on the direction that will be sampled.
+#extension GL_GOOGLE_include_directive : require
+#include "lib/bindings.glsl"
+#include "lib/bvh.glsl"
+#include "lib/scene_access.glsl"
+#include "skeleton_guide.h"
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= counters.hitCount) {
+        return;
+    }
+    HitWorkItem hit = hitQueue[i];
+    RayWorkItem ray = readRay(push.depth & 1u, hit.ray);
+    Surface surf = makeSurface(hit.triangle, hit.barycentrics, ray.direction);
+    GuideCandidate candidate = skeletonGuideCandidate(frame, surf);
+    GuideWorkItem guide;
+    guide.axis = candidate.axis;
+    guide.probability = 0.0;
+    if (candidate.probability > 0.0) {
+        vec3 origin = offsetRayOrigin(surf.position, surf.geometricNormal);
+        Hit blocker = traceRay(origin, candidate.axis, candidate.distance * (1.0 - 1e-4), true);
+        guide.probability = blocker.triangle == HOLLOW_INVALID_INDEX ? candidate.probability : 0.0;
+    }
+    guides[i] = guide;
+}

@@ -86,7 +86,10 @@ private:
 
 std::string serialize(const SkeletonPrecompute& r) {
     Writer w;
-    w.value(r.grid);
+    w.value(r.grid.size);
+    w.value(r.grid.origin);
+    w.value(r.grid.cellSize);
+    w.string(r.grid.note);
     w.value(r.light.position);
     w.string(r.light.description);
     w.value(std::uint64_t(r.light.lightCount));
@@ -116,7 +119,10 @@ std::string serialize(const SkeletonPrecompute& r) {
 SkeletonPrecompute deserialize(const std::string& data) {
     Reader rd(data);
     SkeletonPrecompute r;
-    r.grid = rd.value<GridShape>();
+    r.grid.size = rd.value<glm::ivec3>();
+    r.grid.origin = rd.value<glm::vec3>();
+    r.grid.cellSize = rd.value<float>();
+    r.grid.note = rd.string();
     r.light.position = rd.value<glm::vec3>();
     r.light.description = rd.string();
     r.light.lightCount = rd.value<std::uint64_t>();
@@ -172,6 +178,7 @@ std::uint64_t skeletonCacheKey(const Scene& scene, const SkeletonOptions& o) {
     h.value(o.voxelize.gridMax);
     h.value(o.voxelize.voxelSize);
     h.value(o.voxelize.dilation);
+    h.value(o.voxelize.cellBudget);
     h.value(o.thinning);
     h.value(o.nodeSpacing);
     h.value(o.skeletonScale);

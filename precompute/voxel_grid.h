@@ -2,6 +2,7 @@
 // [origin + h * (x, y, z), origin + h * (x + 1, y + 1, z + 1)).
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -12,6 +13,7 @@ struct GridShape {
     glm::ivec3 size{0};
     glm::vec3 origin{0.0f};
     float cellSize = 1.0f;
+    std::string note;  // set when the cell size was raised to fit a cell budget
 
     std::size_t cellCount() const { return std::size_t(size.x) * std::size_t(size.y) * std::size_t(size.z); }
     std::size_t index(int x, int y, int z) const {

@@ -179,6 +179,18 @@ GridShape makeGridShape(const Scene& scene, const VoxelizeOptions& options) {
     shape.cellSize = options.voxelSize > 0.0f ? options.voxelSize : longest / float(options.gridMax);
     glm::dvec3 cells = glm::ceil(glm::dvec3(extent) / double(shape.cellSize)) + 2.0 * kPadding;
     double total = cells.x * cells.y * cells.z;
+    if (options.cellBudget && total > double(options.cellBudget) && options.voxelSize <= 0.0f) {
+        glm::ivec3 wanted(cells);
+        while (total > double(options.cellBudget)) {
+            shape.cellSize *= 1.02f;
+            cells = glm::ceil(glm::dvec3(extent) / double(shape.cellSize)) + 2.0 * kPadding;
+            total = cells.x * cells.y * cells.z;
+        }
+        shape.note = "grid coarsened from " + std::to_string(wanted.x) + "x" + std::to_string(wanted.y) + "x" +
+                     std::to_string(wanted.z) + " to " + std::to_string(int(cells.x)) + "x" +
+                     std::to_string(int(cells.y)) + "x" + std::to_string(int(cells.z)) + " to stay within " +
+                     std::to_string(options.cellBudget) + " cells (16-bit node ids in a 128 MiB buffer)";
+    }
     if (total > double(options.maxCells)) {
         throw InputError(scene.sourceFile, "voxel grid",
                          std::to_string(std::size_t(cells.x)) + "x" + std::to_string(std::size_t(cells.y)) + "x" +

@@ -29,6 +29,7 @@ struct RenderArgs {
     std::string sampler = "mis";
     float cSkel = -1.0f;
     float exponent = -1.0f;
+    int skeletonGrid = 250;
     std::vector<std::string> outputs;
     std::uint32_t device = 0;
     bool deviceGiven = false;
@@ -115,10 +116,12 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
         return;
     }
     SkeletonOptions options;
+    options.voxelize.gridMax = a.skeletonGrid;
     try {
         std::string status;
         holder = cachedSkeleton(scene, options, defaultCacheDirectory(), status);
         if (!a.quiet) std::fprintf(stderr, "skeleton: %s\n", status.c_str());
+        if (!holder->grid.note.empty()) std::fprintf(stderr, "note: skeleton %s\n", holder->grid.note.c_str());
     } catch (const InputError& e) {
         std::fprintf(stderr, "warning: no skeleton (%s); rendering with --sampler bsdf\n", e.what());
         return;
@@ -132,7 +135,21 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
     g.lookupOffset = (float(options.voxelize.dilation) + 0.5f) * holder->grid.cellSize;
 }
 
+// Fails before any work on an output the render could not write.
+void checkOutputs(const std::vector<std::string>& outputs) {
+    for (const std::string& out : outputs) {
+        std::filesystem::path p(out);
+        if (p.extension() != ".exr" && p.extension() != ".png") {
+            throw std::runtime_error(out + ": output must end in .exr or .png");
+        }
+        if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path())) {
+            throw std::runtime_error(out + ": folder " + p.parent_path().string() + " does not exist");
+        }
+    }
+}
+
 int runRender(const RenderArgs& args) {
+    checkOutputs(args.outputs);
     Scene scene = loadSceneFile(args.scene);
     for (const std::string& w : scene.warnings) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());
@@ -215,6 +232,9 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--s", args->exponent,
                     "Exponent s of the cos^s skeleton lobe (default: descriptor's render.skeleton_exponent, else 8)")
         ->check(CLI::Range(0.0f, 10000.0f));
+    cmd->add_option("--skeleton-grid", args->skeletonGrid,
+                    "Cells on the longest axis of the skeleton's voxel grid (default 250, the paper's corridor setting; see `hollow precompute`)")
+        ->check(CLI::Range(8, 4096));
     cmd->add_option("--device", args->device, "Vulkan device index from `hollow devices` (default: best GPU)")
         ->each([args](const std::string&) { args->deviceGiven = true; });
     cmd->add_option("--max-paths-per-pass", args->maxPathsPerPass,

@@ -72,6 +72,7 @@ nlohmann::json report(const SkeletonPrecompute& r) {
     }
     return {{"grid", {r.grid.size.x, r.grid.size.y, r.grid.size.z}},
             {"cell_size", r.grid.cellSize},
+            {"grid_note", r.grid.note},
             {"light", r.light.description},
             {"lights_in_scene", r.light.lightCount},
             {"void_cells", r.voidCells},
@@ -96,6 +97,9 @@ void printReport(const nlohmann::json& j) {
                 j["grid"][0].get<int>(), j["grid"][1].get<int>(), j["grid"][2].get<int>(),
                 j["cell_size"].get<double>(), j["light"].get<std::string>().c_str(),
                 j["lights_in_scene"].get<std::size_t>());
+    if (!j["grid_note"].get<std::string>().empty()) {
+        std::printf("note: %s\n", j["grid_note"].get<std::string>().c_str());
+    }
     std::printf("void cells %zu (%zu unreachable void components dropped), skeleton voxels %zu, %d rounds, "
                 "%zu cavity punctures\n",
                 j["void_cells"].get<std::size_t>(), j["dropped_void_components"].get<std::size_t>(),

@@ -7,7 +7,8 @@ scene=$2
 out=$3
 mkdir -p "$out"
 rm -f "$out"/smoke.*
-HOLLOW_VALIDATE=1 "$hollow" render "$scene" --spp 2 --res 32x24 --out "$out/smoke.exr" --out "$out/smoke.png" --quiet
+HOLLOW_CACHE_DIR="$out/cache" HOLLOW_VALIDATE=1 "$hollow" render "$scene" --spp 2 --res 32x24 --sampler mis \
+  --skeleton-grid 48 --out "$out/smoke.exr" --out "$out/smoke.png" --quiet
 for f in "$out/smoke.exr" "$out/smoke.png"; do
   [ -s "$f" ] || { echo "missing $f"; exit 1; }
 done

@@ -14,7 +14,8 @@ add_executable(hollow_gpu_tests
   gpu/nee_convergence_test.cpp
   gpu/environment_test.cpp
   gpu/determinism_test.cpp
-  gpu/backend_agreement_test.cpp)
+  gpu/backend_agreement_test.cpp
+  gpu/skeleton_sampling_test.cpp)
 target_link_libraries(hollow_gpu_tests PRIVATE hollow_render hollow_warnings GTest::gtest_main)
 target_compile_definitions(hollow_gpu_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_gpu_tests

@@ -95,7 +95,7 @@ double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks)
 
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
-                           std::uint32_t seed, Backend backend) {
+                           std::uint32_t seed, Backend backend, SkeletonGuide guide) {
     Scene scene = loadSceneFile(scenePath);
     std::vector<std::string> warnings;
     SceneTables tables = buildSceneTables(scene, warnings);
@@ -108,6 +108,7 @@ RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::
     job.settings.camera = scene.camera.value_or(defaultCamera(scene));
     job.spp = spp;
     job.backend = backend;
+    job.settings.guide = guide;
     job.quiet = true;
     return renderScene(&ctx, tables, job);
 }

@@ -135,21 +135,10 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
     g.lookupOffset = (float(options.voxelize.dilation) + 0.5f) * holder->grid.cellSize;
 }
 
-// Fails before any work on an output the render could not write.
-void checkOutputs(const std::vector<std::string>& outputs) {
-    for (const std::string& out : outputs) {
-        std::filesystem::path p(out);
-        if (p.extension() != ".exr" && p.extension() != ".png") {
-            throw std::runtime_error(out + ": output must end in .exr or .png");
-        }
-        if (p.has_parent_path() && !std::filesystem::is_directory(p.parent_path())) {
-            throw std::runtime_error(out + ": folder " + p.parent_path().string() + " does not exist");
-        }
-    }
-}
-
 int runRender(const RenderArgs& args) {
-    checkOutputs(args.outputs);
+    for (const std::string& out : args.outputs) {
+        checkImagePath(out);  // fail before any work on an output the render could not write
+    }
     Scene scene = loadSceneFile(args.scene);
     for (const std::string& w : scene.warnings) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());

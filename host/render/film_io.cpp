@@ -52,15 +52,20 @@ std::uint8_t toSrgb8(float linear) {
     return std::uint8_t(std::lround(s * 255.0f));
 }
 
-void writeImage(const std::string& path, const Image& image) {
+void checkImagePath(const std::string& path) {
     std::filesystem::path target(path);
-    std::string ext = target.extension().string();
-    if (ext != ".exr" && ext != ".png") {
+    if (target.extension() != ".exr" && target.extension() != ".png") {
         throw std::runtime_error(path + ": output must end in .exr or .png");
     }
     if (target.has_parent_path() && !std::filesystem::is_directory(target.parent_path())) {
         throw std::runtime_error(path + ": folder " + target.parent_path().string() + " does not exist");
     }
+}
+
+void writeImage(const std::string& path, const Image& image) {
+    checkImagePath(path);
+    std::filesystem::path target(path);
+    std::string ext = target.extension().string();
     // Same folder, so the rename is atomic.
     std::string temp = path + ".partial" + ext;
     try {

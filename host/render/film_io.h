@@ -15,6 +15,9 @@ struct Image {
     std::vector<glm::vec3> pixels;  // linear radiance, row-major from the top
 };
 
+// Throws std::runtime_error naming the file unless it ends in .exr or .png in an existing folder.
+void checkImagePath(const std::string& path);
+
 // The format follows the extension (.exr or .png); throws std::runtime_error naming the file.
 void writeImage(const std::string& path, const Image& image);
 Image readExr(const std::string& path);

@@ -29,18 +29,31 @@ private:
     std::uint64_t h_ = 14695981039346656037ull;
 };
 
+// Counts (std::size_t) are stored as their 8 bytes.
+static_assert(sizeof(std::size_t) == sizeof(std::uint64_t), "the cache format stores std::size_t as 64 bits");
+
+// Writer and Reader expose the same field() calls, so one field list (transfer below) defines the format
+// for both directions.
 class Writer {
 public:
     template <typename T>
-    void value(const T& v) { raw(&v, sizeof(T)); }
+    void field(const T& v) { raw(&v, sizeof(T)); }
     template <typename T>
-    void vector(const std::vector<T>& v) {
-        value(std::uint64_t(v.size()));
+    void field(const std::vector<T>& v) {
+        field(std::uint64_t(v.size()));
         raw(v.data(), v.size() * sizeof(T));
     }
-    void string(const std::string& s) {
-        value(std::uint64_t(s.size()));
+    void field(const std::string& s) {
+        field(std::uint64_t(s.size()));
         raw(s.data(), s.size());
+    }
+    void field(const std::vector<StageReport>& stages) {
+        field(std::uint64_t(stages.size()));
+        for (const StageReport& st : stages) {
+            field(st.name);
+            field(st.seconds);
+            field(st.bytes);
+        }
     }
     const std::string& data() const { return out_; }
 
@@ -53,28 +66,36 @@ class Reader {
 public:
     explicit Reader(const std::string& data) : data_(data) {}
     template <typename T>
-    T value() {
-        T v;
-        raw(&v, sizeof(T));
-        return v;
-    }
+    void field(T& v) { raw(&v, sizeof(T)); }
     template <typename T>
-    std::vector<T> vector() {
-        std::uint64_t n = value<std::uint64_t>();
-        if (n > (data_.size() - pos_) / sizeof(T)) throw std::runtime_error("truncated array");
-        std::vector<T> v(n);
-        raw(v.data(), n * sizeof(T));
-        return v;
+    void field(std::vector<T>& v) {
+        v.resize(count(sizeof(T)));
+        raw(v.data(), v.size() * sizeof(T));
     }
-    std::string string() {
-        std::uint64_t n = value<std::uint64_t>();
-        if (n > data_.size() - pos_) throw std::runtime_error("truncated string");
-        std::string s(data_, pos_, n);
-        pos_ += n;
-        return s;
+    void field(std::string& s) {
+        s.resize(count(1));
+        raw(s.data(), s.size());
+    }
+    void field(std::vector<StageReport>& stages) {
+        std::uint64_t n;
+        field(n);
+        if (n > 64) throw std::runtime_error("too many stages");
+        stages.resize(n);
+        for (StageReport& st : stages) {
+            field(st.name);
+            field(st.seconds);
+            field(st.bytes);
+        }
     }
 
 private:
+    // An element count, refused when the remaining bytes cannot hold that many elements.
+    std::size_t count(std::size_t elementBytes) {
+        std::uint64_t n;
+        field(n);
+        if (n > (data_.size() - pos_) / elementBytes) throw std::runtime_error("truncated array");
+        return std::size_t(n);
+    }
     void raw(void* p, std::size_t n) {
         if (n > data_.size() - pos_) throw std::runtime_error("truncated");
         std::memcpy(p, data_.data() + pos_, n);
@@ -84,71 +105,46 @@ private:
     std::size_t pos_ = 0;
 };
 
+// The cache format: every stored field, in order.
+template <typename Archive, typename Result>
+void transfer(Archive& a, Result& r) {
+    a.field(r.grid.size);
+    a.field(r.grid.origin);
+    a.field(r.grid.cellSize);
+    a.field(r.grid.note);
+    a.field(r.light.position);
+    a.field(r.light.description);
+    a.field(r.light.lightCount);
+    a.field(r.voidCells);
+    a.field(r.droppedComponents);
+    a.field(r.skeletonVoxels);
+    a.field(r.punctures);
+    a.field(r.coarseDroppedComponents);
+    a.field(r.thinningRounds);
+    a.field(r.skeletonScale);
+    a.field(r.graph.nodes);
+    a.field(r.graph.edges);
+    a.field(r.graph.components);
+    a.field(r.nearestNode.node);
+    a.field(r.nearestNode.nodeCount);
+    a.field(r.importance.points);
+    a.field(r.importance.lightNode);
+    a.field(r.importance.pathCost);
+    a.field(r.importance.visibilityTests);
+    a.field(r.stages);
+}
+
 std::string serialize(const SkeletonPrecompute& r) {
     Writer w;
-    w.value(r.grid.size);
-    w.value(r.grid.origin);
-    w.value(r.grid.cellSize);
-    w.string(r.grid.note);
-    w.value(r.light.position);
-    w.string(r.light.description);
-    w.value(std::uint64_t(r.light.lightCount));
-    for (std::size_t v : {r.voidCells, r.droppedComponents, r.skeletonVoxels, r.punctures, r.coarseDroppedComponents}) {
-        w.value(std::uint64_t(v));
-    }
-    w.value(r.thinningRounds);
-    w.value(r.skeletonScale);
-    w.vector(r.graph.nodes);
-    w.vector(r.graph.edges);
-    w.value(r.graph.components);
-    w.vector(r.nearestNode.node);
-    w.value(r.nearestNode.nodeCount);
-    w.vector(r.importance.points);
-    w.value(r.importance.lightNode);
-    w.vector(r.importance.pathCost);
-    w.value(std::uint64_t(r.importance.visibilityTests));
-    w.value(std::uint64_t(r.stages.size()));
-    for (const StageReport& s : r.stages) {
-        w.string(s.name);
-        w.value(s.seconds);
-        w.value(std::uint64_t(s.bytes));
-    }
+    transfer(w, r);
     return w.data();
 }
 
 SkeletonPrecompute deserialize(const std::string& data) {
     Reader rd(data);
     SkeletonPrecompute r;
-    r.grid.size = rd.value<glm::ivec3>();
-    r.grid.origin = rd.value<glm::vec3>();
-    r.grid.cellSize = rd.value<float>();
-    r.grid.note = rd.string();
-    r.light.position = rd.value<glm::vec3>();
-    r.light.description = rd.string();
-    r.light.lightCount = rd.value<std::uint64_t>();
-    for (std::size_t* v : {&r.voidCells, &r.droppedComponents, &r.skeletonVoxels, &r.punctures, &r.coarseDroppedComponents}) {
-        *v = rd.value<std::uint64_t>();
-    }
-    r.thinningRounds = rd.value<int>();
-    r.skeletonScale = rd.value<int>();
-    r.graph.nodes = rd.vector<SkeletonNode>();
-    r.graph.edges = rd.vector<SkeletonEdge>();
-    r.graph.components = rd.value<std::uint32_t>();
+    transfer(rd, r);
     r.nearestNode.shape = r.grid;
-    r.nearestNode.node = rd.vector<std::uint32_t>();
-    r.nearestNode.nodeCount = rd.value<std::uint32_t>();
-    r.importance.points = rd.vector<glm::vec3>();
-    r.importance.lightNode = rd.value<std::uint32_t>();
-    r.importance.pathCost = rd.vector<float>();
-    r.importance.visibilityTests = rd.value<std::uint64_t>();
-    std::uint64_t stages = rd.value<std::uint64_t>();
-    for (std::uint64_t i = 0; i < stages && i < 64; ++i) {
-        StageReport s;
-        s.name = rd.string();
-        s.seconds = rd.value<double>();
-        s.bytes = rd.value<std::uint64_t>();
-        r.stages.push_back(s);
-    }
     if (r.nearestNode.node.size() != r.grid.cellCount() || r.importance.points.size() != r.graph.nodes.size()) {
         throw std::runtime_error("inconsistent sizes");
     }

@@ -26,6 +26,9 @@ public:
                 }
     }
 
+    // Index offsets of the 26 neighbours in the bit order of neighbourBit() (z, then y, then x).
+    const std::array<std::ptrdiff_t, 26>& offsets26() const { return offset26_; }
+
     template <typename Visit>
     void forEach26(std::size_t i, Visit&& visit) const { forEach(i, offset26_, delta_, visit); }
     template <typename Visit>

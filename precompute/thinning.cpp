@@ -16,18 +16,6 @@ namespace {
 
 constexpr std::uint8_t kObject = 1, kLocked = 2, kQueued = 4, kTouched = 8;
 
-struct Neighbourhood {
-    std::array<std::ptrdiff_t, 26> offset{};
-    explicit Neighbourhood(const GridShape& s) {
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx)
-                    if (dx || dy || dz)
-                        offset[std::size_t(neighbourBit(dx, dy, dz))] =
-                            (std::ptrdiff_t(dz) * s.size.y + dy) * s.size.x + dx;
-    }
-};
-
 int parityOf(const GridShape& s, std::size_t i) {
     glm::ivec3 c = s.coords(i);
     return (c.x & 1) | ((c.y & 1) << 1) | ((c.z & 1) << 2);
@@ -91,7 +79,6 @@ private:
         std::vector<std::uint32_t> parent;
         std::vector<char> reachesBorder;
         std::vector<std::uint32_t> queue;
-        GridNeighbours nb(shape_);
         for (std::size_t i = 0; i < state_.cells.size(); ++i) {
             if ((state_.cells[i] & kObject) || label[i] != none) continue;
             std::uint32_t id = std::uint32_t(parent.size());
@@ -103,7 +90,7 @@ private:
                 glm::ivec3 c = shape_.coords(queue[h]);
                 reachesBorder[id] |= c.x == 0 || c.y == 0 || c.z == 0 || c.x == shape_.size.x - 1 ||
                                      c.y == shape_.size.y - 1 || c.z == shape_.size.z - 1;
-                nb.forEach6(queue[h], [&](std::size_t n) {
+                nb_.forEach6(queue[h], [&](std::size_t n) {
                     if (!(state_.cells[n] & kObject) && label[n] == none) {
                         label[n] = id;
                         queue.push_back(std::uint32_t(n));
@@ -121,7 +108,7 @@ private:
             std::array<std::uint32_t, 6> roots{};
             std::size_t count = 0;
             bool cavity = false;
-            nb.forEach6(i, [&](std::size_t n) {
+            nb_.forEach6(i, [&](std::size_t n) {
                 if (label[n] == none) return;
                 std::uint32_t r = find(label[n]);
                 if (std::find(roots.begin(), roots.begin() + std::ptrdiff_t(count), r) == roots.begin() + std::ptrdiff_t(count)) {
@@ -141,7 +128,7 @@ private:
         punctures += deleted.size();
         std::vector<std::size_t> touched;
         for (std::size_t i : deleted) {
-            for (std::ptrdiff_t off : nb_.offset) {
+            for (std::ptrdiff_t off : nb_.offsets26()) {
                 std::size_t n = std::size_t(std::ptrdiff_t(i) + off);
                 if ((state_.cells[n] & (kObject | kLocked | kTouched)) == kObject) {
                     state_.cells[n] |= kTouched;
@@ -211,7 +198,7 @@ private:
     std::uint32_t mask(std::size_t i) const {
         std::uint32_t m = 0;
         for (int b = 0; b < 26; ++b) {
-            m |= std::uint32_t(state_.cells[std::size_t(std::ptrdiff_t(i) + nb_.offset[std::size_t(b)])] & kObject) << b;
+            m |= std::uint32_t(state_.cells[std::size_t(std::ptrdiff_t(i) + nb_.offsets26()[std::size_t(b)])] & kObject) << b;
         }
         return m;
     }
@@ -266,7 +253,7 @@ private:
         tbb::combinable<std::vector<std::size_t>> touched;
         deleted.combine_each([&](const std::vector<std::size_t>& list) {
             tbb::parallel_for(std::size_t(0), list.size(), [&](std::size_t k) {
-                for (std::ptrdiff_t off : nb_.offset) {
+                for (std::ptrdiff_t off : nb_.offsets26()) {
                     std::size_t n = std::size_t(std::ptrdiff_t(list[k]) + off);
                     std::atomic_ref<std::uint8_t> cell(state_.cells[n]);
                     std::uint8_t before = cell.load(std::memory_order_relaxed);
@@ -283,7 +270,7 @@ private:
     }
 
     GridShape shape_;
-    Neighbourhood nb_;
+    GridNeighbours nb_;
     const SimplePointTable& table_;
     ThinningOptions options_;
     ByteGrid state_;

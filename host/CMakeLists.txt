@@ -19,7 +19,7 @@ add_library(hollow_film STATIC
 target_include_directories(hollow_film PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(hollow_film PUBLIC hollow_scene PRIVATE hollow_warnings OpenEXR::OpenEXR PkgConfig::STB)
 
-add_library(hollow_cpu STATIC cpu/cpu_integrator.cpp)
+add_library(hollow_cpu STATIC cpu/cpu_integrator.cpp cpu/guide_aov.cpp)
 target_include_directories(hollow_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
 target_link_libraries(hollow_cpu PUBLIC hollow_film PRIVATE hollow_warnings TBB::tbb)
 

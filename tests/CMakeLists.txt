@@ -50,6 +50,7 @@ hollow_cli_failure(missing_file "does not exist" render --spp 1 /nonexistent/sce
 hollow_cli_failure(broken_json "broken.json: json: parse error" render --spp 1 ${BAD_INPUT_DIR}/broken.json)
 hollow_cli_failure(wrong_type "wrong_type.json: render.spp: expected an integer" render --spp 1 ${BAD_INPUT_DIR}/wrong_type.json)
 hollow_cli_failure(bad_resolution "--res 0x5" render --res 0x5 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(aov_needs_skeleton "--aov shows the skeleton guide: it needs --sampler skeleton or mis" render --spp 1 --res 8x8 --sampler bsdf --aov c ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(bad_output_extension "output must end in .exr or .png" render --spp 1 --res 8x8 --out x.jpg ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 if(EXISTS ${ASSIMP_GLTF})
   hollow_cli_failure(index_out_of_range "IndexOutOfRange.gltf: meshes\\[0\\].primitives\\[0\\]: index 255" render --spp 1 ${ASSIMP_GLTF}/IndexOutOfRange/IndexOutOfRange.gltf)
@@ -66,7 +67,7 @@ set_tests_properties(cli.render_smoke PROPERTIES LABELS "cli;gpu" TIMEOUT 300 EN
 # --help documents every flag of `render`.
 add_test(NAME cli.render_help COMMAND ${HOLLOW_BIN} render --help)
 set_tests_properties(cli.render_help PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "--spp.*--time.*--res.*--seed.*--max-depth.*--nee.*--out.*--device.*--max-paths-per-pass.*--validate.*--quiet")
+  PASS_REGULAR_EXPRESSION "--spp.*--time.*--res.*--seed.*--max-depth.*--nee.*--out.*--aov.*--backend.*--sampler.*--c-skel.*--s .*--skeleton-grid.*--device.*--max-paths-per-pass.*--validate.*--quiet")
 
 # The skeleton commands produce their report and PLY files.
 add_test(NAME cli.precompute_json COMMAND ${HOLLOW_BIN} precompute ${PROJECT_SOURCE_DIR}/scenes/corridor-1/corridor-1.json

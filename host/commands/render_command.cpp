@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "error.h"
+#include "guide_aov.h"
 #include "kernels.h"
 #include "render_job.h"
 #include "scene_descriptor.h"
@@ -31,6 +32,7 @@ struct RenderArgs {
     float exponent = -1.0f;
     int skeletonGrid = 250;
     std::vector<std::string> outputs;
+    std::vector<std::string> aovs;
     std::uint32_t device = 0;
     bool deviceGiven = false;
     bool validate = false;
@@ -135,9 +137,34 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
     g.lookupOffset = (float(options.voxelize.dilation) + 0.5f) * holder->grid.cellSize;
 }
 
+// --aov images of the first vertex of sample 0, beside each output image.
+void writeGuideAovs(const RenderArgs& args, const SceneTables& tables, const RenderJob& job,
+                    const std::vector<std::string>& outputs) {
+    if (args.aovs.empty()) {
+        return;
+    }
+    if (!job.settings.guide.enabled()) {
+        std::fprintf(stderr, "warning: no skeleton guide in this render; --aov images not written\n");
+        return;
+    }
+    std::vector<PrimaryGuide> guides = CpuIntegrator(tables, job.settings).primaryGuides(0);
+    for (const std::string& name : args.aovs) {
+        GuideAov aov = *parseGuideAov(name);
+        Image image = guideAovImage(aov, guides, job.settings.width, job.settings.height);
+        for (const std::string& out : outputs) {
+            writeImage(guideAovPath(out, aov), image);
+            std::fprintf(stderr, "wrote %s\n", guideAovPath(out, aov).c_str());
+        }
+    }
+}
+
 int runRender(const RenderArgs& args) {
     for (const std::string& out : args.outputs) {
         checkImagePath(out);  // fail before any work on an output the render could not write
+    }
+    if (!args.aovs.empty() && args.sampler == "bsdf") {
+        std::fprintf(stderr, "error: --aov shows the skeleton guide: it needs --sampler skeleton or mis\n");
+        return 2;
     }
     Scene scene = loadSceneFile(args.scene);
     for (const std::string& w : scene.warnings) {
@@ -172,6 +199,7 @@ int runRender(const RenderArgs& args) {
         writeImage(out, image);
         std::fprintf(stderr, "wrote %s\n", out.c_str());
     }
+    writeGuideAovs(args, tables, job, outputs);
     printSummary(job, result, tables, device);
     if (std::uint32_t n = context ? context->get().validationMessages.load() : 0u) {
         std::fprintf(stderr, "error: %u Vulkan validation messages\n", n);
@@ -205,6 +233,12 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--out", args->outputs,
                     "Output image, .exr (linear float) or .png (sRGB, clamped to [0,1]); repeatable "
                     "(default: render.exr and render.png)");
+    cmd->add_option("--aov", args->aovs,
+                    "Also write a debug image of the skeleton guide at each pixel's first hit, beside every "
+                    "--out image as NAME.AOV.EXT: importance (lobe axis toward the importance point, "
+                    "0.5*(axis+1) as RGB), node (nearest skeleton node, hashed colour), c (selection "
+                    "probability after the visibility test). Black: no hit or no node. Repeatable")
+        ->check(CLI::IsMember({"importance", "node", "c"}));
     cmd->add_option("--backend", args->backend,
                     "gpu: Vulkan compute wavefront kernels; cpu: the Embree + TBB reference, same estimator and "
                     "random numbers (default gpu)")

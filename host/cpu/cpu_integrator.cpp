@@ -50,7 +50,7 @@ CpuIntegrator::~CpuIntegrator() {
 }
 
 // The trace_guide_rays kernel on the CPU: c at this vertex, zero unless the importance point is visible.
-gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::PathHit& hit) const {
+gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::PathHit& hit, std::uint32_t* node) const {
     gpu::GuideWorkItem guide;
     guide.axis = glm::vec3(0.0f, 0.0f, 1.0f);
     guide.probability = 0.0f;
@@ -60,6 +60,9 @@ gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::PathHit& hit) const {
     gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
     gpu::GuideCandidate c = gpu::skeletonGuideCandidate(frame_, surf);
     guide.axis = c.axis;
+    if (node) {
+        *node = c.node;
+    }
     if (c.probability > 0.0f) {
         glm::vec3 origin = gpu::offsetRayOrigin(surf.position, surf.geometricNormal);
         guide.probability = embree_->occluded(origin, c.axis, c.distance * (1.0f - 1e-4f)) ? 0.0f : c.probability;
@@ -67,15 +70,45 @@ gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::PathHit& hit) const {
     return guide;
 }
 
-// The wavefront depth loop for one path, in the same order: extend, shade, shadow.
-glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts) const {
-    glm::vec3 radiance(0.0f);
+// A path's state before its camera ray is traced.
+gpu::PathHit CpuIntegrator::cameraHit(std::uint32_t pixel, std::uint32_t sampleIndex) const {
     gpu::PathHit hit;
     hit.rayDirection = gpu::cameraRayDirection(frame_, pixel, sampleIndex);
     hit.bsdfPdf = 0.0f;
     hit.throughput = glm::vec3(1.0f);
     hit.pixel = pixel;
     hit.sampleIndex = sampleIndex;
+    return hit;
+}
+
+std::vector<PrimaryGuide> CpuIntegrator::primaryGuides(std::uint32_t sampleIndex) const {
+    std::vector<PrimaryGuide> guides(std::size_t(settings_.width) * settings_.height);
+    tbb::parallel_for(std::uint32_t(0), std::uint32_t(guides.size()), [&](std::uint32_t p) {
+        gpu::PathHit hit = cameraHit(p, sampleIndex);
+        std::optional<EmbreeHit> h = embree_->intersect(frame_.cameraPosition, hit.rayDirection, 3.0e38f);
+        if (!h) {
+            return;
+        }
+        hit.triangle = h->triangle;
+        hit.barycentrics = h->barycentrics;
+        hit.t = h->t;
+        PrimaryGuide& out = guides[p];
+        gpu::GuideWorkItem g = guideAt(hit, &out.node);
+        if (out.node != HOLLOW_INVALID_INDEX) {
+            out.axis = g.axis;
+            out.probability = g.probability;
+        }
+        gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
+        out.position = surf.position;
+        out.normal = surf.geometricNormal;
+    });
+    return guides;
+}
+
+// The wavefront depth loop for one path, in the same order: extend, shade, shadow.
+glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts) const {
+    glm::vec3 radiance(0.0f);
+    gpu::PathHit hit = cameraHit(pixel, sampleIndex);
     glm::vec3 origin = frame_.cameraPosition;
     for (std::uint32_t depth = 0; depth <= settings_.maxDepth; ++depth) {
         counts.rays++;

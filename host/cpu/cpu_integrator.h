@@ -11,6 +11,15 @@
 
 namespace hollow {
 
+// What the skeleton guide decided at the first vertex of one pixel's path (what `--aov` shows).
+struct PrimaryGuide {
+    std::uint32_t node = HOLLOW_INVALID_INDEX;  // nearest skeleton node, or none (also on a miss)
+    glm::vec3 axis = glm::vec3(0.0f);                 // lobe axis toward the importance point; 0 if none
+    float probability = 0.0f;                         // c after the visibility test
+    glm::vec3 position = glm::vec3(0.0f);             // the hit, and its geometric normal facing the ray
+    glm::vec3 normal = glm::vec3(0.0f);
+};
+
 class CpuIntegrator {
 public:
     CpuIntegrator(const SceneTables& tables, const IntegratorSettings& settings);
@@ -21,11 +30,14 @@ public:
     void renderSample(std::uint32_t sampleIndex);
     FilmSums readFilm() const { return film_; }
     const RenderStats& stats() const { return stats_; }
+    // The first vertex of sample sampleIndex's camera ray in every pixel, as tracePath sees it.
+    std::vector<PrimaryGuide> primaryGuides(std::uint32_t sampleIndex) const;
 
 private:
     struct PathCounts;
     glm::vec3 tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts) const;
-    gpu::GuideWorkItem guideAt(const gpu::PathHit& hit) const;
+    gpu::GuideWorkItem guideAt(const gpu::PathHit& hit, std::uint32_t* node = nullptr) const;
+    gpu::PathHit cameraHit(std::uint32_t pixel, std::uint32_t sampleIndex) const;
 
     const SceneTables& tables_;
     IntegratorSettings settings_;

@@ -13,6 +13,7 @@ struct GuideCandidate {
     vec3 axis;
     float distance;     // to the importance point; 0 when there is no usable candidate
     float probability;  // c before the visibility test
+    uint node;          // nearest skeleton node; HOLLOW_INVALID_INDEX when there is none
 };
 
 HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface surf) {
@@ -20,6 +21,7 @@ HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface sur
     g.axis = surf.geometricNormal;
     g.distance = 0.0f;
     g.probability = 0.0f;
+    g.node = HOLLOW_INVALID_INDEX;
     if ((frame.flags & HOLLOW_FLAG_GUIDE) == 0u || frame.skeletonNodeCount == 0u) {
         return g;
     }
@@ -34,6 +36,7 @@ HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface sur
     if (node == HOLLOW_INVALID_INDEX || node >= frame.skeletonNodeCount) {
         return g;
     }
+    g.node = node;
     vec3 toTarget = skeletonImportancePoint(node) - surf.position;
     float len = length(toTarget);
     // Fallback to the BSDF where the importance point is behind the surface.

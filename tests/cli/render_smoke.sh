@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # render_smoke.sh HOLLOW SCENE OUTDIR: renders with validation on (any message exits 3) and checks that the
-# EXR and PNG exist, are complete (ImageMagick can read them) and that no partial files are left behind.
+# EXR and PNG (and the --aov images) exist, are complete (ImageMagick can read them) and that no partial files are left behind.
 set -eu
 hollow=$1
 scene=$2
@@ -8,8 +8,8 @@ out=$3
 mkdir -p "$out"
 rm -f "$out"/smoke.*
 HOLLOW_CACHE_DIR="$out/cache" HOLLOW_VALIDATE=1 "$hollow" render "$scene" --spp 2 --res 32x24 --sampler mis \
-  --skeleton-grid 48 --out "$out/smoke.exr" --out "$out/smoke.png" --quiet
-for f in "$out/smoke.exr" "$out/smoke.png"; do
+  --skeleton-grid 48 --out "$out/smoke.exr" --out "$out/smoke.png" --aov c --aov node --aov importance --quiet
+for f in "$out"/smoke{,.c,.node,.importance}.{exr,png}; do
   [ -s "$f" ] || { echo "missing $f"; exit 1; }
 done
 if ls "$out"/*.partial.* >/dev/null 2>&1; then

@@ -1,6 +1,8 @@
 // Skeleton importance sampling end to end: with the one-sample mixture (any c < 1) the estimator stays
 // unbiased (furnace exact, same image as BSDF sampling); with c = 1, the paper's skeleton-only method,
 // energy is missing where the lobe never reaches, and the tests show that it is.
+#include "cpu_integrator.h"
+#include "embree_scene.h"
 #include "gpu_test.h"
 #include "skeleton_precompute.h"
 
@@ -76,6 +78,49 @@ TEST_F(SkeletonSampling, GpuAndCpuAgreeWithMis) {
         close += glm::length(a - b) <= 1e-3f * (1.0f + glm::length(a));
     }
     EXPECT_GT(double(close) / double(g.film.sum.size()), 0.9) << "same random numbers, same guided paths";
+}
+
+// The BSDF fallback (c = 0) where the importance point is below the surface or hidden from it. In
+// corridor-1 the far end of the corridor sees its importance point through the bend's wall, so both cases
+// occur in one image; c at each first hit is checked against an independent visibility ray, traced from
+// the importance point back to the surface.
+TEST_F(SkeletonSampling, FallsBackToBsdfWhereTheImportancePointIsHidden) {
+    const std::string path = repoScene("corridor-1");
+    SkeletonPrecompute k = skeletonFor(path, 96);
+    Scene scene = loadSceneFile(path);
+    std::vector<std::string> warnings;
+    SceneTables tables = buildSceneTables(scene, warnings);
+    IntegratorSettings settings;
+    settings.width = settings.height = 64;
+    settings.camera = scene.camera.value_or(defaultCamera(scene));
+    settings.guide = guideFor(k, 0.5f, 8.0f);
+    std::vector<PrimaryGuide> guides = CpuIntegrator(tables, settings).primaryGuides(0);
+    EmbreeScene embree(scene);
+    std::size_t guided = 0, below = 0, occluded = 0, wrong = 0;
+    for (const PrimaryGuide& g : guides) {
+        if (g.node == HOLLOW_INVALID_INDEX) {
+            continue;
+        }
+        glm::vec3 toPoint = k.importance.points[g.node] - g.position;
+        float distance = glm::length(toPoint);
+        bool above = glm::dot(toPoint, g.normal) > 0.0f;
+        bool visible = above;
+        if (above) {
+            std::optional<EmbreeHit> h = embree.intersect(k.importance.points[g.node], -toPoint / distance, distance);
+            visible = !h || h->t > distance * (1.0f - 1e-3f);
+        }
+        (visible ? guided : above ? occluded : below)++;
+        wrong += visible != (g.probability > 0.0f);
+        if (g.probability > 0.0f) {
+            EXPECT_FLOAT_EQ(g.probability, 0.5f);
+            EXPECT_NEAR(glm::dot(g.axis, toPoint / distance), 1.0f, 1e-5f);
+        }
+    }
+    std::printf("first hits: %zu guided; BSDF fallback: %zu importance point below the surface, %zu hidden; "
+                "%zu disagree with the visibility ray\n", guided, below, occluded, wrong);
+    EXPECT_GT(occluded, guides.size() / 100) << "the scene must exercise the fallback";
+    EXPECT_GT(guided, guides.size() / 2);
+    EXPECT_LE(wrong, guides.size() / 200) << "only grazing rays may disagree";
 }
 
 }  // namespace

@@ -1,0 +1,26 @@
+// Debug images of what the skeleton guide does at each pixel's first vertex (`hollow render --aov`):
+// the lobe axis toward the importance point as a colour, the nearest node as a hashed colour, and the
+// selection probability c after the visibility test. Computed by the CPU backend's code path, which uses
+// the same shared headers as the kernels, so it shows what either backend does.
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cpu_integrator.h"
+#include "film_io.h"
+
+namespace hollow {
+
+enum class GuideAov { Importance, Node, Probability };
+
+// "importance", "node" or "c"; nullopt for anything else.
+std::optional<GuideAov> parseGuideAov(const std::string& name);
+const char* guideAovName(GuideAov aov);
+
+Image guideAovImage(GuideAov aov, const std::vector<PrimaryGuide>& guides, std::uint32_t width, std::uint32_t height);
+
+// render.png + "c" -> render.c.png: the AOV sits beside the image it explains, in the same format.
+std::string guideAovPath(const std::string& output, GuideAov aov);
+
+}  // namespace hollow

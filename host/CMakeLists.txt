@@ -33,10 +33,21 @@ target_link_libraries(hollow_render
   PUBLIC hollow_vk hollow_film hollow_cpu
   PRIVATE hollow_warnings hollow_shaders)
 
+# The per-scene benchmark: references, convergence runs, metrics and reports.
+add_library(hollow_bench STATIC
+  bench/image_metrics.cpp
+  bench/reference.cpp
+  bench/convergence.cpp
+  bench/bench_report.cpp)
+target_include_directories(hollow_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bench)
+target_link_libraries(hollow_bench PUBLIC hollow_render PRIVATE hollow_warnings nlohmann_json::nlohmann_json)
+
 add_executable(hollow
   main.cpp
+  commands/bench_command.cpp
   commands/render_command.cpp
   commands/devices_command.cpp
   commands/throughput_command.cpp
   commands/skeleton_commands.cpp)
-target_link_libraries(hollow PRIVATE hollow_render hollow_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(hollow PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(hollow PRIVATE hollow_bench hollow_render hollow_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

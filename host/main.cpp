@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     hollow::Action throughput = hollow::addThroughputCommand(app);
     hollow::Action precompute = hollow::addPrecomputeCommand(app);
     hollow::Action skeleton = hollow::addSkeletonCommand(app);
+    hollow::Action bench = hollow::addBenchCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -34,6 +35,9 @@ int main(int argc, char** argv) {
         }
         if (app.got_subcommand("skeleton")) {
             return skeleton();
+        }
+        if (app.got_subcommand("bench")) {
+            return bench();
         }
         return devices();
     } catch (const hollow::InputError& e) {

@@ -7,27 +7,12 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "content_hash.h"
+
 namespace hollow {
 namespace {
 
 constexpr char kMagic[8] = {'H', 'O', 'L', 'L', 'O', 'W', 'S', 'K'};
-
-// FNV-1a, 64 bit: fast, and enough to tell inputs apart and to catch corruption.
-class Hash {
-public:
-    void bytes(const void* data, std::size_t n) {
-        const auto* p = static_cast<const unsigned char*>(data);
-        for (std::size_t i = 0; i < n; ++i) {
-            h_ = (h_ ^ p[i]) * 1099511628211ull;
-        }
-    }
-    template <typename T>
-    void value(const T& v) { bytes(&v, sizeof(T)); }
-    std::uint64_t result() const { return h_; }
-
-private:
-    std::uint64_t h_ = 14695981039346656037ull;
-};
 
 // Counts (std::size_t) are stored as their 8 bytes.
 static_assert(sizeof(std::size_t) == sizeof(std::uint64_t), "the cache format stores std::size_t as 64 bits");

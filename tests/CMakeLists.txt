@@ -22,6 +22,11 @@ gtest_discover_tests(hollow_gpu_tests
   PROPERTIES ENVIRONMENT "${HOLLOW_TEST_ENV}" LABELS gpu TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
 
+# The benchmark's metrics (no device needed).
+add_executable(hollow_bench_tests bench/image_metrics_test.cpp)
+target_link_libraries(hollow_bench_tests PRIVATE hollow_bench hollow_warnings GTest::gtest_main)
+gtest_discover_tests(hollow_bench_tests PROPERTIES LABELS cpu TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
 # CPU-only tests: scene loading, layouts, sampling math.
 add_executable(hollow_tests
   scene_load_test.cpp
@@ -63,6 +68,11 @@ endif()
 add_test(NAME cli.render_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_smoke.sh ${HOLLOW_BIN}
   ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/smoke)
 set_tests_properties(cli.render_smoke PROPERTIES LABELS "cli;gpu" TIMEOUT 300 ENVIRONMENT "${HOLLOW_TEST_ENV}")
+
+# The per-scene benchmark's quick mode writes every output, and they parse.
+add_test(NAME cli.bench_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_quick.sh ${HOLLOW_BIN}
+  ${CMAKE_CURRENT_BINARY_DIR}/bench_quick)
+set_tests_properties(cli.bench_quick PROPERTIES LABELS "cli;gpu" TIMEOUT 600 ENVIRONMENT "${HOLLOW_TEST_ENV}")
 
 # --help documents every flag of `render`.
 add_test(NAME cli.render_help COMMAND ${HOLLOW_BIN} render --help)

@@ -1,6 +1,8 @@
 // Subcommands of the hollow CLI: each registers its flags on the app and returns the action to run.
 #pragma once
+#include <cstdint>
 #include <functional>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -13,5 +15,9 @@ Action addDevicesCommand(CLI::App& app);
 Action addThroughputCommand(CLI::App& app);
 Action addPrecomputeCommand(CLI::App& app);
 Action addSkeletonCommand(CLI::App& app);
+Action addBenchCommand(CLI::App& app);
+
+// "WIDTHxHEIGHT" (each 1..16384), for --res; throws std::runtime_error naming the flag.
+void parseResolution(const std::string& text, std::uint32_t& width, std::uint32_t& height);
 
 }  // namespace hollow

@@ -40,17 +40,6 @@ struct RenderArgs {
     std::uint32_t maxPathsPerPass = 1u << 20;
 };
 
-void parseResolution(const std::string& text, std::uint32_t& width, std::uint32_t& height) {
-    unsigned w = 0, h = 0;
-    char x = 0;
-    if (std::sscanf(text.c_str(), "%u%c%u", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w == 0 || h == 0 ||
-        w > 16384 || h > 16384) {
-        throw std::runtime_error("--res " + text + ": expected WIDTHxHEIGHT, each 1..16384");
-    }
-    width = w;
-    height = h;
-}
-
 // Command line over descriptor over built-in defaults.
 RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     RenderJob job;
@@ -128,13 +117,11 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
         std::fprintf(stderr, "warning: no skeleton (%s); rendering with --sampler bsdf\n", e.what());
         return;
     }
-    SkeletonGuide& g = job.settings.guide;
-    g.skeleton = &*holder;
-    g.probability = a.sampler == "skeleton" ? 1.0f
-                    : a.cSkel >= 0.0f       ? a.cSkel
-                                            : scene.settings.skeletonProbability.value_or(0.5f);
-    g.exponent = a.exponent >= 0.0f ? a.exponent : scene.settings.skeletonExponent.value_or(8.0f);
-    g.lookupOffset = (float(options.voxelize.dilation) + 0.5f) * holder->grid.cellSize;
+    float c = a.sampler == "skeleton" ? 1.0f
+              : a.cSkel >= 0.0f       ? a.cSkel
+                                      : scene.settings.skeletonProbability.value_or(0.5f);
+    float s = a.exponent >= 0.0f ? a.exponent : scene.settings.skeletonExponent.value_or(8.0f);
+    job.settings.guide = skeletonGuide(*holder, options.voxelize.dilation, c, s);
 }
 
 // --aov images of the first vertex of sample 0, beside each output image.
@@ -209,6 +196,17 @@ int runRender(const RenderArgs& args) {
 }
 
 }  // namespace
+
+void parseResolution(const std::string& text, std::uint32_t& width, std::uint32_t& height) {
+    unsigned w = 0, h = 0;
+    char x = 0;
+    if (std::sscanf(text.c_str(), "%u%c%u", &w, &x, &h) != 3 || (x != 'x' && x != 'X') || w == 0 || h == 0 ||
+        w > 16384 || h > 16384) {
+        throw std::runtime_error("--res " + text + ": expected WIDTHxHEIGHT, each 1..16384");
+    }
+    width = w;
+    height = h;
+}
 
 Action addRenderCommand(CLI::App& app) {
     auto args = std::make_shared<RenderArgs>();

@@ -4,6 +4,15 @@
 
 namespace hollow {
 
+SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton, int dilation, float c, float s) {
+    SkeletonGuide g;
+    g.skeleton = &skeleton;
+    g.probability = c;
+    g.exponent = s;
+    g.lookupOffset = (float(dilation) + 0.5f) * skeleton.grid.cellSize;
+    return g;
+}
+
 gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t lightCount) {
     gpu::FrameUniforms f{};
     const Camera& c = s.camera;

@@ -17,6 +17,10 @@ struct SkeletonGuide {
     bool enabled() const { return skeleton != nullptr && probability > 0.0f; }
 };
 
+// The guide for a skeleton whose voxelization thickened surfaces by `dilation` cells: the nearest-node
+// grid is read half a cell beyond the thickened surface, in the void the surface point faces.
+SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton, int dilation, float c, float s);
+
 struct IntegratorSettings {
     std::uint32_t width = 512;
     std::uint32_t height = 512;

@@ -1,5 +1,8 @@
 #include "render_job.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "cpu_integrator.h"
@@ -9,18 +12,47 @@
 namespace hollow {
 namespace {
 
+// The checkpoint schedule: when to call job.checkpoint, and the time spent in it, which is not rendering.
+class CheckpointClock {
+public:
+    explicit CheckpointClock(const RenderJob& job) : job_(job) {}
+
+    template <typename Integrator>
+    void after(Integrator& integrator, std::uint32_t samples, double elapsed, bool last) {
+        if (!job_.checkpoint || (samples < next_ && !last) || samples == lastCalled_) {
+            return;
+        }
+        auto start = std::chrono::steady_clock::now();
+        job_.checkpoint(samples, elapsed - paused_, integrator.readFilm());
+        paused_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        lastCalled_ = samples;
+        next_ = std::max(samples + 1, std::uint32_t(std::ceil(double(samples) * job_.checkpointGrowth)));
+    }
+    double paused() const { return paused_; }
+
+private:
+    const RenderJob& job_;
+    std::uint32_t next_ = 1;
+    std::uint32_t lastCalled_ = 0;
+    double paused_ = 0.0;
+};
+
 template <typename Integrator>
 RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
     RenderResult result;
     Progress progress(job.seconds > 0.0 ? 0 : job.spp, job.seconds, job.quiet);
+    CheckpointClock checkpoints(job);
     const double pixels = double(job.settings.width) * job.settings.height;
-    while (job.seconds > 0.0 ? progress.elapsed() < job.seconds : result.samples < job.spp) {
+    auto rendering = [&] { return progress.elapsed() - checkpoints.paused(); };
+    auto done = [&] { return job.seconds > 0.0 ? rendering() >= job.seconds : result.samples >= job.spp; };
+    while (!done()) {
         integrator.renderSample(result.samples);
         result.samples++;
-        progress.update(result.samples, pixels * result.samples / progress.elapsed() * 1e-6);
+        progress.update(result.samples, pixels * result.samples / rendering() * 1e-6);
+        checkpoints.after(integrator, result.samples, progress.elapsed(), done());
     }
     progress.finish();
-    result.seconds = progress.elapsed();
+    result.seconds = rendering();
     result.film = integrator.readFilm();
     result.stats = integrator.stats();
     return result;

@@ -1,6 +1,8 @@
 // One render from scene tables to film on either backend: runs samples until the sample count or the time
 // budget is reached, and reports progress.
 #pragma once
+#include <functional>
+
 #include "film.h"
 #include "integrator_settings.h"
 #include "scene_tables.h"
@@ -10,12 +12,20 @@ namespace hollow {
 
 enum class Backend { Gpu, Cpu };
 
+// The film after `samples` whole samples and `seconds` of rendering. The time a checkpoint takes (the
+// film read-back included) is not counted as rendering time.
+using Checkpoint = std::function<void(std::uint32_t samples, double seconds, const FilmSums& film)>;
+
 struct RenderJob {
     IntegratorSettings settings;
     Backend backend = Backend::Gpu;
     std::uint32_t spp = 64;
     double seconds = 0.0;  // > 0: render whole samples until this much time has passed (spp is ignored)
     bool quiet = false;
+    // Called after sample counts growing geometrically by checkpointGrowth (1, 2, 3, 4, 5, 7, 9, ... for
+    // 1.25) and after the last sample.
+    Checkpoint checkpoint;
+    double checkpointGrowth = 1.25;
 };
 
 struct RenderResult {

@@ -16,12 +16,7 @@ SkeletonPrecompute skeletonFor(const std::string& path, int gridMax) {
 }
 
 SkeletonGuide guideFor(const SkeletonPrecompute& k, float c, float s) {
-    SkeletonGuide g;
-    g.skeleton = &k;
-    g.probability = c;
-    g.exponent = s;
-    g.lookupOffset = 1.5f * k.grid.cellSize;
-    return g;
+    return skeletonGuide(k, SkeletonOptions().voxelize.dilation, c, s);
 }
 
 class SkeletonSampling : public GpuTest {};

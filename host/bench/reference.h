@@ -1,0 +1,32 @@
+// The benchmark's reference image of a scene: rendered once at high spp with an unbiased sampler (BSDF
+// sampling with NEE, on the reference backend) and cached in the output folder with its settings, keyed
+// by the scene's content, so reruns reuse it and any change to the scene or settings renders it anew.
+#pragma once
+#include <string>
+
+#include "image_metrics.h"
+#include "render_job.h"
+
+namespace hollow {
+
+struct ReferenceRequest {
+    IntegratorSettings settings;  // the benchmark's resolution, camera and depth; NEE on, no guide
+    Backend backend = Backend::Cpu;
+    std::uint32_t spp = 1024;
+    std::string directory;  // where <name>.exr, <name>.variance.exr and <name>.json live
+    std::string name;
+};
+
+struct Reference {
+    Image image;
+    Image variance;  // of each pixel's mean
+    std::uint32_t spp = 0;
+    std::uint32_t seed = 0;
+    double seconds = 0.0;  // to render it (when it was rendered)
+    bool fromCache = false;
+};
+
+// ctx may be null for the CPU backend.
+Reference loadOrRenderReference(vk::Context* ctx, const SceneTables& tables, const ReferenceRequest& request);
+
+}  // namespace hollow

@@ -397,8 +397,7 @@ TEST(SkeletonCache, RoundTripStaleAndCorrupt) {
     SkeletonPrecompute second = cachedSkeleton(scene, o, dir, status);
     EXPECT_NE(status.find("loaded from cache"), std::string::npos) << status;
     EXPECT_EQ(first.nearestNode.node, second.nearestNode.node);
-    ASSERT_EQ(first.importance.points.size(), second.importance.points.size());
-    EXPECT_EQ(first.importance.points[3], second.importance.points[3]);
+    EXPECT_EQ(first.importance.points, second.importance.points);
     EXPECT_EQ(first.graph.edges.size(), second.graph.edges.size());
 
     // Other parameters: another key, so another entry.

@@ -12,7 +12,7 @@ bool open(const FloorPlan& plan, int col, int row) {
 
 float ceilingOf(const FloorPlan& plan, int col, int row) {
     char c = plan.rows[std::size_t(row)][std::size_t(col)];
-    return c == 'd' ? plan.doorHeight : c == 'L' ? plan.height + plan.wellDepth : plan.height;
+    return c == 'd' ? plan.doorHeight : plan.height;
 }
 
 // Wall pieces on the cell's side toward (dc, dr), from the neighbour's ceiling (0 if solid) up to ours.
@@ -53,9 +53,8 @@ void addFloorPlan(GltfWriter& w, const FloorPlan& plan, const PlanMaterials& m) 
             }
             glm::vec3 corner(float(col) * c, 0.0f, float(row) * c);
             w.addQuad(corner, glm::vec3(0, 0, c), glm::vec3(c, 0, 0), m.floor);  // faces +y
-            bool light = plan.rows[std::size_t(row)][std::size_t(col)] == 'L';
             glm::vec3 top = corner + glm::vec3(0.0f, ceilingOf(plan, col, row), 0.0f);
-            w.addQuad(top, glm::vec3(c, 0, 0), glm::vec3(0, 0, c), light ? m.light : m.ceiling);  // faces -y
+            w.addQuad(top, glm::vec3(c, 0, 0), glm::vec3(0, 0, c), m.ceiling);  // faces -y
             addSide(w, plan, col, row, 1, 0, m.wall);
             addSide(w, plan, col, row, -1, 0, m.wall);
             addSide(w, plan, col, row, 0, 1, m.wall);

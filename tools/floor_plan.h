@@ -1,7 +1,6 @@
 // Builds closed interiors from an ASCII floor plan on a square grid, so corridors, doors and rooms are
-// easy to read and edit. Cells: '#' solid, '.' room, 'd' doorway (lower ceiling, the lintel), 'L' a
-// light well: the ceiling rises by wellDepth and its top is the area light. Rows run along +z, columns
-// along +x.
+// easy to read and edit. Cells: '#' solid, '.' room, 'd' doorway (lower ceiling, the lintel). Rows run
+// along +z, columns along +x. Lights are added by the caller.
 #pragma once
 #include <string>
 #include <vector>
@@ -15,14 +14,12 @@ struct FloorPlan {
     float cell = 0.5f;
     float height = 2.5f;
     float doorHeight = 2.0f;
-    float wellDepth = 1.0f;
 };
 
 struct PlanMaterials {
     std::uint32_t floor;
     std::uint32_t wall;
     std::uint32_t ceiling;
-    std::uint32_t light;
 };
 
 void addFloorPlan(GltfWriter& writer, const FloorPlan& plan, const PlanMaterials& materials);

@@ -79,26 +79,32 @@ void fill(FloorPlan& p, int col0, int row0, int col1, int row1, char c) {
     }
 }
 
-// The lit side room. Its light is the top of a 1 m deep light well far from the door, so no line of
-// sight from the corridor reaches it: a ray through the door (top 2.0 m) that rises steeply enough to
-// climb the well inside its 1.5 m footprint would hit the 2.5 m ceiling before reaching the well. With
-// the well's near edge at horizontal distance a and far edge at b from the door, the condition is
-// a > b * 2.5 / 3.5; here a = 5.8 m, b <= 7.5 m. A test checks it with random rays.
+// The lit side room, entered through a 1 m door in the corridor's side wall. Its light is a panel on the
+// room side of that same wall, beside the door, facing into the room: it lights the far wall and the floor
+// that the corridor sees through the door, yet no point of the corridor can see it, because a straight
+// line that has passed through the door plane cannot turn back to a surface lying on that plane and facing
+// away from it (the wall around the door hides the panel's back). A test checks it with random rays.
 void addSideRoom(FloorPlan& p, int col0) {
     fill(p, col0, 1, col0 + 9, 16, '.');        // 5 m x 8 m room
-    fill(p, col0 + 6, 2, col0 + 8, 4, 'L');     // 1.5 m x 1.5 m light well in the far corner
     fill(p, col0 - 1, 14, col0 - 1, 15, 'd');   // 1 m door in the corridor's wall
 }
 
-void writeCorridor(const std::string& root, const std::string& name, const FloorPlan& plan, glm::vec3 eye,
-                   glm::vec3 target, const std::string& comment) {
+// 2.5 m x 1.5 m, 1 cm in front of the door wall's room face, 1 m clear of the door (z 7..8).
+void addSideRoomLight(GltfWriter& w, const FloorPlan& p, int col0, std::uint32_t light) {
+    float x = float(col0) * p.cell + 0.01f;
+    w.addQuad({x, 0.4f, 3.5f}, {0.0f, 1.5f, 0.0f}, {0.0f, 0.0f, 2.5f}, light);  // faces +x, into the room
+}
+
+void writeCorridor(const std::string& root, const std::string& name, const FloorPlan& plan, int roomColumn,
+                   glm::vec3 eye, glm::vec3 target, const std::string& comment) {
     GltfWriter w;
     PlanMaterials m;
     m.floor = w.addMaterial({"floor", {0.5f, 0.5f, 0.5f}, {}});
     m.wall = w.addMaterial({"wall", {0.7f, 0.7f, 0.7f}, {}});
     m.ceiling = w.addMaterial({"ceiling", {0.7f, 0.7f, 0.7f}, {}});
-    m.light = w.addMaterial({"light", {0.0f, 0.0f, 0.0f}, {2000.0f, 1900.0f, 1700.0f}});
+    std::uint32_t light = w.addMaterial({"light", {0.0f, 0.0f, 0.0f}, {40.0f, 38.0f, 34.0f}});
     addFloorPlan(w, plan, m);
+    addSideRoomLight(w, plan, roomColumn, light);
     w.setCamera(eye, target, {0, 1, 0}, 60.0f, 1.0f);
     std::string dir = root + "/" + name;
     std::filesystem::create_directories(dir);
@@ -111,7 +117,7 @@ void corridor1(const std::string& root) {
     FloorPlan p = solidPlan(17, 46);
     fill(p, 1, 13, 4, 44, '.');  // 2 m x 16 m corridor
     addSideRoom(p, 6);
-    writeCorridor(root, "corridor-1", p, {1.5f, 1.5f, 22.0f}, {1.5f, 1.2f, 6.5f},
+    writeCorridor(root, "corridor-1", p, 6, {1.5f, 1.5f, 22.0f}, {1.5f, 1.2f, 6.5f},
                   "Closed corridor lit only through a door from a side room whose light it cannot see");
 }
 
@@ -121,7 +127,7 @@ void corridor2(const std::string& root) {
     fill(p, 1, 26, 16, 29, '.');   // first turn, 8 m
     fill(p, 13, 13, 16, 29, '.');  // second turn, 8.5 m to the door
     addSideRoom(p, 18);
-    writeCorridor(root, "corridor-2", p, {1.5f, 1.5f, 24.8f}, {1.5f, 1.2f, 13.0f},
+    writeCorridor(root, "corridor-2", p, 18, {1.5f, 1.5f, 24.8f}, {1.5f, 1.2f, 13.0f},
                   "Longer corridor with two turns, lit the same way as corridor-1");
 }
 
@@ -131,7 +137,7 @@ void furnace(const std::string& root) {
     std::uint32_t m = w.addMaterial({"furnace", {0.5f, 0.5f, 0.5f}, {1.0f, 1.0f, 1.0f}});
     FloorPlan p = solidPlan(7, 5);
     fill(p, 1, 1, 5, 3, '.');
-    addFloorPlan(w, p, {m, m, m, m});
+    addFloorPlan(w, p, {m, m, m});
     w.setCamera({0.8f, 1.2f, 1.25f}, {3.0f, 1.0f, 1.25f}, {0, 1, 0}, 70.0f, 1.0f);
     std::string dir = root + "/furnace";
     std::filesystem::create_directories(dir);

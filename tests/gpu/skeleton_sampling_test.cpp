@@ -43,9 +43,7 @@ TEST_F(SkeletonSampling, SkeletonOnlyLosesEnergyInTheFurnace) {
     EXPECT_LT(s.mean, 2.0 - 5.0 * s.standardError) << "the biased method must show its bias";
 }
 
-// Per-block means of BSDF sampling and the mixture agree within noise. The comparison needs light to
-// arrive: with NEE off, paths must hit the emitter by chance, which the corridor's hidden light well
-// makes too rare at test sample counts, so that case runs on the Cornell box.
+// Per-block means of BSDF sampling and the mixture agree within noise, with NEE on and off.
 void expectMisMatchesBsdf(vk::Context& ctx, const std::string& scene, int gridMax, bool nee, std::uint32_t spp) {
     SkeletonPrecompute k = skeletonFor(scene, gridMax);
     RenderResult bsdf = renderForTest(ctx, scene, 48, 48, spp, 12, nee, 11);
@@ -57,6 +55,10 @@ void expectMisMatchesBsdf(vk::Context& ctx, const std::string& scene, int gridMa
 }
 
 TEST_F(SkeletonSampling, CorridorMisMatchesBsdfWithNee) { expectMisMatchesBsdf(ctx(), repoScene("corridor-1"), 96, true, 64); }
+
+TEST_F(SkeletonSampling, CorridorMisMatchesBsdfWithoutNee) {
+    expectMisMatchesBsdf(ctx(), repoScene("corridor-1"), 96, false, 256);
+}
 
 TEST_F(SkeletonSampling, CornellMisMatchesBsdfWithoutNee) {
     expectMisMatchesBsdf(ctx(), repoScene("cornell-box"), 64, false, 256);

@@ -127,7 +127,7 @@ void corridor2(const std::string& root) {
     fill(p, 1, 26, 16, 29, '.');   // first turn, 8 m
     fill(p, 13, 13, 16, 29, '.');  // second turn, 8.5 m to the door
     addSideRoom(p, 18);
-    writeCorridor(root, "corridor-2", p, 18, {1.5f, 1.5f, 24.8f}, {1.5f, 1.2f, 13.0f},
+    writeCorridor(root, "corridor-2", p, 18, {1.2f, 1.5f, 14.0f}, {8.0f, 1.2f, 14.0f},
                   "Longer corridor with two turns, lit the same way as corridor-1");
 }
 

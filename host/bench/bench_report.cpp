@@ -53,13 +53,19 @@ const SamplerRun* findRun(const SceneBench& scene, const std::string& name) {
     return nullptr;
 }
 
+// When the run's MSE against the truth reaches `mse`: its MSE against the reference includes the
+// reference's own noise floor, so the measured curve must reach mse + floor.
+double reach(const SceneBench& scene, const SamplerRun& run, double mse) {
+    return secondsToReach(run.curve, mse + scene.reference.floor.mse8Bit);
+}
+
 // Speedup of `run` over `baseline` at both thresholds: "a / b".
-std::string speedups(const SamplerRun* baseline, const SamplerRun& run) {
+std::string speedups(const SceneBench& scene, const SamplerRun* baseline, const SamplerRun& run) {
     if (!baseline) return "—";
     std::string out;
     for (double mse : kMseThresholds) {
         if (!out.empty()) out += " / ";
-        out += ratio(secondsToReach(baseline->curve, mse), secondsToReach(run.curve, mse));
+        out += ratio(reach(scene, *baseline, mse), reach(scene, run, mse));
     }
     return out;
 }
@@ -70,19 +76,19 @@ std::string equalTimeRatio(const SamplerRun* baseline, const SamplerRun& run) {
 }
 
 void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
-    md << "| scene | sampler | spp | MSE (8-bit) | rel. MSE | s to MSE 100 | s to MSE 40 | speedup vs pt (100 / 40) "
-          "| speedup vs pt+nee (100 / 40) | equal-time MSE ratio vs pt / vs pt+nee |\n"
-          "|---|---|---|---|---|---|---|---|---|---|\n";
+    md << "| scene | sampler | spp | MSE (8-bit) | MSE - floor | rel. MSE | s to MSE 100 | s to MSE 40 "
+          "| speedup vs pt (100 / 40) | speedup vs pt+nee (100 / 40) | equal-time MSE ratio vs pt / vs pt+nee |\n"
+          "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const SceneBench& s : scenes) {
         const SamplerRun* pt = findRun(s, "pt");
         const SamplerRun* nee = findRun(s, "pt+nee");
         for (const SamplerRun& r : s.runs) {
             const ConvergencePoint& last = r.curve.back();
             md << "| " << s.name << " | " << r.spec.name << " | " << last.samples << " | "
-               << number(last.mse8Bit, "%.2f") << " | " << number(last.relativeMse, "%.3g") << " | "
-               << seconds(secondsToReach(r.curve, kMseThresholds[0])) << " | "
-               << seconds(secondsToReach(r.curve, kMseThresholds[1])) << " | " << speedups(pt, r) << " | "
-               << speedups(nee, r) << " | " << equalTimeRatio(pt, r) << " / " << equalTimeRatio(nee, r) << " |\n";
+               << number(last.mse8Bit, "%.2f") << " | " << number(last.mse8Bit - s.reference.floor.mse8Bit, "%.2f")
+               << " | " << number(last.relativeMse, "%.3g") << " | " << seconds(reach(s, r, kMseThresholds[0]))
+               << " | " << seconds(reach(s, r, kMseThresholds[1])) << " | " << speedups(s, pt, r) << " | "
+               << speedups(s, nee, r) << " | " << equalTimeRatio(pt, r) << " / " << equalTimeRatio(nee, r) << " |\n";
         }
     }
     md << "\nThe paper (Table 1, its own machine and resolution; seconds, standard PT / skeleton):\n\n"
@@ -131,8 +137,10 @@ void figures(std::ostream& md, const std::vector<SceneBench>& scenes) {
         for (const SamplerRun& r : s.runs) {
             md << ", " << r.spec.name << " (MSE " << number(r.curve.back().mse8Bit, "%.1f") << ")";
         }
-        md << ". Exposure " << number(s.tonemap.exposure, "%.3g") << "; reference noise floor: 8-bit MSE "
-           << number(s.floor.mse8Bit, "%.3g") << ", rel. MSE " << number(s.floor.relativeMse, "%.3g") << ".\n";
+        const Reference& ref = s.reference;
+        md << ". Exposure " << number(ref.tonemap.exposure, "%.3g") << "; reference noise floor (from its halves): "
+           << "8-bit MSE " << number(ref.floor.mse8Bit, "%.3g") << ", rel. MSE " << number(ref.floor.relativeMse, "%.3g")
+           << ".\n";
     }
 }
 
@@ -200,7 +208,7 @@ void writeFigure(const std::string& path, const SceneBench& scene) {
         for (std::uint32_t y = 0; y < ref.height; ++y) {
             for (std::uint32_t x = 0; x < ref.width; ++x) {
                 strip.pixels[std::size_t(y) * strip.width + k * (ref.width + gap) + x] =
-                    images[k]->pixels[std::size_t(y) * ref.width + x] * scene.tonemap.exposure;
+                    images[k]->pixels[std::size_t(y) * ref.width + x] * scene.reference.tonemap.exposure;
             }
         }
     }
@@ -216,8 +224,11 @@ void writeReport(const std::string& path, const BenchSetup& setup, const std::ve
        << "Samplers: pt = BSDF sampling, no NEE (the paper's standard path tracing); pt+nee = BSDF sampling with "
           "NEE; skeleton = the paper's method (c = 1, no NEE); mis = one-sample balance heuristic of the skeleton "
           "lobe and the BSDF; mis+nee = the same with NEE. MSE is over 8-bit sRGB values (0..255) after the "
-          "scene's exposure; rel. MSE is (x - r)^2 / (r^2 + 0.01) on exposed linear values. Both include the "
-          "reference's own noise floor (below each figure).\n\n"
+          "scene's exposure (its reference's mean luminance to 0.18); rel. MSE is (x - r)^2 / (r^2 + 0.01) on "
+          "exposed linear values. Both are measured against the reference and so include its own noise floor "
+          "(estimated from its two halves, below each figure); the seconds to reach an MSE are read where the "
+          "measured 8-bit MSE reaches the threshold plus that floor, i.e. where the error against the truth "
+          "reaches the threshold. Equal-time ratios compare the raw final MSEs.\n\n"
        << "## Table 1: seconds to reach an MSE\n\n";
     tableOne(md, scenes);
     md << "\n## Table 2: skeleton precompute (single run, not cached)\n\n";

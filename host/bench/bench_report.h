@@ -14,8 +14,6 @@ struct SceneBench {
     std::string name;
     std::string path;
     Reference reference;
-    Tonemap tonemap;
-    NoiseFloor floor;
     SkeletonPrecompute skeleton;  // computed fresh, so Table 2's times are measured, not cached
     std::vector<SamplerRun> runs;
 };

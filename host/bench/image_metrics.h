@@ -13,7 +13,9 @@ struct Tonemap {
     float exposure = 1.0f;
 };
 
-// Exposure that maps the reference's log-average luminance to middle grey (0.18), Reinhard's key value.
+// Exposure that maps the reference's mean luminance to middle grey (0.18). The arithmetic mean, not
+// Reinhard's log-average: the log-average of a noisy reference is dragged toward zero by pixels no path
+// has reached yet, while the mean of an unbiased render is unbiased.
 Tonemap tonemapFor(const Image& reference);
 
 // Mean over pixels and channels of (8-bit a - 8-bit reference)^2.
@@ -21,14 +23,15 @@ double mse8Bit(const Image& image, const Image& reference, Tonemap t);
 // Mean over pixels and channels of (a - r)^2 / (r^2 + 0.01), on exposed linear values.
 double relativeMse(const Image& image, const Image& reference, Tonemap t);
 
-// Variance of every pixel's mean (per channel) from a film's running sums.
-Image varianceOfMean(const FilmSums& film);
-
-// The expected MSE of the reference itself against the true image: what every measured MSE includes.
+// The expected error of the reference itself against the true image: what every measured MSE includes.
+// Estimated from two independent halves a and b of the reference's samples: each half's error has twice
+// the variance of the whole's, so MSE(a, b) = 4 x the whole's. Empirical, so it holds for the clamped,
+// nonlinear 8-bit tonemap and for heavy-tailed noise, where a delta-method estimate from per-pixel
+// variances does not.
 struct NoiseFloor {
-    double mse8Bit = 0.0;     // delta method: variance times the squared slope of the 8-bit tonemap
+    double mse8Bit = 0.0;
     double relativeMse = 0.0;
 };
-NoiseFloor noiseFloor(const Image& reference, const Image& variance, Tonemap t);
+NoiseFloor noiseFloorFromHalves(const Image& a, const Image& b, Tonemap t);
 
 }  // namespace hollow

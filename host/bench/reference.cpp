@@ -11,7 +11,8 @@
 namespace hollow {
 namespace {
 
-// Far from the seeds of the runs it is compared with (0, 1, ...), so their noise is independent.
+// Far from the seeds of the runs it is compared with (0, 1, ...), so their noise is independent; the
+// second half uses the next seed.
 constexpr std::uint32_t kReferenceSeed = 0x9e3779b9u;
 
 template <typename T>
@@ -37,12 +38,24 @@ std::string referenceKey(const SceneTables& t, const IntegratorSettings& setting
 }
 
 struct ReferencePaths {
-    std::filesystem::path image, variance, info;
+    std::filesystem::path image, halves[2], info;
 };
 
 ReferencePaths pathsFor(const ReferenceRequest& r) {
     std::filesystem::path d(r.directory);
-    return {d / (r.name + ".exr"), d / (r.name + ".variance.exr"), d / (r.name + ".json")};
+    return {d / (r.name + ".exr"), {d / (r.name + ".half-a.exr"), d / (r.name + ".half-b.exr")}, d / (r.name + ".json")};
+}
+
+// The reference, its tonemap and its noise floor from its two halves (equal sample counts).
+Reference fromHalves(const Image& a, const Image& b) {
+    Reference r;
+    r.image = a;
+    for (std::size_t i = 0; i < r.image.pixels.size(); ++i) {
+        r.image.pixels[i] = 0.5f * (a.pixels[i] + b.pixels[i]);
+    }
+    r.tonemap = tonemapFor(r.image);
+    r.floor = noiseFloorFromHalves(a, b, r.tonemap);
+    return r;
 }
 
 std::optional<Reference> loadCached(const ReferencePaths& p, const std::string& key) {
@@ -55,11 +68,10 @@ std::optional<Reference> loadCached(const ReferencePaths& p, const std::string& 
         return std::nullopt;
     }
     try {
-        Reference r;
-        r.image = readExr(p.image.string());
-        r.variance = readExr(p.variance.string());
+        Reference r = fromHalves(readExr(p.halves[0].string()), readExr(p.halves[1].string()));
         r.spp = info.at("spp").get<std::uint32_t>();
-        r.seed = info.at("seed").get<std::uint32_t>();
+        r.seeds[0] = info.at("seeds").at(0).get<std::uint32_t>();
+        r.seeds[1] = info.at("seeds").at(1).get<std::uint32_t>();
         r.seconds = info.at("seconds").get<double>();
         r.fromCache = true;
         return r;
@@ -70,20 +82,25 @@ std::optional<Reference> loadCached(const ReferencePaths& p, const std::string& 
     }
 }
 
-void store(const ReferencePaths& p, const std::string& key, const Reference& r, const ReferenceRequest& request) {
+void store(const ReferencePaths& p, const std::string& key, const Reference& r, const Image halves[2],
+           const ReferenceRequest& request) {
     writeImage(p.image.string(), r.image);
-    writeImage(p.variance.string(), r.variance);
+    writeImage(p.halves[0].string(), halves[0]);
+    writeImage(p.halves[1].string(), halves[1]);
     nlohmann::json info = {{"key", key},
                            {"spp", r.spp},
-                           {"seed", r.seed},
+                           {"seeds", {r.seeds[0], r.seeds[1]}},
                            {"seconds", r.seconds},
                            {"sampler", "bsdf"},
                            {"nee", true},
                            {"backend", request.backend == Backend::Cpu ? "cpu" : "gpu"},
                            {"width", request.settings.width},
                            {"height", request.settings.height},
-                           {"max_depth", request.settings.maxDepth}};
-    // The JSON names a complete pair of images, so it is written last, under a temporary name.
+                           {"max_depth", request.settings.maxDepth},
+                           {"exposure", r.tonemap.exposure},
+                           {"noise_floor_mse_8bit", r.floor.mse8Bit},
+                           {"noise_floor_relative_mse", r.floor.relativeMse}};
+    // The JSON names a complete set of images, so it is written last, under a temporary name.
     std::filesystem::path partial = p.info;
     partial += ".partial";
     std::ofstream(partial) << info.dump(2) << "\n";
@@ -99,23 +116,30 @@ Reference loadOrRenderReference(vk::Context* ctx, const SceneTables& tables, con
     job.settings.guide = SkeletonGuide{};
     job.settings.seed = kReferenceSeed;
     job.backend = request.backend;
-    job.spp = request.spp;
+    job.spp = (request.spp + 1) / 2;
     const std::string key = referenceKey(tables, job.settings, request);
     const ReferencePaths paths = pathsFor(request);
     if (std::optional<Reference> cached = loadCached(paths, key)) {
         return *cached;
     }
-    std::fprintf(stderr, "reference %s: %u spp, bsdf + NEE on the %s backend\n", request.name.c_str(), request.spp,
+    std::fprintf(stderr, "reference %s: 2 x %u spp, bsdf + NEE on the %s backend\n", request.name.c_str(), job.spp,
                  request.backend == Backend::Cpu ? "cpu" : "gpu");
-    RenderResult result = renderScene(ctx, tables, job);
-    Reference r;
-    r.image = filmMean(result.film);
-    r.variance = varianceOfMean(result.film);
-    r.spp = result.samples;
-    r.seed = kReferenceSeed;
-    r.seconds = result.seconds;
+    Image halves[2];
+    double seconds = 0.0;
+    std::uint32_t seeds[2] = {kReferenceSeed, kReferenceSeed + 1};
+    for (int h = 0; h < 2; ++h) {
+        job.settings.seed = seeds[h];
+        RenderResult result = renderScene(ctx, tables, job);
+        halves[h] = filmMean(result.film);
+        seconds += result.seconds;
+    }
+    Reference r = fromHalves(halves[0], halves[1]);
+    r.spp = 2 * job.spp;
+    r.seeds[0] = seeds[0];
+    r.seeds[1] = seeds[1];
+    r.seconds = seconds;
     std::filesystem::create_directories(request.directory);
-    store(paths, key, r, request);
+    store(paths, key, r, halves, request);
     return r;
 }
 

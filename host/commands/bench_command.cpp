@@ -106,13 +106,11 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     request.directory = (std::filesystem::path(b.args->out) / "reference").string();
     request.name = result.name;
     result.reference = loadOrRenderReference(b.ctx, tables, request);
-    result.tonemap = tonemapFor(result.reference.image);
-    result.floor = noiseFloor(result.reference.image, result.reference.variance, result.tonemap);
     setup.reference = &result.reference.image;
-    setup.tonemap = result.tonemap;
+    setup.tonemap = result.reference.tonemap;
     std::fprintf(stderr, "%s: reference %u spp (%s), exposure %.3g, noise floor MSE %.3g\n", result.name.c_str(),
-                 result.reference.spp, result.reference.fromCache ? "cached" : "rendered", result.tonemap.exposure,
-                 result.floor.mse8Bit);
+                 result.reference.spp, result.reference.fromCache ? "cached" : "rendered",
+                 result.reference.tonemap.exposure, result.reference.floor.mse8Bit);
 
     // The first dispatches of a device compile its pipelines: not part of any sampler's time.
     RenderJob warmup;

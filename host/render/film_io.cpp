@@ -46,12 +46,11 @@ void writePng(const std::string& path, const Image& image) {
 
 }  // namespace
 
-float srgbEncode(float linear) {
+std::uint8_t toSrgb8(float linear) {
     float v = std::isfinite(linear) ? std::clamp(linear, 0.0f, 1.0f) : 0.0f;
-    return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+    float s = v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+    return std::uint8_t(std::lround(s * 255.0f));
 }
-
-std::uint8_t toSrgb8(float linear) { return std::uint8_t(std::lround(srgbEncode(linear) * 255.0f)); }
 
 void checkImagePath(const std::string& path) {
     std::filesystem::path target(path);

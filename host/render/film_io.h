@@ -22,8 +22,6 @@ void checkImagePath(const std::string& path);
 void writeImage(const std::string& path, const Image& image);
 Image readExr(const std::string& path);
 
-// The sRGB transfer function of a linear value clamped to [0, 1] (NaN -> 0), in [0, 1].
-float srgbEncode(float linear);
 // sRGB-encoded 8-bit value of a linear value (clamped to [0, 1] after exposure; documented in --help).
 std::uint8_t toSrgb8(float linear);
 

@@ -1,5 +1,5 @@
 // The benchmark's metrics against hand-computable cases: 8-bit MSE, the exposure, the reference noise
-// floor (against the measured error of synthetic noisy images) and the time-to-MSE interpolation.
+// floor (against the actual error of synthetic noisy references) and the time-to-MSE interpolation.
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -37,53 +37,57 @@ TEST(ImageMetrics, Mse8BitCountsEightBitSteps) {
     EXPECT_THROW(mse8Bit(constant(4, 4, 0.0f), reference, Tonemap{}), std::runtime_error);
 }
 
-TEST(ImageMetrics, ExposureMapsTheLogAverageToMiddleGrey) {
-    Tonemap t = tonemapFor(constant(16, 16, 0.02f));
-    EXPECT_NEAR(t.exposure * 0.02f, 0.18f, 0.18f * 0.01f);
-}
-
-TEST(ImageMetrics, VarianceOfMeanFromRunningSums) {
-    FilmSums film;
-    film.width = film.height = 1;
-    film.sum = {glm::vec4(1.0f + 3.0f, 2.0f + 2.0f, 0.0f, 2.0f)};  // samples 1 and 3; 2 and 2; 0 and 0
-    film.squares = {glm::vec4(1.0f + 9.0f, 8.0f, 0.0f, 0.0f)};
-    Image v = varianceOfMean(film);
-    EXPECT_FLOAT_EQ(v.pixels[0].x, 1.0f);  // sample variance 2, over 2 samples
-    EXPECT_FLOAT_EQ(v.pixels[0].y, 0.0f);
-    EXPECT_FLOAT_EQ(v.pixels[0].z, 0.0f);
-}
-
-// Images drawn around the reference with the variance the floor is computed from have, on average, the
-// error the floor predicts: exactly for the linear relative MSE, to the delta method's accuracy for 8-bit.
-TEST(ImageMetrics, NoiseFloorPredictsTheErrorOfNoisyImages) {
-    const std::uint32_t w = 64, h = 64;
-    Image reference = constant(w, h, 0.0f), variance = constant(w, h, 0.0f);
-    std::mt19937 rng(7);
-    std::uniform_real_distribution<float> level(0.05f, 0.5f);
-    for (std::size_t i = 0; i < reference.pixels.size(); ++i) {
-        reference.pixels[i] = glm::vec3(level(rng), level(rng), level(rng));
-        variance.pixels[i] = (0.1f * reference.pixels[i]) * (0.1f * reference.pixels[i]);  // >= 3 8-bit steps
+TEST(ImageMetrics, ExposureMapsTheMeanLuminanceToMiddleGrey) {
+    Image image = constant(16, 16, 0.0f);
+    for (std::size_t i = 0; i < image.pixels.size(); i += 4) {
+        image.pixels[i] = glm::vec3(0.08f);  // a quarter of the pixels lit: mean 0.02
     }
-    Tonemap t;
-    NoiseFloor floor = noiseFloor(reference, variance, t);
-    double mse8 = 0.0, relative = 0.0;
-    const int images = 8;
-    std::normal_distribution<float> normal;
-    for (int k = 0; k < images; ++k) {
-        Image noisy = reference;
-        for (std::size_t i = 0; i < noisy.pixels.size(); ++i) {
+    EXPECT_FLOAT_EQ(tonemapFor(image).exposure, 0.18f / 0.02f);
+    EXPECT_FLOAT_EQ(tonemapFor(constant(4, 4, 0.0f)).exposure, 1.0f) << "a black reference";
+}
+
+// The floor estimated from two halves of a reference predicts the reference's actual error against the
+// truth: exactly in expectation for the linear relative MSE, closely for the clamped 8-bit MSE, with
+// noise that has a few outliers.
+TEST(ImageMetrics, NoiseFloorFromHalvesPredictsTheReferenceError) {
+    const std::uint32_t w = 64, h = 64;
+    Image truth = constant(w, h, 0.0f);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> level(0.05f, 0.5f), unit(0.0f, 1.0f);
+    for (glm::vec3& p : truth.pixels) {
+        p = glm::vec3(level(rng), level(rng), level(rng));
+    }
+    // One "half": the truth plus zero-mean noise; 1% of the values are outliers four times larger.
+    auto half = [&]() {
+        Image image = truth;
+        std::normal_distribution<float> normal;
+        for (glm::vec3& p : image.pixels) {
             for (int c = 0; c < 3; ++c) {
-                noisy.pixels[i][c] += std::sqrt(variance.pixels[i][c]) * normal(rng);
+                float sigma = 0.1f * p[c] * (unit(rng) < 0.01f ? 4.0f : 1.0f);
+                p[c] += sigma * normal(rng);
             }
         }
-        mse8 += mse8Bit(noisy, reference, t) / images;
-        relative += relativeMse(noisy, reference, t) / images;
+        return image;
+    };
+    Tonemap t;
+    double predicted8 = 0.0, predictedRel = 0.0, actual8 = 0.0, actualRel = 0.0;
+    const int trials = 8;
+    for (int k = 0; k < trials; ++k) {
+        Image a = half(), b = half(), whole = a;
+        for (std::size_t i = 0; i < whole.pixels.size(); ++i) whole.pixels[i] = 0.5f * (a.pixels[i] + b.pixels[i]);
+        NoiseFloor f = noiseFloorFromHalves(a, b, t);
+        predicted8 += f.mse8Bit / trials;
+        predictedRel += f.relativeMse / trials;
+        actual8 += mse8Bit(whole, truth, t) / trials;
+        actualRel += relativeMse(whole, truth, t) / trials;
     }
-    std::printf("measured / predicted: relative MSE %.4f, 8-bit MSE %.4f\n", relative / floor.relativeMse,
-                mse8 / floor.mse8Bit);
-    // 8 x 12288 squared normals: the relative standard error of each mean is sqrt(2 / 98304) = 0.45%.
-    EXPECT_NEAR(relative / floor.relativeMse, 1.0, 0.02);
-    EXPECT_NEAR(mse8 / floor.mse8Bit, 1.0, 0.08) << "delta method and 8-bit rounding";
+    std::printf("actual / predicted: relative MSE %.4f, 8-bit MSE %.4f\n", actualRel / predictedRel,
+                actual8 / predicted8);
+    // Outliers make each estimate noisier than Gaussian noise would; 8 x 12288 values keep it within ~3%.
+    EXPECT_NEAR(actualRel / predictedRel, 1.0, 0.08);
+    // The 8-bit estimate is biased, not just noisy: clamping bounds a half's outliers more than the
+    // whole's (halved) ones. It is an approximation, good to ~10% with this much tail.
+    EXPECT_NEAR(actual8 / predicted8, 1.0, 0.15) << "8-bit rounding and clamping";
 }
 
 TEST(Convergence, SecondsToReachInterpolatesLogLog) {

@@ -15,7 +15,9 @@ add_library(hollow_film STATIC
   render/film_io.cpp
   render/integrator_settings.cpp
   render/progress.cpp
-  render/skeleton_overlay.cpp)
+  render/skeleton_overlay.cpp
+  render/adaptive_guide.cpp
+  render/skeleton_ply.cpp)
 target_include_directories(hollow_film PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(hollow_film PUBLIC hollow_scene PRIVATE hollow_warnings OpenEXR::OpenEXR PkgConfig::STB)
 

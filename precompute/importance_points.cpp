@@ -42,10 +42,12 @@ ImportancePoints computeImportancePoints(const SkeletonGraph& g, glm::vec3 light
     r.lightNode = findLightNode(g, lightPosition, visible, r.visibilityTests);
     const glm::vec3 lightNodePos = g.nodes[r.lightNode].position;
     std::vector<char> seenFromLightNode(n);
+    r.seesLight.resize(n);
     tbb::parallel_for(std::size_t(0), n, [&](std::size_t v) {
         seenFromLightNode[v] = v == r.lightNode || visible(lightNodePos, g.nodes[v].position);
+        r.seesLight[v] = visible(lightPosition, g.nodes[v].position) ? 1 : 0;
     });
-    r.visibilityTests += n;
+    r.visibilityTests += 2 * n;
     std::vector<std::vector<std::pair<std::uint32_t, float>>> adjacency(n);
     for (const SkeletonEdge& e : g.edges) {
         adjacency[e.a].push_back({e.b, e.length});

@@ -17,6 +17,7 @@ struct ImportancePoints {
     std::vector<glm::vec3> points;        // per node
     std::uint32_t lightNode = 0;
     std::vector<float> pathCost;          // Dijkstra cost to the light node (infinite if unreachable)
+    std::vector<std::uint8_t> seesLight;  // per node: 1 when the light's position is visible from it
     std::size_t visibilityTests = 0;
 };
 

@@ -115,6 +115,7 @@ void transfer(Archive& a, Result& r) {
     a.field(r.importance.points);
     a.field(r.importance.lightNode);
     a.field(r.importance.pathCost);
+    a.field(r.importance.seesLight);
     a.field(r.importance.visibilityTests);
     a.field(r.stages);
 }
@@ -130,7 +131,8 @@ SkeletonPrecompute deserialize(const std::string& data) {
     SkeletonPrecompute r;
     transfer(rd, r);
     r.nearestNode.shape = r.grid;
-    if (r.nearestNode.node.size() != r.grid.cellCount() || r.importance.points.size() != r.graph.nodes.size()) {
+    if (r.nearestNode.node.size() != r.grid.cellCount() || r.importance.points.size() != r.graph.nodes.size() ||
+        r.importance.seesLight.size() != r.graph.nodes.size()) {
         throw std::runtime_error("inconsistent sizes");
     }
     for (const SkeletonEdge& e : r.graph.edges) {

@@ -4,7 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/scene_access.glsl"
-#include "path_vertex.h"
+#include "guide_record.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -26,11 +26,16 @@ void main() {
     GuideWorkItem guide;
     guide.axis = vec3(0.0, 0.0, 1.0);
     guide.probability = 0.0;
+    guide.exponent = frame.guideExponent;
+    guide.node = HOLLOW_INVALID_INDEX;
     if ((frame.flags & HOLLOW_FLAG_GUIDE) != 0u) {
         guide = guides[i];
     }
     VertexResult result = shadePathVertex(frame, hit, guide);
     pathRadiance[ray.pixel] += result.emitted;
+    if (adaptiveGuide() && push.depth == 0u) {
+        guideRecords[ray.pixel] = firstBounceRecord(guide, result);
+    }
     if (result.shadowRay) {
         ShadowWorkItem shadow;
         shadow.origin = result.shadowOrigin;

@@ -18,6 +18,9 @@ void main() {
     rayQueue0[i] = ray;
     pathThroughput[i] = vec3(1.0);
     pathRadiance[i] = vec3(0.0);
+    if (adaptiveGuide()) {
+        guideRecords[i].node = HOLLOW_INVALID_INDEX;  // until its first bounce writes one
+    }
     if (i == 0u) {
         counters.rayCount[0] = push.pixelCount;
     }

@@ -1,6 +1,6 @@
 #version 460
-// Per hit, before shading: the skeleton lobe's axis toward the nearest node's importance point, and c —
-// zero unless that point is above the surface and visible from it (an any-hit ray). c depends on the
+// Per hit, before shading: the skeleton lobe's axis toward the nearest node's importance point, c and s —
+// c zero unless that point is above the surface and visible from it (an any-hit ray). c depends on the
 // vertex only, never on the direction that will be sampled.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
@@ -17,13 +17,11 @@ void main() {
     RayWorkItem ray = readRay(push.depth & 1u, hit.ray);
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, ray.direction);
     GuideCandidate candidate = skeletonGuideCandidate(frame, surf);
-    GuideWorkItem guide;
-    guide.axis = candidate.axis;
-    guide.probability = 0.0;
-    if (candidate.probability > 0.0) {
+    bool visible = false;
+    if (candidate.distance > 0.0) {
         vec3 origin = offsetRayOrigin(surf.position, surf.geometricNormal);
-        Hit blocker = traceRay(origin, candidate.axis, candidate.distance * (1.0 - 1e-4), true);
-        guide.probability = blocker.triangle == HOLLOW_INVALID_INDEX ? candidate.probability : 0.0;
+        visible = traceRay(origin, candidate.axis, candidate.distance * (1.0 - 1e-4), true).triangle ==
+                  HOLLOW_INVALID_INDEX;
     }
-    guides[i] = guide;
+    guides[i] = resolveGuide(frame, candidate, visible);
 }

@@ -2,6 +2,7 @@
 // Adds each finished path to its pixel's running sums; non-finite samples are counted, never added.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
+#include "sampling.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -9,6 +10,10 @@ void main() {
         return;
     }
     vec3 radiance = pathRadiance[i];
+    // What the first bounce's sampled direction brought (non-finite ones are skipped by the host too).
+    if (adaptiveGuide() && guideRecords[i].node != HOLLOW_INVALID_INDEX) {
+        guideRecords[i].contribution = luminance(radiance) - guideRecords[i].direct;
+    }
     if (any(isnan(radiance)) || any(isinf(radiance))) {
         atomicAdd(counters.nonFiniteCount, 1u);
         return;

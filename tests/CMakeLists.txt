@@ -22,10 +22,10 @@ gtest_discover_tests(hollow_gpu_tests
   PROPERTIES ENVIRONMENT "${HOLLOW_TEST_ENV}" LABELS gpu TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
 
-# The benchmark's metrics (no device needed).
-add_executable(hollow_bench_tests bench/image_metrics_test.cpp)
-target_link_libraries(hollow_bench_tests PRIVATE hollow_bench hollow_warnings GTest::gtest_main)
-gtest_discover_tests(hollow_bench_tests PROPERTIES LABELS cpu TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+# Host code that needs no device: the benchmark's metrics, adaptive guiding's learner.
+add_executable(hollow_host_tests bench/image_metrics_test.cpp render/adaptive_guide_test.cpp)
+target_link_libraries(hollow_host_tests PRIVATE hollow_bench hollow_warnings GTest::gtest_main)
+gtest_discover_tests(hollow_host_tests PROPERTIES LABELS cpu TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
 # CPU-only tests: scene loading, layouts, sampling math.
 add_executable(hollow_tests
@@ -55,7 +55,9 @@ hollow_cli_failure(missing_file "does not exist" render --spp 1 /nonexistent/sce
 hollow_cli_failure(broken_json "broken.json: json: parse error" render --spp 1 ${BAD_INPUT_DIR}/broken.json)
 hollow_cli_failure(wrong_type "wrong_type.json: render.spp: expected an integer" render --spp 1 ${BAD_INPUT_DIR}/wrong_type.json)
 hollow_cli_failure(bad_resolution "--res 0x5" render --res 0x5 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
-hollow_cli_failure(aov_needs_skeleton "--aov shows the skeleton guide: it needs --sampler skeleton or mis" render --spp 1 --res 8x8 --sampler bsdf --aov c ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(aov_needs_skeleton "--aov and --guide-ply show the skeleton guide: they need --sampler skeleton or mis" render --spp 1 --res 8x8 --sampler bsdf --aov c ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(auto_needs_mis "--c-skel auto needs --sampler mis" render --spp 1 --res 8x8 --sampler skeleton --c-skel auto ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(bad_c_skel "--c-skel 1.5: expected a number in \\[0, 1\\] or auto" render --spp 1 --res 8x8 --c-skel 1.5 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(bad_output_extension "output must end in .exr or .png" render --spp 1 --res 8x8 --out x.jpg ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 if(EXISTS ${ASSIMP_GLTF})
   hollow_cli_failure(index_out_of_range "IndexOutOfRange.gltf: meshes\\[0\\].primitives\\[0\\]: index 255" render --spp 1 ${ASSIMP_GLTF}/IndexOutOfRange/IndexOutOfRange.gltf)

@@ -102,6 +102,26 @@ void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
     }
 }
 
+// The sweep (bench --sweep): equal-time 8-bit MSE of pt+nee over each sampler's, > 1 where it wins.
+void sweepTable(std::ostream& md, const std::vector<SceneBench>& scenes) {
+    md << "| scene | sampler | spp | MSE (8-bit) | rel. MSE | equal-time MSE ratio vs pt+nee (8-bit / rel.) |\n"
+          "|---|---|---|---|---|---|\n";
+    for (const SceneBench& s : scenes) {
+        const SamplerRun* nee = findRun(s, "pt+nee");
+        for (const SamplerRun& r : s.runs) {
+            const ConvergencePoint& last = r.curve.back();
+            std::string relRatio = nee ? number(nee->curve.back().relativeMse / last.relativeMse, "%.2fx") : "—";
+            md << "| " << s.name << " | " << r.spec.name << " | " << last.samples << " | "
+               << number(last.mse8Bit, "%.2f") << " | " << number(last.relativeMse, "%.3g") << " | "
+               << equalTimeRatio(nee, r) << " / " << relRatio << " |\n";
+        }
+    }
+}
+
+bool isSweep(const std::vector<SceneBench>& scenes) {
+    return !scenes.empty() && findRun(scenes.front(), "c=0.1,s=2") != nullptr;
+}
+
 void tableTwo(std::ostream& md, const std::vector<SceneBench>& scenes) {
     if (scenes.empty()) return;
     md << "| scene | grid | void cells | nodes / edges / cycles |";
@@ -153,8 +173,13 @@ void writeConvergenceCsv(const std::string& path, const SceneBench& scene) {
     out << "scene,sampler,nee,c,s,samples,seconds,mse_8bit,relative_mse\n";
     for (const SamplerRun& r : scene.runs) {
         for (const ConvergencePoint& p : r.curve) {
-            out << scene.name << ',' << r.spec.name << ',' << (r.spec.nee ? 1 : 0) << ',' << r.spec.probability << ','
-                << r.spec.exponent << ',' << p.samples << ',' << p.seconds << ',' << p.mse8Bit << ','
+            out << scene.name << ',' << r.spec.name << ',' << (r.spec.nee ? 1 : 0) << ',';
+            if (r.spec.adaptive) {
+                out << "auto,auto";
+            } else {
+                out << r.spec.probability << ',' << r.spec.exponent;
+            }
+            out << ',' << p.samples << ',' << p.seconds << ',' << p.mse8Bit << ','
                 << p.relativeMse << '\n';
         }
     }
@@ -223,14 +248,21 @@ void writeReport(const std::string& path, const BenchSetup& setup, const std::ve
        << " backend, skeleton grid " << setup.skeletonGrid << " cells on the longest axis.\n\n"
        << "Samplers: pt = BSDF sampling, no NEE (the paper's standard path tracing); pt+nee = BSDF sampling with "
           "NEE; skeleton = the paper's method (c = 1, no NEE); mis = one-sample balance heuristic of the skeleton "
-          "lobe and the BSDF; mis+nee = the same with NEE. MSE is over 8-bit sRGB values (0..255) after the "
+          "lobe and the BSDF; mis+nee = the same with NEE; "
+          "auto+nee = adaptive guiding with NEE (--c-skel auto: c and s per skeleton node, learned between "
+          "samples). MSE is over 8-bit sRGB values (0..255) after the "
           "scene's exposure (its reference's mean luminance to 0.18); rel. MSE is (x - r)^2 / (r^2 + 0.01) on "
           "exposed linear values. Both are measured against the reference and so include its own noise floor "
           "(estimated from its two halves, below each figure); the seconds to reach an MSE are read where the "
           "measured 8-bit MSE reaches the threshold plus that floor, i.e. where the error against the truth "
-          "reaches the threshold. Equal-time ratios compare the raw final MSEs.\n\n"
-       << "## Table 1: seconds to reach an MSE\n\n";
-    tableOne(md, scenes);
+          "reaches the threshold. Equal-time ratios compare the raw final MSEs.\n\n";
+    if (isSweep(scenes)) {
+        md << "## Sweep of fixed (c, s) against adaptive guiding, all with NEE\n\n";
+        sweepTable(md, scenes);
+    } else {
+        md << "## Table 1: seconds to reach an MSE\n\n";
+        tableOne(md, scenes);
+    }
     md << "\n## Table 2: skeleton precompute (single run, not cached)\n\n";
     tableTwo(md, scenes);
     md << "\n## Convergence and final images\n";

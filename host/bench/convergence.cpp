@@ -10,8 +10,9 @@ SamplerRun runConvergence(const ConvergenceSetup& setup, const SamplerSpec& spec
     RenderJob job;
     job.settings = setup.settings;
     job.settings.nee = spec.nee;
-    if (spec.probability > 0.0f && setup.skeleton) {
+    if ((spec.probability > 0.0f || spec.adaptive) && setup.skeleton) {
         job.settings.guide = skeletonGuide(*setup.skeleton, setup.skeletonDilation, spec.probability, spec.exponent);
+        job.settings.guide.adaptive = spec.adaptive;
     }
     job.backend = setup.backend;
     job.seconds = setup.seconds;

@@ -15,6 +15,7 @@ struct SamplerSpec {
     bool nee = false;
     float probability = 0.0f;  // c
     float exponent = 8.0f;     // s
+    bool adaptive = false;     // --c-skel auto (probability and exponent unused)
 };
 
 struct ConvergencePoint {

@@ -18,6 +18,7 @@ struct BenchArgs {
     std::vector<std::string> scenes;
     std::string sponza;
     bool quick = false;
+    bool sweep = false;
     std::string out = "bench-out";
     std::string resolution;
     double seconds = 0.0;
@@ -61,11 +62,24 @@ std::vector<std::string> defaultScenes(const BenchArgs& a) {
     return scenes;
 }
 
-std::vector<SamplerSpec> samplersFor(const Scene& scene) {
+std::vector<SamplerSpec> samplersFor(const Scene& scene, bool sweep) {
     float c = scene.settings.skeletonProbability.value_or(0.5f);
     float s = scene.settings.skeletonExponent.value_or(8.0f);
-    return {{"pt", false, 0.0f, s}, {"pt+nee", true, 0.0f, s}, {"skeleton", false, 1.0f, s},
-            {"mis", false, c, s},   {"mis+nee", true, c, s}};
+    if (!sweep) {
+        return {{"pt", false, 0.0f, s},    {"pt+nee", true, 0.0f, s}, {"skeleton", false, 1.0f, s},
+                {"mis", false, c, s},      {"mis+nee", true, c, s},   {"auto+nee", true, 0.0f, s, true}};
+    }
+    // Fixed (c, s) pairs against adaptive guiding, all with NEE (issue 8's sweep).
+    std::vector<SamplerSpec> specs = {{"pt+nee", true, 0.0f, s}};
+    for (float sc : {0.1f, 0.25f, 0.5f, 0.75f}) {
+        for (float se : {2.0f, 8.0f, 32.0f}) {
+            char name[32];
+            std::snprintf(name, sizeof name, "c=%g,s=%g", sc, se);
+            specs.push_back({name, true, sc, se});
+        }
+    }
+    specs.push_back({"auto+nee", true, 0.0f, s, true});
+    return specs;
 }
 
 struct BenchContext {
@@ -120,7 +134,7 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     warmup.spp = 1;
     warmup.quiet = true;
     renderScene(b.ctx, tables, warmup);
-    for (const SamplerSpec& spec : samplersFor(scene)) {
+    for (const SamplerSpec& spec : samplersFor(scene, b.args->sweep)) {
         result.runs.push_back(runConvergence(setup, spec));
         const ConvergencePoint& last = result.runs.back().curve.back();
         std::fprintf(stderr, "  %-10s %6u spp in %6.2f s: MSE %8.2f, rel. MSE %.3g\n", spec.name.c_str(), last.samples,
@@ -188,6 +202,9 @@ Action addBenchCommand(CLI::App& app) {
     cmd->add_flag("--quick", args->quick,
                   "Small run for checks: 64x64, 3 s per sampler, 256-spp references, skeleton grid 96 (full: 128x128, "
                   "30 s, 4096 spp, 250)");
+    cmd->add_flag("--sweep", args->sweep,
+                  "Instead of the five samplers: pt+nee, skeleton guiding with NEE at fixed c in {0.1, 0.25, 0.5, "
+                  "0.75} x s in {2, 8, 32}, and auto+nee, with a table of equal-time MSE ratios vs pt+nee");
     cmd->add_option("--out", args->out, "Output folder (default bench-out); references are cached in OUT/reference");
     cmd->add_option("--res", args->resolution, "Film size WIDTHxHEIGHT (overrides the run size)");
     cmd->add_option("--time", args->seconds, "Rendering seconds per sampler (overrides the run size)")

@@ -12,6 +12,7 @@
 #include "render_job.h"
 #include "scene_descriptor.h"
 #include "skeleton_cache.h"
+#include "skeleton_ply.h"
 #include "vk/context.h"
 
 namespace hollow {
@@ -28,11 +29,12 @@ struct RenderArgs {
     std::string nee;
     std::string backend = "gpu";
     std::string sampler = "mis";
-    float cSkel = -1.0f;
+    std::string cSkel;  // a number in [0, 1], "auto", or empty (descriptor's, else 0.5)
     float exponent = -1.0f;
     int skeletonGrid = 250;
     std::vector<std::string> outputs;
     std::vector<std::string> aovs;
+    std::string guidePly;
     std::uint32_t device = 0;
     bool deviceGiven = false;
     bool validate = false;
@@ -117,16 +119,43 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
         std::fprintf(stderr, "warning: no skeleton (%s); rendering with --sampler bsdf\n", e.what());
         return;
     }
+    const bool adaptive = a.cSkel == "auto";
     float c = a.sampler == "skeleton" ? 1.0f
-              : a.cSkel >= 0.0f       ? a.cSkel
+              : adaptive              ? 0.0f
+              : !a.cSkel.empty()      ? std::stof(a.cSkel)
                                       : scene.settings.skeletonProbability.value_or(0.5f);
     float s = a.exponent >= 0.0f ? a.exponent : scene.settings.skeletonExponent.value_or(8.0f);
     job.settings.guide = skeletonGuide(*holder, options.voxelize.dilation, c, s);
+    job.settings.guide.adaptive = adaptive;
+}
+
+// --guide-ply: the skeleton graph with the c and s every node ended with (learned, or the render's own).
+void writeGuidePly(const RenderArgs& args, const RenderJob& job, const RenderResult& result) {
+    if (args.guidePly.empty()) {
+        return;
+    }
+    const SkeletonGuide& g = job.settings.guide;
+    if (!g.enabled()) {
+        std::fprintf(stderr, "warning: no skeleton guide in this render; %s not written\n", args.guidePly.c_str());
+        return;
+    }
+    const SkeletonGraph& graph = g.skeleton->graph;
+    std::vector<glm::vec3> positions;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;
+    PlyProperty c{"c", {}}, s{"s", {}};
+    for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
+        positions.push_back(graph.nodes[i].position);
+        c.values.push_back(g.adaptive ? result.nodeGuides[i].probability : g.probability);
+        s.values.push_back(g.adaptive ? result.nodeGuides[i].exponent : g.exponent);
+    }
+    for (const SkeletonEdge& e : graph.edges) edges.push_back({e.a, e.b});
+    writePly(args.guidePly, positions, edges, {c, s});
+    std::fprintf(stderr, "wrote %s\n", args.guidePly.c_str());
 }
 
 // --aov images of the first vertex of sample 0, beside each output image.
 void writeGuideAovs(const RenderArgs& args, const SceneTables& tables, const RenderJob& job,
-                    const std::vector<std::string>& outputs) {
+                    const RenderResult& result, const std::vector<std::string>& outputs) {
     if (args.aovs.empty()) {
         return;
     }
@@ -134,7 +163,9 @@ void writeGuideAovs(const RenderArgs& args, const SceneTables& tables, const Ren
         std::fprintf(stderr, "warning: no skeleton guide in this render; --aov images not written\n");
         return;
     }
-    std::vector<PrimaryGuide> guides = CpuIntegrator(tables, job.settings).primaryGuides(0);
+    IntegratorSettings settings = job.settings;
+    settings.guide.startNodeGuides = result.nodeGuides;  // adaptive: what the render ended with
+    std::vector<PrimaryGuide> guides = CpuIntegrator(tables, settings).primaryGuides(0);
     for (const std::string& name : args.aovs) {
         GuideAov aov = *parseGuideAov(name);
         Image image = guideAovImage(aov, guides, job.settings.width, job.settings.height);
@@ -149,8 +180,12 @@ int runRender(const RenderArgs& args) {
     for (const std::string& out : args.outputs) {
         checkImagePath(out);  // fail before any work on an output the render could not write
     }
-    if (!args.aovs.empty() && args.sampler == "bsdf") {
-        std::fprintf(stderr, "error: --aov shows the skeleton guide: it needs --sampler skeleton or mis\n");
+    if ((!args.aovs.empty() || !args.guidePly.empty()) && args.sampler == "bsdf") {
+        std::fprintf(stderr, "error: --aov and --guide-ply show the skeleton guide: they need --sampler skeleton or mis\n");
+        return 2;
+    }
+    if (args.cSkel == "auto" && args.sampler != "mis") {
+        std::fprintf(stderr, "error: --c-skel auto needs --sampler mis\n");
         return 2;
     }
     Scene scene = loadSceneFile(args.scene);
@@ -186,7 +221,8 @@ int runRender(const RenderArgs& args) {
         writeImage(out, image);
         std::fprintf(stderr, "wrote %s\n", out.c_str());
     }
-    writeGuideAovs(args, tables, job, outputs);
+    writeGuideAovs(args, tables, job, result, outputs);
+    writeGuidePly(args, job, result);
     printSummary(job, result, tables, device);
     if (std::uint32_t n = context ? context->get().validationMessages.load() : 0u) {
         std::fprintf(stderr, "error: %u Vulkan validation messages\n", n);
@@ -235,8 +271,12 @@ Action addRenderCommand(CLI::App& app) {
                     "Also write a debug image of the skeleton guide at each pixel's first hit, beside every "
                     "--out image as NAME.AOV.EXT: importance (lobe axis toward the importance point, "
                     "0.5*(axis+1) as RGB), node (nearest skeleton node, hashed colour), c (selection "
-                    "probability after the visibility test). Black: no hit or no node. Repeatable")
-        ->check(CLI::IsMember({"importance", "node", "c"}));
+                    "probability after the visibility test), s (lobe exponent as log2(s) / 5: 2 -> 0.2, 8 -> 0.6, 32 -> 1). "
+                    "Black: no hit or no node. With --c-skel auto they show what the render ended with. Repeatable")
+        ->check(CLI::IsMember({"importance", "node", "c", "s"}));
+    cmd->add_option("--guide-ply", args->guidePly,
+                    "Also write the skeleton graph as PLY with each node's c and s as vertex properties (with "
+                    "--c-skel auto: what each node learned)");
     cmd->add_option("--backend", args->backend,
                     "gpu: Vulkan compute wavefront kernels; cpu: the Embree + TBB reference, same estimator and "
                     "random numbers (default gpu)")
@@ -247,9 +287,19 @@ Action addRenderCommand(CLI::App& app) {
                     "(default mis)")
         ->check(CLI::IsMember({"bsdf", "skeleton", "mis"}));
     cmd->add_option("--c-skel", args->cSkel,
-                    "Probability c of sampling the skeleton lobe with --sampler mis (default: descriptor's "
-                    "render.c_skel, else 0.5)")
-        ->check(CLI::Range(0.0f, 1.0f));
+                    "Probability c of sampling the skeleton lobe with --sampler mis, in [0, 1], or auto: c and s "
+                    "per skeleton node, learned from the render's own paths between samples (unbiased; see "
+                    "README) (default: descriptor's render.c_skel, else 0.5)")
+        ->check(CLI::Validator(
+            [](std::string& v) {
+                if (v == "auto") return std::string();
+                char* end = nullptr;
+                float c = std::strtof(v.c_str(), &end);
+                return end != v.c_str() && *end == '\0' && c >= 0.0f && c <= 1.0f
+                           ? std::string()
+                           : "--c-skel " + v + ": expected a number in [0, 1] or auto";
+            },
+            "C|auto"));
     cmd->add_option("--s", args->exponent,
                     "Exponent s of the cos^s skeleton lobe (default: descriptor's render.skeleton_exponent, else 8)")
         ->check(CLI::Range(0.0f, 10000.0f));

@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "render_job.h"
 #include "skeleton_overlay.h"
+#include "skeleton_ply.h"
 #include "scene_descriptor.h"
 #include "skeleton_cache.h"
 #include "skeleton_precompute.h"
@@ -115,21 +116,6 @@ void printReport(const nlohmann::json& j) {
                     double(s["bytes"].get<std::size_t>()) / 1e6);
     }
     std::printf("  %-20s %8.3f s\n", "total", j["total_seconds"].get<double>());
-}
-
-void writePly(const std::string& path, const std::vector<glm::vec3>& vertices,
-              const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edges) {
-    std::string temp = path + ".partial";
-    {
-        std::ofstream out(temp);
-        out << "ply\nformat ascii 1.0\nelement vertex " << vertices.size() << "\nproperty float x\nproperty float y\n"
-            << "property float z\nelement edge " << edges.size() << "\nproperty int vertex1\nproperty int vertex2\n"
-            << "end_header\n";
-        for (const glm::vec3& v : vertices) out << v.x << ' ' << v.y << ' ' << v.z << '\n';
-        for (const auto& [a, b] : edges) out << a << ' ' << b << '\n';
-        if (!out) throw std::runtime_error(path + ": cannot write PLY");
-    }
-    std::filesystem::rename(temp, path);
 }
 
 void writeOverlay(const SkeletonArgs& a, const Scene& scene, const SkeletonPrecompute& r) {

@@ -38,6 +38,15 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
     }
     gpu::boundSceneTables() = &tables_;
     gpu::boundSkeleton() = settings.guide.enabled() ? settings.guide.skeleton : nullptr;
+    if (settings.guide.enabled() && settings.guide.adaptive) {
+        nodeGuides_ = settings.guide.startNodeGuides;
+        if (nodeGuides_.empty()) {
+            adaptive_.emplace(*settings.guide.skeleton, settings.nee);
+            nodeGuides_ = adaptive_->nodeGuides();
+            records_.resize(std::size_t(settings.width) * settings.height);
+        }
+    }
+    gpu::boundNodeGuides() = &nodeGuides_;
     film_.width = settings.width;
     film_.height = settings.height;
     film_.sum.assign(std::size_t(settings.width) * settings.height, glm::vec4(0.0f));
@@ -47,27 +56,23 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
 CpuIntegrator::~CpuIntegrator() {
     gpu::boundSceneTables() = nullptr;
     gpu::boundSkeleton() = nullptr;
+    gpu::boundNodeGuides() = nullptr;
 }
 
 // The trace_guide_rays kernel on the CPU: c at this vertex, zero unless the importance point is visible.
+// `node` receives the nearest node, even where the guide falls back.
 gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::PathHit& hit, std::uint32_t* node) const {
-    gpu::GuideWorkItem guide;
-    guide.axis = glm::vec3(0.0f, 0.0f, 1.0f);
-    guide.probability = 0.0f;
-    if (!settings_.guide.enabled()) {
-        return guide;
-    }
     gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
     gpu::GuideCandidate c = gpu::skeletonGuideCandidate(frame_, surf);
-    guide.axis = c.axis;
     if (node) {
         *node = c.node;
     }
-    if (c.probability > 0.0f) {
+    bool visible = false;
+    if (c.distance > 0.0f) {
         glm::vec3 origin = gpu::offsetRayOrigin(surf.position, surf.geometricNormal);
-        guide.probability = embree_->occluded(origin, c.axis, c.distance * (1.0f - 1e-4f)) ? 0.0f : c.probability;
+        visible = !embree_->occluded(origin, c.axis, c.distance * (1.0f - 1e-4f));
     }
-    return guide;
+    return gpu::resolveGuide(frame_, c, visible);
 }
 
 // A path's state before its camera ray is traced.
@@ -97,6 +102,7 @@ std::vector<PrimaryGuide> CpuIntegrator::primaryGuides(std::uint32_t sampleIndex
         if (out.node != HOLLOW_INVALID_INDEX) {
             out.axis = g.axis;
             out.probability = g.probability;
+            out.exponent = g.exponent;
         }
         gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
         out.position = surf.position;
@@ -106,7 +112,12 @@ std::vector<PrimaryGuide> CpuIntegrator::primaryGuides(std::uint32_t sampleIndex
 }
 
 // The wavefront depth loop for one path, in the same order: extend, shade, shadow.
-glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts) const {
+// record: where adaptive guiding learns from this path's first bounce (else null).
+glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts,
+                                   gpu::GuideRecord* record) const {
+    if (record) {
+        *record = gpu::noGuideRecord();
+    }
     glm::vec3 radiance(0.0f);
     gpu::PathHit hit = cameraHit(pixel, sampleIndex);
     glm::vec3 origin = frame_.cameraPosition;
@@ -120,12 +131,19 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
         hit.barycentrics = h->barycentrics;
         hit.t = h->t;
         hit.depth = depth;
-        gpu::VertexResult r = gpu::shadePathVertex(frame_, hit, guideAt(hit));
+        gpu::GuideWorkItem guide = guideAt(hit);
+        gpu::VertexResult r = gpu::shadePathVertex(frame_, hit, guide);
         radiance += r.emitted;
+        if (record && depth == 0) {
+            *record = gpu::firstBounceRecord(guide, r);
+        }
         if (r.shadowRay) {
             counts.shadowRays++;
             if (!embree_->occluded(r.shadowOrigin, r.shadowDirection, r.shadowTMax)) {
                 radiance += r.shadowRadiance;
+                if (record && depth == 0) {
+                    record->direct += gpu::luminance(r.shadowRadiance);
+                }
             }
         }
         if (!r.continues) {
@@ -135,6 +153,9 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
         hit.rayDirection = r.nextDirection;
         hit.bsdfPdf = r.nextBsdfPdf;
         hit.throughput = r.nextThroughput;
+    }
+    if (record && record->node != HOLLOW_INVALID_INDEX) {
+        record->contribution = gpu::luminance(radiance) - record->direct;
     }
     return radiance;
 }
@@ -147,7 +168,8 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex) {
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, pixels, 256), [&](const tbb::blocked_range<std::uint32_t>& r) {
         PathCounts& local = counts.local();
         for (std::uint32_t p = r.begin(); p != r.end(); ++p) {
-            addSample(film_, p, tracePath(p, sampleIndex, local), local.nonFinite);
+            gpu::GuideRecord* record = records_.empty() ? nullptr : &records_[p];
+            addSample(film_, p, tracePath(p, sampleIndex, local, record), local.nonFinite);
         }
     });
     counts.combine_each([&](const PathCounts& c) {
@@ -156,6 +178,12 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex) {
         stats_.nonFiniteSamples += c.nonFinite;
     });
     stats_.cameraPaths += pixels;
+    if (adaptive_) {
+        adaptive_->add(records_.data(), records_.size());  // in pixel order: deterministic
+        if (adaptive_->updateAfterSample(sampleIndex + 1)) {
+            nodeGuides_ = adaptive_->nodeGuides();
+        }
+    }
 }
 
 }  // namespace hollow

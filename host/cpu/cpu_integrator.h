@@ -2,6 +2,9 @@
 // time per pixel on TBB threads, with Embree for closest-hit and occlusion rays.
 #pragma once
 #include <memory>
+#include <optional>
+
+#include "adaptive_guide.h"
 
 #include "embree_scene.h"
 #include "film.h"
@@ -16,6 +19,7 @@ struct PrimaryGuide {
     std::uint32_t node = HOLLOW_INVALID_INDEX;  // nearest skeleton node, or none (also on a miss)
     glm::vec3 axis = glm::vec3(0.0f);                 // lobe axis toward the importance point; 0 if none
     float probability = 0.0f;                         // c after the visibility test
+    float exponent = 0.0f;                            // s
     glm::vec3 position = glm::vec3(0.0f);             // the hit, and its geometric normal facing the ray
     glm::vec3 normal = glm::vec3(0.0f);
 };
@@ -30,12 +34,15 @@ public:
     void renderSample(std::uint32_t sampleIndex);
     FilmSums readFilm() const { return film_; }
     const RenderStats& stats() const { return stats_; }
+    // The c and s of every skeleton node in use now (adaptive guiding; empty otherwise).
+    const std::vector<gpu::NodeGuide>& nodeGuides() const { return nodeGuides_; }
     // The first vertex of sample sampleIndex's camera ray in every pixel, as tracePath sees it.
     std::vector<PrimaryGuide> primaryGuides(std::uint32_t sampleIndex) const;
 
 private:
     struct PathCounts;
-    glm::vec3 tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts) const;
+    glm::vec3 tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts,
+                        gpu::GuideRecord* record) const;
     gpu::GuideWorkItem guideAt(const gpu::PathHit& hit, std::uint32_t* node = nullptr) const;
     gpu::PathHit cameraHit(std::uint32_t pixel, std::uint32_t sampleIndex) const;
 
@@ -45,6 +52,9 @@ private:
     std::unique_ptr<EmbreeScene> embree_;
     FilmSums film_;
     RenderStats stats_;
+    std::optional<AdaptiveGuide> adaptive_;
+    std::vector<gpu::NodeGuide> nodeGuides_;
+    std::vector<gpu::GuideRecord> records_;  // per pixel, this sample's first bounces
 };
 
 }  // namespace hollow

@@ -1,5 +1,6 @@
 #include "guide_aov.h"
 
+#include <cmath>
 #include <filesystem>
 
 #include "rng.h"
@@ -24,6 +25,8 @@ glm::vec3 aovValue(GuideAov aov, const PrimaryGuide& g) {
         return nodeColour(g.node);
     case GuideAov::Probability:
         return glm::vec3(g.probability);
+    case GuideAov::Exponent:
+        return glm::vec3(g.exponent > 0.0f ? std::log2(g.exponent) / 5.0f : 0.0f);
     }
     return glm::vec3(0.0f);
 }
@@ -31,7 +34,7 @@ glm::vec3 aovValue(GuideAov aov, const PrimaryGuide& g) {
 }  // namespace
 
 std::optional<GuideAov> parseGuideAov(const std::string& name) {
-    for (GuideAov aov : {GuideAov::Importance, GuideAov::Node, GuideAov::Probability}) {
+    for (GuideAov aov : {GuideAov::Importance, GuideAov::Node, GuideAov::Probability, GuideAov::Exponent}) {
         if (name == guideAovName(aov)) {
             return aov;
         }
@@ -44,6 +47,7 @@ const char* guideAovName(GuideAov aov) {
     case GuideAov::Importance: return "importance";
     case GuideAov::Node: return "node";
     case GuideAov::Probability: return "c";
+    case GuideAov::Exponent: return "s";
     }
     return "";
 }

@@ -1,7 +1,8 @@
 // Debug images of what the skeleton guide does at each pixel's first vertex (`hollow render --aov`):
-// the lobe axis toward the importance point as a colour, the nearest node as a hashed colour, and the
-// selection probability c after the visibility test. Computed by the CPU backend's code path, which uses
-// the same shared headers as the kernels, so it shows what either backend does.
+// the lobe axis toward the importance point as a colour, the nearest node as a hashed colour, the
+// selection probability c after the visibility test, and the lobe exponent s as log2(s) / 5 (2 -> 0.2,
+// 8 -> 0.6, 32 -> 1). Computed by the CPU backend's code path, which uses the same shared headers as the
+// kernels, so it shows what either backend does.
 #pragma once
 #include <optional>
 #include <string>
@@ -12,9 +13,9 @@
 
 namespace hollow {
 
-enum class GuideAov { Importance, Node, Probability };
+enum class GuideAov { Importance, Node, Probability, Exponent };
 
-// "importance", "node" or "c"; nullopt for anything else.
+// "importance", "node", "c" or "s"; nullopt for anything else.
 std::optional<GuideAov> parseGuideAov(const std::string& name);
 const char* guideAovName(GuideAov aov);
 

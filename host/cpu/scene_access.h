@@ -24,7 +24,13 @@ inline const SkeletonPrecompute*& boundSkeleton() {
     return skeleton;
 }
 
+inline const std::vector<NodeGuide>*& boundNodeGuides() {
+    static const std::vector<NodeGuide>* guides = nullptr;
+    return guides;
+}
+
 inline vec3 skeletonImportancePoint(uint node) { return boundSkeleton()->importance.points[node]; }
+inline NodeGuide skeletonNodeGuide(uint node) { return (*boundNodeGuides())[node]; }
 inline uint skeletonNodeAt(uint cell) { return boundSkeleton()->nearestNode.node[cell]; }
 
 }  // namespace hollow::gpu
@@ -32,5 +38,6 @@ inline uint skeletonNodeAt(uint cell) { return boundSkeleton()->nearestNode.node
 #define HOLLOW_FETCH_TEXEL(i) (::hollow::gpu::boundSceneTables()->texels[i])
 
 #include "camera.h"
+#include "guide_record.h"
 #include "path_vertex.h"
 #include "skeleton_guide.h"

@@ -38,6 +38,9 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t 
         if (k.nearestNode.bytesPerCell() == 4) {
             f.flags |= HOLLOW_FLAG_WIDE_NODE_IDS;
         }
+        if (s.guide.adaptive) {
+            f.flags |= HOLLOW_FLAG_ADAPTIVE_GUIDE;
+        }
         f.guideProbability = s.guide.probability;
         f.guideExponent = s.guide.exponent;
         f.skeletonOrigin = k.grid.origin;

@@ -1,6 +1,7 @@
 // What both integrators need to know about a render, and its translation into the shared FrameUniforms.
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "layout.h"
 #include "scene.h"
@@ -8,13 +9,17 @@
 
 namespace hollow {
 
-// Skeleton guiding: off unless a skeleton is given and probability > 0.
+// Skeleton guiding: off unless a skeleton is given and probability > 0 or adaptive.
 struct SkeletonGuide {
     const SkeletonPrecompute* skeleton = nullptr;
     float probability = 0.0f;  // c; 1 is the paper's skeleton-only method
     float exponent = 8.0f;     // s
     float lookupOffset = 0.0f; // world distance off the surface where the nearest-node grid is read
-    bool enabled() const { return skeleton != nullptr && probability > 0.0f; }
+    // --c-skel auto: c and s per node, learned during the render (adaptive_guide.h), starting from
+    // startNodeGuides when given (e.g. what a render learned, for its AOVs), else from the prior.
+    bool adaptive = false;
+    std::vector<gpu::NodeGuide> startNodeGuides;
+    bool enabled() const { return skeleton != nullptr && (probability > 0.0f || adaptive); }
 };
 
 // The guide for a skeleton whose voxelization thickened surfaces by `dilation` cells: the nearest-node

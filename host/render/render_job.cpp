@@ -55,6 +55,7 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
     result.seconds = rendering();
     result.film = integrator.readFilm();
     result.stats = integrator.stats();
+    result.nodeGuides = integrator.nodeGuides();
     return result;
 }
 

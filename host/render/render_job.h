@@ -31,6 +31,7 @@ struct RenderJob {
 struct RenderResult {
     FilmSums film;
     RenderStats stats;
+    std::vector<gpu::NodeGuide> nodeGuides;  // adaptive guiding: what every node ended with
     std::uint32_t samples = 0;
     double seconds = 0.0;
 };

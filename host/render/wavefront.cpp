@@ -86,6 +86,7 @@ void WavefrontIntegrator::createBuffers() {
 // Importance points and the nearest-node grid (16-bit ids, two per word, while they fit), plus one guide
 // per hit; 16-byte placeholders when guiding is off.
 void WavefrontIntegrator::createSkeletonBuffers() {
+    createAdaptiveGuideBuffers();
     if (!settings_.guide.enabled()) {
         importancePoints_ = vk::createBuffer(ctx_, "importance points (unused)", 16);
         nearestNodeGrid_ = vk::createBuffer(ctx_, "nearest-node grid (unused)", 16);
@@ -110,10 +111,37 @@ void WavefrontIntegrator::createSkeletonBuffers() {
     guides_ = vk::createBuffer(ctx_, "guides", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideWorkItem));
 }
 
+// Adaptive guiding: every node's c and s, and one learning record per path of the pass (placeholders
+// otherwise). Starting guides, when given, are used as they are and nothing is learned.
+void WavefrontIntegrator::createAdaptiveGuideBuffers() {
+    const SkeletonGuide& g = settings_.guide;
+    if (!g.enabled() || !g.adaptive) {
+        nodeGuideBuffer_ = vk::createBuffer(ctx_, "node guides (unused)", 16);
+        guideRecords_ = vk::createBuffer(ctx_, "guide records (unused)", 16);
+        return;
+    }
+    nodeGuides_ = g.startNodeGuides;
+    if (nodeGuides_.empty()) {
+        adaptive_.emplace(*g.skeleton, settings_.nee);
+        nodeGuides_ = adaptive_->nodeGuides();
+    }
+    nodeGuideBuffer_ = vk::createBufferWith(ctx_, "node guides", nodeGuides_);
+    guideRecords_ = vk::createBuffer(ctx_, "guide records", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideRecord));
+}
+
+void WavefrontIntegrator::learnFromPass(std::uint32_t pathCount) {
+    if (!adaptive_) {
+        return;
+    }
+    std::vector<gpu::GuideRecord> records(pathCount);
+    vk::downloadBuffer(ctx_, guideRecords_, records.data(), records.size() * sizeof(gpu::GuideRecord));
+    adaptive_->add(records.data(), records.size());  // in path order: deterministic
+}
+
 void WavefrontIntegrator::destroyBuffers() {
     for (vk::Buffer* b : {&frame_, &counters_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
                           &throughput_, &radiance_, &filmSum_, &filmSquares_, &testDummy_, &importancePoints_,
-                          &nearestNodeGrid_, &guides_}) {
+                          &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_}) {
         vk::destroyBuffer(ctx_, *b);
     }
 }
@@ -142,6 +170,8 @@ void WavefrontIntegrator::bindAll(const vk::Buffer& testRays, const vk::Buffer& 
     b[BINDING_IMPORTANCE_POINTS] = &importancePoints_;
     b[BINDING_NEAREST_NODE_GRID] = &nearestNodeGrid_;
     b[BINDING_GUIDES] = &guides_;
+    b[BINDING_NODE_GUIDES] = &nodeGuideBuffer_;
+    b[BINDING_GUIDE_RECORDS] = &guideRecords_;
     vk::bindBuffers(ctx_, pipelines_, b);
 }
 
@@ -224,6 +254,12 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex) {
         stats_.rays += counters.totalRays;
         stats_.shadowRays += counters.totalShadowRays;
         stats_.nonFiniteSamples += counters.nonFiniteCount;
+        learnFromPass(count);
+    }
+    // Between samples, never during one: each sample's estimator has fixed parameters.
+    if (adaptive_ && adaptive_->updateAfterSample(sampleIndex + 1)) {
+        nodeGuides_ = adaptive_->nodeGuides();
+        vk::uploadBuffer(ctx_, nodeGuideBuffer_, nodeGuides_.data(), nodeGuides_.size() * sizeof(gpu::NodeGuide));
     }
     for (const auto& [kernel, seconds] : timer_.secondsPerKernel()) {
         stats_.kernelSeconds[kernel] = seconds;

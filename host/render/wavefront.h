@@ -2,8 +2,10 @@
 // storage buffers, then the film update (pbrt-v4's wavefront integrator is the model).
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "adaptive_guide.h"
 #include "film.h"
 #include "integrator_settings.h"
 #include "gpu_scene.h"
@@ -27,11 +29,14 @@ public:
     // Closest or any hit of each ray through the GPU BVH (the trace_test_rays kernel), for tests.
     std::vector<gpu::TestHit> traceRays(const std::vector<gpu::TestRay>& rays);
     const RenderStats& stats() const { return stats_; }
+    // The c and s of every skeleton node in use now (adaptive guiding; empty otherwise).
+    const std::vector<gpu::NodeGuide>& nodeGuides() const { return nodeGuides_; }
 
 private:
     void release();
     void createBuffers();
     void createSkeletonBuffers();
+    void createAdaptiveGuideBuffers();
     void destroyBuffers();
     void recordPass(VkCommandBuffer cmd, std::uint32_t sampleIndex, std::uint32_t pixelOffset,
                     std::uint32_t pixelCount);
@@ -39,6 +44,7 @@ private:
     void dispatch(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, std::uint32_t threads);
     void dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, int stage);
     void submitPass(VkCommandBuffer cmd);
+    void learnFromPass(std::uint32_t pathCount);
     void bindAll(const vk::Buffer& testRays, const vk::Buffer& testHits);
 
     vk::Context& ctx_;
@@ -48,7 +54,9 @@ private:
     vk::PipelineSet pipelines_;
     vk::Buffer frame_, counters_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;
     vk::Buffer filmSum_, filmSquares_, testDummy_;
-    vk::Buffer importancePoints_, nearestNodeGrid_, guides_;
+    vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;
+    std::optional<AdaptiveGuide> adaptive_;
+    std::vector<gpu::NodeGuide> nodeGuides_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
     vk::KernelTimer timer_;

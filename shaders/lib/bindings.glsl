@@ -27,6 +27,10 @@ layout(scalar, binding = BINDING_FILM_SQUARES) buffer FilmSquares { vec4 filmSqu
 layout(scalar, binding = BINDING_IMPORTANCE_POINTS) readonly buffer ImportancePoints { vec3 importancePoints[]; };
 layout(scalar, binding = BINDING_NEAREST_NODE_GRID) readonly buffer NearestNodeGrid { uint nearestNodeWords[]; };
 layout(scalar, binding = BINDING_GUIDES) buffer Guides { GuideWorkItem guides[]; };
+layout(scalar, binding = BINDING_NODE_GUIDES) readonly buffer NodeGuides { NodeGuide nodeGuides[]; };
+layout(scalar, binding = BINDING_GUIDE_RECORDS) buffer GuideRecords { GuideRecord guideRecords[]; };
+
+bool adaptiveGuide() { return (frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) != 0u; }
 
 layout(push_constant, scalar) uniform Push { PushConstants push; };
 

@@ -11,6 +11,7 @@ TextureInfo sceneTexture(uint i) { return textures[i]; }
 #define HOLLOW_FETCH_TEXEL(i) texels[i]
 
 vec3 skeletonImportancePoint(uint node) { return importancePoints[node]; }
+NodeGuide skeletonNodeGuide(uint node) { return nodeGuides[node]; }
 
 // Node ids are 16 bits, two per word, unless the grid was uploaded with 32-bit ids.
 uint skeletonNodeAt(uint cell) {

@@ -37,7 +37,9 @@ HOLLOW_BEGIN
 #define BINDING_IMPORTANCE_POINTS 19
 #define BINDING_NEAREST_NODE_GRID 20
 #define BINDING_GUIDES 21
-#define HOLLOW_BINDING_COUNT 22
+#define BINDING_NODE_GUIDES 22
+#define BINDING_GUIDE_RECORDS 23
+#define HOLLOW_BINDING_COUNT 24
 
 // Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
 struct BvhNode {
@@ -117,6 +119,7 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 #define HOLLOW_FLAG_NEE 1u
 #define HOLLOW_FLAG_GUIDE 2u        // skeleton guiding on (c > 0 where the skeleton allows)
 #define HOLLOW_FLAG_WIDE_NODE_IDS 4u // nearest-node grid holds 32-bit ids (else two 16-bit ids per word)
+#define HOLLOW_FLAG_ADAPTIVE_GUIDE 8u // c and s per skeleton node (NodeGuide), learned between samples
 
 // Constants of one render, uploaded once.
 struct FrameUniforms {
@@ -204,12 +207,35 @@ struct ShadowWorkItem {
 HOLLOW_STATIC_ASSERT_SIZE(ShadowWorkItem, 44);
 
 // Per hit: the skeleton lobe's axis and the probability c of sampling it there (0 where the lobe is
-// below the surface, its importance point is hidden, or there is no skeleton).
+// below the surface, its importance point is hidden, or there is no skeleton), and its exponent s.
 struct GuideWorkItem {
     vec3 axis;
     float probability;
+    float exponent;
+    uint node;  // the skeleton node whose guide applies; HOLLOW_INVALID_INDEX where the guide falls back
+    uint pad0;
+    uint pad1;
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideWorkItem, 16);
+HOLLOW_STATIC_ASSERT_SIZE(GuideWorkItem, 32);
+
+// Adaptive guiding (--c-skel auto): the c and s of every skeleton node, fixed during a sample.
+struct NodeGuide {
+    float probability;
+    float exponent;
+};
+HOLLOW_STATIC_ASSERT_SIZE(NodeGuide, 8);
+
+// What adaptive guiding learns from: one record per path, of its first bounce where a guide applies.
+// The host turns it into second-moment estimates of every candidate (c, s) (host/render/adaptive_guide.h).
+struct GuideRecord {
+    uint node;          // HOLLOW_INVALID_INDEX: no record for this path
+    float mixturePdf;   // density of the sampled direction under the vertex's own (c, s); 0 if none
+    float bsdfPdf;      // its density under BSDF sampling alone
+    float direct;       // luminance the vertex adds itself (emission, its light sample), not through it
+    vec3 lobePdf;       // its skeleton-lobe density for each candidate exponent (guideExponentCandidates)
+    float contribution; // luminance the path gathered through the sampled direction
+};
+HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 32);
 
 // Ray in, hit out: the standalone traversal kernel used to check the BVH against Embree.
 struct TestRay {

@@ -36,6 +36,11 @@ struct VertexResult {
     vec3 nextDirection;
     float nextBsdfPdf;
     vec3 nextThroughput;
+    // The continuation as drawn, kept even when it is then cut (Russian roulette): what adaptive
+    // guiding learns from at the first bounce. sampledPdf is 0 when no direction was drawn.
+    vec3 sampledDirection;
+    float sampledPdf;      // under the vertex's mixture
+    float sampledBsdfPdf;  // under BSDF sampling alone
 };
 
 HOLLOW_FN bool neeEnabled(FrameUniforms frame) { return (frame.flags & HOLLOW_FLAG_NEE) != 0u; }
@@ -53,12 +58,15 @@ HOLLOW_FN vec3 emissionAtHit(FrameUniforms frame, PathHit hit, Surface surf) {
 }
 
 // Density of direction wi (world) under the vertex's sampling mixture; wo and wiLocal in the shading frame.
-HOLLOW_FN float directionPdf(FrameUniforms frame, GuideWorkItem guide, BsdfParams bsdf, vec3 wo, vec3 wiLocal, vec3 wi) {
-    float pBsdf = bsdfPdf(bsdf, wo, wiLocal);
+HOLLOW_FN float mixturePdf(GuideWorkItem guide, float pBsdf, vec3 wi) {
     if (guide.probability <= 0.0f) {
         return pBsdf;
     }
-    return skeletonMixturePdf(guide.probability, skeletonLobePdf(guide.axis, frame.guideExponent, wi), pBsdf);
+    return skeletonMixturePdf(guide.probability, skeletonLobePdf(guide.axis, guide.exponent, wi), pBsdf);
+}
+
+HOLLOW_FN float directionPdf(GuideWorkItem guide, BsdfParams bsdf, vec3 wo, vec3 wiLocal, vec3 wi) {
+    return mixturePdf(guide, bsdfPdf(bsdf, wo, wiLocal), wi);
 }
 
 HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
@@ -77,7 +85,7 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
         return;
     }
     // Emitter hits are weighted against the density that actually drew the direction: the mixture.
-    float weight = ls.isDelta ? 1.0f : powerHeuristic(ls.pdf, directionPdf(frame, guide, bsdf, wo, wi, ls.direction));
+    float weight = ls.isDelta ? 1.0f : powerHeuristic(ls.pdf, directionPdf(guide, bsdf, wo, wi, ls.direction));
     result.shadowRay = true;
     result.shadowOrigin = offsetRayOrigin(surf.position, surf.geometricNormal);
     result.shadowDirection = ls.direction;
@@ -96,7 +104,7 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     float pdf;
     vec4 g = random4(hit.pixel, hit.sampleIndex, frame.seed, rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
     if (guide.probability > 0.0f && g.x < guide.probability) {
-        wi = sampleSkeletonLobe(guide.axis, frame.guideExponent, vec2(g.y, g.z));
+        wi = sampleSkeletonLobe(guide.axis, guide.exponent, vec2(g.y, g.z));
         wiLocal = toLocal(wi, t, b, n);
     } else {
         if (!bsdfSample(bsdf, wo, vec3(u), wiLocal, pdf)) {
@@ -105,7 +113,11 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
         wi = toWorld(wiLocal, t, b, n);
     }
     // Both strategies' densities for whichever drew the direction (balance heuristic, one sample).
-    pdf = directionPdf(frame, guide, bsdf, wo, wiLocal, wi);
+    float pBsdf = bsdfPdf(bsdf, wo, wiLocal);
+    pdf = mixturePdf(guide, pBsdf, wi);
+    result.sampledDirection = wi;
+    result.sampledPdf = pdf;
+    result.sampledBsdfPdf = pBsdf;
     if (!(pdf > 0.0f) || wiLocal.z <= 0.0f) {
         return;
     }
@@ -136,6 +148,9 @@ HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, GuideWo
     VertexResult result;
     result.shadowRay = false;
     result.continues = false;
+    result.sampledPdf = 0.0f;
+    result.sampledBsdfPdf = 0.0f;
+    result.sampledDirection = vec3(0.0f);
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
     result.emitted = emissionAtHit(frame, hit, surf);
     if (hit.depth >= frame.maxDepth) {

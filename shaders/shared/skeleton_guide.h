@@ -1,7 +1,8 @@
 // Where the skeleton points at a surface point: the nearest node's importance point, looked up in the
 // nearest-node grid just off the surface on the side the ray came from (method.md section 3). The
-// includer provides skeletonNodeAt(cellIndex) (HOLLOW_INVALID_INDEX when none) and
-// skeletonImportancePoint(node). The caller still has to test that the importance point is visible.
+// includer provides skeletonNodeAt(cellIndex) (HOLLOW_INVALID_INDEX when none),
+// skeletonImportancePoint(node) and skeletonNodeGuide(node) (adaptive c and s). The caller tests that the
+// importance point is visible, then resolveGuide gives the vertex its guide.
 #ifndef HOLLOW_SKELETON_GUIDE_H
 #define HOLLOW_SKELETON_GUIDE_H
 #include "layout.h"
@@ -47,6 +48,28 @@ HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface sur
     g.distance = len;
     g.probability = frame.guideProbability;
     return g;
+}
+
+// The guide of a vertex: the candidate's lobe when its importance point is visible, with c and s from
+// its node (adaptive) or the render's; c = 0 (the BSDF alone) otherwise. c depends on the vertex only.
+HOLLOW_FN GuideWorkItem resolveGuide(FrameUniforms frame, GuideCandidate candidate, bool visible) {
+    GuideWorkItem guide;
+    guide.axis = candidate.axis;
+    guide.probability = 0.0f;
+    guide.exponent = frame.guideExponent;
+    guide.node = HOLLOW_INVALID_INDEX;
+    guide.pad0 = 0u;
+    guide.pad1 = 0u;
+    if (candidate.distance > 0.0f && visible) {
+        guide.node = candidate.node;
+        guide.probability = candidate.probability;
+        if ((frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) != 0u) {
+            NodeGuide n = skeletonNodeGuide(candidate.node);
+            guide.probability = n.probability;
+            guide.exponent = n.exponent;
+        }
+    }
+    return guide;
 }
 
 HOLLOW_END

@@ -1,6 +1,9 @@
 // Skeleton importance sampling end to end: with the one-sample mixture (any c < 1) the estimator stays
 // unbiased (furnace exact, same image as BSDF sampling); with c = 1, the paper's skeleton-only method,
 // energy is missing where the lobe never reaches, and the tests show that it is.
+#include <cstring>
+
+#include "adaptive_guide.h"
 #include "cpu_integrator.h"
 #include "embree_scene.h"
 #include "gpu_test.h"
@@ -17,6 +20,13 @@ SkeletonPrecompute skeletonFor(const std::string& path, int gridMax) {
 
 SkeletonGuide guideFor(const SkeletonPrecompute& k, float c, float s) {
     return skeletonGuide(k, SkeletonOptions().voxelize.dilation, c, s);
+}
+
+// --c-skel auto: c and s per node, learned between samples.
+SkeletonGuide autoGuide(const SkeletonPrecompute& k) {
+    SkeletonGuide g = guideFor(k, 0.0f, 8.0f);
+    g.adaptive = true;
+    return g;
 }
 
 class SkeletonSampling : public GpuTest {};
@@ -44,12 +54,15 @@ TEST_F(SkeletonSampling, SkeletonOnlyLosesEnergyInTheFurnace) {
 }
 
 // Per-block means of BSDF sampling and the mixture agree within noise, with NEE on and off.
-void expectMisMatchesBsdf(vk::Context& ctx, const std::string& scene, int gridMax, bool nee, std::uint32_t spp) {
+void expectMisMatchesBsdf(vk::Context& ctx, const std::string& scene, int gridMax, bool nee, std::uint32_t spp,
+                          bool adaptive = false) {
     SkeletonPrecompute k = skeletonFor(scene, gridMax);
     RenderResult bsdf = renderForTest(ctx, scene, 48, 48, spp, 12, nee, 11);
-    RenderResult mis = renderForTest(ctx, scene, 48, 48, spp, 12, nee, 12, Backend::Gpu, guideFor(k, 0.5f, 8.0f));
+    RenderResult mis = renderForTest(ctx, scene, 48, 48, spp, 12, nee, 12, Backend::Gpu,
+                                     adaptive ? autoGuide(k) : guideFor(k, 0.5f, 8.0f));
     double z = largestBlockZ(bsdf.film, mis.film, 4);
-    std::printf("%s NEE %s: largest block z, bsdf vs mis: %.2f\n", scene.c_str(), nee ? "on" : "off", z);
+    std::printf("%s NEE %s: largest block z, bsdf vs %s: %.2f\n", scene.c_str(), nee ? "on" : "off",
+                adaptive ? "auto" : "mis", z);
     EXPECT_GT(blockStats(bsdf.film, 0, 0, 48, 48, -1).mean, 0.0) << "nothing to compare";
     EXPECT_LT(z, 3.0);
 }
@@ -75,6 +88,51 @@ TEST_F(SkeletonSampling, GpuAndCpuAgreeWithMis) {
         close += glm::length(a - b) <= 1e-3f * (1.0f + glm::length(a));
     }
     EXPECT_GT(double(close) / double(g.film.sum.size()), 0.9) << "same random numbers, same guided paths";
+}
+
+// Adaptive guiding stays unbiased: the furnace is exact and corridor-1 converges to BSDF sampling's image.
+TEST_F(SkeletonSampling, FurnaceExactWithAutoOnBothBackends) {
+    const std::string scene = repoScene("furnace");
+    SkeletonPrecompute k = skeletonFor(scene, 48);
+    for (Backend backend : {Backend::Gpu, Backend::Cpu}) {
+        for (bool nee : {true, false}) {
+            RenderResult r = renderForTest(ctx(), scene, 32, 32, 64, 64, nee, 19, backend, autoGuide(k));
+            FilmStats s = blockStats(r.film, 0, 0, 32, 32, -1);
+            EXPECT_NEAR(s.mean, 2.0, 3.0 * s.standardError)
+                << (backend == Backend::Gpu ? "gpu" : "cpu") << " NEE " << nee << " se " << s.standardError;
+        }
+    }
+}
+
+TEST_F(SkeletonSampling, CorridorAutoMatchesBsdfWithNee) {
+    expectMisMatchesBsdf(ctx(), repoScene("corridor-1"), 96, true, 64, true);
+}
+
+// Same seed, same learned values and the same image; the values stay among the candidates, and the
+// render does learn (some node leaves its prior).
+TEST_F(SkeletonSampling, AutoIsDeterministicAndLearnsValidValues) {
+    const std::string scene = repoScene("corridor-1");
+    SkeletonPrecompute k = skeletonFor(scene, 96);
+    RenderResult a = renderForTest(ctx(), scene, 48, 48, 16, 12, true, 21, Backend::Gpu, autoGuide(k));
+    RenderResult b = renderForTest(ctx(), scene, 48, 48, 16, 12, true, 21, Backend::Gpu, autoGuide(k));
+    ASSERT_EQ(a.nodeGuides.size(), k.graph.nodes.size());
+    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)));
+    std::vector<gpu::NodeGuide> prior = priorNodeGuides(k, true);
+    std::size_t learned = 0;
+    for (std::size_t i = 0; i < a.nodeGuides.size(); ++i) {
+        const gpu::NodeGuide& g = a.nodeGuides[i];
+        EXPECT_EQ(g.probability, b.nodeGuides[i].probability);
+        EXPECT_EQ(g.exponent, b.nodeGuides[i].exponent);
+        bool candidate = false;
+        for (const GuideCandidatePair& p : AdaptiveGuide::candidates()) {
+            candidate |= p.probability == g.probability && (p.probability == 0.0f || p.exponent == g.exponent);
+        }
+        bool isPrior = g.probability == prior[i].probability && g.exponent == prior[i].exponent;
+        EXPECT_TRUE(candidate || isPrior) << "node " << i << ": c " << g.probability << " s " << g.exponent;
+        learned += !isPrior;
+    }
+    std::printf("%zu of %zu nodes left their prior\n", learned, a.nodeGuides.size());
+    EXPECT_GT(learned, 0u);
 }
 
 // The BSDF fallback (c = 0) where the importance point is below the surface or hidden from it. In

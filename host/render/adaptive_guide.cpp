@@ -1,0 +1,120 @@
+#include "adaptive_guide.h"
+
+#include <cmath>
+#include <deque>
+#include <limits>
+
+namespace hollow {
+namespace {
+
+constexpr float kPriorExponent = 8.0f;
+constexpr float kMaxProbability = 0.75f;
+constexpr float kExponents[3] = {2.0f, 8.0f, 32.0f};  // guideExponentCandidates() in guide_record.h
+
+// Graph hops from every node to the nearest node that sees the light (BFS from all of them).
+std::vector<std::uint32_t> hopsToLight(const SkeletonPrecompute& k) {
+    const std::size_t n = k.graph.nodes.size();
+    std::vector<std::vector<std::uint32_t>> adjacency(n);
+    for (const SkeletonEdge& e : k.graph.edges) {
+        adjacency[e.a].push_back(e.b);
+        adjacency[e.b].push_back(e.a);
+    }
+    std::vector<std::uint32_t> hops(n, std::numeric_limits<std::uint32_t>::max());
+    std::deque<std::uint32_t> queue;
+    for (std::uint32_t v = 0; v < n; ++v) {
+        if (k.importance.seesLight[v]) {
+            hops[v] = 0;
+            queue.push_back(v);
+        }
+    }
+    while (!queue.empty()) {
+        std::uint32_t u = queue.front();
+        queue.pop_front();
+        for (std::uint32_t v : adjacency[u]) {
+            if (hops[v] == std::numeric_limits<std::uint32_t>::max()) {
+                hops[v] = hops[u] + 1;
+                queue.push_back(v);
+            }
+        }
+    }
+    return hops;
+}
+
+bool isPowerOfTwo(std::uint32_t v) { return v != 0 && (v & (v - 1)) == 0; }
+
+}  // namespace
+
+std::vector<gpu::NodeGuide> priorNodeGuides(const SkeletonPrecompute& skeleton, bool nee) {
+    std::vector<std::uint32_t> hops = hopsToLight(skeleton);
+    std::vector<gpu::NodeGuide> guides(hops.size());
+    for (std::size_t v = 0; v < hops.size(); ++v) {
+        float h = hops[v] == std::numeric_limits<std::uint32_t>::max() ? 1e9f : float(hops[v]);
+        float c = nee ? kMaxProbability * (1.0f - std::exp(-h / 3.0f)) : 0.5f;
+        guides[v] = {c, kPriorExponent};
+    }
+    return guides;
+}
+
+const std::vector<GuideCandidatePair>& AdaptiveGuide::candidates() {
+    static const std::vector<GuideCandidatePair> pairs = [] {
+        std::vector<GuideCandidatePair> p = {{0.0f, kPriorExponent, 1}};
+        for (float c : {0.1f, 0.25f, 0.5f, kMaxProbability}) {
+            for (int s = 0; s < 3; ++s) {
+                p.push_back({c, kExponents[s], s});
+            }
+        }
+        return p;
+    }();
+    return pairs;
+}
+
+AdaptiveGuide::AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee)
+    : guides_(priorNodeGuides(skeleton, nee)),
+      moments_(guides_.size() * candidates().size(), 0.0),
+      counts_(guides_.size(), 0) {}
+
+void AdaptiveGuide::add(const gpu::GuideRecord* records, std::size_t count) {
+    const std::vector<GuideCandidatePair>& pairs = candidates();
+    for (std::size_t i = 0; i < count; ++i) {
+        const gpu::GuideRecord& r = records[i];
+        if (r.node >= guides_.size() || !std::isfinite(r.contribution) || !std::isfinite(r.mixturePdf)) {
+            continue;
+        }
+        counts_[r.node]++;
+        double x2 = double(r.contribution) * double(r.contribution);
+        if (!(r.mixturePdf > 0.0f) || x2 == 0.0) {
+            continue;  // contributes nothing to any candidate's second moment
+        }
+        double* m = &moments_[std::size_t(r.node) * pairs.size()];
+        for (std::size_t j = 0; j < pairs.size(); ++j) {
+            double p = double(pairs[j].probability) * double(r.lobePdf[pairs[j].exponentIndex]) +
+                       (1.0 - double(pairs[j].probability)) * double(r.bsdfPdf);
+            // A pair that could not have drawn w, where the path found light, has unbounded variance.
+            m[j] += p > 0.0 ? x2 * double(r.mixturePdf) / p : std::numeric_limits<double>::infinity();
+        }
+    }
+}
+
+bool AdaptiveGuide::updateAfterSample(std::uint32_t samplesDone) {
+    if (!isPowerOfTwo(samplesDone)) {
+        return false;
+    }
+    const std::vector<GuideCandidatePair>& pairs = candidates();
+    bool changed = false;
+    for (std::size_t v = 0; v < guides_.size(); ++v) {
+        if (counts_[v] < kMinRecords) {
+            continue;
+        }
+        const double* m = &moments_[v * pairs.size()];
+        std::size_t best = 0;
+        for (std::size_t j = 1; j < pairs.size(); ++j) {
+            if (m[j] < m[best]) best = j;
+        }
+        gpu::NodeGuide g{pairs[best].probability, pairs[best].exponent};
+        changed |= g.probability != guides_[v].probability || g.exponent != guides_[v].exponent;
+        guides_[v] = g;
+    }
+    return changed;
+}
+
+}  // namespace hollow

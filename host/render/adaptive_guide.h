@@ -1,0 +1,58 @@
+// Adaptive skeleton guiding (--c-skel auto): every skeleton node gets its own selection probability c
+// and lobe exponent s, learned from the render's own paths.
+//
+// Scheme. For a vertex whose direction w was drawn from the mixture p = c p_skel,s + (1 - c) p_bsdf and
+// brought back X (the luminance gathered through w), X^2 p(w) / p'(w) is an unbiased estimate of the
+// second moment the estimator would have with any other pair (c', s') at that vertex, since
+// E_p[X^2 p / p'] = integral of (f L)^2 / p'. Every first-bounce record adds that estimate to each
+// candidate pair of its node; all records ever added stay valid, whatever (c, s) drew them, so nothing is
+// forgotten or re-weighted. After samples 1, 2, 4, 8, ... each node with enough records takes the pair
+// of least estimated second moment (least variance: every pair has the same mean). Parameters change
+// only between samples, so each sample is an unbiased estimator, and the film's plain average of all
+// samples is unbiased; the early samples are few and use a sensible prior, so they cannot dominate.
+//
+// Prior (sample 0), with NEE: c = 0 at nodes that see the light (direct light is NEE's job), growing
+// with the number of graph hops h to the nearest node that sees it: c = 0.75 (1 - exp(-h / 3)). Without
+// NEE, c = 0.5 everywhere (the paper's setting). s = 8.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "layout.h"
+#include "skeleton_precompute.h"
+
+namespace hollow {
+
+struct GuideCandidatePair {
+    float probability;
+    float exponent;
+    int exponentIndex;  // into guideExponentCandidates(), the record's lobe densities
+};
+
+class AdaptiveGuide {
+public:
+    AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee);
+
+    // The (c, s) pairs a node can take: c = 0, and c in {0.1, 0.25, 0.5, 0.75} with s in {2, 8, 32}.
+    static const std::vector<GuideCandidatePair>& candidates();
+    // Nodes learn once they have this many records; until then they keep the prior.
+    static constexpr std::uint32_t kMinRecords = 64;
+
+    const std::vector<gpu::NodeGuide>& nodeGuides() const { return guides_; }
+    // Adds records in the given order (deterministic); ones without a node or not finite are skipped.
+    void add(const gpu::GuideRecord* records, std::size_t count);
+    // After samples 1, 2, 4, 8, ...: every node with enough records takes its best pair. True when any
+    // node's pair changed.
+    bool updateAfterSample(std::uint32_t samplesDone);
+    std::uint32_t records(std::uint32_t node) const { return counts_[node]; }
+
+private:
+    std::vector<gpu::NodeGuide> guides_;
+    std::vector<double> moments_;  // nodes x candidates: sum of X^2 p / p'
+    std::vector<std::uint32_t> counts_;
+};
+
+// The prior alone (what sample 0 uses), for tests and AOVs.
+std::vector<gpu::NodeGuide> priorNodeGuides(const SkeletonPrecompute& skeleton, bool nee);
+
+}  // namespace hollow

@@ -1,0 +1,111 @@
+// Adaptive guiding's learner on synthetic vertices with known best strategies: where all the light
+// comes from a narrow cone around the lobe's axis it picks the narrowest lobe at the highest c; where the
+// integrand is exactly the BSDF's cosine density it picks c = 0. Also: the prior, the record threshold
+// and the update schedule.
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "adaptive_guide.h"
+#include "scene_access.h"  // the shared headers, with their CPU scene accessors
+#include "skeleton_sampling.h"
+
+namespace hollow {
+namespace {
+
+// A graph of `n` nodes in a chain; node 0 sees the light.
+SkeletonPrecompute chain(std::uint32_t n) {
+    SkeletonPrecompute k;
+    for (std::uint32_t i = 0; i < n; ++i) {
+        k.graph.nodes.push_back({glm::vec3(float(i), 0.0f, 0.0f), i, 1.0f});
+        if (i > 0) k.graph.edges.push_back({i - 1, i, 1.0f});
+    }
+    k.importance.seesLight.assign(n, 0);
+    k.importance.seesLight[0] = 1;
+    return k;
+}
+
+// Records of `count` first bounces at node 0 drawn from its current guide, around normal = axis = +z,
+// with the BSDF a cosine lobe; the light gathered through w is integrand(w) / p(w).
+template <typename Integrand>
+std::vector<gpu::GuideRecord> records(const gpu::NodeGuide& guide, std::size_t count, Integrand integrand,
+                                      std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(0.0f, 1.0f);
+    const glm::vec3 axis(0.0f, 0.0f, 1.0f);
+    const glm::vec3 s = gpu::guideExponentCandidates();
+    std::vector<gpu::GuideRecord> out;
+    for (std::size_t i = 0; i < count; ++i) {
+        glm::vec3 w = u(rng) < guide.probability ? gpu::sampleSkeletonLobe(axis, guide.exponent, {u(rng), u(rng)})
+                                                 : gpu::sampleCosineHemisphere({u(rng), u(rng)});
+        gpu::GuideRecord r = gpu::noGuideRecord();
+        r.node = 0;
+        r.bsdfPdf = gpu::cosineHemispherePdf(w.z);
+        r.lobePdf = {gpu::skeletonLobePdf(axis, s.x, w), gpu::skeletonLobePdf(axis, s.y, w),
+                     gpu::skeletonLobePdf(axis, s.z, w)};
+        r.mixturePdf = gpu::skeletonMixturePdf(guide.probability, gpu::skeletonLobePdf(axis, guide.exponent, w),
+                                               r.bsdfPdf);
+        r.contribution = r.mixturePdf > 0.0f ? integrand(w) / r.mixturePdf : 0.0f;
+        out.push_back(r);
+    }
+    return out;
+}
+
+gpu::NodeGuide learn(AdaptiveGuide& g, auto integrand) {
+    for (std::uint32_t sample = 1; sample <= 8; ++sample) {
+        std::vector<gpu::GuideRecord> r = records(g.nodeGuides()[0], 4000, integrand, sample);
+        g.add(r.data(), r.size());
+        g.updateAfterSample(sample);
+    }
+    return g.nodeGuides()[0];
+}
+
+TEST(AdaptiveGuide, PriorFollowsTheGraphDistanceToTheLight) {
+    std::vector<gpu::NodeGuide> prior = priorNodeGuides(chain(6), true);
+    EXPECT_EQ(prior[0].probability, 0.0f) << "direct light is NEE's job";
+    for (std::size_t i = 1; i < prior.size(); ++i) {
+        EXPECT_GT(prior[i].probability, prior[i - 1].probability);
+        EXPECT_LE(prior[i].probability, 0.75f);
+        EXPECT_EQ(prior[i].exponent, 8.0f);
+    }
+    for (const gpu::NodeGuide& g : priorNodeGuides(chain(6), false)) {
+        EXPECT_EQ(g.probability, 0.5f) << "without NEE the paper's c everywhere";
+    }
+}
+
+TEST(AdaptiveGuide, LightInANarrowConeLearnsTheNarrowestLobe) {
+    SkeletonPrecompute k = chain(2);
+    AdaptiveGuide g(k, true);
+    gpu::NodeGuide learned = learn(g, [](glm::vec3 w) { return w.z > 0.97f ? 1.0f : 0.0f; });
+    EXPECT_EQ(learned.probability, 0.75f);
+    EXPECT_EQ(learned.exponent, 32.0f);
+}
+
+TEST(AdaptiveGuide, IntegrandShapedLikeTheBsdfLearnsNoLobe) {
+    SkeletonPrecompute k = chain(2);
+    AdaptiveGuide g(k, true);
+    gpu::NodeGuide learned = learn(g, [](glm::vec3 w) { return gpu::cosineHemispherePdf(w.z); });
+    EXPECT_EQ(learned.probability, 0.0f);
+}
+
+TEST(AdaptiveGuide, LearnsOnlyAfterPowersOfTwoAndEnoughRecords) {
+    SkeletonPrecompute k = chain(2);
+    AdaptiveGuide g(k, true);
+    const gpu::NodeGuide prior = g.nodeGuides()[0];
+    auto cone = [](glm::vec3 w) { return w.z > 0.97f ? 1.0f : 0.0f; };
+    std::vector<gpu::GuideRecord> few = records(prior, AdaptiveGuide::kMinRecords - 1, cone, 1);
+    g.add(few.data(), few.size());
+    EXPECT_FALSE(g.updateAfterSample(1)) << "too few records";
+    std::vector<gpu::GuideRecord> more = records(prior, 4000, cone, 2);
+    g.add(more.data(), more.size());
+    EXPECT_FALSE(g.updateAfterSample(3)) << "3 is not a power of two";
+    EXPECT_EQ(g.nodeGuides()[0].probability, prior.probability);
+    EXPECT_TRUE(g.updateAfterSample(4));
+    gpu::GuideRecord invalid = gpu::noGuideRecord();
+    invalid.node = 7;  // no such node: skipped
+    g.add(&invalid, 1);
+    EXPECT_EQ(g.records(0), AdaptiveGuide::kMinRecords - 1 + 4000);
+}
+
+}  // namespace
+}  // namespace hollow

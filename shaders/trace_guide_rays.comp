@@ -18,7 +18,7 @@ void main() {
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, ray.direction);
     GuideCandidate candidate = skeletonGuideCandidate(frame, surf);
     bool visible = false;
-    if (candidate.distance > 0.0) {
+    if (guideNeedsVisibility(frame, candidate)) {
         vec3 origin = offsetRayOrigin(surf.position, surf.geometricNormal);
         visible = traceRay(origin, candidate.axis, candidate.distance * (1.0 - 1e-4), true).triangle ==
                   HOLLOW_INVALID_INDEX;

@@ -68,7 +68,7 @@ gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::PathHit& hit, std::uint32_t
         *node = c.node;
     }
     bool visible = false;
-    if (c.distance > 0.0f) {
+    if (gpu::guideNeedsVisibility(frame_, c)) {
         glm::vec3 origin = gpu::offsetRayOrigin(surf.position, surf.geometricNormal);
         visible = !embree_->occluded(origin, c.axis, c.distance * (1.0f - 1e-4f));
     }

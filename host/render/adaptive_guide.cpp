@@ -9,6 +9,11 @@ namespace {
 
 constexpr float kPriorExponent = 8.0f;
 constexpr float kMaxProbability = 0.75f;
+// The prior stays at or below the c that method.md section 7 measured to break even with NEE alone.
+constexpr float kMaxPriorProbability = 0.25f;
+// A pair with c > 0 is taken only when it cuts the estimated second moment of c = 0 by more than this:
+// the lobe costs an occlusion ray per vertex and tends to lengthen paths, which the moment ignores.
+constexpr double kLobeCostMargin = 0.15;
 constexpr float kExponents[3] = {2.0f, 8.0f, 32.0f};  // guideExponentCandidates() in guide_record.h
 
 // Graph hops from every node to the nearest node that sees the light (BFS from all of them).
@@ -49,7 +54,7 @@ std::vector<gpu::NodeGuide> priorNodeGuides(const SkeletonPrecompute& skeleton, 
     std::vector<gpu::NodeGuide> guides(hops.size());
     for (std::size_t v = 0; v < hops.size(); ++v) {
         float h = hops[v] == std::numeric_limits<std::uint32_t>::max() ? 1e9f : float(hops[v]);
-        float c = nee ? kMaxProbability * (1.0f - std::exp(-h / 3.0f)) : 0.5f;
+        float c = nee ? kMaxPriorProbability * (1.0f - std::exp(-h / 3.0f)) : 0.5f;
         guides[v] = {c, kPriorExponent};
     }
     return guides;
@@ -106,9 +111,9 @@ bool AdaptiveGuide::updateAfterSample(std::uint32_t samplesDone) {
             continue;
         }
         const double* m = &moments_[v * pairs.size()];
-        std::size_t best = 0;
+        std::size_t best = 0;  // c = 0
         for (std::size_t j = 1; j < pairs.size(); ++j) {
-            if (m[j] < m[best]) best = j;
+            if (m[j] < m[best] && m[j] < (1.0 - kLobeCostMargin) * m[0]) best = j;
         }
         gpu::NodeGuide g{pairs[best].probability, pairs[best].exponent};
         changed |= g.probability != guides_[v].probability || g.exponent != guides_[v].exponent;

@@ -7,13 +7,16 @@
 // E_p[X^2 p / p'] = integral of (f L)^2 / p'. Every first-bounce record adds that estimate to each
 // candidate pair of its node; all records ever added stay valid, whatever (c, s) drew them, so nothing is
 // forgotten or re-weighted. After samples 1, 2, 4, 8, ... each node with enough records takes the pair
-// of least estimated second moment (least variance: every pair has the same mean). Parameters change
+// of least estimated second moment (least variance: every pair has the same mean), a pair with c > 0
+// only when it beats c = 0 by 15% (the lobe's occlusion ray and longer paths cost time the moment does
+// not see). Parameters change
 // only between samples, so each sample is an unbiased estimator, and the film's plain average of all
 // samples is unbiased; the early samples are few and use a sensible prior, so they cannot dominate.
 //
 // Prior (sample 0), with NEE: c = 0 at nodes that see the light (direct light is NEE's job), growing
-// with the number of graph hops h to the nearest node that sees it: c = 0.75 (1 - exp(-h / 3)). Without
-// NEE, c = 0.5 everywhere (the paper's setting). s = 8.
+// with the number of graph hops h to the nearest node that sees it: c = 0.25 (1 - exp(-h / 3)), at most
+// the c that method.md section 7 found to break even with NEE. Without NEE, c = 0.5 everywhere (the
+// paper's setting). s = 8.
 #pragma once
 #include <cstdint>
 #include <vector>

@@ -50,8 +50,19 @@ HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface sur
     return g;
 }
 
-// The guide of a vertex: the candidate's lobe when its importance point is visible, with c and s from
-// its node (adaptive) or the render's; c = 0 (the BSDF alone) otherwise. c depends on the vertex only.
+// Whether the vertex needs the occlusion ray to its importance point. Not where adaptive guiding gives
+// the node c = 0: that vertex samples the BSDF alone whatever the ray says, so the ray is saved and the
+// vertex still records what it learns (as if the lobe were usable there).
+HOLLOW_FN bool guideNeedsVisibility(FrameUniforms frame, GuideCandidate candidate) {
+    if (!(candidate.distance > 0.0f)) {
+        return false;
+    }
+    return (frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) == 0u || skeletonNodeGuide(candidate.node).probability > 0.0f;
+}
+
+// The guide of a vertex: the candidate's lobe when its importance point is visible (or need not be
+// tested), with c and s from its node (adaptive) or the render's; c = 0 (the BSDF alone) otherwise.
+// c depends on the vertex only.
 HOLLOW_FN GuideWorkItem resolveGuide(FrameUniforms frame, GuideCandidate candidate, bool visible) {
     GuideWorkItem guide;
     guide.axis = candidate.axis;
@@ -60,14 +71,15 @@ HOLLOW_FN GuideWorkItem resolveGuide(FrameUniforms frame, GuideCandidate candida
     guide.node = HOLLOW_INVALID_INDEX;
     guide.pad0 = 0u;
     guide.pad1 = 0u;
-    if (candidate.distance > 0.0f && visible) {
-        guide.node = candidate.node;
-        guide.probability = candidate.probability;
-        if ((frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) != 0u) {
-            NodeGuide n = skeletonNodeGuide(candidate.node);
-            guide.probability = n.probability;
-            guide.exponent = n.exponent;
-        }
+    if (!(candidate.distance > 0.0f) || (guideNeedsVisibility(frame, candidate) && !visible)) {
+        return guide;
+    }
+    guide.node = candidate.node;
+    guide.probability = candidate.probability;
+    if ((frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) != 0u) {
+        NodeGuide n = skeletonNodeGuide(candidate.node);
+        guide.probability = n.probability;
+        guide.exponent = n.exponent;
     }
     return guide;
 }

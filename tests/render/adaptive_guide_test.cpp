@@ -65,7 +65,7 @@ TEST(AdaptiveGuide, PriorFollowsTheGraphDistanceToTheLight) {
     EXPECT_EQ(prior[0].probability, 0.0f) << "direct light is NEE's job";
     for (std::size_t i = 1; i < prior.size(); ++i) {
         EXPECT_GT(prior[i].probability, prior[i - 1].probability);
-        EXPECT_LE(prior[i].probability, 0.75f);
+        EXPECT_LE(prior[i].probability, 0.25f);
         EXPECT_EQ(prior[i].exponent, 8.0f);
     }
     for (const gpu::NodeGuide& g : priorNodeGuides(chain(6), false)) {

@@ -17,7 +17,10 @@ add_library(hollow_film STATIC
   render/progress.cpp
   render/skeleton_overlay.cpp
   render/adaptive_guide.cpp
-  render/skeleton_ply.cpp)
+  render/skeleton_ply.cpp
+  render/render_key.cpp
+  render/film_file.cpp
+  render/interrupt.cpp)
 target_include_directories(hollow_film PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
 target_link_libraries(hollow_film PUBLIC hollow_scene PRIVATE hollow_warnings OpenEXR::OpenEXR PkgConfig::STB)
 
@@ -47,6 +50,7 @@ target_link_libraries(hollow_bench PUBLIC hollow_render PRIVATE hollow_warnings 
 add_executable(hollow
   main.cpp
   commands/bench_command.cpp
+  commands/merge_command.cpp
   commands/render_command.cpp
   commands/devices_command.cpp
   commands/throughput_command.cpp

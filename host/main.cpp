@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
     hollow::Action precompute = hollow::addPrecomputeCommand(app);
     hollow::Action skeleton = hollow::addSkeletonCommand(app);
     hollow::Action bench = hollow::addBenchCommand(app);
+    hollow::Action merge = hollow::addMergeCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -38,6 +39,9 @@ int main(int argc, char** argv) {
         }
         if (app.got_subcommand("bench")) {
             return bench();
+        }
+        if (app.got_subcommand("merge")) {
+            return merge();
         }
         return devices();
     } catch (const hollow::InputError& e) {

@@ -23,8 +23,10 @@ gtest_discover_tests(hollow_gpu_tests
   DISCOVERY_TIMEOUT 60)
 
 # Host code that needs no device: the benchmark's metrics, adaptive guiding's learner.
-add_executable(hollow_host_tests bench/image_metrics_test.cpp render/adaptive_guide_test.cpp)
+add_executable(hollow_host_tests bench/image_metrics_test.cpp render/adaptive_guide_test.cpp
+  render/film_resume_test.cpp)
 target_link_libraries(hollow_host_tests PRIVATE hollow_bench hollow_warnings GTest::gtest_main)
+target_compile_definitions(hollow_host_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_host_tests PROPERTIES LABELS cpu TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
 # CPU-only tests: scene loading, layouts, sampling math.
@@ -70,6 +72,11 @@ endif()
 add_test(NAME cli.render_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_smoke.sh ${HOLLOW_BIN}
   ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/smoke)
 set_tests_properties(cli.render_smoke PROPERTIES LABELS "cli;gpu" TIMEOUT 300 ENVIRONMENT "${HOLLOW_TEST_ENV}")
+
+# SIGINT writes the image and a film; --resume and `hollow merge` of shards equal the uninterrupted render.
+add_test(NAME cli.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_resume.sh ${HOLLOW_BIN}
+  ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
+set_tests_properties(cli.interrupt_resume PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${HOLLOW_TEST_ENV}")
 
 # The per-scene benchmark's quick mode writes every output, and they parse.
 add_test(NAME cli.bench_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_quick.sh ${HOLLOW_BIN}

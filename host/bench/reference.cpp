@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "content_hash.h"
+#include "render_key.h"
 
 namespace hollow {
 namespace {
@@ -15,21 +16,9 @@ namespace {
 // second half uses the next seed.
 constexpr std::uint32_t kReferenceSeed = 0x9e3779b9u;
 
-template <typename T>
-void hashVector(Hash& h, const std::vector<T>& v) {
-    h.value(std::uint64_t(v.size()));
-    h.bytes(v.data(), v.size() * sizeof(T));
-}
-
 std::string referenceKey(const SceneTables& t, const IntegratorSettings& settings, const ReferenceRequest& r) {
     Hash h;
-    hashVector(h, t.triangles);
-    hashVector(h, t.shading);
-    hashVector(h, t.materials);
-    hashVector(h, t.lights);
-    hashVector(h, t.textures);
-    hashVector(h, t.texels);
-    h.value(makeFrameUniforms(settings, std::uint32_t(t.lights.size())));
+    h.value(renderKey(t, settings));
     h.value(r.spp);
     h.value(r.backend);
     char text[17];

@@ -16,6 +16,7 @@ Action addThroughputCommand(CLI::App& app);
 Action addPrecomputeCommand(CLI::App& app);
 Action addSkeletonCommand(CLI::App& app);
 Action addBenchCommand(CLI::App& app);
+Action addMergeCommand(CLI::App& app);
 
 // "WIDTHxHEIGHT" (each 1..16384), for --res; throws std::runtime_error naming the flag.
 void parseResolution(const std::string& text, std::uint32_t& width, std::uint32_t& height);

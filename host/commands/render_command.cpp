@@ -7,6 +7,9 @@
 
 #include "commands.h"
 #include "error.h"
+#include "film_file.h"
+#include "interrupt.h"
+#include "render_key.h"
 #include "guide_aov.h"
 #include "kernels.h"
 #include "render_job.h"
@@ -40,7 +43,75 @@ struct RenderArgs {
     bool validate = false;
     bool quiet = false;
     std::uint32_t maxPathsPerPass = 1u << 20;
+    std::string samples;  // A:B
+    std::string film;
+    std::string resume;
 };
+
+// --samples A:B: the sample indices [A, B).
+void parseSampleRange(const std::string& text, std::uint32_t& first, std::uint32_t& end) {
+    unsigned a = 0, b = 0;
+    char colon = 0;
+    if (std::sscanf(text.c_str(), "%u%c%u", &a, &colon, &b) != 3 || colon != ':' || b <= a) {
+        throw std::runtime_error("--samples " + text + ": expected A:B with A < B (sample indices A to B - 1)");
+    }
+    first = a;
+    end = b;
+}
+
+// --samples and --resume decide which samples this run renders; `resumed` keeps the film it continues.
+void planSamples(const RenderArgs& a, std::uint64_t key, RenderJob& job, std::optional<FilmFile>& resumed) {
+    std::uint32_t first = 0, end = job.spp;
+    if (!a.samples.empty()) {
+        parseSampleRange(a.samples, first, end);
+    }
+    if (!a.resume.empty()) {
+        resumed = readFilmFile(a.resume);
+        if (resumed->renderKey != key) {
+            throw InputError(a.resume, "film", "rendered from another scene or with other settings (size, seed, "
+                                               "depth, NEE, sampler, backend-independent); cannot resume");
+        }
+        if (a.samples.empty()) {
+            first = resumed->firstSample;
+            end = resumed->firstSample + job.spp;
+        } else if (first != resumed->firstSample) {
+            throw InputError(a.resume, "film", "holds samples from " + std::to_string(resumed->firstSample) +
+                                                   ", not from --samples' " + std::to_string(first));
+        }
+        if (end <= resumed->endSample && job.seconds <= 0.0) {
+            throw InputError(a.resume, "film", "already holds samples up to " + std::to_string(resumed->endSample) +
+                                                   "; ask for more with --spp or --samples");
+        }
+        if (job.settings.guide.adaptive) {
+            std::fprintf(stderr, "warning: --c-skel auto learns again from its prior when resumed: unbiased, but "
+                                 "not the image an uninterrupted render would give\n");
+        }
+        first = resumed->endSample;
+        job.startFilm = &resumed->film;
+    }
+    job.firstSample = first;
+    job.spp = end - first;
+}
+
+// --film, and a checkpoint beside the first output when a render is interrupted without --film.
+void writeFilm(const RenderArgs& a, const std::string& firstOutput, std::uint64_t key, const RenderJob& job,
+               const std::optional<FilmFile>& resumed, const RenderResult& result) {
+    std::string path = a.film;
+    if (path.empty() && result.interruptedBy) {
+        path = (std::filesystem::path(firstOutput).parent_path() / std::filesystem::path(firstOutput).stem()).string() +
+               ".film";
+    }
+    if (path.empty()) {
+        return;
+    }
+    FilmFile f;
+    f.renderKey = key;
+    f.firstSample = resumed ? resumed->firstSample : job.firstSample;
+    f.endSample = job.firstSample + result.samples;
+    f.film = result.film;
+    writeFilmFile(path, f);
+    std::fprintf(stderr, "wrote %s (samples %u to %u)\n", path.c_str(), f.firstSample, f.endSample - 1);
+}
 
 // Command line over descriptor over built-in defaults.
 RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
@@ -177,6 +248,7 @@ void writeGuideAovs(const RenderArgs& args, const SceneTables& tables, const Ren
 }
 
 int runRender(const RenderArgs& args) {
+    installInterruptHandlers();
     for (const std::string& out : args.outputs) {
         checkImagePath(out);  // fail before any work on an output the render could not write
     }
@@ -211,6 +283,9 @@ int runRender(const RenderArgs& args) {
         context = std::make_unique<vk::ScopedContext>(options);
         device = context->get().info.name;
     }
+    const std::uint64_t key = renderKey(tables, job.settings);
+    std::optional<FilmFile> resumed;
+    planSamples(args, key, job, resumed);
     RenderResult result = renderScene(context ? &context->get() : nullptr, tables, job);
     Image image = filmMean(result.film);
     std::vector<std::string> outputs = args.outputs;
@@ -220,6 +295,12 @@ int runRender(const RenderArgs& args) {
     for (const std::string& out : outputs) {
         writeImage(out, image);
         std::fprintf(stderr, "wrote %s\n", out.c_str());
+    }
+    writeFilm(args, outputs.front(), key, job, resumed, result);
+    if (result.interruptedBy) {
+        std::fprintf(stderr, "interrupted by signal %d after %u samples; the image and film above hold them; "
+                             "continue with --resume\n", result.interruptedBy, result.samples);
+        return 128 + result.interruptedBy;
     }
     writeGuideAovs(args, tables, job, result, outputs);
     writeGuidePly(args, job, result);
@@ -252,7 +333,7 @@ Action addRenderCommand(CLI::App& app) {
         ->check(CLI::ExistingFile);
     auto* spp = cmd->add_option("--spp", args->spp, "Samples per pixel (default: descriptor's, else 64)")
                     ->check(CLI::Range(1u, 1u << 24));
-    cmd->add_option("--time", args->seconds, "Render whole samples until SECONDS have passed (instead of --spp)")
+    auto* time = cmd->add_option("--time", args->seconds, "Render whole samples until SECONDS have passed (instead of --spp)")
         ->check(CLI::PositiveNumber)
         ->excludes(spp);
     cmd->add_option("--res", args->resolution, "Film size WIDTHxHEIGHT (default: descriptor's, else 512x512)");
@@ -311,6 +392,19 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--max-paths-per-pass", args->maxPathsPerPass,
                     "Paths in flight per pass; bounds the queue buffers (default 1048576)")
         ->check(CLI::Range(1024u, 1u << 24));
+    cmd->add_option("--samples", args->samples,
+                    "Render only the sample indices A to B - 1 (A:B), e.g. one shard of a render split across "
+                    "machines; combine shards' --film files with `hollow merge`")
+        ->excludes(spp)
+        ->excludes(time);
+    cmd->add_option("--film", args->film,
+                    "Also write the film's running sums and sample range (a .film file) for --resume and `hollow "
+                    "merge`. An interrupted render (SIGINT, SIGTERM) always writes one, beside the first --out "
+                    "image when --film is not given");
+    cmd->add_option("--resume", args->resume,
+                    "Continue the film in this .film file (same scene and settings) up to --spp samples in all, "
+                    "or to B of --samples A:B")
+        ->check(CLI::ExistingFile);
     cmd->add_flag("--validate", args->validate,
                   "Enable the Vulkan validation layer; any message fails the run (exit 3). Also HOLLOW_VALIDATE=1");
     cmd->add_flag("--quiet", args->quiet, "No progress bar");

@@ -47,10 +47,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
         }
     }
     gpu::boundNodeGuides() = &nodeGuides_;
-    film_.width = settings.width;
-    film_.height = settings.height;
-    film_.sum.assign(std::size_t(settings.width) * settings.height, glm::vec4(0.0f));
-    film_.squares = film_.sum;
+    film_ = emptyFilm(settings.width, settings.height);
 }
 
 CpuIntegrator::~CpuIntegrator() {
@@ -180,7 +177,7 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex) {
     stats_.cameraPaths += pixels;
     if (adaptive_) {
         adaptive_->add(records_.data(), records_.size());  // in pixel order: deterministic
-        if (adaptive_->updateAfterSample(sampleIndex + 1)) {
+        if (adaptive_->endSample()) {
             nodeGuides_ = adaptive_->nodeGuides();
         }
     }

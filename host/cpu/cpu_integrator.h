@@ -33,6 +33,7 @@ public:
 
     void renderSample(std::uint32_t sampleIndex);
     FilmSums readFilm() const { return film_; }
+    void loadFilm(const FilmSums& film) { film_ = film; }
     const RenderStats& stats() const { return stats_; }
     // The c and s of every skeleton node in use now (adaptive guiding; empty otherwise).
     const std::vector<gpu::NodeGuide>& nodeGuides() const { return nodeGuides_; }

@@ -100,8 +100,8 @@ void AdaptiveGuide::add(const gpu::GuideRecord* records, std::size_t count) {
     }
 }
 
-bool AdaptiveGuide::updateAfterSample(std::uint32_t samplesDone) {
-    if (!isPowerOfTwo(samplesDone)) {
+bool AdaptiveGuide::endSample() {
+    if (!isPowerOfTwo(++samples_)) {
         return false;
     }
     const std::vector<GuideCandidatePair>& pairs = candidates();

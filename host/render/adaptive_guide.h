@@ -44,15 +44,16 @@ public:
     const std::vector<gpu::NodeGuide>& nodeGuides() const { return guides_; }
     // Adds records in the given order (deterministic); ones without a node or not finite are skipped.
     void add(const gpu::GuideRecord* records, std::size_t count);
-    // After samples 1, 2, 4, 8, ...: every node with enough records takes its best pair. True when any
-    // node's pair changed.
-    bool updateAfterSample(std::uint32_t samplesDone);
+    // Call after every sample; after samples 1, 2, 4, 8, ... of this render every node with enough records
+    // takes its best pair. True when any node's pair changed.
+    bool endSample();
     std::uint32_t records(std::uint32_t node) const { return counts_[node]; }
 
 private:
     std::vector<gpu::NodeGuide> guides_;
     std::vector<double> moments_;  // nodes x candidates: sum of X^2 p / p'
     std::vector<std::uint32_t> counts_;
+    std::uint32_t samples_ = 0;
 };
 
 // The prior alone (what sample 0 uses), for tests and AOVs.

@@ -9,12 +9,14 @@
 
 namespace hollow {
 
-// rgb sums in xyz and the sample count in w; squares (xyz) for the per-pixel variance.
+// rgb sums in xyz and the sample count in w; squares (xyz) for the per-pixel variance. Doubles, so that
+// sums of float samples do not depend on their grouping in practice: a render resumed from a checkpoint
+// or merged from shards equals the uninterrupted one (the GPU accumulates in float and is read back).
 struct FilmSums {
     std::uint32_t width = 0;
     std::uint32_t height = 0;
-    std::vector<glm::vec4> sum;
-    std::vector<glm::vec4> squares;
+    std::vector<glm::dvec4> sum;
+    std::vector<glm::dvec4> squares;
 };
 
 struct RenderStats {
@@ -31,11 +33,16 @@ inline void addSample(FilmSums& film, std::size_t i, glm::vec3 radiance, std::ui
         ++nonFinite;
         return;
     }
-    film.sum[i] += glm::vec4(radiance, 1.0f);
-    film.squares[i] += glm::vec4(radiance * radiance, 0.0f);
+    film.sum[i] += glm::dvec4(glm::dvec3(radiance), 1.0);
+    film.squares[i] += glm::dvec4(glm::dvec3(radiance) * glm::dvec3(radiance), 0.0);
 }
 
 // Per-pixel mean radiance (sum / sample count).
 Image filmMean(const FilmSums& film);
+
+// A film of width x height with nothing accumulated.
+FilmSums emptyFilm(std::uint32_t width, std::uint32_t height);
+// a += b, pixel by pixel (same size; throws std::runtime_error otherwise).
+void accumulate(FilmSums& a, const FilmSums& b);
 
 }  // namespace hollow

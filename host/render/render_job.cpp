@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "cpu_integrator.h"
+#include "interrupt.h"
 #include "progress.h"
 #include "wavefront.h"
 
@@ -45,8 +46,14 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
     const double pixels = double(job.settings.width) * job.settings.height;
     auto rendering = [&] { return progress.elapsed() - checkpoints.paused(); };
     auto done = [&] { return job.seconds > 0.0 ? rendering() >= job.seconds : result.samples >= job.spp; };
+    if (job.startFilm) {
+        integrator.loadFilm(*job.startFilm);
+    }
     while (!done()) {
-        integrator.renderSample(result.samples);
+        if ((result.interruptedBy = interruptSignal()) != 0) {
+            break;
+        }
+        integrator.renderSample(job.firstSample + result.samples);
         result.samples++;
         progress.update(result.samples, pixels * result.samples / rendering() * 1e-6);
         checkpoints.after(integrator, result.samples, progress.elapsed(), done());

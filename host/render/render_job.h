@@ -22,6 +22,8 @@ struct RenderJob {
     std::uint32_t spp = 64;
     double seconds = 0.0;  // > 0: render whole samples until this much time has passed (spp is ignored)
     bool quiet = false;
+    std::uint32_t firstSample = 0;        // sample indices firstSample, firstSample + 1, ... are rendered
+    const FilmSums* startFilm = nullptr;  // continue these sums (a resumed render) instead of an empty film
     // Called after sample counts growing geometrically by checkpointGrowth (1, 2, 3, 4, 5, 7, 9, ... for
     // 1.25) and after the last sample.
     Checkpoint checkpoint;
@@ -32,8 +34,9 @@ struct RenderResult {
     FilmSums film;
     RenderStats stats;
     std::vector<gpu::NodeGuide> nodeGuides;  // adaptive guiding: what every node ended with
-    std::uint32_t samples = 0;
+    std::uint32_t samples = 0;  // rendered by this job (startFilm's not included)
     double seconds = 0.0;
+    int interruptedBy = 0;      // the signal that stopped it early (interrupt.h), else 0
 };
 
 // ctx is only used (and required) by the GPU backend.

@@ -257,7 +257,7 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex) {
         learnFromPass(count);
     }
     // Between samples, never during one: each sample's estimator has fixed parameters.
-    if (adaptive_ && adaptive_->updateAfterSample(sampleIndex + 1)) {
+    if (adaptive_ && adaptive_->endSample()) {
         nodeGuides_ = adaptive_->nodeGuides();
         vk::uploadBuffer(ctx_, nodeGuideBuffer_, nodeGuides_.data(), nodeGuides_.size() * sizeof(gpu::NodeGuide));
     }
@@ -267,15 +267,25 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex) {
 }
 
 FilmSums WavefrontIntegrator::readFilm() {
-    FilmSums film;
-    film.width = settings_.width;
-    film.height = settings_.height;
-    std::size_t pixels = std::size_t(film.width) * film.height;
-    film.sum.resize(pixels);
-    film.squares.resize(pixels);
-    vk::downloadBuffer(ctx_, filmSum_, film.sum.data(), pixels * sizeof(glm::vec4));
-    vk::downloadBuffer(ctx_, filmSquares_, film.squares.data(), pixels * sizeof(glm::vec4));
+    FilmSums film = emptyFilm(settings_.width, settings_.height);
+    std::vector<glm::vec4> sum(film.sum.size()), squares(film.sum.size());
+    vk::downloadBuffer(ctx_, filmSum_, sum.data(), sum.size() * sizeof(glm::vec4));
+    vk::downloadBuffer(ctx_, filmSquares_, squares.data(), squares.size() * sizeof(glm::vec4));
+    for (std::size_t i = 0; i < sum.size(); ++i) {
+        film.sum[i] = glm::dvec4(sum[i]);
+        film.squares[i] = glm::dvec4(squares[i]);
+    }
     return film;
+}
+
+void WavefrontIntegrator::loadFilm(const FilmSums& film) {
+    std::vector<glm::vec4> sum(film.sum.size()), squares(film.sum.size());
+    for (std::size_t i = 0; i < sum.size(); ++i) {
+        sum[i] = glm::vec4(film.sum[i]);
+        squares[i] = glm::vec4(film.squares[i]);
+    }
+    vk::uploadBuffer(ctx_, filmSum_, sum.data(), sum.size() * sizeof(glm::vec4));
+    vk::uploadBuffer(ctx_, filmSquares_, squares.data(), squares.size() * sizeof(glm::vec4));
 }
 
 std::vector<gpu::TestHit> WavefrontIntegrator::traceRays(const std::vector<gpu::TestRay>& rays) {

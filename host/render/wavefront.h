@@ -26,6 +26,8 @@ public:
     // Traces one path through every pixel with sample index `sampleIndex`.
     void renderSample(std::uint32_t sampleIndex);
     FilmSums readFilm();
+    // Continues from these sums (a resumed render); in float on the device.
+    void loadFilm(const FilmSums& film);
     // Closest or any hit of each ray through the GPU BVH (the trace_test_rays kernel), for tests.
     std::vector<gpu::TestHit> traceRays(const std::vector<gpu::TestRay>& rays);
     const RenderStats& stats() const { return stats_; }

@@ -13,8 +13,8 @@ TEST_F(Determinism, SameSeedSameImage) {
     RenderResult b = renderForTest(ctx(), scene, 32, 32, 4, 8, true, 42);
     RenderResult c = renderForTest(ctx(), scene, 32, 32, 4, 8, true, 43);
     ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
-    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)));
-    EXPECT_NE(0, std::memcmp(a.film.sum.data(), c.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::dvec4)));
+    EXPECT_NE(0, std::memcmp(a.film.sum.data(), c.film.sum.data(), a.film.sum.size() * sizeof(glm::dvec4)));
 }
 
 TEST_F(Determinism, TexturedHelmetRendersFinite) {

@@ -40,8 +40,8 @@ FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, s
     std::size_t pixels = 0;
     for (std::uint32_t y = y0; y < y1; ++y) {
         for (std::uint32_t x = x0; x < x1; ++x) {
-            const glm::vec4& s = film.sum[std::size_t(y) * film.width + x];
-            const glm::vec4& q = film.squares[std::size_t(y) * film.width + x];
+            const glm::dvec4& s = film.sum[std::size_t(y) * film.width + x];
+            const glm::dvec4& q = film.squares[std::size_t(y) * film.width + x];
             double n = s.w;
             if (n < 2) {
                 continue;

@@ -116,7 +116,7 @@ TEST_F(SkeletonSampling, AutoIsDeterministicAndLearnsValidValues) {
     RenderResult a = renderForTest(ctx(), scene, 48, 48, 16, 12, true, 21, Backend::Gpu, autoGuide(k));
     RenderResult b = renderForTest(ctx(), scene, 48, 48, 16, 12, true, 21, Backend::Gpu, autoGuide(k));
     ASSERT_EQ(a.nodeGuides.size(), k.graph.nodes.size());
-    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::vec4)));
+    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::dvec4)));
     std::vector<gpu::NodeGuide> prior = priorNodeGuides(k, true);
     std::size_t learned = 0;
     for (std::size_t i = 0; i < a.nodeGuides.size(); ++i) {

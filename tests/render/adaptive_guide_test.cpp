@@ -55,7 +55,7 @@ gpu::NodeGuide learn(AdaptiveGuide& g, auto integrand) {
     for (std::uint32_t sample = 1; sample <= 8; ++sample) {
         std::vector<gpu::GuideRecord> r = records(g.nodeGuides()[0], 4000, integrand, sample);
         g.add(r.data(), r.size());
-        g.updateAfterSample(sample);
+        g.endSample();
     }
     return g.nodeGuides()[0];
 }
@@ -95,12 +95,13 @@ TEST(AdaptiveGuide, LearnsOnlyAfterPowersOfTwoAndEnoughRecords) {
     auto cone = [](glm::vec3 w) { return w.z > 0.97f ? 1.0f : 0.0f; };
     std::vector<gpu::GuideRecord> few = records(prior, AdaptiveGuide::kMinRecords - 1, cone, 1);
     g.add(few.data(), few.size());
-    EXPECT_FALSE(g.updateAfterSample(1)) << "too few records";
+    EXPECT_FALSE(g.endSample()) << "sample 1: too few records";
+    EXPECT_FALSE(g.endSample()) << "sample 2: still too few";
     std::vector<gpu::GuideRecord> more = records(prior, 4000, cone, 2);
     g.add(more.data(), more.size());
-    EXPECT_FALSE(g.updateAfterSample(3)) << "3 is not a power of two";
+    EXPECT_FALSE(g.endSample()) << "3 is not a power of two";
     EXPECT_EQ(g.nodeGuides()[0].probability, prior.probability);
-    EXPECT_TRUE(g.updateAfterSample(4));
+    EXPECT_TRUE(g.endSample()) << "sample 4 learns";
     gpu::GuideRecord invalid = gpu::noGuideRecord();
     invalid.node = 7;  // no such node: skipped
     g.add(&invalid, 1);

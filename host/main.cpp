@@ -2,6 +2,7 @@
 // non-zero exit code.
 #include <cstdio>
 #include <exception>
+#include <vector>
 
 #include "commands/commands.h"
 #include "error.h"
@@ -11,13 +12,11 @@ int main(int argc, char** argv) {
     CLI::App app{"Hollow: a Vulkan compute path tracer guided by the skeleton of the empty space"};
     app.require_subcommand(1);
     app.set_version_flag("--version", "hollow 0.1.0");
-    hollow::Action render = hollow::addRenderCommand(app);
-    hollow::Action devices = hollow::addDevicesCommand(app);
-    hollow::Action throughput = hollow::addThroughputCommand(app);
-    hollow::Action precompute = hollow::addPrecomputeCommand(app);
-    hollow::Action skeleton = hollow::addSkeletonCommand(app);
-    hollow::Action bench = hollow::addBenchCommand(app);
-    hollow::Action merge = hollow::addMergeCommand(app);
+    // Each subcommand registers itself on the app and returns what runs when it is the one given.
+    std::vector<hollow::Action> actions = {
+        hollow::addRenderCommand(app),     hollow::addDevicesCommand(app),  hollow::addThroughputCommand(app),
+        hollow::addPrecomputeCommand(app), hollow::addSkeletonCommand(app), hollow::addBenchCommand(app),
+        hollow::addMergeCommand(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -25,25 +24,13 @@ int main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
     try {
-        if (app.got_subcommand("render")) {
-            return render();
+        std::vector<CLI::App*> commands = app.get_subcommands({});
+        for (std::size_t i = 0; i < commands.size(); ++i) {
+            if (commands[i]->parsed()) {
+                return actions[i]();
+            }
         }
-        if (app.got_subcommand("throughput")) {
-            return throughput();
-        }
-        if (app.got_subcommand("precompute")) {
-            return precompute();
-        }
-        if (app.got_subcommand("skeleton")) {
-            return skeleton();
-        }
-        if (app.got_subcommand("bench")) {
-            return bench();
-        }
-        if (app.got_subcommand("merge")) {
-            return merge();
-        }
-        return devices();
+        return 2;
     } catch (const hollow::InputError& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(HOLLOW_WERROR "Treat warnings as errors" OFF)
+option(HOLLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HOLLOW_TESTS "Build the test suite" ON)
 option(HOLLOW_SHADER_DEBUG "Compile shaders with debug info" OFF)
 

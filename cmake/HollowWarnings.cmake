@@ -7,3 +7,11 @@ target_compile_options(hollow_warnings INTERFACE
 if(HOLLOW_WERROR)
   target_compile_options(hollow_warnings INTERFACE -Werror)
 endif()
+
+# HOLLOW_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer on every Hollow target (CI runs the
+# malformed-input corpus and the other device-free tests in such a build).
+if(HOLLOW_SANITIZE)
+  target_compile_options(hollow_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(hollow_warnings INTERFACE -fsanitize=address,undefined)
+endif()

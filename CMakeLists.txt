@@ -10,6 +10,7 @@ endif()
 
 option(HOLLOW_WERROR "Treat warnings as errors" OFF)
 option(HOLLOW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HOLLOW_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies HOLLOW_SANITIZE)" OFF)
 option(HOLLOW_TESTS "Build the test suite" ON)
 option(HOLLOW_SHADER_DEBUG "Compile shaders with debug info" OFF)
 
@@ -41,6 +42,9 @@ add_subdirectory(shaders)
 add_subdirectory(precompute)
 add_subdirectory(host)
 add_subdirectory(tools)
+if(HOLLOW_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(HOLLOW_TESTS)
   enable_testing()

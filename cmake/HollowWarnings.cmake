@@ -10,6 +10,11 @@ endif()
 
 # HOLLOW_SANITIZE=ON: AddressSanitizer + UndefinedBehaviorSanitizer on every Hollow target (CI runs the
 # malformed-input corpus and the other device-free tests in such a build).
+if(HOLLOW_FUZZ)
+  # Coverage for libFuzzer on everything the fuzz targets link; the targets add -fsanitize=fuzzer.
+  target_compile_options(hollow_warnings INTERFACE -fsanitize=fuzzer-no-link)
+  set(HOLLOW_SANITIZE ON)
+endif()
 if(HOLLOW_SANITIZE)
   target_compile_options(hollow_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
     -fno-sanitize-recover=undefined)

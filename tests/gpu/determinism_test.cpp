@@ -1,5 +1,8 @@
 // Counter-based random numbers make renders reproducible: the same seed gives the same bits, another seed
 // another image. Also renders a textured real scene through the whole pipeline.
+#include <algorithm>
+#include <cmath>
+
 #include "gpu_test.h"
 
 namespace hollow::test {
@@ -15,6 +18,41 @@ TEST_F(Determinism, SameSeedSameImage) {
     ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
     EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::dvec4)));
     EXPECT_NE(0, std::memcmp(a.film.sum.data(), c.film.sum.data(), a.film.sum.size() * sizeof(glm::dvec4)));
+}
+
+// On the GPU the film accumulates in float: a resumed render and merged shards agree with the
+// uninterrupted one to float rounding (bit-identical on the CPU backend: tests/render/film_resume_test).
+TEST_F(Determinism, GpuResumeAndShardsAgreeToFloatRounding) {
+    Scene scene = loadSceneFile(repoScene("cornell-box"));
+    std::vector<std::string> warnings;
+    SceneTables tables = buildSceneTables(scene, warnings);
+    auto render = [&](std::uint32_t first, std::uint32_t count, const FilmSums* start) {
+        RenderJob job;
+        job.settings.width = job.settings.height = 32;
+        job.settings.maxDepth = 5;
+        job.settings.seed = 8;
+        job.settings.camera = scene.camera.value_or(defaultCamera(scene));
+        job.quiet = true;
+        job.firstSample = first;
+        job.spp = count;
+        job.startFilm = start;
+        return renderScene(&ctx(), tables, job).film;
+    };
+    FilmSums whole = render(0, 8, nullptr);
+    FilmSums half = render(0, 3, nullptr);
+    FilmSums resumed = render(3, 5, &half);
+    FilmSums merged = render(3, 5, nullptr);
+    accumulate(merged, half);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < whole.sum.size(); ++i) {
+        for (int c = 0; c < 4; ++c) {
+            double scale = 1.0 + std::abs(whole.sum[i][c]);
+            worst = std::max({worst, std::abs(resumed.sum[i][c] - whole.sum[i][c]) / scale,
+                              std::abs(merged.sum[i][c] - whole.sum[i][c]) / scale});
+        }
+    }
+    EXPECT_LT(worst, 1e-5) << "float rounding only";
+    EXPECT_GT(std::abs(half.sum[0].w - whole.sum[0].w), 1.0) << "the comparison must be able to fail";
 }
 
 TEST_F(Determinism, TexturedHelmetRendersFinite) {

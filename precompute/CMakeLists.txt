@@ -4,6 +4,7 @@ add_library(hollow_scene STATIC
   gltf_accessors.cpp
   gltf_materials.cpp
   gltf_load.cpp
+  gltf_prevalidate.cpp
   scene_descriptor.cpp
   bvh_build.cpp
   scene_tables.cpp

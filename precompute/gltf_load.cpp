@@ -12,6 +12,7 @@
 #include "error.h"
 #include "gltf_accessors.h"
 #include "gltf_materials.h"
+#include "gltf_prevalidate.h"
 
 namespace hollow {
 namespace {
@@ -28,6 +29,7 @@ tinygltf::Model parseFile(const std::string& path) {
     if (!std::filesystem::exists(path)) {
         throw InputError(path, "file", "does not exist");
     }
+    checkBufferViewsBeforeParsing(path);
     tinygltf::TinyGLTF loader;
     tinygltf::Model model;
     std::string err;
@@ -56,24 +58,24 @@ void checkExtensions(const tinygltf::Model& model, const std::string& file, Scen
     }
 }
 
+constexpr float kMaxCoordinate = 1e18f;
+
 glm::mat4 localTransform(const tinygltf::Node& node, const std::string& file, const std::string& element) {
+    glm::mat4 m(1.0f);
     if (node.matrix.size() == 16) {
-        glm::mat4 m;
         for (int i = 0; i < 16; ++i) {
             glm::value_ptr(m)[i] = float(node.matrix[std::size_t(i)]);  // both column-major
         }
-        return m;
     }
-    glm::mat4 m(1.0f);
-    if (node.translation.size() == 3) {
+    if (node.matrix.size() != 16 && node.translation.size() == 3) {
         m = glm::translate(m, glm::vec3(node.translation[0], node.translation[1], node.translation[2]));
     }
-    if (node.rotation.size() == 4) {
+    if (node.matrix.size() != 16 && node.rotation.size() == 4) {
         glm::quat q(float(node.rotation[3]), float(node.rotation[0]), float(node.rotation[1]),
                     float(node.rotation[2]));
         m = m * glm::mat4_cast(glm::normalize(q));
     }
-    if (node.scale.size() == 3) {
+    if (node.matrix.size() != 16 && node.scale.size() == 3) {
         m = glm::scale(m, glm::vec3(node.scale[0], node.scale[1], node.scale[2]));
     }
     for (int i = 0; i < 16; ++i) {
@@ -215,6 +217,12 @@ private:
             glm::vec3 p[3];
             for (int k = 0; k < 3; ++k) {
                 p[k] = glm::vec3(world * glm::vec4(pos[c[k]], 1.0f));
+                // Beyond this, centroids, bounds and ray offsets overflow float.
+                if (!(glm::all(glm::lessThan(glm::abs(p[k]), glm::vec3(kMaxCoordinate))))) {
+                    throw InputError(file_, "meshes", "a vertex lies at (" + std::to_string(p[k].x) + ", " +
+                                                          std::to_string(p[k].y) + ", " + std::to_string(p[k].z) +
+                                                          ") after its node transforms; expected |x| < 1e18");
+                }
             }
             glm::vec3 flat = glm::cross(p[1] - p[0], p[2] - p[0]);
             if (!(glm::length(flat) > 0.0f)) {

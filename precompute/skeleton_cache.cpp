@@ -43,7 +43,9 @@ public:
     const std::string& data() const { return out_; }
 
 private:
-    void raw(const void* p, std::size_t n) { out_.append(static_cast<const char*>(p), n); }
+    void raw(const void* p, std::size_t n) {
+        if (n) out_.append(static_cast<const char*>(p), n);
+    }
     std::string out_;
 };
 
@@ -82,6 +84,7 @@ private:
         return std::size_t(n);
     }
     void raw(void* p, std::size_t n) {
+        if (n == 0) return;  // an empty vector's data() may be null
         if (n > data_.size() - pos_) throw std::runtime_error("truncated");
         std::memcpy(p, data_.data() + pos_, n);
         pos_ += n;

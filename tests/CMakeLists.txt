@@ -24,9 +24,10 @@ gtest_discover_tests(hollow_gpu_tests
 
 # Host code that needs no device: the benchmark's metrics, adaptive guiding's learner.
 add_executable(hollow_host_tests bench/image_metrics_test.cpp render/adaptive_guide_test.cpp
-  render/film_resume_test.cpp corpus/malformed_input_test.cpp)
+  render/film_resume_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp)
 target_link_libraries(hollow_host_tests PRIVATE hollow_bench hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hollow_host_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(hollow_host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 gtest_discover_tests(hollow_host_tests PROPERTIES LABELS cpu TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
 # CPU-only tests: scene loading, layouts, sampling math.

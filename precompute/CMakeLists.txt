@@ -5,6 +5,7 @@ add_library(hollow_scene STATIC
   gltf_materials.cpp
   gltf_load.cpp
   gltf_prevalidate.cpp
+  camera_check.cpp
   scene_descriptor.cpp
   bvh_build.cpp
   scene_tables.cpp

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "camera_check.h"
 #include "embree_scene.h"
 #include "scene_descriptor.h"
 
@@ -80,6 +81,25 @@ TEST(GeneratedScenes, FurnaceIsClosed) {
         glm::vec3 d = glm::normalize(glm::vec3(normal(rng), normal(rng), normal(rng)));
         ASSERT_TRUE(embree.intersect(glm::vec3(1.5f, 1.2f, 1.25f), d, 1e30f).has_value()) << "ray " << i;
     }
+}
+
+// The camera check warns outside the furnace (every wall faces inward) and inside corridor-1's wall,
+// and stays quiet where the scenes' own cameras stand.
+TEST(GeneratedScenes, CameraInsideGeometryIsNoticed) {
+    for (const char* name : {"furnace", "corridor-1", "cornell-box"}) {
+        Scene scene = loadSceneFile(scenePath(name));
+        EXPECT_FALSE(cameraInsideGeometry(scene, scene.camera.value_or(defaultCamera(scene))).has_value()) << name;
+    }
+    Scene furnace = loadSceneFile(scenePath("furnace"));
+    Camera outside;
+    outside.position = glm::vec3(-0.5f, 1.0f, 1.25f);  // just west of the box
+    EXPECT_TRUE(cameraInsideGeometry(furnace, outside).has_value());
+    Scene corridor = loadSceneFile(scenePath("corridor-1"));
+    Camera inWall;
+    inWall.position = glm::vec3(2.75f, 1.2f, 15.0f);  // inside the wall between the corridor and the room
+    std::optional<std::string> message = cameraInsideGeometry(corridor, inWall);
+    ASSERT_TRUE(message.has_value());
+    EXPECT_NE(message->find("back of surfaces"), std::string::npos) << *message;
 }
 
 }  // namespace

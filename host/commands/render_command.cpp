@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "camera_check.h"
 #include "error.h"
 #include "film_file.h"
 #include "interrupt.h"
@@ -265,6 +266,9 @@ int runRender(const RenderArgs& args) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());
     }
     RenderJob job = makeJob(args, scene);
+    if (std::optional<std::string> inside = cameraInsideGeometry(scene, job.settings.camera)) {
+        std::fprintf(stderr, "warning: %s\n", inside->c_str());
+    }
     std::optional<SkeletonPrecompute> skeleton;
     attachSkeleton(args, scene, job, skeleton);
     std::vector<std::string> tableWarnings;

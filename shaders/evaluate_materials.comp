@@ -5,6 +5,7 @@
 #include "lib/bindings.glsl"
 #include "lib/scene_access.glsl"
 #include "guide_record.h"
+#include "skeleton_guide.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -23,11 +24,7 @@ void main() {
     hit.depth = push.depth;
     hit.pixel = push.pixelOffset + ray.pixel;
     hit.sampleIndex = push.sampleIndex;
-    GuideWorkItem guide;
-    guide.axis = vec3(0.0, 0.0, 1.0);
-    guide.probability = 0.0;
-    guide.exponent = frame.guideExponent;
-    guide.node = HOLLOW_INVALID_INDEX;
+    GuideWorkItem guide = noGuide(frame, vec3(0.0, 0.0, 1.0));
     if ((frame.flags & HOLLOW_FLAG_GUIDE) != 0u) {
         guide = guides[i];
     }

@@ -38,15 +38,13 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
     }
     gpu::boundSceneTables() = &tables_;
     gpu::boundSkeleton() = settings.guide.enabled() ? settings.guide.skeleton : nullptr;
-    if (settings.guide.enabled() && settings.guide.adaptive) {
-        nodeGuides_ = settings.guide.startNodeGuides;
-        if (nodeGuides_.empty()) {
-            adaptive_.emplace(*settings.guide.skeleton, settings.nee);
-            nodeGuides_ = adaptive_->nodeGuides();
+    adaptive_ = adaptiveGuideFor(settings);
+    if (adaptive_) {
+        gpu::boundNodeGuides() = &adaptive_->nodeGuides();
+        if (adaptive_->learning()) {
             records_.resize(std::size_t(settings.width) * settings.height);
         }
     }
-    gpu::boundNodeGuides() = &nodeGuides_;
     film_ = emptyFilm(settings.width, settings.height);
 }
 
@@ -59,6 +57,9 @@ CpuIntegrator::~CpuIntegrator() {
 // The trace_guide_rays kernel on the CPU: c at this vertex, zero unless the importance point is visible.
 // `node` receives the nearest node, even where the guide falls back.
 gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::PathHit& hit, std::uint32_t* node) const {
+    if (!settings_.guide.enabled()) {
+        return gpu::noGuide(frame_, glm::vec3(0.0f, 0.0f, 1.0f));  // no surface work for unguided renders
+    }
     gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
     gpu::GuideCandidate c = gpu::skeletonGuideCandidate(frame_, surf);
     if (node) {
@@ -177,9 +178,7 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex) {
     stats_.cameraPaths += pixels;
     if (adaptive_) {
         adaptive_->add(records_.data(), records_.size());  // in pixel order: deterministic
-        if (adaptive_->endSample()) {
-            nodeGuides_ = adaptive_->nodeGuides();
-        }
+        adaptive_->endSample();  // the bound guides are the learner's own: updated in place
     }
 }
 

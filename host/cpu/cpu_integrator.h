@@ -36,7 +36,7 @@ public:
     void loadFilm(const FilmSums& film) { film_ = film; }
     const RenderStats& stats() const { return stats_; }
     // The c and s of every skeleton node in use now (adaptive guiding; empty otherwise).
-    const std::vector<gpu::NodeGuide>& nodeGuides() const { return nodeGuides_; }
+    std::vector<gpu::NodeGuide> nodeGuides() const { return adaptive_ ? adaptive_->nodeGuides() : std::vector<gpu::NodeGuide>{}; }
     // The first vertex of sample sampleIndex's camera ray in every pixel, as tracePath sees it.
     std::vector<PrimaryGuide> primaryGuides(std::uint32_t sampleIndex) const;
 
@@ -54,7 +54,6 @@ private:
     FilmSums film_;
     RenderStats stats_;
     std::optional<AdaptiveGuide> adaptive_;
-    std::vector<gpu::NodeGuide> nodeGuides_;
     std::vector<gpu::GuideRecord> records_;  // per pixel, this sample's first bounces
 };
 

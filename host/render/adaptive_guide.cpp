@@ -73,12 +73,28 @@ const std::vector<GuideCandidatePair>& AdaptiveGuide::candidates() {
     return pairs;
 }
 
-AdaptiveGuide::AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee)
-    : guides_(priorNodeGuides(skeleton, nee)),
-      moments_(guides_.size() * candidates().size(), 0.0),
-      counts_(guides_.size(), 0) {}
+AdaptiveGuide::AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee, const std::vector<gpu::NodeGuide>& start) {
+    if (!start.empty()) {
+        guides_ = start;
+        return;
+    }
+    guides_ = priorNodeGuides(skeleton, nee);
+    moments_.assign(guides_.size() * candidates().size(), 0.0);
+    counts_.assign(guides_.size(), 0);
+}
+
+std::optional<AdaptiveGuide> adaptiveGuideFor(const IntegratorSettings& settings) {
+    const SkeletonGuide& g = settings.guide;
+    if (!g.enabled() || !g.adaptive) {
+        return std::nullopt;
+    }
+    return AdaptiveGuide(*g.skeleton, settings.nee, g.startNodeGuides);
+}
 
 void AdaptiveGuide::add(const gpu::GuideRecord* records, std::size_t count) {
+    if (!learning()) {
+        return;
+    }
     const std::vector<GuideCandidatePair>& pairs = candidates();
     for (std::size_t i = 0; i < count; ++i) {
         const gpu::GuideRecord& r = records[i];
@@ -101,7 +117,7 @@ void AdaptiveGuide::add(const gpu::GuideRecord* records, std::size_t count) {
 }
 
 bool AdaptiveGuide::endSample() {
-    if (!isPowerOfTwo(++samples_)) {
+    if (!isPowerOfTwo(++samples_) || !learning()) {
         return false;
     }
     const std::vector<GuideCandidatePair>& pairs = candidates();

@@ -19,8 +19,10 @@
 // paper's setting). s = 8.
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <vector>
 
+#include "integrator_settings.h"
 #include "layout.h"
 #include "skeleton_precompute.h"
 
@@ -34,7 +36,9 @@ struct GuideCandidatePair {
 
 class AdaptiveGuide {
 public:
-    AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee);
+    // Starts from `start` when given (e.g. what a render learned, for its AOVs) and then learns nothing;
+    // else from the prior, learning.
+    AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee, const std::vector<gpu::NodeGuide>& start = {});
 
     // The (c, s) pairs a node can take: c = 0, and c in {0.1, 0.25, 0.5, 0.75} with s in {2, 8, 32}.
     static const std::vector<GuideCandidatePair>& candidates();
@@ -42,6 +46,7 @@ public:
     static constexpr std::uint32_t kMinRecords = 64;
 
     const std::vector<gpu::NodeGuide>& nodeGuides() const { return guides_; }
+    bool learning() const { return !moments_.empty(); }
     // Adds records in the given order (deterministic); ones without a node or not finite are skipped.
     void add(const gpu::GuideRecord* records, std::size_t count);
     // Call after every sample; after samples 1, 2, 4, 8, ... of this render every node with enough records
@@ -55,6 +60,9 @@ private:
     std::vector<std::uint32_t> counts_;
     std::uint32_t samples_ = 0;
 };
+
+// The guide of a render with --c-skel auto (settings.guide.adaptive), else nullopt.
+std::optional<AdaptiveGuide> adaptiveGuideFor(const IntegratorSettings& settings);
 
 // The prior alone (what sample 0 uses), for tests and AOVs.
 std::vector<gpu::NodeGuide> priorNodeGuides(const SkeletonPrecompute& skeleton, bool nee);

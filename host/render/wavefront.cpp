@@ -114,23 +114,18 @@ void WavefrontIntegrator::createSkeletonBuffers() {
 // Adaptive guiding: every node's c and s, and one learning record per path of the pass (placeholders
 // otherwise). Starting guides, when given, are used as they are and nothing is learned.
 void WavefrontIntegrator::createAdaptiveGuideBuffers() {
-    const SkeletonGuide& g = settings_.guide;
-    if (!g.enabled() || !g.adaptive) {
+    adaptive_ = adaptiveGuideFor(settings_);
+    if (!adaptive_) {
         nodeGuideBuffer_ = vk::createBuffer(ctx_, "node guides (unused)", 16);
         guideRecords_ = vk::createBuffer(ctx_, "guide records (unused)", 16);
         return;
     }
-    nodeGuides_ = g.startNodeGuides;
-    if (nodeGuides_.empty()) {
-        adaptive_.emplace(*g.skeleton, settings_.nee);
-        nodeGuides_ = adaptive_->nodeGuides();
-    }
-    nodeGuideBuffer_ = vk::createBufferWith(ctx_, "node guides", nodeGuides_);
+    nodeGuideBuffer_ = vk::createBufferWith(ctx_, "node guides", adaptive_->nodeGuides());
     guideRecords_ = vk::createBuffer(ctx_, "guide records", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideRecord));
 }
 
 void WavefrontIntegrator::learnFromPass(std::uint32_t pathCount) {
-    if (!adaptive_) {
+    if (!adaptive_ || !adaptive_->learning()) {
         return;
     }
     std::vector<gpu::GuideRecord> records(pathCount);
@@ -258,8 +253,8 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex) {
     }
     // Between samples, never during one: each sample's estimator has fixed parameters.
     if (adaptive_ && adaptive_->endSample()) {
-        nodeGuides_ = adaptive_->nodeGuides();
-        vk::uploadBuffer(ctx_, nodeGuideBuffer_, nodeGuides_.data(), nodeGuides_.size() * sizeof(gpu::NodeGuide));
+        const std::vector<gpu::NodeGuide>& g = adaptive_->nodeGuides();
+        vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
     }
     for (const auto& [kernel, seconds] : timer_.secondsPerKernel()) {
         stats_.kernelSeconds[kernel] = seconds;

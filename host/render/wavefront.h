@@ -32,7 +32,7 @@ public:
     std::vector<gpu::TestHit> traceRays(const std::vector<gpu::TestRay>& rays);
     const RenderStats& stats() const { return stats_; }
     // The c and s of every skeleton node in use now (adaptive guiding; empty otherwise).
-    const std::vector<gpu::NodeGuide>& nodeGuides() const { return nodeGuides_; }
+    std::vector<gpu::NodeGuide> nodeGuides() const { return adaptive_ ? adaptive_->nodeGuides() : std::vector<gpu::NodeGuide>{}; }
 
 private:
     void release();
@@ -58,7 +58,6 @@ private:
     vk::Buffer filmSum_, filmSquares_, testDummy_;
     vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;
     std::optional<AdaptiveGuide> adaptive_;
-    std::vector<gpu::NodeGuide> nodeGuides_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
     vk::KernelTimer timer_;

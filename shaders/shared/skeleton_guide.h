@@ -63,14 +63,20 @@ HOLLOW_FN bool guideNeedsVisibility(FrameUniforms frame, GuideCandidate candidat
 // The guide of a vertex: the candidate's lobe when its importance point is visible (or need not be
 // tested), with c and s from its node (adaptive) or the render's; c = 0 (the BSDF alone) otherwise.
 // c depends on the vertex only.
-HOLLOW_FN GuideWorkItem resolveGuide(FrameUniforms frame, GuideCandidate candidate, bool visible) {
+// The BSDF alone (c = 0), as at a vertex without a usable skeleton guide.
+HOLLOW_FN GuideWorkItem noGuide(FrameUniforms frame, vec3 axis) {
     GuideWorkItem guide;
-    guide.axis = candidate.axis;
+    guide.axis = axis;
     guide.probability = 0.0f;
     guide.exponent = frame.guideExponent;
     guide.node = HOLLOW_INVALID_INDEX;
     guide.pad0 = 0u;
     guide.pad1 = 0u;
+    return guide;
+}
+
+HOLLOW_FN GuideWorkItem resolveGuide(FrameUniforms frame, GuideCandidate candidate, bool visible) {
+    GuideWorkItem guide = noGuide(frame, candidate.axis);
     if (!(candidate.distance > 0.0f) || (guideNeedsVisibility(frame, candidate) && !visible)) {
         return guide;
     }

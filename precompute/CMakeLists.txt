@@ -16,6 +16,7 @@ add_library(hollow_scene STATIC
   thinning.cpp
   skeleton_graph.cpp
   nearest_node_grid.cpp
+  nearest_node_bricks.cpp
   importance_points.cpp
   skeleton_precompute.cpp
   skeleton_cache.cpp)

@@ -13,9 +13,8 @@ namespace hollow {
 struct NearestNodeGrid {
     GridShape shape;
     std::vector<std::uint32_t> node;  // per cell
-    // Bytes per cell when uploaded: 2 while node ids fit in 16 bits (Sponza at 500 cells: 65 MB), else 4.
+    // Bytes per id when uploaded (nearest_node_bricks.h): 2 while node ids fit in 16 bits, else 4.
     std::uint32_t bytesPerCell() const;
-    std::size_t deviceBytes() const { return node.size() * bytesPerCell(); }
     std::uint32_t nodeCount = 0;
 };
 

@@ -144,6 +144,7 @@ SkeletonPrecompute deserialize(const std::string& data) {
     for (std::uint32_t n : r.nearestNode.node) {
         if (n >= r.graph.nodes.size()) throw std::runtime_error("node id out of range");
     }
+    r.nearestNodeBricks = packNearestNodeGrid(r.nearestNode);
     return r;
 }
 

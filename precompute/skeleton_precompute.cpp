@@ -158,7 +158,8 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
 
     r.nearestNode = buildNearestNodeGrid(v.voidCells, r.graph, r.skeletonScale > 1 ? &skeletonVoid : nullptr,
                                          r.skeletonScale);
-    r.stages.push_back({"nearest-node grid", clock.lap(), r.nearestNode.deviceBytes()});
+    r.nearestNodeBricks = packNearestNodeGrid(r.nearestNode);
+    r.stages.push_back({"nearest-node grid", clock.lap(), r.nearestNode.node.size() * sizeof(std::uint32_t)});
 
     EmbreeScene embree(scene);
     r.importance = computeImportancePoints(r.graph, r.light.position, [&](glm::vec3 a, glm::vec3 b) {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "importance_points.h"
+#include "nearest_node_bricks.h"
 #include "nearest_node_grid.h"
 #include "scene.h"
 #include "skeleton_graph.h"
@@ -48,6 +49,7 @@ struct SkeletonPrecompute {
     std::size_t coarseDroppedComponents = 0;  // void pieces cut off by coarsening (scale > 1)
     SkeletonGraph graph;
     NearestNodeGrid nearestNode;
+    NearestNodeBricks nearestNodeBricks;  // the grid as the renderers read it (not cached: rebuilt on load)
     ImportancePoints importance;
     std::vector<StageReport> stages;
 };

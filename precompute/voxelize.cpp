@@ -189,7 +189,7 @@ GridShape makeGridShape(const Scene& scene, const VoxelizeOptions& options) {
         shape.note = "grid coarsened from " + std::to_string(wanted.x) + "x" + std::to_string(wanted.y) + "x" +
                      std::to_string(wanted.z) + " to " + std::to_string(int(cells.x)) + "x" +
                      std::to_string(int(cells.y)) + "x" + std::to_string(int(cells.z)) + " to stay within " +
-                     std::to_string(options.cellBudget) + " cells (16-bit node ids in a 128 MiB buffer)";
+                     std::to_string(options.cellBudget) + " cells (the precompute's memory)";
     }
     if (total > double(options.maxCells)) {
         throw InputError(scene.sourceFile, "voxel grid",

@@ -11,8 +11,9 @@ struct VoxelizeOptions {
     float voxelSize = 0.0f;     // > 0: use this cell size instead of gridMax
     int dilation = 1;           // 26-dilate the surface by this many cells (closes cracks in leaky meshes)
     std::size_t maxCells = std::size_t(1) << 31;  // refuse grids beyond this (memory)
-    // Coarsen the cells until the grid has at most this many, so the 16-bit nearest-node grid fits a
-    // 128 MiB storage buffer (Sponza at 500 cells: 39 M; a cube at 500 would be 128 M). 0 = no budget.
+    // Coarsen the cells until the grid has at most this many, so the precompute's per-cell arrays stay
+    // near 1 GB (thinning keeps 9 bytes a cell; Sponza at 500 cells: 39 M; a cube at 500 would be
+    // 128 M). The renderers' nearest-node grid is sparse and far smaller. 0 = no budget.
     std::size_t cellBudget = std::size_t(64) << 20;
 };
 

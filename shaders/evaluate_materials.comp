@@ -28,7 +28,7 @@ void main() {
     if ((frame.flags & HOLLOW_FLAG_GUIDE) != 0u) {
         guide = guides[i];
     }
-    VertexResult result = shadePathVertex(frame, hit, guide);
+    VertexResult result = shadePathVertex(frame, hit, makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection), guide);
     pathRadiance[ray.pixel] += result.emitted;
     if (adaptiveGuide() && push.depth == 0u) {
         guideRecords[ray.pixel] = firstBounceRecord(guide, result);

@@ -16,7 +16,7 @@ void main() {
     HitWorkItem hit = hitQueue[i];
     RayWorkItem ray = readRay(push.depth & 1u, hit.ray);
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, ray.direction);
-    GuideCandidate candidate = skeletonGuideCandidate(frame, surf);
+    GuideCandidate candidate = skeletonGuideCandidate(frame, surf, push.depth);
     bool visible = false;
     if (guideNeedsVisibility(frame, candidate)) {
         vec3 origin = offsetRayOrigin(surf.position, surf.geometricNormal);

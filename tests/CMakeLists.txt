@@ -37,7 +37,8 @@ add_executable(hollow_tests
   bsdf_test.cpp
   layout_test.cpp
   chi_square_test.cpp
-  skeleton_test.cpp)
+  skeleton_test.cpp
+  nearest_node_bricks_test.cpp)
 target_link_libraries(hollow_tests PRIVATE hollow_scene hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(hollow_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_tests PROPERTIES LABELS cpu TIMEOUT 300 DISCOVERY_TIMEOUT 60)

@@ -87,7 +87,10 @@ nlohmann::json report(const SkeletonPrecompute& r) {
             {"edges", r.graph.edges.size()},
             {"components", r.graph.components},
             {"independent_cycles", r.graph.cycles()},
-            {"nearest_node_grid_bytes", r.nearestNode.deviceBytes()},
+            {"nearest_node_grid_bytes", r.nearestNodeBricks.bytes()},
+            {"nearest_node_uniform_blocks", r.nearestNodeBricks.uniformBlocks},
+            {"nearest_node_uniform_bricks", r.nearestNodeBricks.uniformBricks},
+            {"nearest_node_mixed_bricks", r.nearestNodeBricks.mixedBricks},
             {"visibility_tests", r.importance.visibilityTests},
             {"stages", stages},
             {"total_seconds", total}};
@@ -111,6 +114,10 @@ void printReport(const nlohmann::json& j) {
     std::printf("graph: %zu nodes, %zu edges, %u components, %lld independent cycles\n",
                 j["nodes"].get<std::size_t>(), j["edges"].get<std::size_t>(), j["components"].get<unsigned>(),
                 static_cast<long long>(j["independent_cycles"].get<std::int64_t>()));
+    std::printf("nearest-node grid as uploaded: %.2f MB (%zu one-node 16^3 blocks; in the others %zu one-node 4^3 "
+                "bricks, %zu mixed)\n",
+                double(j["nearest_node_grid_bytes"].get<std::size_t>()) / 1e6, j["nearest_node_uniform_blocks"].get<std::size_t>(),
+                j["nearest_node_uniform_bricks"].get<std::size_t>(), j["nearest_node_mixed_bricks"].get<std::size_t>());
     for (const auto& s : j["stages"]) {
         std::printf("  %-20s %8.3f s %10.1f MB\n", s["stage"].get<std::string>().c_str(), s["seconds"].get<double>(),
                     double(s["bytes"].get<std::size_t>()) / 1e6);

@@ -55,13 +55,20 @@ CpuIntegrator::~CpuIntegrator() {
 }
 
 // The trace_guide_rays kernel on the CPU: c at this vertex, zero unless the importance point is visible.
-// `node` receives the nearest node, even where the guide falls back.
-gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::PathHit& hit, std::uint32_t* node) const {
+// `node` (for the AOVs) receives the nearest node, even where the guide falls back, and asks for the lobe
+// even at nodes of c = 0.
+gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::Surface& surf, std::uint32_t depth, std::uint32_t* node) const {
     if (!settings_.guide.enabled()) {
-        return gpu::noGuide(frame_, glm::vec3(0.0f, 0.0f, 1.0f));  // no surface work for unguided renders
+        return gpu::noGuide(frame_, glm::vec3(0.0f, 0.0f, 1.0f));
     }
-    gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
-    gpu::GuideCandidate c = gpu::skeletonGuideCandidate(frame_, surf);
+    gpu::FrameUniforms inspecting;
+    const gpu::FrameUniforms* frame = &frame_;
+    if (node) {
+        inspecting = frame_;
+        inspecting.flags |= HOLLOW_FLAG_GUIDE_LEARNING;
+        frame = &inspecting;
+    }
+    gpu::GuideCandidate c = gpu::skeletonGuideCandidate(*frame, surf, depth);
     if (node) {
         *node = c.node;
     }
@@ -96,13 +103,13 @@ std::vector<PrimaryGuide> CpuIntegrator::primaryGuides(std::uint32_t sampleIndex
         hit.barycentrics = h->barycentrics;
         hit.t = h->t;
         PrimaryGuide& out = guides[p];
-        gpu::GuideWorkItem g = guideAt(hit, &out.node);
+        gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
+        gpu::GuideWorkItem g = guideAt(surf, 0, &out.node);
         if (out.node != HOLLOW_INVALID_INDEX) {
             out.axis = g.axis;
             out.probability = g.probability;
             out.exponent = g.exponent;
         }
-        gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
         out.position = surf.position;
         out.normal = surf.geometricNormal;
     });
@@ -129,8 +136,9 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
         hit.barycentrics = h->barycentrics;
         hit.t = h->t;
         hit.depth = depth;
-        gpu::GuideWorkItem guide = guideAt(hit);
-        gpu::VertexResult r = gpu::shadePathVertex(frame_, hit, guide);
+        gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
+        gpu::GuideWorkItem guide = guideAt(surf, depth);
+        gpu::VertexResult r = gpu::shadePathVertex(frame_, hit, surf, guide);
         radiance += r.emitted;
         if (record && depth == 0) {
             *record = gpu::firstBounceRecord(guide, r);

@@ -44,7 +44,7 @@ private:
     struct PathCounts;
     glm::vec3 tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts,
                         gpu::GuideRecord* record) const;
-    gpu::GuideWorkItem guideAt(const gpu::PathHit& hit, std::uint32_t* node = nullptr) const;
+    gpu::GuideWorkItem guideAt(const gpu::Surface& surf, std::uint32_t depth, std::uint32_t* node = nullptr) const;
     gpu::PathHit cameraHit(std::uint32_t pixel, std::uint32_t sampleIndex) const;
 
     const SceneTables& tables_;

@@ -31,7 +31,7 @@ inline const std::vector<NodeGuide>*& boundNodeGuides() {
 
 inline vec3 skeletonImportancePoint(uint node) { return boundSkeleton()->importance.points[node]; }
 inline NodeGuide skeletonNodeGuide(uint node) { return (*boundNodeGuides())[node]; }
-inline uint skeletonNodeAt(uint cell) { return boundSkeleton()->nearestNode.node[cell]; }
+inline uint skeletonGridWord(uint i) { return boundSkeleton()->nearestNodeBricks.words[i]; }
 
 }  // namespace hollow::gpu
 

@@ -1,5 +1,6 @@
 #include "adaptive_guide.h"
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -11,9 +12,11 @@ constexpr float kPriorExponent = 8.0f;
 constexpr float kMaxProbability = 0.75f;
 // The prior stays at or below the c that method.md section 7 measured to break even with NEE alone.
 constexpr float kMaxPriorProbability = 0.25f;
-// A pair with c > 0 is taken only when it cuts the estimated second moment of c = 0 by more than this:
-// the lobe costs an occlusion ray per vertex and tends to lengthen paths, which the moment ignores.
-constexpr double kLobeCostMargin = 0.15;
+// Time per path of a pair with c > 0 relative to c = 0: the occlusion ray to the importance point at
+// every vertex of the node, and the lobe's longer paths. Measured on corridor-1 (CPU backend, c > 0 at
+// most nodes): 1.15 vs 1.45 Mpaths/s, +26%. Pairs compete on variance x time, so c > 0 must cut the
+// variance by a fifth to be taken.
+constexpr double kLobeRelativeCost = 1.25;
 constexpr float kExponents[3] = {2.0f, 8.0f, 32.0f};  // guideExponentCandidates() in guide_record.h
 
 // Graph hops from every node to the nearest node that sees the light (BFS from all of them).
@@ -81,6 +84,7 @@ AdaptiveGuide::AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee, const
     guides_ = priorNodeGuides(skeleton, nee);
     moments_.assign(guides_.size() * candidates().size(), 0.0);
     counts_.assign(guides_.size(), 0);
+    sums_.assign(guides_.size(), 0.0);
 }
 
 std::optional<AdaptiveGuide> adaptiveGuideFor(const IntegratorSettings& settings) {
@@ -102,6 +106,7 @@ void AdaptiveGuide::add(const gpu::GuideRecord* records, std::size_t count) {
             continue;
         }
         counts_[r.node]++;
+        sums_[r.node] += double(r.contribution);
         double x2 = double(r.contribution) * double(r.contribution);
         if (!(r.mixturePdf > 0.0f) || x2 == 0.0) {
             continue;  // contributes nothing to any candidate's second moment
@@ -127,9 +132,17 @@ bool AdaptiveGuide::endSample() {
             continue;
         }
         const double* m = &moments_[v * pairs.size()];
+        double n = double(counts_[v]);
+        double meanSquared = (sums_[v] / n) * (sums_[v] / n);
+        // Every pair has the same mean, so variance = second moment - mean^2 (clamped: noise can push
+        // an estimate below the mean's square).
+        auto cost = [&](std::size_t j) {
+            double variance = std::max(m[j] / n - meanSquared, 0.0);
+            return variance * (pairs[j].probability > 0.0f ? kLobeRelativeCost : 1.0);
+        };
         std::size_t best = 0;  // c = 0
         for (std::size_t j = 1; j < pairs.size(); ++j) {
-            if (m[j] < m[best] && m[j] < (1.0 - kLobeCostMargin) * m[0]) best = j;
+            if (cost(j) < cost(best)) best = j;
         }
         gpu::NodeGuide g{pairs[best].probability, pairs[best].exponent};
         changed |= g.probability != guides_[v].probability || g.exponent != guides_[v].exponent;

@@ -7,11 +7,12 @@
 // E_p[X^2 p / p'] = integral of (f L)^2 / p'. Every first-bounce record adds that estimate to each
 // candidate pair of its node; all records ever added stay valid, whatever (c, s) drew them, so nothing is
 // forgotten or re-weighted. After samples 1, 2, 4, 8, ... each node with enough records takes the pair
-// of least estimated second moment (least variance: every pair has the same mean), a pair with c > 0
-// only when it beats c = 0 by 15% (the lobe's occlusion ray and longer paths cost time the moment does
-// not see). Parameters change
-// only between samples, so each sample is an unbiased estimator, and the film's plain average of all
-// samples is unbiased; the early samples are few and use a sensible prior, so they cannot dominate.
+// of least estimated variance x time: variance = second moment - mean^2 (every pair has the same mean,
+// estimated by the records' mean X), time 1 for c = 0 and 1.25 for c > 0 (the lobe's occlusion ray at
+// every vertex and its longer paths; measured). Nodes that end with c = 0 skip the lobe entirely except
+// at first bounces, which keep recording. Parameters change only between samples, so each sample is an
+// unbiased estimator, and the film's plain average of all samples is unbiased; the early samples are
+// few and use a sensible prior, so they cannot dominate.
 //
 // Prior (sample 0), with NEE: c = 0 at nodes that see the light (direct light is NEE's job), growing
 // with the number of graph hops h to the nearest node that sees it: c = 0.25 (1 - exp(-h / 3)), at most
@@ -58,6 +59,7 @@ private:
     std::vector<gpu::NodeGuide> guides_;
     std::vector<double> moments_;  // nodes x candidates: sum of X^2 p / p'
     std::vector<std::uint32_t> counts_;
+    std::vector<double> sums_;  // per node: sum of X, for the mean every pair shares
     std::uint32_t samples_ = 0;
 };
 

@@ -35,11 +35,12 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t 
         const SkeletonPrecompute& k = *s.guide.skeleton;
         f.flags |= HOLLOW_FLAG_GUIDE;
         f.skeletonNodeCount = std::uint32_t(k.graph.nodes.size());
-        if (k.nearestNode.bytesPerCell() == 4) {
+        if (k.nearestNodeBricks.wideIds) {
             f.flags |= HOLLOW_FLAG_WIDE_NODE_IDS;
         }
         if (s.guide.adaptive) {
             f.flags |= HOLLOW_FLAG_ADAPTIVE_GUIDE;
+            f.flags |= s.guide.startNodeGuides.empty() ? HOLLOW_FLAG_GUIDE_LEARNING : 0u;
         }
         f.guideProbability = s.guide.probability;
         f.guideExponent = s.guide.exponent;

@@ -83,7 +83,7 @@ void WavefrontIntegrator::createBuffers() {
     });
 }
 
-// Importance points and the nearest-node grid (16-bit ids, two per word, while they fit), plus one guide
+// Importance points and the nearest-node grid (as bricks, see nearest_node_lookup.h), plus one guide
 // per hit; 16-byte placeholders when guiding is off.
 void WavefrontIntegrator::createSkeletonBuffers() {
     createAdaptiveGuideBuffers();
@@ -95,19 +95,7 @@ void WavefrontIntegrator::createSkeletonBuffers() {
     }
     const SkeletonPrecompute& k = *settings_.guide.skeleton;
     importancePoints_ = vk::createBufferWith(ctx_, "importance points", k.importance.points);
-    const std::vector<std::uint32_t>& ids = k.nearestNode.node;
-    std::vector<std::uint32_t> words;
-    if (k.nearestNode.bytesPerCell() == 4) {
-        words = ids;
-    } else {
-        words.assign((ids.size() + 1) / 2, 0xffffffffu);
-        for (std::size_t i = 0; i < ids.size(); ++i) {
-            std::uint32_t id = ids[i] < 0xffffu ? ids[i] : 0xffffu;
-            std::uint32_t shift = std::uint32_t(i & 1) * 16u;
-            words[i >> 1] = (words[i >> 1] & ~(0xffffu << shift)) | (id << shift);
-        }
-    }
-    nearestNodeGrid_ = vk::createBufferWith(ctx_, "nearest-node grid", words);
+    nearestNodeGrid_ = vk::createBufferWith(ctx_, "nearest-node grid", k.nearestNodeBricks.words);
     guides_ = vk::createBuffer(ctx_, "guides", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideWorkItem));
 }
 

@@ -13,13 +13,6 @@ TextureInfo sceneTexture(uint i) { return textures[i]; }
 vec3 skeletonImportancePoint(uint node) { return importancePoints[node]; }
 NodeGuide skeletonNodeGuide(uint node) { return nodeGuides[node]; }
 
-// Node ids are 16 bits, two per word, unless the grid was uploaded with 32-bit ids.
-uint skeletonNodeAt(uint cell) {
-    if ((frame.flags & HOLLOW_FLAG_WIDE_NODE_IDS) != 0u) {
-        return nearestNodeWords[cell];
-    }
-    uint id = (nearestNodeWords[cell >> 1u] >> ((cell & 1u) * 16u)) & 0xffffu;
-    return id == 0xffffu ? HOLLOW_INVALID_INDEX : id;
-}
+uint skeletonGridWord(uint i) { return nearestNodeWords[i]; }
 
 #endif

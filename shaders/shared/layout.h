@@ -118,8 +118,13 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 
 #define HOLLOW_FLAG_NEE 1u
 #define HOLLOW_FLAG_GUIDE 2u        // skeleton guiding on (c > 0 where the skeleton allows)
-#define HOLLOW_FLAG_WIDE_NODE_IDS 4u // nearest-node grid holds 32-bit ids (else two 16-bit ids per word)
+#define HOLLOW_FLAG_WIDE_NODE_IDS 4u // nearest-node bricks hold 32-bit ids (else two 16-bit ids per word)
 #define HOLLOW_FLAG_ADAPTIVE_GUIDE 8u // c and s per skeleton node (NodeGuide), learned between samples
+#define HOLLOW_FLAG_GUIDE_LEARNING 16u // adaptive guiding records first bounces (not given fixed node guides)
+
+// The nearest-node grid's bricks (see nearest_node_lookup.h).
+#define HOLLOW_NODE_BRICK_SIZE 4u
+#define HOLLOW_UNIFORM_BRICK 0x80000000u
 
 // Constants of one render, uploaded once.
 struct FrameUniforms {

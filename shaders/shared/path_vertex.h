@@ -144,14 +144,14 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     result.nextThroughput = beta;
 }
 
-HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, GuideWorkItem guide) {
+// surf: makeSurface of the hit (the CPU path has it already from the guide lookup).
+HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, Surface surf, GuideWorkItem guide) {
     VertexResult result;
     result.shadowRay = false;
     result.continues = false;
     result.sampledPdf = 0.0f;
     result.sampledBsdfPdf = 0.0f;
     result.sampledDirection = vec3(0.0f);
-    Surface surf = makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
     result.emitted = emissionAtHit(frame, hit, surf);
     if (hit.depth >= frame.maxDepth) {
         return result;

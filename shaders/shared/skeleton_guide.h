@@ -1,11 +1,12 @@
 // Where the skeleton points at a surface point: the nearest node's importance point, looked up in the
 // nearest-node grid just off the surface on the side the ray came from (method.md section 3). The
-// includer provides skeletonNodeAt(cellIndex) (HOLLOW_INVALID_INDEX when none),
-// skeletonImportancePoint(node) and skeletonNodeGuide(node) (adaptive c and s). The caller tests that the
-// importance point is visible, then resolveGuide gives the vertex its guide.
+// includer provides skeletonGridWord(i) (see nearest_node_lookup.h), skeletonImportancePoint(node) and
+// skeletonNodeGuide(node) (adaptive c and s). The caller tests that the importance point is visible,
+// then resolveGuide gives the vertex its guide.
 #ifndef HOLLOW_SKELETON_GUIDE_H
 #define HOLLOW_SKELETON_GUIDE_H
 #include "layout.h"
+#include "nearest_node_lookup.h"
 #include "surface.h"
 
 HOLLOW_BEGIN
@@ -17,7 +18,17 @@ struct GuideCandidate {
     uint node;          // nearest skeleton node; HOLLOW_INVALID_INDEX when there is none
 };
 
-HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface surf) {
+// Whether a vertex `depth` bounces in needs its node's lobe: not where adaptive guiding gave the node
+// c = 0 (the BSDF alone samples there), except at the first bounce while learning, which records what
+// the lobe would have done.
+HOLLOW_FN bool guideLobeNeeded(FrameUniforms frame, uint node, uint depth) {
+    if ((frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) == 0u || skeletonNodeGuide(node).probability > 0.0f) {
+        return true;
+    }
+    return depth == 0u && (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u;
+}
+
+HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface surf, uint depth) {
     GuideCandidate g;
     g.axis = surf.geometricNormal;
     g.distance = 0.0f;
@@ -27,17 +38,20 @@ HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface sur
         return g;
     }
     vec3 p = surf.position + surf.geometricNormal * frame.guideLookupOffset;
-    vec3 cell = floor((p - frame.skeletonOrigin) / frame.skeletonCellSize);
-    if (cell.x < 0.0f || cell.y < 0.0f || cell.z < 0.0f || cell.x >= float(frame.skeletonSize.x) ||
-        cell.y >= float(frame.skeletonSize.y) || cell.z >= float(frame.skeletonSize.z)) {
+    vec3 cell = (p - frame.skeletonOrigin) / frame.skeletonCellSize;
+    // Inside the grid (NaN fails too); then truncation is floor, which costs more on CPUs without SSE4.1.
+    if (!(cell.x >= 0.0f && cell.y >= 0.0f && cell.z >= 0.0f && cell.x < float(frame.skeletonSize.x) &&
+          cell.y < float(frame.skeletonSize.y) && cell.z < float(frame.skeletonSize.z))) {
         return g;
     }
-    uint index = (uint(cell.z) * frame.skeletonSize.y + uint(cell.y)) * frame.skeletonSize.x + uint(cell.x);
-    uint node = skeletonNodeAt(index);
+    uint node = nearestNodeOfCell(frame, uvec3(cell));
     if (node == HOLLOW_INVALID_INDEX || node >= frame.skeletonNodeCount) {
         return g;
     }
     g.node = node;
+    if (!guideLobeNeeded(frame, node, depth)) {
+        return g;
+    }
     vec3 toTarget = skeletonImportancePoint(node) - surf.position;
     float len = length(toTarget);
     // Fallback to the BSDF where the importance point is behind the surface.

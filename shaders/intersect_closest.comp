@@ -12,6 +12,9 @@ void main() {
         return;
     }
     RayWorkItem ray = readRay(queue, i);
+    if (adaptiveGuide() && push.depth >= 1u) {
+        guideRecords[ray.pixel].pathRays += 1.0;  // what the path costs after its first bounce
+    }
     Hit hit = traceRay(ray.origin, ray.direction, 3.0e38, false);
     if (hit.triangle == HOLLOW_INVALID_INDEX) {
         return;

@@ -80,6 +80,11 @@ add_test(NAME cli.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/inter
   ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
 set_tests_properties(cli.interrupt_resume PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${HOLLOW_TEST_ENV}")
 
+# A Vulkan error mid-render (an injected device loss) saves the last film copy and exits 4.
+add_test(NAME cli.device_lost COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/device_lost.sh ${HOLLOW_BIN}
+  ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/device_lost)
+set_tests_properties(cli.device_lost PROPERTIES LABELS "cli;gpu" TIMEOUT 300 ENVIRONMENT "${HOLLOW_TEST_ENV}")
+
 # The per-scene benchmark's quick mode writes every output, and they parse.
 add_test(NAME cli.bench_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_quick.sh ${HOLLOW_BIN}
   ${CMAKE_CURRENT_BINARY_DIR}/bench_quick)
@@ -88,7 +93,7 @@ set_tests_properties(cli.bench_quick PROPERTIES LABELS "cli;gpu" TIMEOUT 600 ENV
 # --help documents every flag of `render`.
 add_test(NAME cli.render_help COMMAND ${HOLLOW_BIN} render --help)
 set_tests_properties(cli.render_help PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "--spp.*--time.*--res.*--seed.*--max-depth.*--nee.*--out.*--aov.*--backend.*--sampler.*--c-skel.*--s .*--skeleton-grid.*--device.*--max-paths-per-pass.*--validate.*--quiet")
+  PASS_REGULAR_EXPRESSION "--spp.*--time.*--res.*--seed.*--max-depth.*--nee.*--out.*--aov.*--backend.*--sampler.*--c-skel.*--s .*--skeleton-grid.*--device.*--max-paths-per-pass.*--samples.*--film.*--checkpoint-every.*--resume.*--validate.*--quiet")
 
 # The skeleton commands produce their report and PLY files.
 add_test(NAME cli.precompute_json COMMAND ${HOLLOW_BIN} precompute ${PROJECT_SOURCE_DIR}/scenes/corridor-1/corridor-1.json

@@ -47,6 +47,7 @@ struct RenderArgs {
     std::string samples;  // A:B
     std::string film;
     std::string resume;
+    double checkpointSeconds = 30.0;
 };
 
 // --samples A:B: the sample indices [A, B).
@@ -94,24 +95,46 @@ void planSamples(const RenderArgs& a, std::uint64_t key, RenderJob& job, std::op
     job.spp = end - first;
 }
 
-// --film, and a checkpoint beside the first output when a render is interrupted without --film.
-void writeFilm(const RenderArgs& a, const std::string& firstOutput, std::uint64_t key, const RenderJob& job,
-               const std::optional<FilmFile>& resumed, const RenderResult& result) {
-    std::string path = a.film;
-    if (path.empty() && result.interruptedBy) {
-        path = (std::filesystem::path(firstOutput).parent_path() / std::filesystem::path(firstOutput).stem()).string() +
-               ".film";
-    }
-    if (path.empty()) {
-        return;
-    }
+// The .film of this job after `samples` of its samples (a resumed film's included).
+FilmFile filmFileOf(std::uint64_t key, const RenderJob& job, const std::optional<FilmFile>& resumed,
+                    std::uint32_t samples, const FilmSums& film) {
     FilmFile f;
     f.renderKey = key;
     f.firstSample = resumed ? resumed->firstSample : job.firstSample;
-    f.endSample = job.firstSample + result.samples;
-    f.film = result.film;
+    f.endSample = job.firstSample + samples;
+    f.film = film;
+    return f;
+}
+
+// --film, and a checkpoint beside the first output when a render is interrupted or fails without --film.
+void writeFilm(const RenderArgs& a, const std::string& firstOutput, std::uint64_t key, const RenderJob& job,
+               const std::optional<FilmFile>& resumed, const RenderResult& result) {
+    std::string path = a.film;
+    if (path.empty() && (result.interruptedBy || !result.deviceError.empty())) {
+        path = (std::filesystem::path(firstOutput).parent_path() / std::filesystem::path(firstOutput).stem()).string() +
+               ".film";
+    }
+    if (path.empty() || (!resumed && result.samples == 0)) {
+        return;
+    }
+    FilmFile f = filmFileOf(key, job, resumed, result.samples, result.film);
     writeFilmFile(path, f);
     std::fprintf(stderr, "wrote %s (samples %u to %u)\n", path.c_str(), f.firstSample, f.endSample - 1);
+}
+
+// --checkpoint-every: a host copy of the film every so often, written to --film when given, so that a
+// device error (or a crash, with --film) loses at most that much work.
+void planSafetyCopies(const RenderArgs& a, std::uint64_t key, RenderJob& job, const std::optional<FilmFile>& resumed) {
+    job.safetyCopySeconds = a.checkpointSeconds;
+    if (const char* n = std::getenv("HOLLOW_INJECT_DEVICE_LOST")) {
+        job.injectDeviceLostAt = std::uint32_t(std::strtoul(n, nullptr, 10));
+    }
+    if (a.film.empty()) {
+        return;
+    }
+    job.onSafetyCopy = [&a, key, &job, &resumed](std::uint32_t samples, const FilmSums& film) {
+        writeFilmFile(a.film, filmFileOf(key, job, resumed, samples, film));
+    };
 }
 
 // Command line over descriptor over built-in defaults.
@@ -149,6 +172,10 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                  job.settings.width, job.settings.height, r.samples, r.seconds, device.c_str(),
                  paths / r.seconds * 1e-6, double(r.stats.rays) / r.seconds * 1e-6,
                  double(r.stats.shadowRays) / r.seconds * 1e-6);
+    if (r.safetyCopies) {
+        std::fprintf(stderr, "film copies (--checkpoint-every): %u in %.3f s, %.2f%% of the rendering time\n",
+                     r.safetyCopies, r.safetyCopySeconds, 100.0 * r.safetyCopySeconds / r.seconds);
+    }
     std::fprintf(stderr, "scene: %zu triangles, %u BVH nodes (built in %.3f s), %zu lights\n",
                  tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());
     if (kernelTotal > 0.0) {
@@ -290,17 +317,29 @@ int runRender(const RenderArgs& args) {
     const std::uint64_t key = renderKey(tables, job.settings);
     std::optional<FilmFile> resumed;
     planSamples(args, key, job, resumed);
+    planSafetyCopies(args, key, job, resumed);
     RenderResult result = renderScene(context ? &context->get() : nullptr, tables, job);
-    Image image = filmMean(result.film);
     std::vector<std::string> outputs = args.outputs;
     if (outputs.empty()) {
         outputs = {"render.exr", "render.png"};
     }
+    const bool anything = resumed || result.samples > 0;
     for (const std::string& out : outputs) {
-        writeImage(out, image);
+        if (!anything) break;  // never an image of no samples
+        writeImage(out, filmMean(result.film));
         std::fprintf(stderr, "wrote %s\n", out.c_str());
     }
     writeFilm(args, outputs.front(), key, job, resumed, result);
+    if (!result.deviceError.empty()) {
+        std::fprintf(stderr, "error: %s\n", result.deviceError.c_str());
+        if (anything) {
+            std::fprintf(stderr, "the image and film above hold the %u samples read back before it (see "
+                                 "--checkpoint-every); continue with --resume\n", result.samples);
+        } else {
+            std::fprintf(stderr, "no sample had been read back before it (see --checkpoint-every); nothing written\n");
+        }
+        return 4;
+    }
     if (result.interruptedBy) {
         std::fprintf(stderr, "interrupted by signal %d after %u samples; the image and film above hold them; "
                              "continue with --resume\n", result.interruptedBy, result.samples);
@@ -405,6 +444,11 @@ Action addRenderCommand(CLI::App& app) {
                     "Also write the film's running sums and sample range (a .film file) for --resume and `hollow "
                     "merge`. An interrupted render (SIGINT, SIGTERM) always writes one, beside the first --out "
                     "image when --film is not given");
+    cmd->add_option("--checkpoint-every", args->checkpointSeconds,
+                    "Every SECONDS of rendering, copy the film to the host and, with --film, write the .film "
+                    "file: a Vulkan error (device lost, out of memory) then ends the render with that image "
+                    "and film saved (exit 4), and a crash loses at most that much work. 0: never (default 30)")
+        ->check(CLI::NonNegativeNumber);
     cmd->add_option("--resume", args->resume,
                     "Continue the film in this .film file (same scene and settings) up to --spp samples in all, "
                     "or to B of --samples A:B")

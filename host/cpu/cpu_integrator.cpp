@@ -128,6 +128,9 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
     glm::vec3 origin = frame_.cameraPosition;
     for (std::uint32_t depth = 0; depth <= settings_.maxDepth; ++depth) {
         counts.rays++;
+        if (record && depth >= 1) {
+            record->pathRays += 1.0f;  // what the path costs after its first bounce
+        }
         std::optional<EmbreeHit> h = embree_->intersect(origin, hit.rayDirection, 3.0e38f);
         if (!h) {
             break;
@@ -166,7 +169,7 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
     return radiance;
 }
 
-void CpuIntegrator::renderSample(std::uint32_t sampleIndex) {
+void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass) {
     tbb::combinable<PathCounts> counts;
     const std::uint32_t pixels = settings_.width * settings_.height;
     // Each pixel is written by one task and its random numbers depend only on (pixel, sample): the
@@ -188,6 +191,7 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex) {
         adaptive_->add(records_.data(), records_.size());  // in pixel order: deterministic
         adaptive_->endSample();  // the bound guides are the learner's own: updated in place
     }
+    if (onPass) onPass(1.0);
 }
 
 }  // namespace hollow

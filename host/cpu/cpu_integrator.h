@@ -1,6 +1,7 @@
 // The reference backend: the same estimator as the wavefront kernels (shared/path_vertex.h), one path at a
 // time per pixel on TBB threads, with Embree for closest-hit and occlusion rays.
 #pragma once
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -31,7 +32,8 @@ public:
     CpuIntegrator(const CpuIntegrator&) = delete;
     CpuIntegrator& operator=(const CpuIntegrator&) = delete;
 
-    void renderSample(std::uint32_t sampleIndex);
+    // onPass(1.0) when the sample is done (one pass: a CPU sample is short).
+    void renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass = {});
     FilmSums readFilm() const { return film_; }
     void loadFilm(const FilmSums& film) { film_ = film; }
     const RenderStats& stats() const { return stats_; }

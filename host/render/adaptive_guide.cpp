@@ -12,11 +12,9 @@ constexpr float kPriorExponent = 8.0f;
 constexpr float kMaxProbability = 0.75f;
 // The prior stays at or below the c that method.md section 7 measured to break even with NEE alone.
 constexpr float kMaxPriorProbability = 0.25f;
-// Time per path of a pair with c > 0 relative to c = 0: the occlusion ray to the importance point at
-// every vertex of the node, and the lobe's longer paths. Measured on corridor-1 (CPU backend, c > 0 at
-// most nodes): 1.15 vs 1.45 Mpaths/s, +26%. Pairs compete on variance x time, so c > 0 must cut the
-// variance by a fifth to be taken.
-constexpr double kLobeRelativeCost = 1.25;
+// The occlusion ray to the importance point that a vertex with c > 0 traces, in units of the cost of a
+// path vertex (its closest-hit ray, its light sample's shadow ray and its shading).
+constexpr double kOcclusionRayCost = 0.5;
 constexpr float kExponents[3] = {2.0f, 8.0f, 32.0f};  // guideExponentCandidates() in guide_record.h
 
 // Graph hops from every node to the nearest node that sees the light (BFS from all of them).
@@ -85,6 +83,7 @@ AdaptiveGuide::AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee, const
     moments_.assign(guides_.size() * candidates().size(), 0.0);
     counts_.assign(guides_.size(), 0);
     sums_.assign(guides_.size(), 0.0);
+    pathCosts_.assign(moments_.size(), 0.0);
 }
 
 std::optional<AdaptiveGuide> adaptiveGuideFor(const IntegratorSettings& settings) {
@@ -108,13 +107,17 @@ void AdaptiveGuide::add(const gpu::GuideRecord* records, std::size_t count) {
         counts_[r.node]++;
         sums_[r.node] += double(r.contribution);
         double x2 = double(r.contribution) * double(r.contribution);
-        if (!(r.mixturePdf > 0.0f) || x2 == 0.0) {
-            continue;  // contributes nothing to any candidate's second moment
+        if (!(r.mixturePdf > 0.0f) || !std::isfinite(r.pathRays)) {
+            continue;  // no direction drawn: nothing to any pair's second moment or path cost
         }
         double* m = &moments_[std::size_t(r.node) * pairs.size()];
+        double* cost = &pathCosts_[std::size_t(r.node) * pairs.size()];
         for (std::size_t j = 0; j < pairs.size(); ++j) {
             double p = double(pairs[j].probability) * double(r.lobePdf[pairs[j].exponentIndex]) +
                        (1.0 - double(pairs[j].probability)) * double(r.bsdfPdf);
+            // Under pair j the path from w on is the same; it is drawn p / mixturePdf as often.
+            cost[j] += double(r.pathRays) * p / double(r.mixturePdf);
+            if (x2 == 0.0) continue;
             // A pair that could not have drawn w, where the path found light, has unbounded variance.
             m[j] += p > 0.0 ? x2 * double(r.mixturePdf) / p : std::numeric_limits<double>::infinity();
         }
@@ -134,11 +137,14 @@ bool AdaptiveGuide::endSample() {
         const double* m = &moments_[v * pairs.size()];
         double n = double(counts_[v]);
         double meanSquared = (sums_[v] / n) * (sums_[v] / n);
+        const double* rays = &pathCosts_[v * pairs.size()];
         // Every pair has the same mean, so variance = second moment - mean^2 (clamped: noise can push
-        // an estimate below the mean's square).
+        // an estimate below the mean's square). Time: this vertex (with its occlusion ray when c > 0)
+        // and the rest of the path, one vertex per closest-hit ray.
         auto cost = [&](std::size_t j) {
             double variance = std::max(m[j] / n - meanSquared, 0.0);
-            return variance * (pairs[j].probability > 0.0f ? kLobeRelativeCost : 1.0);
+            double time = 1.0 + (pairs[j].probability > 0.0f ? kOcclusionRayCost : 0.0) + rays[j] / n;
+            return variance * time;
         };
         std::size_t best = 0;  // c = 0
         for (std::size_t j = 1; j < pairs.size(); ++j) {

@@ -8,9 +8,11 @@
 // candidate pair of its node; all records ever added stay valid, whatever (c, s) drew them, so nothing is
 // forgotten or re-weighted. After samples 1, 2, 4, 8, ... each node with enough records takes the pair
 // of least estimated variance x time: variance = second moment - mean^2 (every pair has the same mean,
-// estimated by the records' mean X), time 1 for c = 0 and 1.25 for c > 0 (the lobe's occlusion ray at
-// every vertex and its longer paths; measured). Nodes that end with c = 0 skip the lobe entirely except
-// at first bounces, which keep recording. Parameters change only between samples, so each sample is an
+// estimated by the records' mean X); time = the vertex (1, plus 0.5 for the occlusion ray when c > 0)
+// plus the rays the path traces after it, estimated for each pair by the same reweighting: R p' / p has
+// mean E_p'[R]. (The lobe can shorten paths: on corridor-1 c = 0.75 renders more samples per second
+// than c = 0.1.) Nodes that end with c = 0 skip the lobe entirely except at first bounces, which keep
+// recording. Parameters change only between samples, so each sample is an
 // unbiased estimator, and the film's plain average of all samples is unbiased; the early samples are
 // few and use a sensible prior, so they cannot dominate.
 //
@@ -60,6 +62,7 @@ private:
     std::vector<double> moments_;  // nodes x candidates: sum of X^2 p / p'
     std::vector<std::uint32_t> counts_;
     std::vector<double> sums_;  // per node: sum of X, for the mean every pair shares
+    std::vector<double> pathCosts_;  // nodes x candidates: sum of pathRays p' / p
     std::uint32_t samples_ = 0;
 };
 

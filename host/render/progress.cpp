@@ -1,6 +1,7 @@
 #include "progress.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <unistd.h>
 
@@ -14,17 +15,17 @@ double Progress::elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void Progress::update(std::uint64_t done, double mpathsPerSecond) {
+void Progress::update(double done, double mpathsPerSecond) {
     if (quiet_) {
         return;
     }
     double t = elapsed();
     // Plain lines (logs, CI) at most every 5 s; the terminal bar at most 10 times a second.
-    if (t - lastPrint_ < (tty_ ? 0.1 : 5.0) && !(total_ && done == total_)) {
+    if (t - lastPrint_ < (tty_ ? 0.1 : 5.0) && !(total_ && done >= double(total_))) {
         return;
     }
     lastPrint_ = t;
-    double fraction = total_ ? double(done) / double(total_) : std::min(1.0, t / seconds_);
+    double fraction = total_ ? done / double(total_) : std::min(1.0, t / seconds_);
     double eta = fraction > 0.0 ? t / fraction - t : 0.0;
     char bar[31];
     int filled = int(fraction * 30.0);
@@ -32,9 +33,8 @@ void Progress::update(std::uint64_t done, double mpathsPerSecond) {
         bar[i] = i < filled ? '#' : '.';
     }
     bar[30] = '\0';
-    std::fprintf(stderr, "%s[%s] %llu%s spp  %.2f Mpaths/s  %.1fs elapsed  ETA %.1fs%s", tty_ ? "\r" : "", bar,
-                 static_cast<unsigned long long>(done),
-                 total_ ? ("/" + std::to_string(total_)).c_str() : "", mpathsPerSecond, t, eta, tty_ ? "" : "\n");
+    std::fprintf(stderr, "%s[%s] %.*f%s spp  %.2f Mpaths/s  %.1fs elapsed  ETA %.1fs%s", tty_ ? "\r" : "", bar,
+                 done == std::floor(done) ? 0 : 1, done, total_ ? ("/" + std::to_string(total_)).c_str() : "", mpathsPerSecond, t, eta, tty_ ? "" : "\n");
     std::fflush(stderr);
 }
 

@@ -10,7 +10,8 @@ class Progress {
 public:
     // total == 0: time-limited work of `seconds` seconds.
     Progress(std::uint64_t total, double seconds, bool quiet);
-    void update(std::uint64_t done, double mpathsPerSecond);
+    // done: samples so far, fractional within a sample.
+    void update(double done, double mpathsPerSecond);
     void finish();
     double elapsed() const;
 

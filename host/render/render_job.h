@@ -28,6 +28,13 @@ struct RenderJob {
     // 1.25) and after the last sample.
     Checkpoint checkpoint;
     double checkpointGrowth = 1.25;
+    // Every this many seconds of rendering, the film is read back to the host and handed to
+    // onSafetyCopy (e.g. to write a .film file): a Vulkan error (device lost, out of memory) then ends the
+    // render with that film, not with nothing. 0: never. The copies' time is not rendering time.
+    double safetyCopySeconds = 0.0;
+    std::function<void(std::uint32_t samples, const FilmSums& film)> onSafetyCopy;
+    // Tests: fail as a lost device would, instead of rendering this job's sample number N (1-based; 0: never).
+    std::uint32_t injectDeviceLostAt = 0;
 };
 
 struct RenderResult {
@@ -37,6 +44,10 @@ struct RenderResult {
     std::uint32_t samples = 0;  // rendered by this job (startFilm's not included)
     double seconds = 0.0;
     int interruptedBy = 0;      // the signal that stopped it early (interrupt.h), else 0
+    // A Vulkan error that stopped it; film and samples are then the last safety copy (or the start film).
+    std::string deviceError;
+    std::uint32_t safetyCopies = 0;    // film copies to the host (RenderJob::safetyCopySeconds)
+    double safetyCopySeconds = 0.0;    // their time (onSafetyCopy's included), not in `seconds`
 };
 
 // ctx is only used (and required) by the GPU backend.

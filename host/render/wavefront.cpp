@@ -1,5 +1,7 @@
 #include "wavefront.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 
@@ -22,6 +24,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene
       scene_(scene),
       settings_(settings),
       passCapacity_(std::min<std::uint32_t>(settings.width * settings.height, settings.maxPathsPerPass)),
+      passPaths_(passCapacity_),
       timer_(ctx, timestampCapacity(settings.maxDepth)) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
@@ -224,10 +227,15 @@ void WavefrontIntegrator::submitPass(VkCommandBuffer cmd) {
     timer_.collect();
 }
 
-void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex) {
+void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass) {
+    // Random numbers depend on (pixel, sample) only and every pixel's path is traced within one pass,
+    // so how the pixels are split into passes changes nothing in the image.
+    constexpr double kTargetPassSeconds = 0.25;
+    constexpr std::uint32_t kMinPassPaths = 16384;
     const std::uint32_t pixels = settings_.width * settings_.height;
-    for (std::uint32_t offset = 0; offset < pixels; offset += passCapacity_) {
-        std::uint32_t count = std::min(passCapacity_, pixels - offset);
+    for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
+        count = std::min(passPaths_, pixels - offset);
+        auto start = std::chrono::steady_clock::now();
         HOLLOW_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
         recordPass(cmd_, sampleIndex, offset, count);
         submitPass(cmd_);
@@ -238,6 +246,12 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex) {
         stats_.shadowRays += counters.totalShadowRays;
         stats_.nonFiniteSamples += counters.nonFiniteCount;
         learnFromPass(count);
+        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (seconds > 0.0) {
+            double paths = double(count) * kTargetPassSeconds / seconds;
+            passPaths_ = std::uint32_t(std::clamp(paths, double(std::min(kMinPassPaths, passCapacity_)), double(passCapacity_)));
+        }
+        if (onPass) onPass(double(offset + count) / double(pixels));
     }
     // Between samples, never during one: each sample's estimator has fixed parameters.
     if (adaptive_ && adaptive_->endSample()) {

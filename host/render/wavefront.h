@@ -2,6 +2,7 @@
 // storage buffers, then the film update (pbrt-v4's wavefront integrator is the model).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -23,8 +24,10 @@ public:
     WavefrontIntegrator(const WavefrontIntegrator&) = delete;
     WavefrontIntegrator& operator=(const WavefrontIntegrator&) = delete;
 
-    // Traces one path through every pixel with sample index `sampleIndex`.
-    void renderSample(std::uint32_t sampleIndex);
+    // Traces one path through every pixel with sample index `sampleIndex`, in passes of at most
+    // maxPathsPerPass paths sized to take about a quarter second each; onPass(fraction of the sample
+    // done) after each. The image does not depend on the pass sizes.
+    void renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass = {});
     FilmSums readFilm();
     // Continues from these sums (a resumed render); in float on the device.
     void loadFilm(const FilmSums& film);
@@ -53,6 +56,7 @@ private:
     const GpuScene& scene_;
     IntegratorSettings settings_;
     std::uint32_t passCapacity_;
+    std::uint32_t passPaths_;  // paths in the next pass, adapted to the device's speed
     vk::PipelineSet pipelines_;
     vk::Buffer frame_, counters_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;
     vk::Buffer filmSum_, filmSquares_, testDummy_;

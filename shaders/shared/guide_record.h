@@ -18,6 +18,7 @@ HOLLOW_FN GuideRecord noGuideRecord() {
     r.direct = 0.0f;
     r.lobePdf = vec3(0.0f);
     r.contribution = 0.0f;
+    r.pathRays = 0.0f;
     return r;
 }
 

@@ -239,8 +239,9 @@ struct GuideRecord {
     float direct;       // luminance the vertex adds itself (emission, its light sample), not through it
     vec3 lobePdf;       // its skeleton-lobe density for each candidate exponent (guideExponentCandidates)
     float contribution; // luminance the path gathered through the sampled direction
+    float pathRays;     // closest-hit rays the path traced after the first bounce: its cost from there
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 32);
+HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 36);
 
 // Ray in, hit out: the standalone traversal kernel used to check the BVH against Embree.
 struct TestRay {

@@ -80,6 +80,20 @@ add_test(NAME cli.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/inter
   ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
 set_tests_properties(cli.interrupt_resume PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${HOLLOW_TEST_ENV}")
 
+# Limits: a buffer beyond the device's maxStorageBufferRange, a voxel grid beyond memory, lights of zero
+# area or power: each refused naming the file, the element and the numbers, never a black image.
+hollow_cli_failure(buffer_beyond_device_limit "buffer 'film sums' needs 256 MiB .* allows at most 128 MiB .*maxStorageBufferRange"
+  render --spp 1 --res 4096x4096 --quiet ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+set_tests_properties(cli.buffer_beyond_device_limit PROPERTIES LABELS "cli;gpu")
+hollow_cli_failure(grid_too_large "voxel grid: .* cells exceed the limit of 2147483648. lower --grid-max or raise --voxel-size"
+  precompute --voxel-size 0.0003 --no-cache ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json)
+file(WRITE ${BAD_INPUT_DIR}/zero_area_light.json "{\"gltf\": \"${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.gltf\", \"lights\": [{\"type\": \"rect\", \"corner\": [0, 1, 0], \"edge_u\": [1, 0, 0], \"edge_v\": [2, 0, 0], \"radiance\": [5, 5, 5]}]}")
+hollow_cli_failure(zero_area_light "zero_area_light.json: lights\\[0\\]: edge_u and edge_v span zero area"
+  render --spp 1 --res 8x8 --backend cpu ${BAD_INPUT_DIR}/zero_area_light.json)
+file(WRITE ${BAD_INPUT_DIR}/zero_power_light.json "{\"gltf\": \"${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.gltf\", \"lights\": [{\"type\": \"point\", \"position\": [0, 1, 0], \"intensity\": [0, 0, 0]}]}")
+hollow_cli_failure(zero_power_light "zero_power_light.json: lights\\[0\\]: a light with zero intensity emits nothing"
+  render --spp 1 --res 8x8 --backend cpu ${BAD_INPUT_DIR}/zero_power_light.json)
+
 # A Vulkan error mid-render (an injected device loss) saves the last film copy and exits 4.
 add_test(NAME cli.device_lost COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/device_lost.sh ${HOLLOW_BIN}
   ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/device_lost)

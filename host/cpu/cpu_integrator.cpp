@@ -58,7 +58,7 @@ CpuIntegrator::~CpuIntegrator() {
 // `node` (for the AOVs) receives the nearest node, even where the guide falls back, and asks for the lobe
 // even at nodes of c = 0.
 gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::Surface& surf, std::uint32_t depth, std::uint32_t* node) const {
-    if (!settings_.guide.enabled()) {
+    if ((frame_.flags & HOLLOW_FLAG_GUIDE) == 0u) {
         return gpu::noGuide(frame_, glm::vec3(0.0f, 0.0f, 1.0f));
     }
     gpu::FrameUniforms inspecting;
@@ -190,6 +190,10 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
     if (adaptive_) {
         adaptive_->add(records_.data(), records_.size());  // in pixel order: deterministic
         adaptive_->endSample();  // the bound guides are the learner's own: updated in place
+        if (adaptive_->retired() && !records_.empty()) {
+            frame_ = withoutGuide(frame_);
+            records_.clear();
+        }
     }
     if (onPass) onPass(1.0);
 }

@@ -154,6 +154,8 @@ bool AdaptiveGuide::endSample() {
         changed |= g.probability != guides_[v].probability || g.exponent != guides_[v].exponent;
         guides_[v] = g;
     }
+    retired_ = samples_ >= kRetireFrom &&
+               std::all_of(guides_.begin(), guides_.end(), [](const gpu::NodeGuide& g) { return g.probability == 0.0f; });
     return changed;
 }
 

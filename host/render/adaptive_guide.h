@@ -12,7 +12,8 @@
 // plus the rays the path traces after it, estimated for each pair by the same reweighting: R p' / p has
 // mean E_p'[R]. (The lobe can shorten paths: on corridor-1 c = 0.75 renders more samples per second
 // than c = 0.1.) Nodes that end with c = 0 skip the lobe entirely except at first bounces, which keep
-// recording. Parameters change only between samples, so each sample is an
+// recording; and once every node is at c = 0 from sample 64 on, guiding retires for the rest of the
+// render. Parameters change only between samples, so each sample is an
 // unbiased estimator, and the film's plain average of all samples is unbiased; the early samples are
 // few and use a sensible prior, so they cannot dominate.
 //
@@ -48,8 +49,13 @@ public:
     // Nodes learn once they have this many records; until then they keep the prior.
     static constexpr std::uint32_t kMinRecords = 64;
 
+    // From this sample on, an update that leaves every node at c = 0 retires guiding: the rest of the
+    // render is BSDF sampling with NEE, without the lookups or the records (what pt+nee costs).
+    static constexpr std::uint32_t kRetireFrom = 64;
+
     const std::vector<gpu::NodeGuide>& nodeGuides() const { return guides_; }
-    bool learning() const { return !moments_.empty(); }
+    bool learning() const { return !moments_.empty() && !retired_; }
+    bool retired() const { return retired_; }
     // Adds records in the given order (deterministic); ones without a node or not finite are skipped.
     void add(const gpu::GuideRecord* records, std::size_t count);
     // Call after every sample; after samples 1, 2, 4, 8, ... of this render every node with enough records
@@ -64,6 +70,7 @@ private:
     std::vector<double> sums_;  // per node: sum of X, for the mean every pair shares
     std::vector<double> pathCosts_;  // nodes x candidates: sum of pathRays p' / p
     std::uint32_t samples_ = 0;
+    bool retired_ = false;
 };
 
 // The guide of a render with --c-skel auto (settings.guide.adaptive), else nullopt.

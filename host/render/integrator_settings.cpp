@@ -52,4 +52,9 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t 
     return f;
 }
 
+gpu::FrameUniforms withoutGuide(gpu::FrameUniforms frame) {
+    frame.flags &= ~(HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_ADAPTIVE_GUIDE | HOLLOW_FLAG_GUIDE_LEARNING);
+    return frame;
+}
+
 }  // namespace hollow

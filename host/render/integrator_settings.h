@@ -39,5 +39,7 @@ struct IntegratorSettings {
 };
 
 gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, std::uint32_t lightCount);
+// The same frame with skeleton guiding off (adaptive guiding that retired: every node at c = 0).
+gpu::FrameUniforms withoutGuide(gpu::FrameUniforms frame);
 
 }  // namespace hollow

@@ -24,7 +24,8 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene
       scene_(scene),
       settings_(settings),
       passCapacity_(std::min<std::uint32_t>(settings.width * settings.height, settings.maxPathsPerPass)),
-      passPaths_(passCapacity_),
+      passPaths_(std::min<std::uint32_t>(passCapacity_, 65536)),  // grows to the device's speed
+      guideStage_(settings.guide.enabled()),
       timer_(ctx, timestampCapacity(settings.maxDepth)) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
@@ -192,7 +193,7 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 8, 0);
     vk::computeBarrier(cmd);
     dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
-    if (settings_.guide.enabled()) {
+    if (guideStage_) {
         dispatchIndirect(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
     }
     dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
@@ -257,6 +258,11 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     if (adaptive_ && adaptive_->endSample()) {
         const std::vector<gpu::NodeGuide>& g = adaptive_->nodeGuides();
         vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
+    }
+    if (adaptive_ && adaptive_->retired() && guideStage_) {
+        guideStage_ = false;
+        gpu::FrameUniforms f = withoutGuide(makeFrameUniforms(settings_, scene_.lightCount));
+        vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     }
     for (const auto& [kernel, seconds] : timer_.secondsPerKernel()) {
         stats_.kernelSeconds[kernel] = seconds;

@@ -108,5 +108,26 @@ TEST(AdaptiveGuide, LearnsOnlyAfterPowersOfTwoAndEnoughRecords) {
     EXPECT_EQ(g.records(0), AdaptiveGuide::kMinRecords - 1 + 4000);
 }
 
+// A skeleton where c = 0 wins everywhere retires guiding at sample 64 and learns nothing after; one
+// with a node that keeps c > 0 does not.
+TEST(AdaptiveGuide, RetiresWhenEveryNodeTakesNoLobe) {
+    auto bsdfShaped = [](glm::vec3 w) { return gpu::cosineHemispherePdf(w.z); };
+    auto cone = [](glm::vec3 w) { return w.z > 0.97f ? 1.0f : 0.0f; };
+    for (bool lit : {true, false}) {
+        SkeletonPrecompute k = chain(1);
+        AdaptiveGuide g(k, true);
+        for (std::uint32_t sample = 1; sample <= AdaptiveGuide::kRetireFrom; ++sample) {
+            EXPECT_FALSE(g.retired()) << "sample " << sample;
+            std::vector<gpu::GuideRecord> r = lit ? records(g.nodeGuides()[0], 200, bsdfShaped, sample)
+                                                  : records(g.nodeGuides()[0], 200, cone, sample);
+            g.add(r.data(), r.size());
+            g.endSample();
+        }
+        EXPECT_EQ(g.retired(), lit);
+        EXPECT_EQ(g.learning(), !lit);
+        EXPECT_EQ(g.nodeGuides()[0].probability == 0.0f, lit);
+    }
+}
+
 }  // namespace
 }  // namespace hollow

@@ -106,6 +106,8 @@ void AdaptiveGuide::add(const gpu::GuideRecord* records, std::size_t count) {
         }
         counts_[r.node]++;
         sums_[r.node] += double(r.contribution);
+        allRecords_++;
+        allPathRays_ += std::isfinite(r.pathRays) ? double(r.pathRays) : 0.0;
         double x2 = double(r.contribution) * double(r.contribution);
         if (!(r.mixturePdf > 0.0f) || !std::isfinite(r.pathRays)) {
             continue;  // no direction drawn: nothing to any pair's second moment or path cost
@@ -129,6 +131,9 @@ bool AdaptiveGuide::endSample() {
         return false;
     }
     const std::vector<GuideCandidatePair>& pairs = candidates();
+    // A node's c applies at every visit, not only at the first bounces that record: about this many
+    // visits (all depths) per first-bounce visit, the mean path length in vertices.
+    const double visitsPerRecord = allRecords_ ? 1.0 + allPathRays_ / double(allRecords_) : 1.0;
     bool changed = false;
     for (std::size_t v = 0; v < guides_.size(); ++v) {
         if (counts_[v] < kMinRecords) {
@@ -139,12 +144,12 @@ bool AdaptiveGuide::endSample() {
         double meanSquared = (sums_[v] / n) * (sums_[v] / n);
         const double* rays = &pathCosts_[v * pairs.size()];
         // Every pair has the same mean, so variance = second moment - mean^2 (clamped: noise can push
-        // an estimate below the mean's square). Time: this vertex (with its occlusion ray when c > 0)
-        // and the rest of the path, one vertex per closest-hit ray.
+        // an estimate below the mean's square). Time: this vertex and the rest of the path, one vertex
+        // per closest-hit ray, plus, when c > 0, the occlusion rays of all the node's visits.
         auto cost = [&](std::size_t j) {
             double variance = std::max(m[j] / n - meanSquared, 0.0);
-            double time = 1.0 + (pairs[j].probability > 0.0f ? kOcclusionRayCost : 0.0) + rays[j] / n;
-            return variance * time;
+            double lobe = pairs[j].probability > 0.0f ? kOcclusionRayCost * visitsPerRecord : 0.0;
+            return variance * (1.0 + rays[j] / n + lobe);
         };
         std::size_t best = 0;  // c = 0
         for (std::size_t j = 1; j < pairs.size(); ++j) {

@@ -8,9 +8,10 @@
 // candidate pair of its node; all records ever added stay valid, whatever (c, s) drew them, so nothing is
 // forgotten or re-weighted. After samples 1, 2, 4, 8, ... each node with enough records takes the pair
 // of least estimated variance x time: variance = second moment - mean^2 (every pair has the same mean,
-// estimated by the records' mean X); time = the vertex (1, plus 0.5 for the occlusion ray when c > 0)
-// plus the rays the path traces after it, estimated for each pair by the same reweighting: R p' / p has
-// mean E_p'[R]. (The lobe can shorten paths: on corridor-1 c = 0.75 renders more samples per second
+// estimated by the records' mean X); time = the vertex (1) plus the rays the path traces after it,
+// estimated for each pair by the same reweighting (R p' / p has mean E_p'[R]), plus for c > 0 the
+// occlusion rays (0.5 vertex each) of all the node's visits: a node is visited at every depth, about
+// mean-path-length times as often as at first bounces, and pays the ray at each visit. (The lobe can shorten paths: on corridor-1 c = 0.75 renders more samples per second
 // than c = 0.1.) Nodes that end with c = 0 skip the lobe entirely except at first bounces, which keep
 // recording; and once every node is at c = 0 from sample 64 on, guiding retires for the rest of the
 // render. Parameters change only between samples, so each sample is an
@@ -69,6 +70,8 @@ private:
     std::vector<std::uint32_t> counts_;
     std::vector<double> sums_;  // per node: sum of X, for the mean every pair shares
     std::vector<double> pathCosts_;  // nodes x candidates: sum of pathRays p' / p
+    std::uint64_t allRecords_ = 0;   // over all nodes, for the mean path length
+    double allPathRays_ = 0.0;
     std::uint32_t samples_ = 0;
     bool retired_ = false;
 };

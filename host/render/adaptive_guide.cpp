@@ -131,31 +131,53 @@ bool AdaptiveGuide::endSample() {
         return false;
     }
     const std::vector<GuideCandidatePair>& pairs = candidates();
+    const std::size_t k = pairs.size();
     // A node's c applies at every visit, not only at the first bounces that record: about this many
     // visits (all depths) per first-bounce visit, the mean path length in vertices.
     const double visitsPerRecord = allRecords_ ? 1.0 + allPathRays_ / double(allRecords_) : 1.0;
-    bool changed = false;
+    // Per node and pair, summed over the node's records: variance (second moment - mean^2, the mean
+    // being every pair's; clamped, noise can push it below) and time (this vertex, the rest of the path
+    // one vertex per closest-hit ray, and for c > 0 the occlusion rays of all the node's visits).
+    std::vector<double> variance(guides_.size() * k, 0.0), time(guides_.size() * k, 0.0);
+    std::vector<std::size_t> choice(guides_.size(), k);  // k: too few records, the node keeps its guide
+    double totalVariance = 0.0, totalTime = 0.0;
     for (std::size_t v = 0; v < guides_.size(); ++v) {
         if (counts_[v] < kMinRecords) {
             continue;
         }
-        const double* m = &moments_[v * pairs.size()];
         double n = double(counts_[v]);
         double meanSquared = (sums_[v] / n) * (sums_[v] / n);
-        const double* rays = &pathCosts_[v * pairs.size()];
-        // Every pair has the same mean, so variance = second moment - mean^2 (clamped: noise can push
-        // an estimate below the mean's square). Time: this vertex and the rest of the path, one vertex
-        // per closest-hit ray, plus, when c > 0, the occlusion rays of all the node's visits.
-        auto cost = [&](std::size_t j) {
-            double variance = std::max(m[j] / n - meanSquared, 0.0);
+        for (std::size_t j = 0; j < k; ++j) {
             double lobe = pairs[j].probability > 0.0f ? kOcclusionRayCost * visitsPerRecord : 0.0;
-            return variance * (1.0 + rays[j] / n + lobe);
-        };
-        std::size_t best = 0;  // c = 0
-        for (std::size_t j = 1; j < pairs.size(); ++j) {
-            if (cost(j) < cost(best)) best = j;
+            variance[v * k + j] = std::max(moments_[v * k + j] - n * meanSquared, 0.0);
+            time[v * k + j] = n * (1.0 + lobe) + pathCosts_[v * k + j];
         }
-        gpu::NodeGuide g{pairs[best].probability, pairs[best].exponent};
+        choice[v] = 0;  // c = 0 to start
+        totalVariance += variance[v * k];
+        totalTime += time[v * k];
+    }
+    // The film's error at equal time goes as (sum of the variances) x (sum of the times) of all first
+    // bounces, not as any node's own product: a dark node's lobe saves little of the total variance but
+    // adds its rays to the total time. Coordinate descent on that product, exact per node; two rounds.
+    for (int round = 0; round < 2; ++round) {
+        for (std::size_t v = 0; v < guides_.size(); ++v) {
+            if (choice[v] == k) continue;
+            double otherVariance = totalVariance - variance[v * k + choice[v]];
+            double otherTime = totalTime - time[v * k + choice[v]];
+            auto product = [&](std::size_t j) { return (otherVariance + variance[v * k + j]) * (otherTime + time[v * k + j]); };
+            std::size_t best = choice[v];
+            for (std::size_t j = 0; j < k; ++j) {
+                if (product(j) < product(best)) best = j;
+            }
+            choice[v] = best;
+            totalVariance = otherVariance + variance[v * k + best];
+            totalTime = otherTime + time[v * k + best];
+        }
+    }
+    bool changed = false;
+    for (std::size_t v = 0; v < guides_.size(); ++v) {
+        if (choice[v] == k) continue;
+        gpu::NodeGuide g{pairs[choice[v]].probability, pairs[choice[v]].exponent};
         changed |= g.probability != guides_[v].probability || g.exponent != guides_[v].exponent;
         guides_[v] = g;
     }

@@ -6,8 +6,10 @@
 // second moment the estimator would have with any other pair (c', s') at that vertex, since
 // E_p[X^2 p / p'] = integral of (f L)^2 / p'. Every first-bounce record adds that estimate to each
 // candidate pair of its node; all records ever added stay valid, whatever (c, s) drew them, so nothing is
-// forgotten or re-weighted. After samples 1, 2, 4, 8, ... each node with enough records takes the pair
-// of least estimated variance x time: variance = second moment - mean^2 (every pair has the same mean,
+// forgotten or re-weighted. After samples 1, 2, 4, 8, ... the nodes with enough records take the pairs
+// that minimise (total variance) x (total time) over all first bounces, by coordinate descent (the film
+// shares one time budget: a lobe that helps a dim node but costs rays everywhere is not taken). Per
+// node and pair: variance = second moment - mean^2 (every pair has the same mean,
 // estimated by the records' mean X); time = the vertex (1) plus the rays the path traces after it,
 // estimated for each pair by the same reweighting (R p' / p has mean E_p'[R]), plus for c > 0 the
 // occlusion rays (0.5 vertex each) of all the node's visits: a node is visited at every depth, about

@@ -108,6 +108,37 @@ TEST(AdaptiveGuide, LearnsOnlyAfterPowersOfTwoAndEnoughRecords) {
     EXPECT_EQ(g.records(0), AdaptiveGuide::kMinRecords - 1 + 4000);
 }
 
+// Nodes share one time budget: a lobe that cuts a dim node's variance is not worth its occlusion rays
+// when a bright node, whose variance no lobe can lower, holds nearly all of the film's variance.
+TEST(AdaptiveGuide, DimNodeBesideABrightOneTakesNoLobe) {
+    auto cone = [](glm::vec3 w) { return w.z > 0.97f ? 1e-3f : 0.0f; };
+    auto bright = [](glm::vec3 w) { return 100.0f * gpu::cosineHemispherePdf(w.z); };
+    for (bool alone : {true, false}) {
+        SkeletonPrecompute k = chain(2);
+        k.importance.seesLight.assign(2, 0);
+        AdaptiveGuide g(k, true);
+        for (std::uint32_t sample = 1; sample <= 8; ++sample) {
+            std::vector<gpu::GuideRecord> r = records(g.nodeGuides()[1], 4000, cone, sample);
+            for (gpu::GuideRecord& x : r) x.node = 1;
+            if (!alone) {
+                std::vector<gpu::GuideRecord> b = records(g.nodeGuides()[0], 4000, bright, 100 + sample);
+                // Noise from deeper bounces, the same whatever the first bounce samples: half the paths
+                // bring twice the light, half none.
+                for (std::size_t i = 0; i < b.size(); ++i) b[i].contribution *= (i & 1) ? 2.0f : 0.0f;
+                r.insert(r.end(), b.begin(), b.end());
+            }
+            g.add(r.data(), r.size());
+            g.endSample();
+        }
+        if (alone) {
+            EXPECT_GT(g.nodeGuides()[1].probability, 0.0f) << "alone, the dim node's lobe pays";
+        } else {
+            EXPECT_EQ(g.nodeGuides()[1].probability, 0.0f) << "beside the bright node it does not";
+            EXPECT_EQ(g.nodeGuides()[0].probability, 0.0f);
+        }
+    }
+}
+
 // A skeleton where c = 0 wins everywhere retires guiding at sample 64 and learns nothing after; one
 // with a node that keeps c > 0 does not.
 TEST(AdaptiveGuide, RetiresWhenEveryNodeTakesNoLobe) {

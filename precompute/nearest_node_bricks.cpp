@@ -11,12 +11,16 @@ namespace {
 constexpr std::uint32_t kBrick = HOLLOW_NODE_BRICK_SIZE;
 constexpr std::uint32_t kBrickCells = kBrick * kBrick * kBrick;
 
+// Cube-local coordinates of index i (the inverse of nearestNodeLocalIndex): cells in a brick, bricks
+// in a block.
+glm::ivec3 localCoords(std::uint32_t i) { return glm::ivec3(i % kBrick, (i / kBrick) % kBrick, i / (kBrick * kBrick)); }
+
 // A brick's ids; cells past the grid's end repeat the nearest cell inside, so they make no brick mixed.
 std::vector<std::uint32_t> brickIds(const NearestNodeGrid& grid, glm::ivec3 brick) {
     std::vector<std::uint32_t> ids(kBrickCells);
     glm::ivec3 base = brick * int(kBrick);
     for (std::uint32_t i = 0; i < kBrickCells; ++i) {
-        glm::ivec3 c = base + glm::ivec3(i % kBrick, (i / kBrick) % kBrick, i / (kBrick * kBrick));
+        glm::ivec3 c = base + localCoords(i);
         c = glm::min(c, grid.shape.size - 1);
         ids[i] = grid.node[grid.shape.index(c.x, c.y, c.z)];
     }
@@ -86,8 +90,7 @@ NearestNodeBricks packNearestNodeGrid(const NearestNodeGrid& grid) {
                 std::vector<std::vector<std::uint32_t>> bricks(kBrickCells);
                 bool uniform = true;
                 for (std::uint32_t k = 0; k < kBrickCells; ++k) {
-                    glm::ivec3 local(k % kBrick, (k / kBrick) % kBrick, k / (kBrick * kBrick));
-                    bricks[k] = brickIds(grid, glm::ivec3(x, y, z) * int(kBrick) + local);
+                    bricks[k] = brickIds(grid, glm::ivec3(x, y, z) * int(kBrick) + localCoords(k));
                     uniform = uniform && allEqual(bricks[k]) && bricks[k][0] == bricks[0][0];
                 }
                 std::size_t b = (std::size_t(z) * blocks.y + y) * blocks.x + x;

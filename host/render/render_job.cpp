@@ -21,12 +21,13 @@ public:
     explicit CheckpointClock(const RenderJob& job) : job_(job) {}
 
     template <typename Integrator>
-    void after(Integrator& integrator, std::uint32_t samples, double elapsed, bool last) {
+    // rendering: seconds of rendering so far (every pause already taken out).
+    void after(Integrator& integrator, std::uint32_t samples, double rendering, bool last) {
         if (!job_.checkpoint || (samples < next_ && !last) || samples == lastCalled_) {
             return;
         }
         auto start = std::chrono::steady_clock::now();
-        job_.checkpoint(samples, elapsed - paused_, integrator.readFilm());
+        job_.checkpoint(samples, rendering, integrator.readFilm());
         paused_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         lastCalled_ = samples;
         next_ = std::max(samples + 1, std::uint32_t(std::ceil(double(samples) * job_.checkpointGrowth)));
@@ -106,7 +107,7 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
                 progress.update(samples, pixels * samples / rendering() * 1e-6);
             });
             result.samples++;
-            checkpoints.after(integrator, result.samples, progress.elapsed(), done());
+            checkpoints.after(integrator, result.samples, rendering(), done());
             safety.after(integrator, result.samples, rendering());
         }
     } catch (const vk::VulkanError& e) {

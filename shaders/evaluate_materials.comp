@@ -30,7 +30,7 @@ void main() {
     }
     VertexResult result = shadePathVertex(frame, hit, makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection), guide);
     pathRadiance[ray.pixel] += result.emitted;
-    if (adaptiveGuide() && push.depth == 0u) {
+    if (guideLearning() && push.depth == 0u) {
         guideRecords[ray.pixel] = firstBounceRecord(guide, result);
     }
     if (result.shadowRay) {

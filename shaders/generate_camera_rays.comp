@@ -18,7 +18,7 @@ void main() {
     rayQueue0[i] = ray;
     pathThroughput[i] = vec3(1.0);
     pathRadiance[i] = vec3(0.0);
-    if (adaptiveGuide()) {
+    if (guideLearning()) {
         guideRecords[i].node = HOLLOW_INVALID_INDEX;  // until its first bounce writes one
     }
     if (i == 0u) {

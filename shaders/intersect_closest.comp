@@ -12,7 +12,7 @@ void main() {
         return;
     }
     RayWorkItem ray = readRay(queue, i);
-    if (adaptiveGuide() && push.depth >= 1u) {
+    if (guideLearning() && push.depth >= 1u) {
         guideRecords[ray.pixel].pathRays += 1.0;  // what the path costs after its first bounce
     }
     Hit hit = traceRay(ray.origin, ray.direction, 3.0e38, false);

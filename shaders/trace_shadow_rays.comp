@@ -15,7 +15,7 @@ void main() {
     if (hit.triangle == HOLLOW_INVALID_INDEX) {
         pathRadiance[item.pixel] += item.radiance;
         // The first bounce's light sample is the vertex's own, not gathered through its sampled direction.
-        if (adaptiveGuide() && push.depth == 0u) {
+        if (guideLearning() && push.depth == 0u) {
             guideRecords[item.pixel].direct += luminance(item.radiance);
         }
     }

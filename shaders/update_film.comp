@@ -10,15 +10,18 @@ void main() {
         return;
     }
     vec3 radiance = pathRadiance[i];
+    uint pixel = push.pixelOffset + i;
     // What the first bounce's sampled direction brought (non-finite ones are skipped by the host too).
-    if (adaptiveGuide() && guideRecords[i].node != HOLLOW_INVALID_INDEX) {
-        guideRecords[i].contribution = luminance(radiance) - guideRecords[i].direct;
+    if (guideLearning()) {
+        guideRecords[i].pixelMean = pixelMeanLuminance(filmSum[pixel]);
+        if (guideRecords[i].node != HOLLOW_INVALID_INDEX) {
+            guideRecords[i].contribution = luminance(radiance) - guideRecords[i].direct;
+        }
     }
     if (any(isnan(radiance)) || any(isinf(radiance))) {
         atomicAdd(counters.nonFiniteCount, 1u);
         return;
     }
-    uint pixel = push.pixelOffset + i;
     filmSum[pixel] += vec4(radiance, 1.0);
     filmSquares[pixel] += vec4(radiance * radiance, 0.0);
 }

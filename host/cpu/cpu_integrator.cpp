@@ -178,7 +178,11 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
         PathCounts& local = counts.local();
         for (std::uint32_t p = r.begin(); p != r.end(); ++p) {
             gpu::GuideRecord* record = records_.empty() ? nullptr : &records_[p];
-            addSample(film_, p, tracePath(p, sampleIndex, local, record), local.nonFinite);
+            glm::vec3 radiance = tracePath(p, sampleIndex, local, record);
+            if (record) {
+                record->pixelMean = gpu::pixelMeanLuminance(glm::vec4(film_.sum[p]));
+            }
+            addSample(film_, p, radiance, local.nonFinite);
         }
     });
     counts.combine_each([&](const PathCounts& c) {
@@ -190,8 +194,8 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
     if (adaptive_) {
         adaptive_->add(records_.data(), records_.size());  // in pixel order: deterministic
         adaptive_->endSample();  // the bound guides are the learner's own: updated in place
-        if (adaptive_->retired() && !records_.empty()) {
-            frame_ = withoutGuide(frame_);
+        if (!adaptive_->learning() && !records_.empty()) {
+            frame_ = adaptiveFrame(frame_, *adaptive_);
             records_.clear();
         }
     }

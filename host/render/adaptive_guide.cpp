@@ -15,6 +15,15 @@ constexpr float kMaxPriorProbability = 0.25f;
 // The occlusion ray to the importance point that a vertex with c > 0 traces, in units of the cost of a
 // path vertex (its closest-hit ray, its light sample's shadow ray and its shading).
 constexpr double kOcclusionRayCost = 0.5;
+// A node lookup (nearest node, its c) at a vertex, in the same units: with every node at c = 0 and no
+// records, the CPU backend ran corridor-1 8% and the Cornell box 3% slower than without guiding, about
+// 0.08 and 0.03 of a vertex per visit.
+constexpr double kLookupCost = 0.05;
+// Standard errors a lobe's estimated gain over c = 0 is charged: a few lucky records are no evidence.
+constexpr double kConfidence = 2.0;
+// The floor of the relative weights as a fraction of the image's mean: the bench's relative MSE
+// (error^2 / (reference^2 + 0.01) with the mean exposed to 0.18) has 0.1 / 0.18 of it.
+constexpr double kRelativeFloor = 0.1 / 0.18;
 constexpr float kExponents[3] = {2.0f, 8.0f, 32.0f};  // guideExponentCandidates() in guide_record.h
 
 // Graph hops from every node to the nearest node that sees the light (BFS from all of them).
@@ -47,6 +56,18 @@ std::vector<std::uint32_t> hopsToLight(const SkeletonPrecompute& k) {
 }
 
 bool isPowerOfTwo(std::uint32_t v) { return v != 0 && (v & (v - 1)) == 0; }
+
+
+// How much a record's variance counts: 1 / (pixel^2 + floor^2), as relative MSE weighs the pixel's
+// error, with both in units of the image's mean so that the weights do not depend on the scene's (a
+// pixel at the mean weighs 0.76, a dark one at most 3.2); 1 everywhere before any estimate.
+double relativeWeight(float pixelMean, double image) {
+    if (!(image > 0.0) || !std::isfinite(pixelMean)) {
+        return 1.0;
+    }
+    double r = double(pixelMean) / image;
+    return 1.0 / (r * r + kRelativeFloor * kRelativeFloor);
+}
 
 }  // namespace
 
@@ -83,7 +104,9 @@ AdaptiveGuide::AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee, const
     moments_.assign(guides_.size() * candidates().size(), 0.0);
     counts_.assign(guides_.size(), 0);
     sums_.assign(guides_.size(), 0.0);
+    weights_.assign(guides_.size(), 0.0);
     pathCosts_.assign(moments_.size(), 0.0);
+    gainSquares_.assign(moments_.size(), 0.0);
 }
 
 std::optional<AdaptiveGuide> adaptiveGuideFor(const IntegratorSettings& settings) {
@@ -101,32 +124,71 @@ void AdaptiveGuide::add(const gpu::GuideRecord* records, std::size_t count) {
     const std::vector<GuideCandidatePair>& pairs = candidates();
     for (std::size_t i = 0; i < count; ++i) {
         const gpu::GuideRecord& r = records[i];
+        if (std::isfinite(r.pixelMean)) {
+            samplePixelMeans_ += double(r.pixelMean);  // every path's record carries its pixel's
+            samplePixels_++;
+        }
         if (r.node >= guides_.size() || !std::isfinite(r.contribution) || !std::isfinite(r.mixturePdf)) {
             continue;
         }
+        const double weight = relativeWeight(r.pixelMean, imageMean_);
         counts_[r.node]++;
-        sums_[r.node] += double(r.contribution);
+        weights_[r.node] += weight;
+        sums_[r.node] += weight * double(r.contribution);
         allRecords_++;
         allPathRays_ += std::isfinite(r.pathRays) ? double(r.pathRays) : 0.0;
-        double x2 = double(r.contribution) * double(r.contribution);
+        double x2 = weight * double(r.contribution) * double(r.contribution);
         if (!(r.mixturePdf > 0.0f) || !std::isfinite(r.pathRays)) {
             continue;  // no direction drawn: nothing to any pair's second moment or path cost
         }
-        double* m = &moments_[std::size_t(r.node) * pairs.size()];
-        double* cost = &pathCosts_[std::size_t(r.node) * pairs.size()];
+        const std::size_t row = std::size_t(r.node) * pairs.size();
+        double noLobe = 0.0;  // this record's term of pair 0's (c = 0) second moment
         for (std::size_t j = 0; j < pairs.size(); ++j) {
             double p = double(pairs[j].probability) * double(r.lobePdf[pairs[j].exponentIndex]) +
                        (1.0 - double(pairs[j].probability)) * double(r.bsdfPdf);
             // Under pair j the path from w on is the same; it is drawn p / mixturePdf as often.
-            cost[j] += double(r.pathRays) * p / double(r.mixturePdf);
+            pathCosts_[row + j] += double(r.pathRays) * p / double(r.mixturePdf);
             if (x2 == 0.0) continue;
             // A pair that could not have drawn w, where the path found light, has unbounded variance.
-            m[j] += p > 0.0 ? x2 * double(r.mixturePdf) / p : std::numeric_limits<double>::infinity();
+            double term = p > 0.0 ? x2 * double(r.mixturePdf) / p : std::numeric_limits<double>::infinity();
+            moments_[row + j] += term;
+            if (j == 0) {
+                noLobe = term;
+            } else if (std::isfinite(term - noLobe)) {
+                gainSquares_[row + j] += (term - noLobe) * (term - noLobe);
+            }
         }
     }
 }
 
+// Per node and pair, over the node's records: the weighted variance (second moment - the mean's part,
+// which every pair shares; clamped, noise can push it below), charged kConfidence standard errors of
+// its difference from c = 0's so that a lobe is taken only on clear evidence, and the time (this
+// vertex, the rest of the path one vertex per closest-hit ray, for c > 0 the occlusion rays of all the
+// node's visits).
+void AdaptiveGuide::estimate(std::size_t v, double visitsPerRecord, double* variance, double* time) const {
+    const std::vector<GuideCandidatePair>& pairs = candidates();
+    const std::size_t k = pairs.size(), row = v * k;
+    const double n = double(counts_[v]);
+    const double meanPart = weights_[v] > 0.0 ? sums_[v] * sums_[v] / weights_[v] : 0.0;
+    for (std::size_t j = 0; j < k; ++j) {
+        variance[j] = std::max(moments_[row + j] - meanPart, 0.0);
+        double gain = moments_[row + j] - moments_[row];
+        double spread = gainSquares_[row + j] - gain * gain / n;
+        if (j > 0 && std::isfinite(gain)) {
+            variance[j] += kConfidence * std::sqrt(std::max(spread, 0.0));
+        }
+        double lobe = pairs[j].probability > 0.0f ? kOcclusionRayCost * visitsPerRecord : 0.0;
+        time[j] = n * (1.0 + lobe) + pathCosts_[row + j];
+    }
+}
+
 bool AdaptiveGuide::endSample() {
+    // The next sample's records are weighed with this one's image mean: per sample, not per batch, so
+    // that how a sample is split into passes changes nothing.
+    imageMean_ = samplePixels_ ? samplePixelMeans_ / double(samplePixels_) : 0.0;
+    samplePixelMeans_ = 0.0;
+    samplePixels_ = 0;
     if (!isPowerOfTwo(++samples_) || !learning()) {
         return false;
     }
@@ -135,27 +197,21 @@ bool AdaptiveGuide::endSample() {
     // A node's c applies at every visit, not only at the first bounces that record: about this many
     // visits (all depths) per first-bounce visit, the mean path length in vertices.
     const double visitsPerRecord = allRecords_ ? 1.0 + allPathRays_ / double(allRecords_) : 1.0;
-    // Per node and pair, summed over the node's records: variance (second moment - mean^2, the mean
-    // being every pair's; clamped, noise can push it below) and time (this vertex, the rest of the path
-    // one vertex per closest-hit ray, and for c > 0 the occlusion rays of all the node's visits).
     std::vector<double> variance(guides_.size() * k, 0.0), time(guides_.size() * k, 0.0);
     std::vector<std::size_t> choice(guides_.size(), k);  // k: too few records, the node keeps its guide
-    double totalVariance = 0.0, totalTime = 0.0;
+    double totalVariance = 0.0, totalTime = 0.0, learnedRecords = 0.0;
     for (std::size_t v = 0; v < guides_.size(); ++v) {
         if (counts_[v] < kMinRecords) {
             continue;
         }
-        double n = double(counts_[v]);
-        double meanSquared = (sums_[v] / n) * (sums_[v] / n);
-        for (std::size_t j = 0; j < k; ++j) {
-            double lobe = pairs[j].probability > 0.0f ? kOcclusionRayCost * visitsPerRecord : 0.0;
-            variance[v * k + j] = std::max(moments_[v * k + j] - n * meanSquared, 0.0);
-            time[v * k + j] = n * (1.0 + lobe) + pathCosts_[v * k + j];
-        }
+        estimate(v, visitsPerRecord, &variance[v * k], &time[v * k]);
         choice[v] = 0;  // c = 0 to start
         totalVariance += variance[v * k];
         totalTime += time[v * k];
+        learnedRecords += double(counts_[v]);
     }
+    // Guiding off altogether: every learned node at c = 0 and no lookups.
+    const double offProduct = totalVariance * totalTime;
     // The film's error at equal time goes as (sum of the variances) x (sum of the times) of all first
     // bounces, not as any node's own product: a dark node's lobe saves little of the total variance but
     // adds its rays to the total time. Coordinate descent on that product, exact per node; two rounds.
@@ -174,6 +230,8 @@ bool AdaptiveGuide::endSample() {
             totalTime = otherTime + time[v * k + best];
         }
     }
+    // Guiding on costs every visit its node lookup, whatever the nodes' c.
+    const double onProduct = totalVariance * (totalTime + kLookupCost * visitsPerRecord * learnedRecords);
     bool changed = false;
     for (std::size_t v = 0; v < guides_.size(); ++v) {
         if (choice[v] == k) continue;
@@ -181,9 +239,25 @@ bool AdaptiveGuide::endSample() {
         changed |= g.probability != guides_[v].probability || g.exponent != guides_[v].exponent;
         guides_[v] = g;
     }
-    retired_ = samples_ >= kRetireFrom &&
-               std::all_of(guides_.begin(), guides_.end(), [](const gpu::NodeGuide& g) { return g.probability == 0.0f; });
+    if (samples_ >= kRetireFrom) {
+        retired_ = offProduct <= onProduct ||
+                   std::all_of(guides_.begin(), guides_.end(), [](const gpu::NodeGuide& g) { return g.probability == 0.0f; });
+        frozen_ = allRecords_ >= kFreezeRecords;
+    }
+    if (retired_) {
+        for (gpu::NodeGuide& g : guides_) g.probability = 0.0f;  // what the rest of the render does
+    }
     return changed;
+}
+
+gpu::FrameUniforms adaptiveFrame(gpu::FrameUniforms frame, const AdaptiveGuide& guide) {
+    if (guide.retired()) {
+        return withoutGuide(frame);
+    }
+    if (!guide.learning()) {
+        frame.flags &= ~HOLLOW_FLAG_GUIDE_LEARNING;
+    }
+    return frame;
 }
 
 }  // namespace hollow

@@ -26,6 +26,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene
       passCapacity_(std::min<std::uint32_t>(settings.width * settings.height, settings.maxPathsPerPass)),
       passPaths_(std::min<std::uint32_t>(passCapacity_, 65536)),  // grows to the device's speed
       guideStage_(settings.guide.enabled()),
+      learningFrame_(true),
       timer_(ctx, timestampCapacity(settings.maxDepth)) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
@@ -259,9 +260,10 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
         const std::vector<gpu::NodeGuide>& g = adaptive_->nodeGuides();
         vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
     }
-    if (adaptive_ && adaptive_->retired() && guideStage_) {
-        guideStage_ = false;
-        gpu::FrameUniforms f = withoutGuide(makeFrameUniforms(settings_, scene_.lightCount));
+    if (adaptive_ && !adaptive_->learning() && learningFrame_) {
+        learningFrame_ = false;
+        guideStage_ = !adaptive_->retired();
+        gpu::FrameUniforms f = adaptiveFrame(makeFrameUniforms(settings_, scene_.lightCount), *adaptive_);
         vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     }
     for (const auto& [kernel, seconds] : timer_.secondsPerKernel()) {

@@ -58,6 +58,7 @@ private:
     std::uint32_t passCapacity_;
     std::uint32_t passPaths_;  // paths in the next pass, adapted to the device's speed
     bool guideStage_;          // trace_guide_rays runs (off once adaptive guiding retires)
+    bool learningFrame_;       // the uploaded frame may still ask for records (until learning ends)
     vk::PipelineSet pipelines_;
     vk::Buffer frame_, counters_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;
     vk::Buffer filmSum_, filmSquares_, testDummy_;

@@ -31,6 +31,8 @@ layout(scalar, binding = BINDING_NODE_GUIDES) readonly buffer NodeGuides { NodeG
 layout(scalar, binding = BINDING_GUIDE_RECORDS) buffer GuideRecords { GuideRecord guideRecords[]; };
 
 bool adaptiveGuide() { return (frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) != 0u; }
+// Adaptive guiding is still learning: paths write their GuideRecord.
+bool guideLearning() { return (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u; }
 
 layout(push_constant, scalar) uniform Push { PushConstants push; };
 

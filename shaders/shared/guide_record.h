@@ -19,6 +19,7 @@ HOLLOW_FN GuideRecord noGuideRecord() {
     r.lobePdf = vec3(0.0f);
     r.contribution = 0.0f;
     r.pathRays = 0.0f;
+    r.pixelMean = 0.0f;
     return r;
 }
 

@@ -240,8 +240,10 @@ struct GuideRecord {
     vec3 lobePdf;       // its skeleton-lobe density for each candidate exponent (guideExponentCandidates)
     float contribution; // luminance the path gathered through the sampled direction
     float pathRays;     // closest-hit rays the path traced after the first bounce: its cost from there
+    float pixelMean;    // luminance of the pixel's estimate before this sample (0 at the first): the
+                        // learner weighs the record's variance by it, as relative MSE weighs pixels
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 36);
+HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 40);
 
 // Ray in, hit out: the standalone traversal kernel used to check the BVH against Embree.
 struct TestRay {

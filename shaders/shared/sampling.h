@@ -11,6 +11,11 @@ HOLLOW_BEGIN
 HOLLOW_FN float maxComponent(vec3 v) { return max(v.x, max(v.y, v.z)); }
 HOLLOW_FN float luminance(vec3 c) { return dot(c, vec3(0.2126f, 0.7152f, 0.0722f)); }
 
+// The pixel's estimate so far (its film sum: radiance sum, sample count) as luminance; 0 before any sample.
+HOLLOW_FN float pixelMeanLuminance(vec4 filmSum) {
+    return filmSum.w > 0.0f ? luminance(vec3(filmSum.x, filmSum.y, filmSum.z) / filmSum.w) : 0.0f;
+}
+
 // Orthonormal basis around unit n: Duff et al., "Building an Orthonormal Basis, Revisited", JCGT 2017.
 HOLLOW_FN void orthonormalBasis(vec3 n, HOLLOW_OUT(vec3) t, HOLLOW_OUT(vec3) b) {
     float s = n.z >= 0.0f ? 1.0f : -1.0f;

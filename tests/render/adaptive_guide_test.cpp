@@ -51,6 +51,18 @@ std::vector<gpu::GuideRecord> records(const gpu::NodeGuide& guide, std::size_t c
     return out;
 }
 
+// A record at node 0 of direction w drawn by BSDF sampling (c = 0), bringing `contribution`.
+gpu::GuideRecord bsdfRecord(glm::vec3 w, float contribution) {
+    const glm::vec3 axis(0.0f, 0.0f, 1.0f), s = gpu::guideExponentCandidates();
+    gpu::GuideRecord r = gpu::noGuideRecord();
+    r.node = 0;
+    r.bsdfPdf = gpu::cosineHemispherePdf(w.z);
+    r.mixturePdf = r.bsdfPdf;
+    r.lobePdf = {gpu::skeletonLobePdf(axis, s.x, w), gpu::skeletonLobePdf(axis, s.y, w), gpu::skeletonLobePdf(axis, s.z, w)};
+    r.contribution = contribution;
+    return r;
+}
+
 gpu::NodeGuide learn(AdaptiveGuide& g, auto integrand) {
     for (std::uint32_t sample = 1; sample <= 8; ++sample) {
         std::vector<gpu::GuideRecord> r = records(g.nodeGuides()[0], 4000, integrand, sample);
@@ -108,6 +120,60 @@ TEST(AdaptiveGuide, LearnsOnlyAfterPowersOfTwoAndEnoughRecords) {
     EXPECT_EQ(g.records(0), AdaptiveGuide::kMinRecords - 1 + 4000);
 }
 
+// A lobe's gain must be clear in the records: one path that found light near the axis, among 4000
+// that found none, is no reason to sample toward the axis; one in ten is.
+TEST(AdaptiveGuide, OneLuckyRecordIsNoEvidenceManyAre) {
+    const glm::vec3 nearAxis = glm::normalize(glm::vec3(0.1f, 0.0f, 1.0f));
+    const glm::vec3 aside = glm::normalize(glm::vec3(1.0f, 0.0f, 0.5f));
+    for (std::size_t lucky : {std::size_t(1), std::size_t(400)}) {
+        SkeletonPrecompute k = chain(1);
+        AdaptiveGuide g(k, true);
+        std::vector<gpu::GuideRecord> r(4000, bsdfRecord(aside, 0.0f));
+        for (std::size_t i = 0; i < lucky; ++i) r[i * 10] = bsdfRecord(nearAxis, 1.0f);
+        g.add(r.data(), r.size());
+        g.endSample();
+        if (lucky == 1) {
+            EXPECT_EQ(g.nodeGuides()[0].probability, 0.0f) << "one record";
+        } else {
+            EXPECT_GT(g.nodeGuides()[0].probability, 0.0f) << lucky << " records";
+        }
+    }
+}
+
+// Records weigh their variance as relative MSE weighs pixels: a bright node's lobe, which would cut the
+// film's absolute variance the most, is not worth its rays when its pixels are bright and the dim
+// pixels' variance, which no lobe lowers, dominates the relative error.
+TEST(AdaptiveGuide, BrightPixelsWeighLessThanDimOnes) {
+    auto cone = [](glm::vec3 w) { return w.z > 0.97f ? 1.0f : 0.0f; };
+    auto dim = [](glm::vec3 w) { return 0.1f * gpu::cosineHemispherePdf(w.z); };
+    for (float brightPixel : {0.01f, 100.0f}) {
+        SkeletonPrecompute k = chain(2);
+        k.importance.seesLight.assign(2, 0);
+        AdaptiveGuide g(k, true);
+        std::vector<gpu::GuideRecord> r = records(g.nodeGuides()[0], 4000, cone, 1);
+        for (gpu::GuideRecord& x : r) x.pixelMean = brightPixel;
+        std::vector<gpu::GuideRecord> d = records(g.nodeGuides()[1], 40000, dim, 2);
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            d[i].node = 1;
+            d[i].pixelMean = 0.01f;
+            d[i].contribution *= (i & 1) ? 2.0f : 0.0f;  // deeper bounces' noise, no lobe lowers it
+        }
+        r.insert(r.end(), d.begin(), d.end());
+        // Sample 1 only gives the pixel estimates their image mean; sample 2 weighs and learns.
+        std::vector<gpu::GuideRecord> pixels(r.size(), gpu::noGuideRecord());
+        for (std::size_t i = 0; i < r.size(); ++i) pixels[i].pixelMean = r[i].pixelMean;
+        g.add(pixels.data(), pixels.size());
+        g.endSample();
+        g.add(r.data(), r.size());
+        g.endSample();
+        if (brightPixel == 0.01f) {
+            EXPECT_GT(g.nodeGuides()[0].probability, 0.0f) << "pixels alike: the cone's lobe pays";
+        } else {
+            EXPECT_EQ(g.nodeGuides()[0].probability, 0.0f) << "bright pixels: it does not";
+        }
+    }
+}
+
 // Nodes share one time budget: a lobe that cuts a dim node's variance is not worth its occlusion rays
 // when a bright node, whose variance no lobe can lower, holds nearly all of the film's variance.
 TEST(AdaptiveGuide, DimNodeBesideABrightOneTakesNoLobe) {
@@ -158,6 +224,32 @@ TEST(AdaptiveGuide, RetiresWhenEveryNodeTakesNoLobe) {
         EXPECT_EQ(g.learning(), !lit);
         EXPECT_EQ(g.nodeGuides()[0].probability == 0.0f, lit);
     }
+}
+
+// Once enough records are in (from sample 64), learning stops and the frame asks for no more records;
+// guiding itself goes on where a node keeps its lobe.
+TEST(AdaptiveGuide, StopsLearningOnceEnoughRecordsAreIn) {
+    auto cone = [](glm::vec3 w) { return w.z > 0.97f ? 1.0f : 0.0f; };
+    SkeletonPrecompute k = chain(1);
+    AdaptiveGuide g(k, true);
+    const std::size_t perSample = AdaptiveGuide::kFreezeRecords / AdaptiveGuide::kRetireFrom + 1;
+    for (std::uint32_t sample = 1; sample <= AdaptiveGuide::kRetireFrom; ++sample) {
+        EXPECT_TRUE(g.learning()) << "sample " << sample;
+        std::vector<gpu::GuideRecord> r = records(g.nodeGuides()[0], perSample, cone, sample);
+        g.add(r.data(), r.size());
+        g.endSample();
+    }
+    EXPECT_FALSE(g.learning());
+    EXPECT_FALSE(g.retired());
+    EXPECT_GT(g.nodeGuides()[0].probability, 0.0f);
+    const std::uint32_t before = g.records(0);
+    std::vector<gpu::GuideRecord> r = records(g.nodeGuides()[0], 100, cone, 99);
+    g.add(r.data(), r.size());
+    EXPECT_EQ(g.records(0), before) << "nothing is learned after";
+    gpu::FrameUniforms learning;
+    learning.flags = HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_ADAPTIVE_GUIDE | HOLLOW_FLAG_GUIDE_LEARNING;
+    gpu::FrameUniforms f = adaptiveFrame(learning, g);
+    EXPECT_EQ(f.flags, HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_ADAPTIVE_GUIDE);
 }
 
 }  // namespace

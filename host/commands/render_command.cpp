@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -159,6 +160,26 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     return job;
 }
 
+// What --c-skel auto did: how many nodes it guides, and whether it retired or settled.
+void printAdaptiveGuide(const RenderJob& job, const RenderResult& r) {
+    if (!job.settings.guide.adaptive || r.nodeGuides.empty() || !job.settings.guide.startNodeGuides.empty()) {
+        return;
+    }
+    if (r.guideRetired) {
+        std::fprintf(stderr, "adaptive guiding: retired after sample %u (no lobe paid for its cost); bsdf + NEE from there\n",
+                     r.guideSettledAt);
+        return;
+    }
+    std::size_t guided = std::count_if(r.nodeGuides.begin(), r.nodeGuides.end(),
+                                       [](const gpu::NodeGuide& g) { return g.probability > 0.0f; });
+    std::fprintf(stderr, "adaptive guiding: %zu of %zu skeleton nodes take the lobe (c > 0); ", guided, r.nodeGuides.size());
+    if (r.guideSettledAt) {
+        std::fprintf(stderr, "learned until sample %u\n", r.guideSettledAt);
+    } else {
+        std::fprintf(stderr, "still learning at the end\n");
+    }
+}
+
 void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables& tables,
                   const std::string& device) {
     double paths = double(r.stats.cameraPaths);
@@ -176,6 +197,7 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
         std::fprintf(stderr, "film copies (--checkpoint-every): %u in %.3f s, %.2f%% of the rendering time\n",
                      r.safetyCopies, r.safetyCopySeconds, 100.0 * r.safetyCopySeconds / r.seconds);
     }
+    printAdaptiveGuide(job, r);
     std::fprintf(stderr, "scene: %zu triangles, %u BVH nodes (built in %.3f s), %zu lights\n",
                  tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());
     if (kernelTotal > 0.0) {

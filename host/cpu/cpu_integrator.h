@@ -38,7 +38,7 @@ public:
     void loadFilm(const FilmSums& film) { film_ = film; }
     const RenderStats& stats() const { return stats_; }
     // The c and s of every skeleton node in use now (adaptive guiding; empty otherwise).
-    std::vector<gpu::NodeGuide> nodeGuides() const { return adaptive_ ? adaptive_->nodeGuides() : std::vector<gpu::NodeGuide>{}; }
+    const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
     // The first vertex of sample sampleIndex's camera ray in every pixel, as tracePath sees it.
     std::vector<PrimaryGuide> primaryGuides(std::uint32_t sampleIndex) const;
 

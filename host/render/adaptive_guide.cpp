@@ -247,6 +247,9 @@ bool AdaptiveGuide::endSample() {
     if (retired_) {
         for (gpu::NodeGuide& g : guides_) g.probability = 0.0f;  // what the rest of the render does
     }
+    if (!learning()) {
+        settledAt_ = samples_;
+    }
     return changed;
 }
 

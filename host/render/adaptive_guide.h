@@ -18,7 +18,7 @@
 // estimated for each pair by the same reweighting (R p' / p has mean E_p'[R]; a lobe can shorten paths),
 // plus for c > 0 the occlusion rays (0.5 vertex each) of all the node's visits (a node is visited at
 // every depth, about mean-path-length times as often as at first bounces).
-// Nodes at c = 0 skip the lobe except at first bounces, which keep recording. From sample 64 on, guiding
+// Nodes at c = 0 skip the lobe except at first bounces, which keep recording. From sample 16 on, guiding
 // retires for the rest of the render when the best choice, charged the node lookup at every visit, is
 // no better than no guiding at all; and learning stops once 4M records are in (no more records, no
 // lobes at c = 0 nodes). Parameters change only between samples, so each sample is an unbiased
@@ -60,7 +60,7 @@ public:
     // From this sample on, an update whose best choice is no better than no guiding (every node at
     // c = 0, or lobes whose gain does not pay for the lookups) retires guiding: the rest of the render
     // is BSDF sampling with NEE, without the lookups or the records (what pt+nee costs).
-    static constexpr std::uint32_t kRetireFrom = 64;
+    static constexpr std::uint32_t kRetireFrom = 16;
 
     // Learning stops at the first update from kRetireFrom on with this many records in all: the
     // parameters are settled, and the records and the first bounces' lobes at c = 0 nodes cost time.
@@ -75,6 +75,8 @@ public:
     // takes its best pair. True when any node's pair changed.
     bool endSample();
     std::uint32_t records(std::uint32_t node) const { return counts_[node]; }
+    // The sample (counted from 1) after which it stopped learning, retired or not; 0 while learning.
+    std::uint32_t settledAt() const { return settledAt_; }
 
 private:
     void estimate(std::size_t node, double visitsPerRecord, double* variance, double* time) const;
@@ -94,6 +96,7 @@ private:
     std::uint32_t samples_ = 0;
     bool retired_ = false;
     bool frozen_ = false;
+    std::uint32_t settledAt_ = 0;
 };
 
 // The frame a render with this guide uses now: without guiding once it retired, without records once

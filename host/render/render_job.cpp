@@ -120,7 +120,11 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
     result.safetyCopySeconds = safety.paused();
     result.film = integrator.readFilm();
     result.stats = integrator.stats();
-    result.nodeGuides = integrator.nodeGuides();
+    if (const AdaptiveGuide* guide = integrator.adaptiveGuide()) {
+        result.nodeGuides = guide->nodeGuides();
+        result.guideRetired = guide->retired();
+        result.guideSettledAt = guide->settledAt();
+    }
     return result;
 }
 

@@ -41,6 +41,8 @@ struct RenderResult {
     FilmSums film;
     RenderStats stats;
     std::vector<gpu::NodeGuide> nodeGuides;  // adaptive guiding: what every node ended with
+    bool guideRetired = false;               // adaptive guiding retired: plain bsdf + NEE since
+    std::uint32_t guideSettledAt = 0;        // the sample of this job after which it learned no more; 0: never
     std::uint32_t samples = 0;  // rendered by this job (startFilm's not included)
     double seconds = 0.0;
     int interruptedBy = 0;      // the signal that stopped it early (interrupt.h), else 0

@@ -35,7 +35,7 @@ public:
     std::vector<gpu::TestHit> traceRays(const std::vector<gpu::TestRay>& rays);
     const RenderStats& stats() const { return stats_; }
     // The c and s of every skeleton node in use now (adaptive guiding; empty otherwise).
-    std::vector<gpu::NodeGuide> nodeGuides() const { return adaptive_ ? adaptive_->nodeGuides() : std::vector<gpu::NodeGuide>{}; }
+    const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
 
 private:
     void release();

@@ -205,7 +205,7 @@ TEST(AdaptiveGuide, DimNodeBesideABrightOneTakesNoLobe) {
     }
 }
 
-// A skeleton where c = 0 wins everywhere retires guiding at sample 64 and learns nothing after; one
+// A skeleton where c = 0 wins everywhere retires guiding at sample 16 (kRetireFrom) and learns nothing after; one
 // with a node that keeps c > 0 does not.
 TEST(AdaptiveGuide, RetiresWhenEveryNodeTakesNoLobe) {
     auto bsdfShaped = [](glm::vec3 w) { return gpu::cosineHemispherePdf(w.z); };
@@ -226,7 +226,7 @@ TEST(AdaptiveGuide, RetiresWhenEveryNodeTakesNoLobe) {
     }
 }
 
-// Once enough records are in (from sample 64), learning stops and the frame asks for no more records;
+// Once enough records are in (from sample 16, kRetireFrom), learning stops and the frame asks for no more records;
 // guiding itself goes on where a node keeps its lobe.
 TEST(AdaptiveGuide, StopsLearningOnceEnoughRecordsAreIn) {
     auto cone = [](glm::vec3 w) { return w.z > 0.97f ? 1.0f : 0.0f; };

@@ -1,5 +1,7 @@
 #include "bench_report.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -70,9 +72,30 @@ std::string speedups(const SceneBench& scene, const SamplerRun* baseline, const 
     return out;
 }
 
-std::string equalTimeRatio(const SamplerRun* baseline, const SamplerRun& run) {
-    if (!baseline || baseline->curve.empty() || run.curve.empty()) return "—";
-    return number(baseline->curve.back().mse8Bit / run.curve.back().mse8Bit, "%.2fx");
+// Every run's final point: the main run's, then its repeats'.
+std::vector<ConvergencePoint> finals(const SamplerRun& run) {
+    std::vector<ConvergencePoint> f;
+    if (!run.curve.empty()) f.push_back(run.curve.back());
+    f.insert(f.end(), run.repeats.begin(), run.repeats.end());
+    return f;
+}
+
+// Baseline's final MSE over the run's, repeat by repeat (each against the baseline's run of the same
+// seed, run in the same round): their geometric mean, and with repeats their range "(min-max)".
+std::string equalTimeRatio(const SamplerRun* baseline, const SamplerRun& run, double ConvergencePoint::*mse) {
+    if (!baseline) return "—";
+    std::vector<ConvergencePoint> a = finals(*baseline), b = finals(run);
+    if (a.empty() || a.size() != b.size()) return "—";
+    double logSum = 0.0, low = 1e300, high = 0.0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+        double r = a[i].*mse / b[i].*mse;
+        logSum += std::log(r);
+        low = std::min(low, r);
+        high = std::max(high, r);
+    }
+    std::string text = number(std::exp(logSum / double(a.size())), "%.2fx");
+    if (a.size() > 1) text += " (" + number(low, "%.2f") + "-" + number(high, "%.2f") + ")";
+    return text;
 }
 
 void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
@@ -88,7 +111,8 @@ void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
                << number(last.mse8Bit, "%.2f") << " | " << number(last.mse8Bit - s.reference.floor.mse8Bit, "%.2f")
                << " | " << number(last.relativeMse, "%.3g") << " | " << seconds(reach(s, r, kMseThresholds[0]))
                << " | " << seconds(reach(s, r, kMseThresholds[1])) << " | " << speedups(s, pt, r) << " | "
-               << speedups(s, nee, r) << " | " << equalTimeRatio(pt, r) << " / " << equalTimeRatio(nee, r) << " |\n";
+               << speedups(s, nee, r) << " | " << equalTimeRatio(pt, r, &ConvergencePoint::mse8Bit) << " / "
+               << equalTimeRatio(nee, r, &ConvergencePoint::mse8Bit) << " |\n";
         }
     }
     md << "\nThe paper (Table 1, its own machine and resolution; seconds, standard PT / skeleton):\n\n"
@@ -104,16 +128,17 @@ void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
 
 // The sweep (bench --sweep): equal-time 8-bit MSE of pt+nee over each sampler's, > 1 where it wins.
 void sweepTable(std::ostream& md, const std::vector<SceneBench>& scenes) {
-    md << "| scene | sampler | spp | MSE (8-bit) | rel. MSE | equal-time MSE ratio vs pt+nee (8-bit / rel.) |\n"
-          "|---|---|---|---|---|---|\n";
+    md << "| scene | sampler | spp | MSE (8-bit) | rel. MSE | equal-time 8-bit MSE ratio vs pt+nee | "
+          "equal-time rel. MSE ratio vs pt+nee |\n"
+          "|---|---|---|---|---|---|---|\n";
     for (const SceneBench& s : scenes) {
         const SamplerRun* nee = findRun(s, "pt+nee");
         for (const SamplerRun& r : s.runs) {
             const ConvergencePoint& last = r.curve.back();
-            std::string relRatio = nee ? number(nee->curve.back().relativeMse / last.relativeMse, "%.2fx") : "—";
             md << "| " << s.name << " | " << r.spec.name << " | " << last.samples << " | "
                << number(last.mse8Bit, "%.2f") << " | " << number(last.relativeMse, "%.3g") << " | "
-               << equalTimeRatio(nee, r) << " / " << relRatio << " |\n";
+               << equalTimeRatio(nee, r, &ConvergencePoint::mse8Bit) << " | "
+               << equalTimeRatio(nee, r, &ConvergencePoint::relativeMse) << " |\n";
         }
     }
 }
@@ -255,7 +280,13 @@ void writeReport(const std::string& path, const BenchSetup& setup, const std::ve
           "exposed linear values. Both are measured against the reference and so include its own noise floor "
           "(estimated from its two halves, below each figure); the seconds to reach an MSE are read where the "
           "measured 8-bit MSE reaches the threshold plus that floor, i.e. where the error against the truth "
-          "reaches the threshold. Equal-time ratios compare the raw final MSEs.\n\n";
+          "reaches the threshold. Equal-time ratios compare the raw final MSEs.";
+    if (setup.repeats > 1) {
+        md << " Every sampler ran " << setup.repeats << " times (seeds 0 to " << setup.repeats - 1
+           << ", one round of all samplers per seed): ratios are the geometric mean over the rounds of each "
+              "round's ratio, with their range; spp, MSEs, curves and images are the first round's.";
+    }
+    md << "\n\n";
     if (isSweep(scenes)) {
         md << "## Sweep of fixed (c, s) against adaptive guiding, all with NEE\n\n";
         sweepTable(md, scenes);

@@ -25,6 +25,7 @@ struct BenchSetup {
     std::uint32_t referenceSpp = 0;
     std::string referenceBackend;
     int skeletonGrid = 0;
+    std::uint32_t repeats = 1;  // runs of every sampler (bench --repeat)
 };
 
 // The paper's thresholds (Table 1).

@@ -28,6 +28,8 @@ struct ConvergencePoint {
 struct SamplerRun {
     SamplerSpec spec;
     std::vector<ConvergencePoint> curve;
+    // bench --repeat: the final points of the same sampler's further runs (seeds 1, 2, ...), in order.
+    std::vector<ConvergencePoint> repeats;
     Image final;
     RenderStats stats;
 };

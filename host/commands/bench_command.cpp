@@ -29,6 +29,7 @@ struct BenchArgs {
     std::uint32_t device = 0;
     bool deviceGiven = false;
     bool validate = false;
+    std::uint32_t repeat = 1;
 };
 
 // Full run and --quick: (resolution, seconds per sampler, reference spp, skeleton grid).
@@ -134,11 +135,22 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     warmup.spp = 1;
     warmup.quiet = true;
     renderScene(b.ctx, tables, warmup);
-    for (const SamplerSpec& spec : samplersFor(scene, b.args->sweep)) {
-        result.runs.push_back(runConvergence(setup, spec));
-        const ConvergencePoint& last = result.runs.back().curve.back();
-        std::fprintf(stderr, "  %-10s %6u spp in %6.2f s: MSE %8.2f, rel. MSE %.3g\n", spec.name.c_str(), last.samples,
-                     last.seconds, last.mse8Bit, last.relativeMse);
+    // Rounds of every sampler, one seed each: a slow spell of a shared machine hits a round, not a sampler.
+    const std::vector<SamplerSpec> specs = samplersFor(scene, b.args->sweep);
+    for (std::uint32_t round = 0; round < b.args->repeat; ++round) {
+        setup.settings.seed = round;
+        for (std::size_t i = 0; i < specs.size(); ++i) {
+            SamplerRun run = runConvergence(setup, specs[i]);
+            const ConvergencePoint& last = run.curve.back();
+            std::string seed = round ? " (seed " + std::to_string(round) + ")" : "";
+            std::fprintf(stderr, "  %-10s %6u spp in %6.2f s: MSE %8.2f, rel. MSE %.3g%s\n", specs[i].name.c_str(),
+                         last.samples, last.seconds, last.mse8Bit, last.relativeMse, seed.c_str());
+            if (round == 0) {
+                result.runs.push_back(std::move(run));
+            } else {
+                result.runs[i].repeats.push_back(last);
+            }
+        }
     }
     return result;
 }
@@ -178,7 +190,7 @@ int runBench(const BenchArgs& a) {
         writeSceneOutputs(a.out, results.back());
     }
     BenchSetup setup{device, size.width, size.height, size.seconds, size.referenceSpp, a.referenceBackend,
-                     size.skeletonGrid};
+                     size.skeletonGrid, a.repeat};
     std::string report = (std::filesystem::path(a.out) / "report.md").string();
     writeReport(report, setup, results);
     std::fprintf(stderr, "wrote %s\n", report.c_str());
@@ -205,6 +217,10 @@ Action addBenchCommand(CLI::App& app) {
     cmd->add_flag("--sweep", args->sweep,
                   "Instead of the five samplers: pt+nee, skeleton guiding with NEE at fixed c in {0.1, 0.25, 0.5, "
                   "0.75} x s in {2, 8, 32}, and auto+nee, with a table of equal-time MSE ratios vs pt+nee");
+    cmd->add_option("--repeat", args->repeat,
+                    "Run every sampler N times, in N rounds with seeds 0 to N-1; equal-time ratios are then the "
+                    "geometric mean of the rounds' ratios, with their range (default 1)")
+        ->check(CLI::Range(1u, 100u));
     cmd->add_option("--out", args->out, "Output folder (default bench-out); references are cached in OUT/reference");
     cmd->add_option("--res", args->resolution, "Film size WIDTHxHEIGHT (overrides the run size)");
     cmd->add_option("--time", args->seconds, "Rendering seconds per sampler (overrides the run size)")

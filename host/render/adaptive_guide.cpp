@@ -57,7 +57,6 @@ std::vector<std::uint32_t> hopsToLight(const SkeletonPrecompute& k) {
 
 bool isPowerOfTwo(std::uint32_t v) { return v != 0 && (v & (v - 1)) == 0; }
 
-
 // How much a record's variance counts: 1 / (pixel^2 + floor^2), as relative MSE weighs the pixel's
 // error, with both in units of the image's mean so that the weights do not depend on the scene's (a
 // pixel at the mean weighs 0.76, a dark one at most 3.2); 1 everywhere before any estimate.

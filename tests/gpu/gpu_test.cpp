@@ -95,7 +95,7 @@ double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks)
 
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
-                           std::uint32_t seed, Backend backend, SkeletonGuide guide) {
+                           std::uint32_t seed, Backend backend, SkeletonGuide guide, std::uint32_t maxPathsPerPass) {
     Scene scene = loadSceneFile(scenePath);
     std::vector<std::string> warnings;
     SceneTables tables = buildSceneTables(scene, warnings);
@@ -109,6 +109,7 @@ RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::
     job.spp = spp;
     job.backend = backend;
     job.settings.guide = guide;
+    if (maxPathsPerPass) job.settings.maxPathsPerPass = maxPathsPerPass;
     job.quiet = true;
     return renderScene(&ctx, tables, job);
 }

@@ -43,6 +43,7 @@ double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks)
 
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
-                           std::uint32_t seed, Backend backend = Backend::Gpu, SkeletonGuide guide = {});
+                           std::uint32_t seed, Backend backend = Backend::Gpu, SkeletonGuide guide = {},
+                           std::uint32_t maxPathsPerPass = 0);  // 0: the default
 
 }  // namespace hollow::test

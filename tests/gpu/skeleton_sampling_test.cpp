@@ -110,12 +110,13 @@ TEST_F(SkeletonSampling, CorridorAutoMatchesBsdfWithNee) {
 
 // Same seed, same learned values and the same image; the values stay among the candidates, and the
 // render does learn (some node leaves its prior). 24 samples: past sample 16, where guiding may retire
-// or stop learning and the frame is uploaded again.
+// or stop learning and the frame is uploaded again. The second render splits every sample into three
+// passes: the image must not depend on the split.
 TEST_F(SkeletonSampling, AutoIsDeterministicAndLearnsValidValues) {
     const std::string scene = repoScene("corridor-1");
     SkeletonPrecompute k = skeletonFor(scene, 96);
     RenderResult a = renderForTest(ctx(), scene, 48, 48, 24, 12, true, 21, Backend::Gpu, autoGuide(k));
-    RenderResult b = renderForTest(ctx(), scene, 48, 48, 24, 12, true, 21, Backend::Gpu, autoGuide(k));
+    RenderResult b = renderForTest(ctx(), scene, 48, 48, 24, 12, true, 21, Backend::Gpu, autoGuide(k), 1024);
     ASSERT_EQ(a.nodeGuides.size(), k.graph.nodes.size());
     EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::dvec4)));
     std::vector<gpu::NodeGuide> prior = priorNodeGuides(k, true);

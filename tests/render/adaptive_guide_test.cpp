@@ -159,12 +159,15 @@ TEST(AdaptiveGuide, BrightPixelsWeighLessThanDimOnes) {
             d[i].contribution *= (i & 1) ? 2.0f : 0.0f;  // deeper bounces' noise, no lobe lowers it
         }
         r.insert(r.end(), d.begin(), d.end());
-        // Sample 1 only gives the pixel estimates their image mean; sample 2 weighs and learns.
+        // Sample 1 only gives the pixel estimates their image mean; sample 2 weighs and learns. Its
+        // records come in two batches, as a GPU sample's passes do: the weights are relative to the
+        // whole image's mean, not a batch's (the bright batch alone would weigh its pixels as average).
         std::vector<gpu::GuideRecord> pixels(r.size(), gpu::noGuideRecord());
         for (std::size_t i = 0; i < r.size(); ++i) pixels[i].pixelMean = r[i].pixelMean;
         g.add(pixels.data(), pixels.size());
         g.endSample();
-        g.add(r.data(), r.size());
+        g.add(r.data(), 4000);
+        g.add(r.data() + 4000, r.size() - 4000);
         g.endSample();
         if (brightPixel == 0.01f) {
             EXPECT_GT(g.nodeGuides()[0].probability, 0.0f) << "pixels alike: the cone's lobe pays";

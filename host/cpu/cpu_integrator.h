@@ -37,7 +37,7 @@ public:
     FilmSums readFilm() const { return film_; }
     void loadFilm(const FilmSums& film) { film_ = film; }
     const RenderStats& stats() const { return stats_; }
-    // The c and s of every skeleton node in use now (adaptive guiding; empty otherwise).
+    // Adaptive guiding's learner (what every node's c and s are now, whether it retired); null without it.
     const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
     // The first vertex of sample sampleIndex's camera ray in every pixel, as tracePath sees it.
     std::vector<PrimaryGuide> primaryGuides(std::uint32_t sampleIndex) const;

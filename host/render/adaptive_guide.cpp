@@ -238,9 +238,9 @@ bool AdaptiveGuide::endSample() {
         changed |= g.probability != guides_[v].probability || g.exponent != guides_[v].exponent;
         guides_[v] = g;
     }
+    // Every learned node at c = 0 is one case of this: the lookups then make onProduct the larger.
     if (samples_ >= kRetireFrom) {
-        retired_ = offProduct <= onProduct ||
-                   std::all_of(guides_.begin(), guides_.end(), [](const gpu::NodeGuide& g) { return g.probability == 0.0f; });
+        retired_ = offProduct <= onProduct;
         frozen_ = allRecords_ >= kFreezeRecords;
     }
     if (retired_) {

@@ -25,7 +25,6 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene
       settings_(settings),
       passCapacity_(std::min<std::uint32_t>(settings.width * settings.height, settings.maxPathsPerPass)),
       passPaths_(std::min<std::uint32_t>(passCapacity_, 65536)),  // grows to the device's speed
-      guideStage_(settings.guide.enabled()),
       learningFrame_(true),
       timer_(ctx, timestampCapacity(settings.maxDepth)) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
@@ -194,7 +193,7 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 8, 0);
     vk::computeBarrier(cmd);
     dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
-    if (guideStage_) {
+    if (settings_.guide.enabled() && !(adaptive_ && adaptive_->retired())) {  // off once guiding retires
         dispatchIndirect(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
     }
     dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
@@ -262,7 +261,6 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     }
     if (adaptive_ && !adaptive_->learning() && learningFrame_) {
         learningFrame_ = false;
-        guideStage_ = !adaptive_->retired();
         gpu::FrameUniforms f = adaptiveFrame(makeFrameUniforms(settings_, scene_.lightCount), *adaptive_);
         vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     }

@@ -34,7 +34,7 @@ public:
     // Closest or any hit of each ray through the GPU BVH (the trace_test_rays kernel), for tests.
     std::vector<gpu::TestHit> traceRays(const std::vector<gpu::TestRay>& rays);
     const RenderStats& stats() const { return stats_; }
-    // The c and s of every skeleton node in use now (adaptive guiding; empty otherwise).
+    // Adaptive guiding's learner (what every node's c and s are now, whether it retired); null without it.
     const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
 
 private:
@@ -57,7 +57,6 @@ private:
     IntegratorSettings settings_;
     std::uint32_t passCapacity_;
     std::uint32_t passPaths_;  // paths in the next pass, adapted to the device's speed
-    bool guideStage_;          // trace_guide_rays runs (off once adaptive guiding retires)
     bool learningFrame_;       // the uploaded frame may still ask for records (until learning ends)
     vk::PipelineSet pipelines_;
     vk::Buffer frame_, counters_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;

@@ -3,11 +3,11 @@
 # every output exists and parses (not the values): the CSVs have a row of numbers per checkpoint for all
 # six samplers, the report has both tables and every scene, the images are readable PNGs.
 set -eu
+. "$(dirname "$0")/common.sh"
 hollow=$1
 out=$2
 rm -rf "$out"
 HOLLOW_CACHE_DIR="$out/cache" "$hollow" bench corridor-1 cornell-box --quick --out "$out" --validate
-fail() { echo "FAIL: $*"; exit 1; }
 for scene in corridor-1 cornell-box; do
   csv="$out/$scene/convergence.csv"
   [ -s "$csv" ] || fail "missing $csv"

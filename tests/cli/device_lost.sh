@@ -4,12 +4,11 @@
 # samples read back before it; resumed to 10 samples its film equals an uninterrupted render's. Without
 # safety copies it says that nothing was saved and writes no image.
 set -u
+. "$(dirname "$0")/common.sh"
 hollow=$1
 scene=$2
 out=$3
-rm -rf "$out"
-mkdir -p "$out"
-fail() { echo "FAIL: $*"; exit 1; }
+fresh_dir "$out"
 common=(render "$scene" --backend gpu --res 32x32 --max-depth 4 --seed 3 --quiet --validate)
 HOLLOW_INJECT_DEVICE_LOST=6 "$hollow" "${common[@]}" --spp 10 --checkpoint-every 1e-9 --out "$out/lost.exr" \
   --film "$out/lost.film" 2>"$out/lost.log"

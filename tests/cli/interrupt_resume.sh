@@ -3,12 +3,11 @@
 # exits 130; resumed to N samples its film is byte-identical to an uninterrupted render of N samples; and
 # two shards merged with `hollow merge` give the same image, byte for byte.
 set -u
+. "$(dirname "$0")/common.sh"
 hollow=$1
 scene=$2
 out=$3
-rm -rf "$out"
-mkdir -p "$out"
-fail() { echo "FAIL: $*"; exit 1; }
+fresh_dir "$out"
 common=(render "$scene" --backend cpu --res 32x32 --max-depth 4 --seed 7 --quiet)
 "$hollow" "${common[@]}" --spp 1000000 --out "$out/cut.exr" 2>"$out/cut.log" &
 pid=$!

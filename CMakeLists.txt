@@ -34,7 +34,7 @@ find_program(SPIRV_VAL spirv-val)
 
 # Headers compiled both by glslang and by g++: layouts and sampling math live once.
 add_library(hollow_shared_headers INTERFACE)
-target_include_directories(hollow_shared_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/shaders/shared)
+target_include_directories(hollow_shared_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
 target_link_libraries(hollow_shared_headers INTERFACE glm::glm)
 target_compile_definitions(hollow_shared_headers INTERFACE GLM_FORCE_XYZW_ONLY)
 

@@ -3,7 +3,8 @@
 # with spirv-val, and embeds it as a C array header so the binaries do not depend on the working directory.
 function(hollow_add_shaders)
   cmake_parse_arguments(ARG "" "TARGET" "SOURCES" ${ARGN})
-  set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/spirv)
+  set(include_dir ${CMAKE_CURRENT_BINARY_DIR}/include)
+  set(out_dir ${include_dir}/spirv)
   file(MAKE_DIRECTORY ${out_dir})
   set(debug_flag "")
   if(HOLLOW_SHADER_DEBUG)
@@ -21,11 +22,11 @@ function(hollow_add_shaders)
     add_custom_command(
       OUTPUT ${hdr}
       COMMAND ${GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.2 ${debug_flag}
-              -I${CMAKE_CURRENT_SOURCE_DIR} -I${CMAKE_CURRENT_SOURCE_DIR}/shared
+              -I${CMAKE_CURRENT_SOURCE_DIR}
               --depfile ${spv}.d -o ${spv} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       ${validate_cmd}
       COMMAND ${GLSLANG_VALIDATOR} --quiet -V --target-env vulkan1.2 ${debug_flag}
-              -I${CMAKE_CURRENT_SOURCE_DIR} -I${CMAKE_CURRENT_SOURCE_DIR}/shared
+              -I${CMAKE_CURRENT_SOURCE_DIR}
               --vn ${name}_spv -o ${hdr} ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${src}
       DEPFILE ${spv}.d
@@ -35,6 +36,6 @@ function(hollow_add_shaders)
   endforeach()
   add_custom_target(${ARG_TARGET}_spirv DEPENDS ${headers})
   add_library(${ARG_TARGET} INTERFACE)
-  target_include_directories(${ARG_TARGET} INTERFACE ${out_dir})
+  target_include_directories(${ARG_TARGET} INTERFACE ${include_dir})
   add_dependencies(${ARG_TARGET} ${ARG_TARGET}_spirv)
 endfunction()

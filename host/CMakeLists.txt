@@ -1,5 +1,10 @@
-# The host: Vulkan device and resources (vk/), the wavefront renderer (render/), the CPU reference backend
-# (cpu/), and the hollow CLI.
+# The host, a stack of layers; each folder includes only from the ones below it (tools/check_layers.sh):
+#   vk/    the Vulkan layer (device, buffers, pipelines, timestamps)
+#   film/  film, film files, integrator settings, render key and the guide learner; no Vulkan
+#   gpu/   the wavefront integrator, its kernels and the GPU scene   (on vk/ and film/)
+#   cpu/   the Embree + TBB reference integrator                     (on film/)
+#   app/   render jobs, progress, the benchmark, commands and main   (on everything)
+# Headers are included by folder: "film/film.h", "gpu/wavefront.h".
 add_library(hollow_vk STATIC
   vk/check.cpp
   vk/context.cpp
@@ -9,51 +14,44 @@ add_library(hollow_vk STATIC
 target_include_directories(hollow_vk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hollow_vk PUBLIC Vulkan::Vulkan PRIVATE hollow_warnings)
 
-# Film, output and settings shared by both backends; no Vulkan.
 add_library(hollow_film STATIC
-  render/film.cpp
-  render/film_io.cpp
-  render/integrator_settings.cpp
-  render/progress.cpp
-  render/skeleton_overlay.cpp
-  render/adaptive_guide.cpp
-  render/skeleton_ply.cpp
-  render/render_key.cpp
-  render/film_file.cpp
-  render/interrupt.cpp)
-target_include_directories(hollow_film PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
-target_link_libraries(hollow_film PUBLIC hollow_scene PRIVATE hollow_warnings OpenEXR::OpenEXR PkgConfig::STB)
+  film/film.cpp
+  film/film_io.cpp
+  film/integrator_settings.cpp
+  film/adaptive_guide.cpp
+  film/render_key.cpp
+  film/film_file.cpp)
+target_include_directories(hollow_film PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hollow_film PUBLIC hollow_skeleton PRIVATE hollow_warnings OpenEXR::OpenEXR PkgConfig::STB)
 
 add_library(hollow_cpu STATIC cpu/cpu_integrator.cpp cpu/guide_aov.cpp)
-target_include_directories(hollow_cpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpu)
 target_link_libraries(hollow_cpu PUBLIC hollow_film PRIVATE hollow_warnings TBB::tbb)
 
-add_library(hollow_render STATIC
-  render/kernels.cpp
-  render/gpu_scene.cpp
-  render/wavefront.cpp
-  render/render_job.cpp)
-target_include_directories(hollow_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render)
-target_link_libraries(hollow_render
-  PUBLIC hollow_vk hollow_film hollow_cpu
-  PRIVATE hollow_warnings hollow_shaders)
+add_library(hollow_gpu STATIC
+  gpu/kernels.cpp
+  gpu/gpu_scene.cpp
+  gpu/wavefront.cpp)
+target_link_libraries(hollow_gpu PUBLIC hollow_vk hollow_film PRIVATE hollow_warnings hollow_shaders)
 
-# The per-scene benchmark: references, convergence runs, metrics and reports.
-add_library(hollow_bench STATIC
-  bench/image_metrics.cpp
-  bench/reference.cpp
-  bench/convergence.cpp
-  bench/bench_report.cpp)
-target_include_directories(hollow_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/bench)
-target_link_libraries(hollow_bench PUBLIC hollow_render PRIVATE hollow_warnings nlohmann_json::nlohmann_json)
+add_library(hollow_app STATIC
+  app/render_job.cpp
+  app/progress.cpp
+  app/interrupt.cpp
+  app/skeleton_overlay.cpp
+  app/skeleton_ply.cpp
+  app/bench/image_metrics.cpp
+  app/bench/reference.cpp
+  app/bench/convergence.cpp
+  app/bench/bench_report.cpp)
+target_link_libraries(hollow_app PUBLIC hollow_gpu hollow_cpu PRIVATE hollow_warnings nlohmann_json::nlohmann_json)
 
 add_executable(hollow
-  main.cpp
-  commands/bench_command.cpp
-  commands/merge_command.cpp
-  commands/render_command.cpp
-  commands/devices_command.cpp
-  commands/throughput_command.cpp
-  commands/skeleton_commands.cpp)
+  app/main.cpp
+  app/commands/bench_command.cpp
+  app/commands/merge_command.cpp
+  app/commands/render_command.cpp
+  app/commands/devices_command.cpp
+  app/commands/throughput_command.cpp
+  app/commands/skeleton_commands.cpp)
 target_compile_definitions(hollow PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(hollow PRIVATE hollow_bench hollow_render hollow_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(hollow PRIVATE hollow_app hollow_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)

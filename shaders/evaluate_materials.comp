@@ -4,8 +4,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/scene_access.glsl"
-#include "guide_record.h"
-#include "skeleton_guide.h"
+#include "shared/guide_record.h"
+#include "shared/skeleton_guide.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

@@ -2,7 +2,7 @@
 // One camera ray per pixel of the pass, jittered over the pixel (box filter); resets the path state.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
-#include "camera.h"
+#include "shared/camera.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

@@ -6,7 +6,7 @@
 #include "lib/bindings.glsl"
 #include "lib/bvh.glsl"
 #include "lib/scene_access.glsl"
-#include "skeleton_guide.h"
+#include "shared/skeleton_guide.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

@@ -3,7 +3,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/bvh.glsl"
-#include "sampling.h"
+#include "shared/sampling.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

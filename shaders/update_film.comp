@@ -2,7 +2,7 @@
 // Adds each finished path to its pixel's running sums; non-finite samples are counted, never added.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
-#include "sampling.h"
+#include "shared/sampling.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;

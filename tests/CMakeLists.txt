@@ -7,39 +7,43 @@ set(HOLLOW_TEST_ENV
   "LP_NUM_THREADS=2")
 
 # Tests that need a Vulkan device (lavapipe in CI); the validation layer is always on in them.
+# Test files mirror the sources they test (tests/skeleton/ tests precompute/skeleton/, ...); support/
+# holds the helpers, corpus/, fuzz/ and cli/ the tests of whole commands. Included from tests/: "support/gpu_test.h".
 add_executable(hollow_gpu_tests
-  gpu/gpu_test.cpp
+  support/gpu_test.cpp
   gpu/furnace_test.cpp
   gpu/bvh_embree_test.cpp
   gpu/nee_convergence_test.cpp
-  gpu/environment_test.cpp
+  vk/environment_test.cpp
   gpu/determinism_test.cpp
   gpu/backend_agreement_test.cpp
   gpu/skeleton_sampling_test.cpp)
-target_link_libraries(hollow_gpu_tests PRIVATE hollow_render hollow_warnings GTest::gtest_main)
+target_include_directories(hollow_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hollow_gpu_tests PRIVATE hollow_app hollow_warnings GTest::gtest_main)
 target_compile_definitions(hollow_gpu_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_gpu_tests
   PROPERTIES ENVIRONMENT "${HOLLOW_TEST_ENV}" LABELS gpu TIMEOUT 600
   DISCOVERY_TIMEOUT 60)
 
 # Host code that needs no device: the benchmark's metrics, adaptive guiding's learner.
-add_executable(hollow_host_tests bench/image_metrics_test.cpp render/adaptive_guide_test.cpp
-  render/film_resume_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp)
-target_link_libraries(hollow_host_tests PRIVATE hollow_bench hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+add_executable(hollow_host_tests app/bench/image_metrics_test.cpp film/adaptive_guide_test.cpp
+  app/film_resume_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp)
+target_link_libraries(hollow_host_tests PRIVATE hollow_app hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hollow_host_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_include_directories(hollow_host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+target_include_directories(hollow_host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 gtest_discover_tests(hollow_host_tests PROPERTIES LABELS cpu TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
 # CPU-only tests: scene loading, layouts, sampling math.
 add_executable(hollow_tests
-  scene_load_test.cpp
-  generated_scenes_test.cpp
-  bsdf_test.cpp
-  layout_test.cpp
-  chi_square_test.cpp
-  skeleton_test.cpp
-  nearest_node_bricks_test.cpp)
-target_link_libraries(hollow_tests PRIVATE hollow_scene hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb)
+  scene/scene_load_test.cpp
+  tools/generated_scenes_test.cpp
+  shared/bsdf_test.cpp
+  shared/layout_test.cpp
+  shared/sampling_chi_square_test.cpp
+  skeleton/skeleton_test.cpp
+  skeleton/nearest_node_bricks_test.cpp)
+target_include_directories(hollow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hollow_tests PRIVATE hollow_skeleton hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(hollow_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_tests PROPERTIES LABELS cpu TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
@@ -117,3 +121,9 @@ set_tests_properties(cli.precompute_json PROPERTIES LABELS cli TIMEOUT 120
 add_test(NAME cli.skeleton_ply COMMAND ${HOLLOW_BIN} skeleton ${PROJECT_SOURCE_DIR}/scenes/corridor-1/corridor-1.json
   --grid-max 64 --no-cache --out ${CMAKE_CURRENT_BINARY_DIR}/corridor-1.ply --importance ${CMAKE_CURRENT_BINARY_DIR}/corridor-1-imp.ply)
 set_tests_properties(cli.skeleton_ply PROPERTIES LABELS cli TIMEOUT 120 PASS_REGULAR_EXPRESSION "wrote .*corridor-1-imp.ply")
+
+# Layers point one way: a lower folder never includes a higher one, and every include names its folder.
+add_test(NAME lint.layers COMMAND ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME lint.layers_catches_upward_includes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_layers_catches.sh
+  ${PROJECT_SOURCE_DIR}/tools/check_layers.sh ${CMAKE_CURRENT_BINARY_DIR}/layers_fixture)
+set_tests_properties(lint.layers lint.layers_catches_upward_includes PROPERTIES LABELS lint TIMEOUT 60)

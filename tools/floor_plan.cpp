@@ -1,4 +1,4 @@
-#include "floor_plan.h"
+#include "tools/floor_plan.h"
 
 namespace hollow::tools {
 namespace {

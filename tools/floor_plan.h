@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "gltf_writer.h"
+#include "tools/gltf_writer.h"
 
 namespace hollow::tools {
 

@@ -1,4 +1,4 @@
-#include "gltf_writer.h"
+#include "tools/gltf_writer.h"
 
 #include <fstream>
 #include <stdexcept>

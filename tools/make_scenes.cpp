@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "floor_plan.h"
-#include "gltf_writer.h"
+#include "tools/floor_plan.h"
+#include "tools/gltf_writer.h"
 
 namespace hollow::tools {
 namespace {

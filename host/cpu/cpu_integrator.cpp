@@ -1,4 +1,4 @@
-#include "cpu_integrator.h"
+#include "cpu/cpu_integrator.h"
 
 #include <atomic>
 
@@ -6,7 +6,7 @@
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
-#include "scene_access.h"
+#include "cpu/scene_access.h"
 
 namespace hollow {
 namespace {

@@ -5,13 +5,13 @@
 #include <memory>
 #include <optional>
 
-#include "adaptive_guide.h"
+#include "film/adaptive_guide.h"
 
-#include "embree_scene.h"
-#include "film.h"
-#include "integrator_settings.h"
-#include "scene_tables.h"
-#include "scene_access.h"
+#include "scene/embree_scene.h"
+#include "film/film.h"
+#include "film/integrator_settings.h"
+#include "scene/scene_tables.h"
+#include "cpu/scene_access.h"
 
 namespace hollow {
 

@@ -1,9 +1,9 @@
-#include "guide_aov.h"
+#include "cpu/guide_aov.h"
 
 #include <cmath>
 #include <filesystem>
 
-#include "rng.h"
+#include "shared/rng.h"
 
 namespace hollow {
 namespace {

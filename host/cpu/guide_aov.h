@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "cpu_integrator.h"
-#include "film_io.h"
+#include "cpu/cpu_integrator.h"
+#include "film/film_io.h"
 
 namespace hollow {
 

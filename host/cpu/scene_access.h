@@ -2,8 +2,8 @@
 // copy of the scene tables. One CPU render at a time per process: the tables are bound globally, the way
 // the GPU binds its buffers.
 #pragma once
-#include "scene_tables.h"
-#include "skeleton_precompute.h"
+#include "scene/scene_tables.h"
+#include "skeleton/skeleton_precompute.h"
 
 namespace hollow::gpu {
 
@@ -37,7 +37,7 @@ inline uint skeletonGridWord(uint i) { return boundSkeleton()->nearestNodeBricks
 
 #define HOLLOW_FETCH_TEXEL(i) (::hollow::gpu::boundSceneTables()->texels[i])
 
-#include "camera.h"
-#include "guide_record.h"
-#include "path_vertex.h"
-#include "skeleton_guide.h"
+#include "shared/camera.h"
+#include "shared/guide_record.h"
+#include "shared/path_vertex.h"
+#include "shared/skeleton_guide.h"

@@ -1,8 +1,8 @@
-#include "buffer.h"
+#include "vk/buffer.h"
 
 #include <cstring>
 
-#include "check.h"
+#include "vk/check.h"
 
 namespace hollow::vk {
 namespace {

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "context.h"
+#include "vk/context.h"
 
 namespace hollow::vk {
 

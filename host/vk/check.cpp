@@ -1,4 +1,4 @@
-#include "check.h"
+#include "vk/check.h"
 
 namespace hollow::vk {
 

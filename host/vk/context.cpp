@@ -1,10 +1,10 @@
-#include "context.h"
+#include "vk/context.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 
-#include "check.h"
+#include "vk/check.h"
 
 namespace hollow::vk {
 namespace {

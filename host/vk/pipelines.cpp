@@ -1,6 +1,6 @@
-#include "pipelines.h"
+#include "vk/pipelines.h"
 
-#include "check.h"
+#include "vk/check.h"
 
 namespace hollow::vk {
 namespace {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "buffer.h"
+#include "vk/buffer.h"
 
 namespace hollow::vk {
 

@@ -1,8 +1,8 @@
-#include "timestamps.h"
+#include "vk/timestamps.h"
 
 #include <vector>
 
-#include "check.h"
+#include "vk/check.h"
 
 namespace hollow::vk {
 

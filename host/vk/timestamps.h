@@ -3,7 +3,7 @@
 #include <map>
 #include <string>
 
-#include "context.h"
+#include "vk/context.h"
 
 namespace hollow::vk {
 

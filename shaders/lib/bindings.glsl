@@ -2,7 +2,7 @@
 #ifndef HOLLOW_BINDINGS_GLSL
 #define HOLLOW_BINDINGS_GLSL
 #extension GL_EXT_scalar_block_layout : require
-#include "layout.h"
+#include "shared/layout.h"
 
 layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };
 layout(scalar, binding = BINDING_TRIANGLES) readonly buffer Triangles { Triangle triangles[]; };

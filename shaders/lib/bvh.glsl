@@ -1,7 +1,7 @@
 // Stack-based BVH traversal for closest and any hit, nearer child first.
 #ifndef HOLLOW_BVH_GLSL
 #define HOLLOW_BVH_GLSL
-#include "intersect.h"
+#include "shared/intersect.h"
 
 struct Hit {
     uint triangle;

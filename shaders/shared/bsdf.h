@@ -3,8 +3,8 @@
 // All directions are in the local shading frame (+z = shading normal, wo.z > 0).
 #ifndef HOLLOW_BSDF_H
 #define HOLLOW_BSDF_H
-#include "glsl_cpp.h"
-#include "sampling.h"
+#include "shared/glsl_cpp.h"
+#include "shared/sampling.h"
 
 HOLLOW_BEGIN
 

@@ -1,8 +1,8 @@
 // Pinhole camera rays jittered over the pixel (box filter).
 #ifndef HOLLOW_CAMERA_H
 #define HOLLOW_CAMERA_H
-#include "layout.h"
-#include "rng.h"
+#include "shared/layout.h"
+#include "shared/rng.h"
 
 HOLLOW_BEGIN
 

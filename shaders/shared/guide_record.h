@@ -3,7 +3,7 @@
 // candidate exponent. The path's contribution through that direction is filled in when the path ends.
 #ifndef HOLLOW_GUIDE_RECORD_H
 #define HOLLOW_GUIDE_RECORD_H
-#include "path_vertex.h"
+#include "shared/path_vertex.h"
 
 HOLLOW_BEGIN
 

@@ -1,7 +1,7 @@
 // Ray/box and watertight ray/triangle tests shared by the GPU traversal and the CPU checks.
 #ifndef HOLLOW_INTERSECT_H
 #define HOLLOW_INTERSECT_H
-#include "glsl_cpp.h"
+#include "shared/glsl_cpp.h"
 
 HOLLOW_BEGIN
 

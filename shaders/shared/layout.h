@@ -2,7 +2,7 @@
 // the scalar block layout, so a struct has the same bytes in C++ and GLSL; sizes are asserted in C++.
 #ifndef HOLLOW_LAYOUT_H
 #define HOLLOW_LAYOUT_H
-#include "glsl_cpp.h"
+#include "shared/glsl_cpp.h"
 
 HOLLOW_BEGIN
 
@@ -231,7 +231,7 @@ struct NodeGuide {
 HOLLOW_STATIC_ASSERT_SIZE(NodeGuide, 8);
 
 // What adaptive guiding learns from: one record per path, of its first bounce where a guide applies.
-// The host turns it into second-moment estimates of every candidate (c, s) (host/render/adaptive_guide.h).
+// The host turns it into second-moment estimates of every candidate (c, s) (host/film/adaptive_guide.h).
 struct GuideRecord {
     uint node;          // HOLLOW_INVALID_INDEX: no record for this path
     float mixturePdf;   // density of the sampled direction under the vertex's own (c, s); 0 if none

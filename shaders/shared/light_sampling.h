@@ -2,9 +2,9 @@
 // Needs the scene accessors described in surface.h, plus sceneLight(i) and sceneLightCount().
 #ifndef HOLLOW_LIGHT_SAMPLING_H
 #define HOLLOW_LIGHT_SAMPLING_H
-#include "lights.h"
-#include "sampling.h"
-#include "surface.h"
+#include "shared/lights.h"
+#include "shared/sampling.h"
+#include "shared/surface.h"
 
 HOLLOW_BEGIN
 

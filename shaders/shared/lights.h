@@ -1,8 +1,8 @@
 // Light-sampling densities and emission profiles shared by the kernels and the CPU code.
 #ifndef HOLLOW_LIGHTS_H
 #define HOLLOW_LIGHTS_H
-#include "glsl_cpp.h"
-#include "layout.h"
+#include "shared/glsl_cpp.h"
+#include "shared/layout.h"
 
 HOLLOW_BEGIN
 

@@ -4,11 +4,11 @@
 // skeleton lobe (probability c) and the BSDF (1 - c), weighted by the mixture density.
 #ifndef HOLLOW_PATH_VERTEX_H
 #define HOLLOW_PATH_VERTEX_H
-#include "intersect.h"
-#include "light_sampling.h"
-#include "rng.h"
-#include "skeleton_sampling.h"
-#include "surface.h"
+#include "shared/intersect.h"
+#include "shared/light_sampling.h"
+#include "shared/rng.h"
+#include "shared/skeleton_sampling.h"
+#include "shared/surface.h"
 
 HOLLOW_BEGIN
 

@@ -2,7 +2,7 @@
 // render is deterministic and the CPU and GPU backends draw identical numbers for the same path vertex.
 #ifndef HOLLOW_RNG_H
 #define HOLLOW_RNG_H
-#include "glsl_cpp.h"
+#include "shared/glsl_cpp.h"
 
 HOLLOW_BEGIN
 

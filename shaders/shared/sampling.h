@@ -1,7 +1,7 @@
 // Sampling routines and their densities, each sampler paired with its pdf.
 #ifndef HOLLOW_SAMPLING_H
 #define HOLLOW_SAMPLING_H
-#include "glsl_cpp.h"
+#include "shared/glsl_cpp.h"
 
 HOLLOW_BEGIN
 

@@ -5,9 +5,9 @@
 // then resolveGuide gives the vertex its guide.
 #ifndef HOLLOW_SKELETON_GUIDE_H
 #define HOLLOW_SKELETON_GUIDE_H
-#include "layout.h"
-#include "nearest_node_lookup.h"
-#include "surface.h"
+#include "shared/layout.h"
+#include "shared/nearest_node_lookup.h"
+#include "shared/surface.h"
 
 HOLLOW_BEGIN
 

@@ -4,8 +4,8 @@
 // c; every sampled direction is weighted by f / (c p_skel + (1 - c) p_bsdf).
 #ifndef HOLLOW_SKELETON_SAMPLING_H
 #define HOLLOW_SKELETON_SAMPLING_H
-#include "glsl_cpp.h"
-#include "sampling.h"
+#include "shared/glsl_cpp.h"
+#include "shared/sampling.h"
 
 HOLLOW_BEGIN
 

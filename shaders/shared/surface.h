@@ -3,9 +3,9 @@
 // sceneTexture(i) and HOLLOW_FETCH_TEXEL(i) (GLSL: shaders/lib/scene_access.glsl; C++: host/cpu/).
 #ifndef HOLLOW_SURFACE_H
 #define HOLLOW_SURFACE_H
-#include "bsdf.h"
-#include "layout.h"
-#include "texture.h"
+#include "shared/bsdf.h"
+#include "shared/layout.h"
+#include "shared/texture.h"
 
 HOLLOW_BEGIN
 

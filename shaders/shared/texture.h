@@ -2,8 +2,8 @@
 // read the packed texel i, so GPU and CPU share the filtering and colour decoding.
 #ifndef HOLLOW_TEXTURE_H
 #define HOLLOW_TEXTURE_H
-#include "glsl_cpp.h"
-#include "layout.h"
+#include "shared/glsl_cpp.h"
+#include "shared/layout.h"
 
 HOLLOW_BEGIN
 

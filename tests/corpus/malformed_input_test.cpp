@@ -14,9 +14,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "error.h"
-#include "render_job.h"
-#include "scene_descriptor.h"
+#include "scene/error.h"
+#include "app/render_job.h"
+#include "scene/scene_descriptor.h"
 
 namespace hollow {
 namespace fs = std::filesystem;

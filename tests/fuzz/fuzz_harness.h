@@ -7,10 +7,10 @@
 #include <string>
 #include <unistd.h>
 
-#include "content_hash.h"
-#include "scene_descriptor.h"
-#include "scene_tables.h"
-#include "skeleton_cache.h"
+#include "scene/content_hash.h"
+#include "scene/scene_descriptor.h"
+#include "scene/scene_tables.h"
+#include "skeleton/skeleton_cache.h"
 
 namespace hollow::fuzz {
 

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "fuzz_harness.h"
+#include "fuzz/fuzz_harness.h"
 
 namespace hollow {
 namespace {

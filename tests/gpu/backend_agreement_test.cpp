@@ -1,6 +1,6 @@
 // The CPU reference and the GPU wavefront kernels run the same estimator with the same random numbers:
 // their images agree per block within noise, and at one sample most pixels agree to float precision.
-#include "gpu_test.h"
+#include "support/gpu_test.h"
 
 namespace hollow::test {
 namespace {

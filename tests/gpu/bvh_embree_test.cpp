@@ -1,9 +1,9 @@
 // The GPU BVH traversal (watertight triangle test, SAH BVH) must find the same hits as Embree.
 #include <random>
 
-#include "embree_scene.h"
-#include "gpu_test.h"
-#include "wavefront.h"
+#include "scene/embree_scene.h"
+#include "support/gpu_test.h"
+#include "gpu/wavefront.h"
 
 namespace hollow::test {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gpu_test.h"
+#include "support/gpu_test.h"
 
 namespace hollow::test {
 namespace {
@@ -21,7 +21,7 @@ TEST_F(Determinism, SameSeedSameImage) {
 }
 
 // On the GPU the film accumulates in float: a resumed render and merged shards agree with the
-// uninterrupted one to float rounding (bit-identical on the CPU backend: tests/render/film_resume_test).
+// uninterrupted one to float rounding (bit-identical on the CPU backend: tests/app/film_resume_test).
 TEST_F(Determinism, GpuResumeAndShardsAgreeToFloatRounding) {
     Scene scene = loadSceneFile(repoScene("cornell-box"));
     std::vector<std::string> warnings;

@@ -1,6 +1,6 @@
 // A closed box whose walls all emit Le and reflect with Lambert albedo a has radiance Le / (1 - a)
 // everywhere, for every unbiased estimator: the test of energy conservation and MIS weights.
-#include "gpu_test.h"
+#include "support/gpu_test.h"
 
 namespace hollow::test {
 namespace {

@@ -1,7 +1,7 @@
 // Next-event estimation with MIS and plain BSDF sampling estimate the same image: per-block means of the
 // Cornell box agree within 3 standard errors. A direct-light-only render must not pass the same check,
 // which shows the comparison can tell different images apart.
-#include "gpu_test.h"
+#include "support/gpu_test.h"
 
 namespace hollow::test {
 namespace {

@@ -3,11 +3,11 @@
 // energy is missing where the lobe never reaches, and the tests show that it is.
 #include <cstring>
 
-#include "adaptive_guide.h"
-#include "cpu_integrator.h"
-#include "embree_scene.h"
-#include "gpu_test.h"
-#include "skeleton_precompute.h"
+#include "film/adaptive_guide.h"
+#include "cpu/cpu_integrator.h"
+#include "scene/embree_scene.h"
+#include "support/gpu_test.h"
+#include "skeleton/skeleton_precompute.h"
 
 namespace hollow::test {
 namespace {

@@ -1,0 +1,43 @@
+// What `hollow bench` writes per scene (CSV of the convergence curves, a gnuplot plot, the final images
+// side by side) and for the whole run (report.md with the paper's Tables 1 and 2, ours beside theirs).
+#pragma once
+#include <string>
+#include <vector>
+
+#include "app/bench/convergence.h"
+#include "app/bench/reference.h"
+#include "skeleton/skeleton_precompute.h"
+
+namespace hollow {
+
+struct SceneBench {
+    std::string name;
+    std::string path;
+    Reference reference;
+    SkeletonPrecompute skeleton;  // computed fresh, so Table 2's times are measured, not cached
+    std::vector<SamplerRun> runs;
+};
+
+struct BenchSetup {
+    std::string device;
+    std::uint32_t width = 0, height = 0;
+    double secondsPerSampler = 0.0;
+    std::uint32_t referenceSpp = 0;
+    std::string referenceBackend;
+    int skeletonGrid = 0;
+    std::uint32_t repeats = 1;  // runs of every sampler (bench --repeat)
+};
+
+// The paper's thresholds (Table 1).
+inline constexpr double kMseThresholds[2] = {100.0, 40.0};
+
+// <dir>/<scene>/convergence.csv: one row per checkpoint of every sampler.
+void writeConvergenceCsv(const std::string& path, const SceneBench& scene);
+// <dir>/<scene>/convergence.png (MSE vs time, log-log, a line per sampler) through gnuplot; false, with a
+// warning, when gnuplot is missing or fails.
+bool plotConvergence(const std::string& directory, const SceneBench& scene);
+// The reference and each sampler's final image, tonemapped, left to right (the paper's Figure 5).
+void writeFigure(const std::string& path, const SceneBench& scene);
+void writeReport(const std::string& path, const BenchSetup& setup, const std::vector<SceneBench>& scenes);
+
+}  // namespace hollow

@@ -1,0 +1,55 @@
+// One sampler's convergence toward the reference: MSE after a geometric sequence of sample counts,
+// against rendering time (checkpoint time excluded) and against spp.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "app/bench/image_metrics.h"
+#include "app/render_job.h"
+
+namespace hollow {
+
+// How bounces are sampled in a benchmark run. probability 0 is BSDF sampling; 1 the paper's method.
+struct SamplerSpec {
+    std::string name;  // a column of the tables, e.g. "pt", "pt+nee", "skeleton", "mis+nee"
+    bool nee = false;
+    float probability = 0.0f;  // c
+    float exponent = 8.0f;     // s
+    bool adaptive = false;     // --c-skel auto (probability and exponent unused)
+};
+
+struct ConvergencePoint {
+    std::uint32_t samples = 0;
+    double seconds = 0.0;
+    double mse8Bit = 0.0;
+    double relativeMse = 0.0;
+};
+
+struct SamplerRun {
+    SamplerSpec spec;
+    std::vector<ConvergencePoint> curve;
+    // bench --repeat: the final points of the same sampler's further runs (seeds 1, 2, ...), in order.
+    std::vector<ConvergencePoint> repeats;
+    Image final;
+    RenderStats stats;
+};
+
+struct ConvergenceSetup {
+    const SceneTables* tables = nullptr;
+    vk::Context* ctx = nullptr;
+    Backend backend = Backend::Gpu;
+    IntegratorSettings settings;         // resolution, camera, depth, seed
+    const SkeletonPrecompute* skeleton = nullptr;
+    int skeletonDilation = 1;
+    double seconds = 10.0;               // per sampler: equal time
+    const Image* reference = nullptr;
+    Tonemap tonemap;
+};
+
+SamplerRun runConvergence(const ConvergenceSetup& setup, const SamplerSpec& spec);
+
+// Rendering seconds when the curve first reaches `mse` (8-bit), interpolated log-log between checkpoints;
+// negative when it never does within the run.
+double secondsToReach(const std::vector<ConvergencePoint>& curve, double mse);
+
+}  // namespace hollow

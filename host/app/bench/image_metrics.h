@@ -1,0 +1,37 @@
+// Error of a render against a reference, as the paper measures it (MSE of 8-bit tonemapped pixel values,
+// 0..255) and as renderers usually do (relative MSE of linear HDR values), plus the reference's own noise.
+#pragma once
+#include <vector>
+
+#include "film/film.h"
+
+namespace hollow {
+
+// The tonemap of every metric and figure: 8-bit sRGB of exposure * linear, clamped to [0, 1]. One
+// exposure per scene, set from the reference, so dark corridors are measured where they are visible.
+struct Tonemap {
+    float exposure = 1.0f;
+};
+
+// Exposure that maps the reference's mean luminance to middle grey (0.18). The arithmetic mean, not
+// Reinhard's log-average: the log-average of a noisy reference is dragged toward zero by pixels no path
+// has reached yet, while the mean of an unbiased render is unbiased.
+Tonemap tonemapFor(const Image& reference);
+
+// Mean over pixels and channels of (8-bit a - 8-bit reference)^2.
+double mse8Bit(const Image& image, const Image& reference, Tonemap t);
+// Mean over pixels and channels of (a - r)^2 / (r^2 + 0.01), on exposed linear values.
+double relativeMse(const Image& image, const Image& reference, Tonemap t);
+
+// The expected error of the reference itself against the true image: what every measured MSE includes.
+// Estimated from two independent halves a and b of the reference's samples: each half's error has twice
+// the variance of the whole's, so MSE(a, b) = 4 x the whole's. Empirical, so it holds for the clamped,
+// nonlinear 8-bit tonemap and for heavy-tailed noise, where a delta-method estimate from per-pixel
+// variances does not.
+struct NoiseFloor {
+    double mse8Bit = 0.0;
+    double relativeMse = 0.0;
+};
+NoiseFloor noiseFloorFromHalves(const Image& a, const Image& b, Tonemap t);
+
+}  // namespace hollow

@@ -1,0 +1,158 @@
+#include "app/render_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
+
+#include "cpu/cpu_integrator.h"
+#include "app/interrupt.h"
+#include "app/progress.h"
+#include "vk/check.h"
+#include "gpu/wavefront.h"
+
+namespace hollow {
+namespace {
+
+// The checkpoint schedule: when to call job.checkpoint, and the time spent in it, which is not rendering.
+class CheckpointClock {
+public:
+    explicit CheckpointClock(const RenderJob& job) : job_(job) {}
+
+    template <typename Integrator>
+    // rendering: seconds of rendering so far (every pause already taken out).
+    void after(Integrator& integrator, std::uint32_t samples, double rendering, bool last) {
+        if (!job_.checkpoint || (samples < next_ && !last) || samples == lastCalled_) {
+            return;
+        }
+        auto start = std::chrono::steady_clock::now();
+        job_.checkpoint(samples, rendering, integrator.readFilm());
+        paused_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        lastCalled_ = samples;
+        next_ = std::max(samples + 1, std::uint32_t(std::ceil(double(samples) * job_.checkpointGrowth)));
+    }
+    double paused() const { return paused_; }
+
+private:
+    const RenderJob& job_;
+    std::uint32_t next_ = 1;
+    std::uint32_t lastCalled_ = 0;
+    double paused_ = 0.0;
+};
+
+// The film kept on the host every job.safetyCopySeconds, what a render that hits a Vulkan error returns.
+class SafetyCopies {
+public:
+    explicit SafetyCopies(const RenderJob& job) : job_(job) {
+        if (job.startFilm) film_ = *job.startFilm;
+    }
+
+    template <typename Integrator>
+    void after(Integrator& integrator, std::uint32_t samples, double rendering) {
+        if (job_.safetyCopySeconds <= 0.0 || rendering - last_ < job_.safetyCopySeconds) {
+            return;
+        }
+        auto start = std::chrono::steady_clock::now();
+        film_ = integrator.readFilm();
+        samples_ = samples;
+        if (job_.onSafetyCopy) job_.onSafetyCopy(samples, *film_);
+        paused_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        last_ = rendering;
+        copies_++;
+    }
+    double paused() const { return paused_; }
+    std::uint32_t copies() const { return copies_; }
+
+    RenderResult rescue(const std::exception& error, double seconds) const {
+        RenderResult r;
+        r.deviceError = error.what();
+        r.film = film_ ? *film_ : emptyFilm(job_.settings.width, job_.settings.height);
+        r.samples = samples_;
+        r.seconds = seconds;
+        return r;
+    }
+
+private:
+    const RenderJob& job_;
+    std::optional<FilmSums> film_;
+    std::uint32_t samples_ = 0;
+    double last_ = 0.0;
+    double paused_ = 0.0;
+    std::uint32_t copies_ = 0;
+};
+
+template <typename Integrator>
+RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
+    RenderResult result;
+    Progress progress(job.seconds > 0.0 ? 0 : job.spp, job.seconds, job.quiet);
+    CheckpointClock checkpoints(job);
+    SafetyCopies safety(job);
+    const double pixels = double(job.settings.width) * job.settings.height;
+    auto rendering = [&] { return progress.elapsed() - checkpoints.paused() - safety.paused(); };
+    auto done = [&] { return job.seconds > 0.0 ? rendering() >= job.seconds : result.samples >= job.spp; };
+    if (job.startFilm) {
+        integrator.loadFilm(*job.startFilm);
+    }
+    try {
+        while (!done()) {
+            if ((result.interruptedBy = interruptSignal()) != 0) {
+                break;
+            }
+            if (result.samples + 1 == job.injectDeviceLostAt) {
+                throw vk::VulkanError("injected device loss (HOLLOW_INJECT_DEVICE_LOST)", VK_ERROR_DEVICE_LOST);
+            }
+            integrator.renderSample(job.firstSample + result.samples, [&](double fraction) {
+                double samples = result.samples + fraction;  // the bar moves with every pass
+                progress.update(samples, pixels * samples / rendering() * 1e-6);
+            });
+            result.samples++;
+            checkpoints.after(integrator, result.samples, rendering(), done());
+            safety.after(integrator, result.samples, rendering());
+        }
+    } catch (const vk::VulkanError& e) {
+        progress.finish();
+        return safety.rescue(e, rendering());
+    }
+    progress.finish();
+    result.seconds = rendering();
+    result.safetyCopies = safety.copies();
+    result.safetyCopySeconds = safety.paused();
+    result.film = integrator.readFilm();
+    result.stats = integrator.stats();
+    if (const AdaptiveGuide* guide = integrator.adaptiveGuide()) {
+        result.nodeGuides = guide->nodeGuides();
+        result.guideRetired = guide->retired();
+        result.guideSettledAt = guide->settledAt();
+    }
+    return result;
+}
+
+RenderResult renderGpu(vk::Context& ctx, const SceneTables& tables, const RenderJob& job) {
+    GpuScene scene = uploadScene(ctx, tables);
+    RenderResult result;
+    try {
+        WavefrontIntegrator integrator(ctx, scene, job.settings);
+        result = runSamples(integrator, job);
+    } catch (...) {
+        destroyScene(ctx, scene);
+        throw;
+    }
+    destroyScene(ctx, scene);
+    return result;
+}
+
+}  // namespace
+
+RenderResult renderScene(vk::Context* ctx, const SceneTables& tables, const RenderJob& job) {
+    if (job.backend == Backend::Cpu) {
+        CpuIntegrator integrator(tables, job.settings);
+        return runSamples(integrator, job);
+    }
+    if (!ctx) {
+        throw std::logic_error("the GPU backend needs a Vulkan context");
+    }
+    return renderGpu(*ctx, tables, job);
+}
+
+}  // namespace hollow

@@ -1,0 +1,58 @@
+// One render from scene tables to film on either backend: runs samples until the sample count or the time
+// budget is reached, and reports progress.
+#pragma once
+#include <functional>
+
+#include "film/film.h"
+#include "film/integrator_settings.h"
+#include "scene/scene_tables.h"
+#include "vk/context.h"
+
+namespace hollow {
+
+enum class Backend { Gpu, Cpu };
+
+// The film after `samples` whole samples and `seconds` of rendering. The time a checkpoint takes (the
+// film read-back included) is not counted as rendering time.
+using Checkpoint = std::function<void(std::uint32_t samples, double seconds, const FilmSums& film)>;
+
+struct RenderJob {
+    IntegratorSettings settings;
+    Backend backend = Backend::Gpu;
+    std::uint32_t spp = 64;
+    double seconds = 0.0;  // > 0: render whole samples until this much time has passed (spp is ignored)
+    bool quiet = false;
+    std::uint32_t firstSample = 0;        // sample indices firstSample, firstSample + 1, ... are rendered
+    const FilmSums* startFilm = nullptr;  // continue these sums (a resumed render) instead of an empty film
+    // Called after sample counts growing geometrically by checkpointGrowth (1, 2, 3, 4, 5, 7, 9, ... for
+    // 1.25) and after the last sample.
+    Checkpoint checkpoint;
+    double checkpointGrowth = 1.25;
+    // Every this many seconds of rendering, the film is read back to the host and handed to
+    // onSafetyCopy (e.g. to write a .film file): a Vulkan error (device lost, out of memory) then ends the
+    // render with that film, not with nothing. 0: never. The copies' time is not rendering time.
+    double safetyCopySeconds = 0.0;
+    std::function<void(std::uint32_t samples, const FilmSums& film)> onSafetyCopy;
+    // Tests: fail as a lost device would, instead of rendering this job's sample number N (1-based; 0: never).
+    std::uint32_t injectDeviceLostAt = 0;
+};
+
+struct RenderResult {
+    FilmSums film;
+    RenderStats stats;
+    std::vector<gpu::NodeGuide> nodeGuides;  // adaptive guiding: what every node ended with
+    bool guideRetired = false;               // adaptive guiding retired: plain bsdf + NEE since
+    std::uint32_t guideSettledAt = 0;        // the sample of this job after which it learned no more; 0: never
+    std::uint32_t samples = 0;  // rendered by this job (startFilm's not included)
+    double seconds = 0.0;
+    int interruptedBy = 0;      // the signal that stopped it early (interrupt.h), else 0
+    // A Vulkan error that stopped it; film and samples are then the last safety copy (or the start film).
+    std::string deviceError;
+    std::uint32_t safetyCopies = 0;    // film copies to the host (RenderJob::safetyCopySeconds)
+    double safetyCopySeconds = 0.0;    // their time (onSafetyCopy's included), not in `seconds`
+};
+
+// ctx is only used (and required) by the GPU backend.
+RenderResult renderScene(vk::Context* ctx, const SceneTables& tables, const RenderJob& job);
+
+}  // namespace hollow

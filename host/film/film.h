@@ -1,0 +1,48 @@
+// Per-pixel running sums both backends produce, and the statistics every renderer reports.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "film/film_io.h"
+
+namespace hollow {
+
+// rgb sums in xyz and the sample count in w; squares (xyz) for the per-pixel variance. Doubles, so that
+// sums of float samples do not depend on their grouping in practice: a render resumed from a checkpoint
+// or merged from shards equals the uninterrupted one (the GPU accumulates in float and is read back).
+struct FilmSums {
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::vector<glm::dvec4> sum;
+    std::vector<glm::dvec4> squares;
+};
+
+struct RenderStats {
+    std::uint64_t cameraPaths = 0;
+    std::uint64_t rays = 0;  // closest-hit rays, camera rays included
+    std::uint64_t shadowRays = 0;
+    std::uint64_t nonFiniteSamples = 0;
+    std::vector<double> kernelSeconds;  // GPU only, indexed by Kernel
+};
+
+// Adds one path's radiance to pixel i, or counts it when it is not finite (it never reaches the film).
+inline void addSample(FilmSums& film, std::size_t i, glm::vec3 radiance, std::uint64_t& nonFinite) {
+    if (!std::isfinite(radiance.x) || !std::isfinite(radiance.y) || !std::isfinite(radiance.z)) {
+        ++nonFinite;
+        return;
+    }
+    film.sum[i] += glm::dvec4(glm::dvec3(radiance), 1.0);
+    film.squares[i] += glm::dvec4(glm::dvec3(radiance) * glm::dvec3(radiance), 0.0);
+}
+
+// Per-pixel mean radiance (sum / sample count).
+Image filmMean(const FilmSums& film);
+
+// A film of width x height with nothing accumulated.
+FilmSums emptyFilm(std::uint32_t width, std::uint32_t height);
+// a += b, pixel by pixel (same size; throws std::runtime_error otherwise).
+void accumulate(FilmSums& a, const FilmSums& b);
+
+}  // namespace hollow

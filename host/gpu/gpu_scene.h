@@ -1,0 +1,16 @@
+// The scene tables uploaded as storage buffers, each checked against the device's limits.
+#pragma once
+#include "scene/scene_tables.h"
+#include "vk/buffer.h"
+
+namespace hollow {
+
+struct GpuScene {
+    vk::Buffer bvhNodes, triangles, shading, materials, lights, textures, texels;
+    std::uint32_t lightCount = 0;
+};
+
+GpuScene uploadScene(vk::Context& ctx, const SceneTables& tables);
+void destroyScene(vk::Context& ctx, GpuScene& scene);
+
+}  // namespace hollow

@@ -1,0 +1,319 @@
+#include "gpu/wavefront.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+
+#include "vk/check.h"
+
+namespace hollow {
+namespace {
+
+constexpr VkDeviceSize dispatchOffset(int stage) {
+    return offsetof(gpu::QueueCounters, dispatch) + sizeof(gpu::DispatchArgs) * VkDeviceSize(stage);
+}
+
+// Enough queries for every dispatch of one pass: camera + film + 8 per depth, two timestamps each.
+std::uint32_t timestampCapacity(std::uint32_t maxDepth) { return 2 * (2 + 8 * (maxDepth + 1)) + 8; }
+
+}  // namespace
+
+WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene, const IntegratorSettings& settings)
+    : ctx_(ctx),
+      scene_(scene),
+      settings_(settings),
+      passCapacity_(std::min<std::uint32_t>(settings.width * settings.height, settings.maxPathsPerPass)),
+      passPaths_(std::min<std::uint32_t>(passCapacity_, 65536)),  // grows to the device's speed
+      learningFrame_(true),
+      timer_(ctx, timestampCapacity(settings.maxDepth)) {
+    stats_.kernelSeconds.assign(kKernelCount, 0.0);
+    try {
+        pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders());
+        createBuffers();
+        bindAll(testDummy_, testDummy_);
+        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        alloc.commandPool = ctx.commandPool;
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        HOLLOW_VK_CHECK(vkAllocateCommandBuffers(ctx.device, &alloc, &cmd_));
+        VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        HOLLOW_VK_CHECK(vkCreateFence(ctx.device, &fenceInfo, nullptr, &fence_));
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+WavefrontIntegrator::~WavefrontIntegrator() { release(); }
+
+void WavefrontIntegrator::release() {
+    if (ctx_.device) {
+        vkDeviceWaitIdle(ctx_.device);
+    }
+    if (fence_) {
+        vkDestroyFence(ctx_.device, fence_, nullptr);
+        fence_ = VK_NULL_HANDLE;
+    }
+    if (cmd_) {
+        vkFreeCommandBuffers(ctx_.device, ctx_.commandPool, 1, &cmd_);
+        cmd_ = VK_NULL_HANDLE;
+    }
+    destroyBuffers();
+    vk::destroyPipelineSet(ctx_, pipelines_);
+}
+
+void WavefrontIntegrator::createBuffers() {
+    const VkDeviceSize n = passCapacity_;
+    const VkDeviceSize pixels = VkDeviceSize(settings_.width) * settings_.height;
+    frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameUniforms));
+    gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount);
+    vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
+    counters_ = vk::createBuffer(ctx_, "queue counters", sizeof(gpu::QueueCounters),
+                                 VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    rayQueue_[0] = vk::createBuffer(ctx_, "ray queue 0", n * sizeof(gpu::RayWorkItem));
+    rayQueue_[1] = vk::createBuffer(ctx_, "ray queue 1", n * sizeof(gpu::RayWorkItem));
+    hitQueue_ = vk::createBuffer(ctx_, "hit queue", n * sizeof(gpu::HitWorkItem));
+    shadowQueue_ = vk::createBuffer(ctx_, "shadow queue", n * sizeof(gpu::ShadowWorkItem));
+    throughput_ = vk::createBuffer(ctx_, "path throughput", n * sizeof(glm::vec3));
+    radiance_ = vk::createBuffer(ctx_, "path radiance", n * sizeof(glm::vec3));
+    filmSum_ = vk::createBuffer(ctx_, "film sums", pixels * sizeof(glm::vec4));
+    filmSquares_ = vk::createBuffer(ctx_, "film squares", pixels * sizeof(glm::vec4));
+    testDummy_ = vk::createBuffer(ctx_, "unused test binding", sizeof(gpu::TestRay));
+    createSkeletonBuffers();
+    vk::submitAndWait(ctx_, [&](VkCommandBuffer cmd) {
+        vkCmdFillBuffer(cmd, filmSum_.buffer, 0, VK_WHOLE_SIZE, 0);
+        vkCmdFillBuffer(cmd, filmSquares_.buffer, 0, VK_WHOLE_SIZE, 0);
+    });
+}
+
+// Importance points and the nearest-node grid (as bricks, see nearest_node_lookup.h), plus one guide
+// per hit; 16-byte placeholders when guiding is off.
+void WavefrontIntegrator::createSkeletonBuffers() {
+    createAdaptiveGuideBuffers();
+    if (!settings_.guide.enabled()) {
+        importancePoints_ = vk::createBuffer(ctx_, "importance points (unused)", 16);
+        nearestNodeGrid_ = vk::createBuffer(ctx_, "nearest-node grid (unused)", 16);
+        guides_ = vk::createBuffer(ctx_, "guides (unused)", 16);
+        return;
+    }
+    const SkeletonPrecompute& k = *settings_.guide.skeleton;
+    importancePoints_ = vk::createBufferWith(ctx_, "importance points", k.importance.points);
+    nearestNodeGrid_ = vk::createBufferWith(ctx_, "nearest-node grid", k.nearestNodeBricks.words);
+    guides_ = vk::createBuffer(ctx_, "guides", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideWorkItem));
+}
+
+// Adaptive guiding: every node's c and s, and one learning record per path of the pass (placeholders
+// otherwise). Starting guides, when given, are used as they are and nothing is learned.
+void WavefrontIntegrator::createAdaptiveGuideBuffers() {
+    adaptive_ = adaptiveGuideFor(settings_);
+    if (!adaptive_) {
+        nodeGuideBuffer_ = vk::createBuffer(ctx_, "node guides (unused)", 16);
+        guideRecords_ = vk::createBuffer(ctx_, "guide records (unused)", 16);
+        return;
+    }
+    nodeGuideBuffer_ = vk::createBufferWith(ctx_, "node guides", adaptive_->nodeGuides());
+    guideRecords_ = vk::createBuffer(ctx_, "guide records", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideRecord));
+}
+
+void WavefrontIntegrator::learnFromPass(std::uint32_t pathCount) {
+    if (!adaptive_ || !adaptive_->learning()) {
+        return;
+    }
+    std::vector<gpu::GuideRecord> records(pathCount);
+    vk::downloadBuffer(ctx_, guideRecords_, records.data(), records.size() * sizeof(gpu::GuideRecord));
+    adaptive_->add(records.data(), records.size());  // in path order: deterministic
+}
+
+void WavefrontIntegrator::destroyBuffers() {
+    for (vk::Buffer* b : {&frame_, &counters_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
+                          &throughput_, &radiance_, &filmSum_, &filmSquares_, &testDummy_, &importancePoints_,
+                          &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_}) {
+        vk::destroyBuffer(ctx_, *b);
+    }
+}
+
+void WavefrontIntegrator::bindAll(const vk::Buffer& testRays, const vk::Buffer& testHits) {
+    std::vector<const vk::Buffer*> b(HOLLOW_BINDING_COUNT, nullptr);
+    b[BINDING_BVH_NODES] = &scene_.bvhNodes;
+    b[BINDING_TRIANGLES] = &scene_.triangles;
+    b[BINDING_TRIANGLE_SHADING] = &scene_.shading;
+    b[BINDING_MATERIALS] = &scene_.materials;
+    b[BINDING_LIGHTS] = &scene_.lights;
+    b[BINDING_TEXTURES] = &scene_.textures;
+    b[BINDING_TEXELS] = &scene_.texels;
+    b[BINDING_FRAME] = &frame_;
+    b[BINDING_COUNTERS] = &counters_;
+    b[BINDING_RAY_QUEUE_0] = &rayQueue_[0];
+    b[BINDING_RAY_QUEUE_1] = &rayQueue_[1];
+    b[BINDING_HIT_QUEUE] = &hitQueue_;
+    b[BINDING_SHADOW_QUEUE] = &shadowQueue_;
+    b[BINDING_PATH_THROUGHPUT] = &throughput_;
+    b[BINDING_PATH_RADIANCE] = &radiance_;
+    b[BINDING_FILM_SUM] = &filmSum_;
+    b[BINDING_FILM_SQUARES] = &filmSquares_;
+    b[BINDING_TEST_RAYS] = &testRays;
+    b[BINDING_TEST_HITS] = &testHits;
+    b[BINDING_IMPORTANCE_POINTS] = &importancePoints_;
+    b[BINDING_NEAREST_NODE_GRID] = &nearestNodeGrid_;
+    b[BINDING_GUIDES] = &guides_;
+    b[BINDING_NODE_GUIDES] = &nodeGuideBuffer_;
+    b[BINDING_GUIDE_RECORDS] = &guideRecords_;
+    vk::bindBuffers(ctx_, pipelines_, b);
+}
+
+void WavefrontIntegrator::dispatch(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push,
+                                   std::uint32_t threads) {
+    vk::bindPipeline(cmd, pipelines_, kernel);
+    vk::pushConstants(cmd, pipelines_, &push, sizeof(push));
+    timer_.begin(cmd, kernel);
+    vkCmdDispatch(cmd, vk::groupCount(threads, HOLLOW_WORKGROUP_SIZE), 1, 1);
+    timer_.end(cmd);
+    vk::computeBarrier(cmd);
+}
+
+// prepare_dispatch sizes the stage from its queue counter, then the stage runs indirectly.
+void WavefrontIntegrator::dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push,
+                                           int stage) {
+    gpu::PushConstants p = push;
+    p.stage = std::uint32_t(stage);
+    dispatch(cmd, kPrepareDispatch, p, 1);
+    vk::bindPipeline(cmd, pipelines_, kernel);
+    vk::pushConstants(cmd, pipelines_, &p, sizeof(p));
+    timer_.begin(cmd, kernel);
+    vkCmdDispatchIndirect(cmd, counters_.buffer, dispatchOffset(stage));
+    timer_.end(cmd);
+    vk::computeBarrier(cmd);
+}
+
+void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants push) {
+    std::uint32_t next = (push.depth + 1) & 1u;
+    // The next ray queue was the input of the previous depth, which is finished: reuse it.
+    vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, rayCount) + 4 * next, 4, 0);
+    vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 8, 0);
+    vk::computeBarrier(cmd);
+    dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
+    if (settings_.guide.enabled() && !(adaptive_ && adaptive_->retired())) {  // off once guiding retires
+        dispatchIndirect(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
+    }
+    dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
+    dispatchIndirect(cmd, kTraceShadowRays, push, HOLLOW_DISPATCH_SHADOW);
+}
+
+void WavefrontIntegrator::recordPass(VkCommandBuffer cmd, std::uint32_t sampleIndex, std::uint32_t pixelOffset,
+                                     std::uint32_t pixelCount) {
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    HOLLOW_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
+    timer_.reset(cmd);
+    vkCmdFillBuffer(cmd, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
+    vk::computeBarrier(cmd);
+    gpu::PushConstants push{sampleIndex, 0, pixelOffset, pixelCount, 0};
+    dispatch(cmd, kGenerateCameraRays, push, pixelCount);
+    for (std::uint32_t depth = 0; depth <= settings_.maxDepth; ++depth) {
+        push.depth = depth;
+        recordDepth(cmd, push);
+    }
+    dispatch(cmd, kUpdateFilm, push, pixelCount);
+    HOLLOW_VK_CHECK(vkEndCommandBuffer(cmd));
+}
+
+void WavefrontIntegrator::submitPass(VkCommandBuffer cmd) {
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd;
+    HOLLOW_VK_CHECK(vkResetFences(ctx_.device, 1, &fence_));
+    HOLLOW_VK_CHECK(vkQueueSubmit(ctx_.queue, 1, &submit, fence_));
+    HOLLOW_VK_CHECK(vkWaitForFences(ctx_.device, 1, &fence_, VK_TRUE, UINT64_MAX));
+    timer_.collect();
+}
+
+void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass) {
+    // Random numbers depend on (pixel, sample) only and every pixel's path is traced within one pass,
+    // so how the pixels are split into passes changes nothing in the image.
+    constexpr double kTargetPassSeconds = 0.25;
+    constexpr std::uint32_t kMinPassPaths = 16384;
+    const std::uint32_t pixels = settings_.width * settings_.height;
+    for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
+        count = std::min(passPaths_, pixels - offset);
+        auto start = std::chrono::steady_clock::now();
+        HOLLOW_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
+        recordPass(cmd_, sampleIndex, offset, count);
+        submitPass(cmd_);
+        gpu::QueueCounters counters;
+        vk::downloadBuffer(ctx_, counters_, &counters, sizeof(counters));
+        stats_.cameraPaths += count;
+        stats_.rays += counters.totalRays;
+        stats_.shadowRays += counters.totalShadowRays;
+        stats_.nonFiniteSamples += counters.nonFiniteCount;
+        learnFromPass(count);
+        double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (seconds > 0.0) {
+            double paths = double(count) * kTargetPassSeconds / seconds;
+            passPaths_ = std::uint32_t(std::clamp(paths, double(std::min(kMinPassPaths, passCapacity_)), double(passCapacity_)));
+        }
+        if (onPass) onPass(double(offset + count) / double(pixels));
+    }
+    // Between samples, never during one: each sample's estimator has fixed parameters.
+    if (adaptive_ && adaptive_->endSample()) {
+        const std::vector<gpu::NodeGuide>& g = adaptive_->nodeGuides();
+        vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
+    }
+    if (adaptive_ && !adaptive_->learning() && learningFrame_) {
+        learningFrame_ = false;
+        gpu::FrameUniforms f = adaptiveFrame(makeFrameUniforms(settings_, scene_.lightCount), *adaptive_);
+        vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
+    }
+    for (const auto& [kernel, seconds] : timer_.secondsPerKernel()) {
+        stats_.kernelSeconds[kernel] = seconds;
+    }
+}
+
+FilmSums WavefrontIntegrator::readFilm() {
+    FilmSums film = emptyFilm(settings_.width, settings_.height);
+    std::vector<glm::vec4> sum(film.sum.size()), squares(film.sum.size());
+    vk::downloadBuffer(ctx_, filmSum_, sum.data(), sum.size() * sizeof(glm::vec4));
+    vk::downloadBuffer(ctx_, filmSquares_, squares.data(), squares.size() * sizeof(glm::vec4));
+    for (std::size_t i = 0; i < sum.size(); ++i) {
+        film.sum[i] = glm::dvec4(sum[i]);
+        film.squares[i] = glm::dvec4(squares[i]);
+    }
+    return film;
+}
+
+void WavefrontIntegrator::loadFilm(const FilmSums& film) {
+    std::vector<glm::vec4> sum(film.sum.size()), squares(film.sum.size());
+    for (std::size_t i = 0; i < sum.size(); ++i) {
+        sum[i] = glm::vec4(film.sum[i]);
+        squares[i] = glm::vec4(film.squares[i]);
+    }
+    vk::uploadBuffer(ctx_, filmSum_, sum.data(), sum.size() * sizeof(glm::vec4));
+    vk::uploadBuffer(ctx_, filmSquares_, squares.data(), squares.size() * sizeof(glm::vec4));
+}
+
+std::vector<gpu::TestHit> WavefrontIntegrator::traceRays(const std::vector<gpu::TestRay>& rays) {
+    vk::Buffer rayBuffer = vk::createBufferWith(ctx_, "test rays", rays);
+    vk::Buffer hitBuffer = vk::createBuffer(ctx_, "test hits", sizeof(gpu::TestHit) * std::max<std::size_t>(1, rays.size()));
+    std::vector<gpu::TestHit> hits(rays.size());
+    try {
+        bindAll(rayBuffer, hitBuffer);
+        vk::submitAndWait(ctx_, [&](VkCommandBuffer cmd) {
+            gpu::PushConstants push{0, 0, 0, std::uint32_t(rays.size()), 0};
+            vk::bindPipeline(cmd, pipelines_, kTraceTestRays);
+            vk::pushConstants(cmd, pipelines_, &push, sizeof(push));
+            vkCmdDispatch(cmd, vk::groupCount(std::uint32_t(rays.size()), HOLLOW_WORKGROUP_SIZE), 1, 1);
+        });
+        vk::downloadBuffer(ctx_, hitBuffer, hits.data(), sizeof(gpu::TestHit) * rays.size());
+    } catch (...) {
+        bindAll(testDummy_, testDummy_);
+        vk::destroyBuffer(ctx_, rayBuffer);
+        vk::destroyBuffer(ctx_, hitBuffer);
+        throw;
+    }
+    bindAll(testDummy_, testDummy_);
+    vk::destroyBuffer(ctx_, rayBuffer);
+    vk::destroyBuffer(ctx_, hitBuffer);
+    return hits;
+}
+
+}  // namespace hollow

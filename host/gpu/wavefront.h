@@ -1,0 +1,72 @@
+// The wavefront path tracer: camera rays, then per depth extend -> shade -> shadow through queues in
+// storage buffers, then the film update (pbrt-v4's wavefront integrator is the model).
+#pragma once
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "film/adaptive_guide.h"
+#include "film/film.h"
+#include "film/integrator_settings.h"
+#include "gpu/gpu_scene.h"
+#include "gpu/kernels.h"
+#include "scene/scene.h"
+#include "vk/pipelines.h"
+#include "vk/timestamps.h"
+
+namespace hollow {
+
+class WavefrontIntegrator {
+public:
+    WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene, const IntegratorSettings& settings);
+    ~WavefrontIntegrator();
+    WavefrontIntegrator(const WavefrontIntegrator&) = delete;
+    WavefrontIntegrator& operator=(const WavefrontIntegrator&) = delete;
+
+    // Traces one path through every pixel with sample index `sampleIndex`, in passes of at most
+    // maxPathsPerPass paths sized to take about a quarter second each; onPass(fraction of the sample
+    // done) after each. The image does not depend on the pass sizes.
+    void renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass = {});
+    FilmSums readFilm();
+    // Continues from these sums (a resumed render); in float on the device.
+    void loadFilm(const FilmSums& film);
+    // Closest or any hit of each ray through the GPU BVH (the trace_test_rays kernel), for tests.
+    std::vector<gpu::TestHit> traceRays(const std::vector<gpu::TestRay>& rays);
+    const RenderStats& stats() const { return stats_; }
+    // Adaptive guiding's learner (what every node's c and s are now, whether it retired); null without it.
+    const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
+
+private:
+    void release();
+    void createBuffers();
+    void createSkeletonBuffers();
+    void createAdaptiveGuideBuffers();
+    void destroyBuffers();
+    void recordPass(VkCommandBuffer cmd, std::uint32_t sampleIndex, std::uint32_t pixelOffset,
+                    std::uint32_t pixelCount);
+    void recordDepth(VkCommandBuffer cmd, gpu::PushConstants push);
+    void dispatch(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, std::uint32_t threads);
+    void dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, int stage);
+    void submitPass(VkCommandBuffer cmd);
+    void learnFromPass(std::uint32_t pathCount);
+    void bindAll(const vk::Buffer& testRays, const vk::Buffer& testHits);
+
+    vk::Context& ctx_;
+    const GpuScene& scene_;
+    IntegratorSettings settings_;
+    std::uint32_t passCapacity_;
+    std::uint32_t passPaths_;  // paths in the next pass, adapted to the device's speed
+    bool learningFrame_;       // the uploaded frame may still ask for records (until learning ends)
+    vk::PipelineSet pipelines_;
+    vk::Buffer frame_, counters_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;
+    vk::Buffer filmSum_, filmSquares_, testDummy_;
+    vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;
+    std::optional<AdaptiveGuide> adaptive_;
+    VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+    VkFence fence_ = VK_NULL_HANDLE;
+    vk::KernelTimer timer_;
+    RenderStats stats_;
+};
+
+}  // namespace hollow

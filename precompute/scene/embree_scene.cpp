@@ -1,0 +1,93 @@
+#include "scene/embree_scene.h"
+
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include <embree3/rtcore.h>
+
+namespace hollow {
+namespace {
+
+void checkDevice(RTCDevice device, const char* what) {
+    RTCError e = rtcGetDeviceError(device);
+    if (e != RTC_ERROR_NONE) {
+        throw std::runtime_error(std::string("Embree: ") + what + " failed with error " + std::to_string(int(e)));
+    }
+}
+
+}  // namespace
+
+EmbreeScene::EmbreeScene(const std::vector<glm::vec3>& positions) {
+    device_ = rtcNewDevice(nullptr);
+    if (!device_) {
+        throw std::runtime_error("Embree: rtcNewDevice failed with error " +
+                                 std::to_string(int(rtcGetDeviceError(nullptr))));
+    }
+    scene_ = rtcNewScene(device_);
+    RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    std::size_t n = positions.size() / 3;
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
+    auto* indices = static_cast<std::uint32_t*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), n));
+    checkDevice(device_, "allocating geometry buffers");
+    for (std::size_t i = 0; i < 3 * n; ++i) {
+        vertices[3 * i] = positions[i].x;
+        vertices[3 * i + 1] = positions[i].y;
+        vertices[3 * i + 2] = positions[i].z;
+        indices[i] = std::uint32_t(i);
+    }
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(scene_, geom);
+    rtcReleaseGeometry(geom);
+    rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+    rtcCommitScene(scene_);
+    checkDevice(device_, "building the scene");
+}
+
+EmbreeScene::~EmbreeScene() {
+    if (scene_) rtcReleaseScene(scene_);
+    if (device_) rtcReleaseDevice(device_);
+}
+
+std::optional<EmbreeHit> EmbreeScene::intersect(glm::vec3 o, glm::vec3 d, float tMax) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh{};
+    rh.ray.org_x = o.x;
+    rh.ray.org_y = o.y;
+    rh.ray.org_z = o.z;
+    rh.ray.dir_x = d.x;
+    rh.ray.dir_y = d.y;
+    rh.ray.dir_z = d.z;
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = tMax;
+    rh.ray.mask = 0xffffffffu;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene_, &context, &rh);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) {
+        return std::nullopt;
+    }
+    return EmbreeHit{rh.hit.primID, rh.ray.tfar, glm::vec2(rh.hit.u, rh.hit.v)};
+}
+
+bool EmbreeScene::occluded(glm::vec3 o, glm::vec3 d, float tMax) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray{};
+    ray.org_x = o.x;
+    ray.org_y = o.y;
+    ray.org_z = o.z;
+    ray.dir_x = d.x;
+    ray.dir_y = d.y;
+    ray.dir_z = d.z;
+    ray.tnear = 0.0f;
+    ray.tfar = tMax;
+    ray.mask = 0xffffffffu;
+    rtcOccluded1(scene_, &context, &ray);
+    // Embree marks an occluded ray by setting tfar to -inf.
+    return ray.tfar < 0.0f;
+}
+
+}  // namespace hollow

@@ -1,0 +1,29 @@
+// The scene as the flat tables both backends consume (layouts from shaders/shared/layout.h): triangles in
+// BVH leaf order with their shading data, materials, the power-weighted light list and packed textures.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "scene/bvh_build.h"
+#include "shared/layout.h"
+#include "scene/scene.h"
+
+namespace hollow {
+
+struct SceneTables {
+    std::vector<gpu::BvhNode> bvhNodes;
+    std::vector<gpu::Triangle> triangles;
+    std::vector<gpu::TriangleShading> shading;
+    std::vector<gpu::Material> materials;
+    std::vector<gpu::Light> lights;
+    std::vector<gpu::TextureInfo> textures;
+    std::vector<std::uint32_t> texels;
+    std::vector<std::uint32_t> triangleOrder;  // table index -> scene triangle
+    BvhBuildStats bvhStats;
+    std::uint32_t emissiveTriangles = 0;
+};
+
+// Throws InputError when the scene has no light with positive power.
+SceneTables buildSceneTables(const Scene& scene, std::vector<std::string>& warnings);
+
+}  // namespace hollow

@@ -1,0 +1,174 @@
+#include "skeleton/skeleton_precompute.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+#include "skeleton/distance_transform.h"
+#include "scene/embree_scene.h"
+#include "scene/error.h"
+#include "shared/sampling.h"
+
+namespace hollow {
+namespace {
+
+class Stopwatch {
+public:
+    double lap() {
+        auto now = std::chrono::steady_clock::now();
+        double s = std::chrono::duration<double>(now - last_).count();
+        last_ = now;
+        return s;
+    }
+
+private:
+    std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
+// The void at 1/scale resolution: a coarse cell is void only if all its fine cells are, so a coarse void
+// path is a fine void path and walls never open.
+ByteGrid coarsenVoid(const ByteGrid& fine, int scale) {
+    ByteGrid coarse;
+    coarse.shape.origin = fine.shape.origin;
+    coarse.shape.cellSize = fine.shape.cellSize * float(scale);
+    coarse.shape.size = (fine.shape.size + scale - 1) / scale;
+    coarse.cells.assign(coarse.shape.cellCount(), 0);
+    for (int z = 1; z < coarse.shape.size.z - 1; ++z)
+        for (int y = 1; y < coarse.shape.size.y - 1; ++y)
+            for (int x = 1; x < coarse.shape.size.x - 1; ++x) {
+                bool all = true;
+                for (int k = 0; k < scale * scale * scale && all; ++k) {
+                    glm::ivec3 f = glm::ivec3(x, y, z) * scale + glm::ivec3(k % scale, (k / scale) % scale, k / (scale * scale));
+                    all = fine.shape.contains(f) && fine.at(f.x, f.y, f.z);
+                }
+                coarse.at(x, y, z) = all ? 1 : 0;
+            }
+    return coarse;
+}
+
+// Coarsening can pinch narrow passages shut; keep the coarse component of the light, as for the fine void.
+ByteGrid keepLightComponent(const ByteGrid& coarseVoid, glm::vec3 light, const std::string& file, std::size_t& dropped) {
+    ByteGrid solid = coarseVoid;
+    for (std::uint8_t& c : solid.cells) c = c ? 0 : 1;
+    VoidInfo v = reachableVoid(solid, light, 4, file);
+    dropped = v.droppedComponents;
+    return std::move(v.voidCells);
+}
+
+// Graph nodes found on the coarse grid point at a fine void cell of their block (all of them are void).
+void refineNodes(SkeletonGraph& graph, const GridShape& coarse, const GridShape& fine, int scale) {
+    for (SkeletonNode& n : graph.nodes) {
+        glm::ivec3 f = coarse.coords(n.voxel) * scale;
+        n.voxel = std::uint32_t(fine.index(f.x, f.y, f.z));
+    }
+}
+
+struct EmitterGroup {
+    double power = 0.0;
+    glm::dvec3 weightedCentre{0.0};
+    glm::dvec3 normal{0.0};
+    double area = 0.0;
+};
+
+}  // namespace
+
+PrimaryLight primaryLight(const Scene& scene, float offset) {
+    std::map<std::uint32_t, EmitterGroup> groups;
+    for (std::size_t t = 0; t < scene.triangleCount(); ++t) {
+        const Material& m = scene.materials[scene.triangleMaterials[t]];
+        float lum = gpu::luminance(m.emission);
+        if (!(lum > 0.0f)) continue;
+        glm::vec3 a = scene.positions[3 * t], b = scene.positions[3 * t + 1], c = scene.positions[3 * t + 2];
+        glm::vec3 n = glm::cross(b - a, c - a);
+        double area = 0.5 * glm::length(n);
+        EmitterGroup& g = groups[scene.triangleMaterials[t]];
+        g.power += area * lum;
+        g.area += area;
+        g.weightedCentre += glm::dvec3((a + b + c) / 3.0f) * area;
+        g.normal += glm::dvec3(n);
+    }
+    PrimaryLight best;
+    double bestPower = -1.0;
+    for (const auto& [material, g] : groups) {
+        if (g.power > bestPower) {
+            bestPower = g.power;
+            glm::vec3 n = glm::length(g.normal) > 0.0 ? glm::vec3(glm::normalize(g.normal)) : glm::vec3(0.0f);
+            best.position = glm::vec3(g.weightedCentre / g.area) + offset * n;
+            best.description = "emissive material '" + scene.materials[material].name + "'";
+        }
+    }
+    for (const PunctualLight& l : scene.punctualLights) {
+        if (l.type == PunctualType::Directional) continue;
+        double power = 4.0 * HOLLOW_PI * gpu::luminance(l.intensity);
+        if (power > bestPower) {
+            bestPower = power;
+            best.position = l.position;
+            best.description = "punctual light '" + l.name + "'";
+        }
+    }
+    best.lightCount = groups.size() + scene.punctualLights.size();
+    if (bestPower < 0.0) {
+        throw InputError(scene.sourceFile, "lights",
+                         "the skeleton needs a light with a position (an emissive surface, a point or a spot light)");
+    }
+    return best;
+}
+
+SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions& options) {
+    SkeletonPrecompute r;
+    Stopwatch clock;
+    r.grid = makeGridShape(scene, options.voxelize);
+    r.light = primaryLight(scene, 1.5f * r.grid.cellSize);
+    ByteGrid solid = voxelizeSurfaces(scene, r.grid, options.voxelize.dilation);
+    r.stages.push_back({"voxelize", clock.lap(), solid.cells.size()});
+
+    VoidInfo v = reachableVoid(solid, r.light.position, 4 + options.voxelize.dilation, scene.sourceFile);
+    r.voidCells = v.voidCount;
+    r.droppedComponents = v.droppedComponents;
+    std::vector<std::uint8_t>().swap(solid.cells);
+    r.stages.push_back({"void flood fill", clock.lap(), v.voidCells.cells.size()});
+
+    r.skeletonScale = options.skeletonScale > 0 ? options.skeletonScale
+                                                : (std::max({r.grid.size.x, r.grid.size.y, r.grid.size.z}) > 300 ? 2 : 1);
+    ByteGrid skeletonVoid = v.voidCells;
+    if (r.skeletonScale > 1) {
+        skeletonVoid = keepLightComponent(coarsenVoid(v.voidCells, r.skeletonScale), r.light.position,
+                                          scene.sourceFile, r.coarseDroppedComponents);
+    }
+    std::vector<float> d2 = squaredDistanceToSolid(skeletonVoid);
+    r.stages.push_back({"distance transform", clock.lap(), d2.size() * sizeof(float)});
+
+    SimplePointTable table;
+    ThinningResult k = thinToCurves(skeletonVoid, d2, table, options.thinning);
+    r.skeletonVoxels = k.voxels;
+    r.thinningRounds = k.rounds;
+    r.punctures = k.punctures;
+    // State byte, gate and birth (u16), radius (f32) per cell, plus the lazily touched table pages.
+    r.stages.push_back({"curve thinning", clock.lap(), d2.size() * 9});
+
+    r.graph = buildSkeletonGraph(k.skeleton, d2, options.nodeSpacing);
+    if (r.skeletonScale > 1) {
+        refineNodes(r.graph, skeletonVoid.shape, r.grid, r.skeletonScale);
+    }
+    r.stages.push_back({"graph", clock.lap(), r.graph.nodes.size() * sizeof(SkeletonNode) +
+                                                  r.graph.edges.size() * sizeof(SkeletonEdge)});
+    if (r.graph.nodes.empty()) {
+        throw InputError(scene.sourceFile, "skeleton", "the void reachable from the light has no skeleton");
+    }
+
+    r.nearestNode = buildNearestNodeGrid(v.voidCells, r.graph, r.skeletonScale > 1 ? &skeletonVoid : nullptr,
+                                         r.skeletonScale);
+    r.nearestNodeBricks = packNearestNodeGrid(r.nearestNode);
+    r.stages.push_back({"nearest-node grid", clock.lap(), r.nearestNode.node.size() * sizeof(std::uint32_t)});
+
+    EmbreeScene embree(scene);
+    r.importance = computeImportancePoints(r.graph, r.light.position, [&](glm::vec3 a, glm::vec3 b) {
+        glm::vec3 d = b - a;
+        float len = glm::length(d);
+        return len <= 0.0f || !embree.occluded(a, d / len, len * (1.0f - 1e-4f));
+    });
+    r.stages.push_back({"importance points", clock.lap(), r.importance.points.size() * sizeof(glm::vec3)});
+    return r;
+}
+
+}  // namespace hollow

@@ -1,0 +1,117 @@
+#include "support/gpu_test.h"
+
+#include <cmath>
+#include <filesystem>
+
+namespace hollow::test {
+
+void GpuTest::SetUp() {
+    vk::ContextOptions options;
+    options.validation = true;
+    try {
+        context_ = std::make_unique<vk::ScopedContext>(options);
+    } catch (const std::exception& e) {
+        if (std::getenv("CI")) {
+            FAIL() << "no Vulkan device under CI: " << e.what();
+        }
+        GTEST_SKIP() << "no usable Vulkan device: " << e.what();
+    }
+}
+
+void GpuTest::TearDown() {
+    if (context_) {
+        EXPECT_EQ(context_->get().validationMessages.load(), 0u) << "Vulkan validation reported messages";
+    }
+}
+
+std::string repoScene(const std::string& name) {
+    return std::string(HOLLOW_SOURCE_DIR) + "/scenes/" + name + "/" + name + ".json";
+}
+
+std::string sharedScene(const std::string& relative) {
+    std::filesystem::path p = std::filesystem::path(HOLLOW_SOURCE_DIR) / ".." / "shared" / "scenes" / relative;
+    return std::filesystem::exists(p) ? p.string() : std::string();
+}
+
+FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, std::uint32_t x1, std::uint32_t y1,
+                     int channel) {
+    double sum = 0.0;
+    double varianceSum = 0.0;
+    std::size_t pixels = 0;
+    for (std::uint32_t y = y0; y < y1; ++y) {
+        for (std::uint32_t x = x0; x < x1; ++x) {
+            const glm::dvec4& s = film.sum[std::size_t(y) * film.width + x];
+            const glm::dvec4& q = film.squares[std::size_t(y) * film.width + x];
+            double n = s.w;
+            if (n < 2) {
+                continue;
+            }
+            // Per-pixel mean and sample variance of the chosen channel; for the channel average the
+            // covariance between channels is unknown, so use the largest channel variance (conservative).
+            double mean = 0.0;
+            double variance = 0.0;
+            for (int c = 0; c < 3; ++c) {
+                if (channel >= 0 && c != channel) {
+                    continue;
+                }
+                double m = s[c] / n;
+                double v = std::max(0.0, (q[c] - n * m * m) / (n - 1));
+                mean += m;
+                variance = channel >= 0 ? v : std::max(variance, v);
+            }
+            if (channel < 0) {
+                mean /= 3.0;
+            }
+            sum += mean;
+            varianceSum += variance / n;
+            ++pixels;
+        }
+    }
+    FilmStats stats;
+    if (pixels) {
+        stats.mean = sum / double(pixels);
+        stats.standardError = std::sqrt(varianceSum) / double(pixels);
+    }
+    return stats;
+}
+
+double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks) {
+    double worst = 0.0;
+    const std::uint32_t step = a.width / blocks;
+    for (std::uint32_t by = 0; by < blocks; ++by) {
+        for (std::uint32_t bx = 0; bx < blocks; ++bx) {
+            for (int c = 0; c < 3; ++c) {
+                FilmStats sa = blockStats(a, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
+                FilmStats sb = blockStats(b, bx * step, by * step, (bx + 1) * step, (by + 1) * step, c);
+                double se = std::hypot(sa.standardError, sb.standardError);
+                if (se > 0.0) {
+                    worst = std::max(worst, std::abs(sa.mean - sb.mean) / se);
+                }
+            }
+        }
+    }
+    return worst;
+}
+
+RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
+                           std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
+                           std::uint32_t seed, Backend backend, SkeletonGuide guide, std::uint32_t maxPathsPerPass) {
+    Scene scene = loadSceneFile(scenePath);
+    std::vector<std::string> warnings;
+    SceneTables tables = buildSceneTables(scene, warnings);
+    RenderJob job;
+    job.settings.width = width;
+    job.settings.height = height;
+    job.settings.maxDepth = maxDepth;
+    job.settings.nee = nee;
+    job.settings.seed = seed;
+    job.settings.camera = scene.camera.value_or(defaultCamera(scene));
+    job.spp = spp;
+    job.backend = backend;
+    job.settings.guide = guide;
+    if (maxPathsPerPass) job.settings.maxPathsPerPass = maxPathsPerPass;
+    job.quiet = true;
+    return renderScene(&ctx, tables, job);
+}
+
+}  // namespace hollow::test

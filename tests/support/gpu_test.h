@@ -1,0 +1,49 @@
+// Shared fixture for tests that need a Vulkan device: validation always on, and any validation message
+// fails the test. Without a device the test is skipped visibly, except under CI=true where that fails.
+#pragma once
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "app/render_job.h"
+#include "scene/scene_descriptor.h"
+#include "vk/context.h"
+
+namespace hollow::test {
+
+class GpuTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    void TearDown() override;
+    vk::Context& ctx() { return context_->get(); }
+
+    std::unique_ptr<vk::ScopedContext> context_;
+};
+
+// Path of a scene shipped in the repository's scenes/ folder.
+std::string repoScene(const std::string& name);
+// Path under ../shared/scenes, or "" when that folder is absent.
+std::string sharedScene(const std::string& relative);
+
+struct FilmStats {
+    double mean = 0.0;          // mean over pixels of the per-pixel mean (luminance-free: channel average)
+    double standardError = 0.0; // of that mean, from the per-pixel sample variances
+};
+
+// Mean and standard error of the average of channel c (0..2) or all channels (-1) over a pixel block.
+FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, std::uint32_t x1, std::uint32_t y1,
+                     int channel);
+
+// The largest |difference| / standard error over blocks x blocks blocks and the three channels: two
+// independent renders of the same image stay below 3.
+double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks);
+
+RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
+                           std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
+                           std::uint32_t seed, Backend backend = Backend::Gpu, SkeletonGuide guide = {},
+                           std::uint32_t maxPathsPerPass = 0);  // 0: the default
+
+}  // namespace hollow::test

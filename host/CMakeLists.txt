@@ -17,6 +17,7 @@ target_link_libraries(hollow_vk PUBLIC Vulkan::Vulkan PRIVATE hollow_warnings)
 add_library(hollow_film STATIC
   film/film.cpp
   film/film_io.cpp
+  film/sampler_spec.cpp
   film/integrator_settings.cpp
   film/adaptive_guide.cpp
   film/render_key.cpp

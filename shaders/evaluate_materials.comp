@@ -30,8 +30,8 @@ void main() {
     }
     VertexResult result = shadePathVertex(frame, hit, makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection), guide);
     pathRadiance[ray.pixel] += result.emitted;
-    if (guideLearning() && push.depth == 0u) {
-        guideRecords[ray.pixel] = firstBounceRecord(guide, result);
+    if (guideLearning()) {
+        recordVertex(guideRecords[ray.pixel], push.depth, guide, result);
     }
     if (result.shadowRay) {
         ShadowWorkItem shadow;

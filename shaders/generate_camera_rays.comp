@@ -3,6 +3,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "shared/camera.h"
+#include "shared/guide_record.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -19,7 +20,7 @@ void main() {
     pathThroughput[i] = vec3(1.0);
     pathRadiance[i] = vec3(0.0);
     if (guideLearning()) {
-        guideRecords[i].node = HOLLOW_INVALID_INDEX;  // until its first bounce writes one
+        guideRecords[i] = noGuideRecord();  // until its first bounce writes one
     }
     if (i == 0u) {
         counters.rayCount[0] = push.pixelCount;

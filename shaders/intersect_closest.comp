@@ -4,6 +4,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/bvh.glsl"
+#include "shared/guide_record.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -12,8 +13,8 @@ void main() {
         return;
     }
     RayWorkItem ray = readRay(queue, i);
-    if (guideLearning() && push.depth >= 1u) {
-        guideRecords[ray.pixel].pathRays += 1.0;  // what the path costs after its first bounce
+    if (guideLearning()) {
+        recordRayTraced(guideRecords[ray.pixel], push.depth);
     }
     Hit hit = traceRay(ray.origin, ray.direction, 3.0e38, false);
     if (hit.triangle == HOLLOW_INVALID_INDEX) {

@@ -16,12 +16,5 @@ void main() {
     HitWorkItem hit = hitQueue[i];
     RayWorkItem ray = readRay(push.depth & 1u, hit.ray);
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, ray.direction);
-    GuideCandidate candidate = skeletonGuideCandidate(frame, surf, push.depth);
-    bool visible = false;
-    if (guideNeedsVisibility(frame, candidate)) {
-        vec3 origin = offsetRayOrigin(surf.position, surf.geometricNormal);
-        visible = traceRay(origin, candidate.axis, candidate.distance * (1.0 - 1e-4), true).triangle ==
-                  HOLLOW_INVALID_INDEX;
-    }
-    guides[i] = resolveGuide(frame, candidate, visible);
+    guides[i] = guideAtVertex(frame, surf, push.depth);
 }

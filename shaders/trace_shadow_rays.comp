@@ -3,7 +3,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/bvh.glsl"
-#include "shared/sampling.h"
+#include "shared/guide_record.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -14,9 +14,8 @@ void main() {
     Hit hit = traceRay(item.origin, item.direction, item.tMax, true);
     if (hit.triangle == HOLLOW_INVALID_INDEX) {
         pathRadiance[item.pixel] += item.radiance;
-        // The first bounce's light sample is the vertex's own, not gathered through its sampled direction.
-        if (guideLearning() && push.depth == 0u) {
-            guideRecords[item.pixel].direct += luminance(item.radiance);
+        if (guideLearning()) {
+            recordDirectLight(guideRecords[item.pixel], push.depth, item.radiance);
         }
     }
 }

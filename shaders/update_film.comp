@@ -2,7 +2,7 @@
 // Adds each finished path to its pixel's running sums; non-finite samples are counted, never added.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
-#include "shared/sampling.h"
+#include "shared/guide_record.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -11,12 +11,9 @@ void main() {
     }
     vec3 radiance = pathRadiance[i];
     uint pixel = push.pixelOffset + i;
-    // What the first bounce's sampled direction brought (non-finite ones are skipped by the host too).
+    // Non-finite records are skipped by the learner, as non-finite samples are here.
     if (guideLearning()) {
-        guideRecords[i].pixelMean = pixelMeanLuminance(filmSum[pixel]);
-        if (guideRecords[i].node != HOLLOW_INVALID_INDEX) {
-            guideRecords[i].contribution = luminance(radiance) - guideRecords[i].direct;
-        }
+        finishGuideRecord(guideRecords[i], radiance, pixelMeanLuminance(filmSum[pixel]));
     }
     if (any(isnan(radiance)) || any(isinf(radiance))) {
         atomicAdd(counters.nonFiniteCount, 1u);

@@ -27,6 +27,7 @@ gtest_discover_tests(hollow_gpu_tests
 
 # Host code that needs no device: the benchmark's metrics, adaptive guiding's learner.
 add_executable(hollow_host_tests app/bench/image_metrics_test.cpp film/adaptive_guide_test.cpp
+  film/sampler_spec_test.cpp cpu/cpu_integrator_test.cpp
   app/film_resume_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp)
 target_link_libraries(hollow_host_tests PRIVATE hollow_app hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hollow_host_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -6,8 +6,6 @@
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
-#include "cpu/scene_access.h"
-
 namespace hollow {
 namespace {
 
@@ -31,16 +29,14 @@ struct CpuIntegrator::PathCounts {
 CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings& settings)
     : tables_(tables),
       settings_(settings),
-      frame_(makeFrameUniforms(settings, std::uint32_t(tables.lights.size()))),
-      embree_(std::make_unique<EmbreeScene>(tablePositions(tables))) {
-    if (gpu::boundSceneTables() != nullptr) {
-        throw std::logic_error("only one CPU render at a time per process");
-    }
-    gpu::boundSceneTables() = &tables_;
-    gpu::boundSkeleton() = settings.guide.enabled() ? settings.guide.skeleton : nullptr;
-    adaptive_ = adaptiveGuideFor(settings);
+      embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
+      adaptive_(adaptiveGuideFor(settings)),
+      frame_(makeFrameUniforms(settings, std::uint32_t(tables.lights.size()))) {
+    scene_.tables = &tables_;
+    scene_.embree = embree_.get();
+    scene_.skeleton = settings.guided() ? settings.guide.skeleton : nullptr;
     if (adaptive_) {
-        gpu::boundNodeGuides() = &adaptive_->nodeGuides();
+        scene_.nodeGuides = &adaptive_->nodeGuides();
         if (adaptive_->learning()) {
             records_.resize(std::size_t(settings.width) * settings.height);
         }
@@ -48,36 +44,21 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
     film_ = emptyFilm(settings.width, settings.height);
 }
 
-CpuIntegrator::~CpuIntegrator() {
-    gpu::boundSceneTables() = nullptr;
-    gpu::boundSkeleton() = nullptr;
-    gpu::boundNodeGuides() = nullptr;
-}
-
-// The trace_guide_rays kernel on the CPU: c at this vertex, zero unless the importance point is visible.
-// `node` (for the AOVs) receives the nearest node, even where the guide falls back, and asks for the lobe
-// even at nodes of c = 0.
+// The trace_guide_rays kernel on the CPU (the same guideAtVertex): c at this vertex, zero unless the
+// importance point is visible. `node` (for the AOVs) receives the nearest node, even where the guide
+// falls back, and asks for the lobe even at nodes of c = 0.
 gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::Surface& surf, std::uint32_t depth, std::uint32_t* node) const {
     if ((frame_.flags & HOLLOW_FLAG_GUIDE) == 0u) {
         return gpu::noGuide(frame_, glm::vec3(0.0f, 0.0f, 1.0f));
     }
-    gpu::FrameUniforms inspecting;
-    const gpu::FrameUniforms* frame = &frame_;
-    if (node) {
-        inspecting = frame_;
-        inspecting.flags |= HOLLOW_FLAG_GUIDE_LEARNING;
-        frame = &inspecting;
+    if (!node) {
+        return gpu::guideAtVertex(frame_, surf, depth);
     }
-    gpu::GuideCandidate c = gpu::skeletonGuideCandidate(*frame, surf, depth);
-    if (node) {
-        *node = c.node;
-    }
-    bool visible = false;
-    if (gpu::guideNeedsVisibility(frame_, c)) {
-        glm::vec3 origin = gpu::offsetRayOrigin(surf.position, surf.geometricNormal);
-        visible = !embree_->occluded(origin, c.axis, c.distance * (1.0f - 1e-4f));
-    }
-    return gpu::resolveGuide(frame_, c, visible);
+    gpu::FrameUniforms inspecting = frame_;
+    inspecting.flags |= HOLLOW_FLAG_GUIDE_LEARNING;
+    gpu::GuideCandidate c = gpu::skeletonGuideCandidate(inspecting, surf, depth);
+    *node = c.node;
+    return gpu::guideOfCandidate(frame_, surf, c);
 }
 
 // A path's state before its camera ray is traced.
@@ -94,6 +75,7 @@ gpu::PathHit CpuIntegrator::cameraHit(std::uint32_t pixel, std::uint32_t sampleI
 std::vector<PrimaryGuide> CpuIntegrator::primaryGuides(std::uint32_t sampleIndex) const {
     std::vector<PrimaryGuide> guides(std::size_t(settings_.width) * settings_.height);
     tbb::parallel_for(std::uint32_t(0), std::uint32_t(guides.size()), [&](std::uint32_t p) {
+        SceneBinding binding(scene_);
         gpu::PathHit hit = cameraHit(p, sampleIndex);
         std::optional<EmbreeHit> h = embree_->intersect(frame_.cameraPosition, hit.rayDirection, 3.0e38f);
         if (!h) {
@@ -128,8 +110,8 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
     glm::vec3 origin = frame_.cameraPosition;
     for (std::uint32_t depth = 0; depth <= settings_.maxDepth; ++depth) {
         counts.rays++;
-        if (record && depth >= 1) {
-            record->pathRays += 1.0f;  // what the path costs after its first bounce
+        if (record) {
+            gpu::recordRayTraced(*record, depth);
         }
         std::optional<EmbreeHit> h = embree_->intersect(origin, hit.rayDirection, 3.0e38f);
         if (!h) {
@@ -143,15 +125,15 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
         gpu::GuideWorkItem guide = guideAt(surf, depth);
         gpu::VertexResult r = gpu::shadePathVertex(frame_, hit, surf, guide);
         radiance += r.emitted;
-        if (record && depth == 0) {
-            *record = gpu::firstBounceRecord(guide, r);
+        if (record) {
+            gpu::recordVertex(*record, depth, guide, r);
         }
         if (r.shadowRay) {
             counts.shadowRays++;
             if (!embree_->occluded(r.shadowOrigin, r.shadowDirection, r.shadowTMax)) {
                 radiance += r.shadowRadiance;
-                if (record && depth == 0) {
-                    record->direct += gpu::luminance(r.shadowRadiance);
+                if (record) {
+                    gpu::recordDirectLight(*record, depth, r.shadowRadiance);
                 }
             }
         }
@@ -163,9 +145,6 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
         hit.bsdfPdf = r.nextBsdfPdf;
         hit.throughput = r.nextThroughput;
     }
-    if (record && record->node != HOLLOW_INVALID_INDEX) {
-        record->contribution = gpu::luminance(radiance) - record->direct;
-    }
     return radiance;
 }
 
@@ -175,12 +154,13 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
     // Each pixel is written by one task and its random numbers depend only on (pixel, sample): the
     // result does not depend on the thread count or schedule.
     tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, pixels, 256), [&](const tbb::blocked_range<std::uint32_t>& r) {
+        SceneBinding binding(scene_);
         PathCounts& local = counts.local();
         for (std::uint32_t p = r.begin(); p != r.end(); ++p) {
             gpu::GuideRecord* record = records_.empty() ? nullptr : &records_[p];
             glm::vec3 radiance = tracePath(p, sampleIndex, local, record);
             if (record) {
-                record->pixelMean = gpu::pixelMeanLuminance(glm::vec4(film_.sum[p]));
+                gpu::finishGuideRecord(*record, radiance, gpu::pixelMeanLuminance(glm::vec4(film_.sum[p])));
             }
             addSample(film_, p, radiance, local.nonFinite);
         }
@@ -195,7 +175,7 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
         adaptive_->add(records_.data(), records_.size());  // in pixel order: deterministic
         adaptive_->endSample();  // the bound guides are the learner's own: updated in place
         if (!adaptive_->learning() && !records_.empty()) {
-            frame_ = adaptiveFrame(frame_, *adaptive_);
+            frame_ = makeFrameUniforms(settings_, std::uint32_t(tables_.lights.size()), adaptive_->stage());
             records_.clear();
         }
     }

@@ -11,7 +11,7 @@
 #include "film/film.h"
 #include "film/integrator_settings.h"
 #include "scene/scene_tables.h"
-#include "cpu/scene_access.h"
+#include "cpu/scene_binding.h"
 
 namespace hollow {
 
@@ -28,7 +28,6 @@ struct PrimaryGuide {
 class CpuIntegrator {
 public:
     CpuIntegrator(const SceneTables& tables, const IntegratorSettings& settings);
-    ~CpuIntegrator();
     CpuIntegrator(const CpuIntegrator&) = delete;
     CpuIntegrator& operator=(const CpuIntegrator&) = delete;
 
@@ -51,11 +50,12 @@ private:
 
     const SceneTables& tables_;
     IntegratorSettings settings_;
-    gpu::FrameUniforms frame_;
     std::unique_ptr<EmbreeScene> embree_;
+    std::optional<AdaptiveGuide> adaptive_;
+    gpu::FrameUniforms frame_;
+    BoundScene scene_;  // what this render's tasks bind (scene_binding.h)
     FilmSums film_;
     RenderStats stats_;
-    std::optional<AdaptiveGuide> adaptive_;
     std::vector<gpu::GuideRecord> records_;  // per pixel, this sample's first bounces
 };
 

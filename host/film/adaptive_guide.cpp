@@ -109,11 +109,10 @@ AdaptiveGuide::AdaptiveGuide(const SkeletonPrecompute& skeleton, bool nee, const
 }
 
 std::optional<AdaptiveGuide> adaptiveGuideFor(const IntegratorSettings& settings) {
-    const SkeletonGuide& g = settings.guide;
-    if (!g.enabled() || !g.adaptive) {
+    if (!settings.guided() || !settings.sampler.adaptive) {
         return std::nullopt;
     }
-    return AdaptiveGuide(*g.skeleton, settings.nee, g.startNodeGuides);
+    return AdaptiveGuide(*settings.guide.skeleton, settings.sampler.nee, settings.guide.startNodeGuides);
 }
 
 void AdaptiveGuide::add(const gpu::GuideRecord* records, std::size_t count) {
@@ -250,16 +249,6 @@ bool AdaptiveGuide::endSample() {
         settledAt_ = samples_;
     }
     return changed;
-}
-
-gpu::FrameUniforms adaptiveFrame(gpu::FrameUniforms frame, const AdaptiveGuide& guide) {
-    if (guide.retired()) {
-        return withoutGuide(frame);
-    }
-    if (!guide.learning()) {
-        frame.flags &= ~HOLLOW_FLAG_GUIDE_LEARNING;
-    }
-    return frame;
 }
 
 }  // namespace hollow

@@ -69,6 +69,10 @@ public:
     const std::vector<gpu::NodeGuide>& nodeGuides() const { return guides_; }
     bool learning() const { return !moments_.empty() && !retired_ && !frozen_; }
     bool retired() const { return retired_; }
+    // What the render's frame says now (makeFrameUniforms): records while learning, no guiding once retired.
+    GuideStage stage() const {
+        return learning() ? GuideStage::Learning : retired_ ? GuideStage::Retired : GuideStage::Fixed;
+    }
     // Adds records in the given order (deterministic); ones without a node or not finite are skipped.
     void add(const gpu::GuideRecord* records, std::size_t count);
     // Call after every sample; after samples 1, 2, 4, 8, ... of this render every node with enough records
@@ -99,11 +103,7 @@ private:
     std::uint32_t settledAt_ = 0;
 };
 
-// The frame a render with this guide uses now: without guiding once it retired, without records once
-// it stopped learning.
-gpu::FrameUniforms adaptiveFrame(gpu::FrameUniforms frame, const AdaptiveGuide& guide);
-
-// The guide of a render with --c-skel auto (settings.guide.adaptive), else nullopt.
+// The guide of a render with --c-skel auto (settings.sampler.adaptive), else nullopt.
 std::optional<AdaptiveGuide> adaptiveGuideFor(const IntegratorSettings& settings);
 
 // The prior alone (what sample 0 uses), for tests and AOVs.

@@ -3,17 +3,43 @@
 #include <cmath>
 
 namespace hollow {
+namespace {
 
-SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton, int dilation, float c, float s) {
+std::uint32_t frameFlags(const IntegratorSettings& s, GuideStage stage) {
+    std::uint32_t flags = s.sampler.nee ? HOLLOW_FLAG_NEE : 0u;
+    if (!s.guided() || stage == GuideStage::Retired) {
+        return flags;
+    }
+    flags |= HOLLOW_FLAG_GUIDE;
+    if (s.guide.skeleton->nearestNodeBricks.wideIds) {
+        flags |= HOLLOW_FLAG_WIDE_NODE_IDS;
+    }
+    if (s.sampler.adaptive) {
+        flags |= HOLLOW_FLAG_ADAPTIVE_GUIDE;
+        flags |= stage == GuideStage::Learning ? HOLLOW_FLAG_GUIDE_LEARNING : 0u;
+    }
+    return flags;
+}
+
+}  // namespace
+
+SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton, int dilation) {
     SkeletonGuide g;
     g.skeleton = &skeleton;
-    g.probability = c;
-    g.exponent = s;
     g.lookupOffset = (float(dilation) + 0.5f) * skeleton.grid.cellSize;
     return g;
 }
 
-gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t lightCount) {
+GuideStage initialGuideStage(const IntegratorSettings& settings) {
+    return settings.sampler.adaptive && settings.guide.startNodeGuides.empty() ? GuideStage::Learning
+                                                                               : GuideStage::Fixed;
+}
+
+gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, std::uint32_t lightCount) {
+    return makeFrameUniforms(settings, lightCount, initialGuideStage(settings));
+}
+
+gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t lightCount, GuideStage stage) {
     gpu::FrameUniforms f{};
     const Camera& c = s.camera;
     glm::vec3 forward = glm::normalize(c.forward);
@@ -29,32 +55,20 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t 
     f.lightCount = lightCount;
     f.maxDepth = s.maxDepth;
     f.seed = s.seed;
-    f.flags = s.nee ? HOLLOW_FLAG_NEE : 0u;
+    f.flags = frameFlags(s, stage);
     f.rouletteDepth = s.rouletteDepth;
-    if (s.guide.enabled()) {
+    // The skeleton's fields stay set when adaptive guiding retires: only the flags say it is off.
+    if (s.guided()) {
         const SkeletonPrecompute& k = *s.guide.skeleton;
-        f.flags |= HOLLOW_FLAG_GUIDE;
         f.skeletonNodeCount = std::uint32_t(k.graph.nodes.size());
-        if (k.nearestNodeBricks.wideIds) {
-            f.flags |= HOLLOW_FLAG_WIDE_NODE_IDS;
-        }
-        if (s.guide.adaptive) {
-            f.flags |= HOLLOW_FLAG_ADAPTIVE_GUIDE;
-            f.flags |= s.guide.startNodeGuides.empty() ? HOLLOW_FLAG_GUIDE_LEARNING : 0u;
-        }
-        f.guideProbability = s.guide.probability;
-        f.guideExponent = s.guide.exponent;
+        f.guideProbability = s.sampler.lobeProbability();
+        f.guideExponent = s.sampler.exponent;
         f.skeletonOrigin = k.grid.origin;
         f.skeletonCellSize = k.grid.cellSize;
         f.skeletonSize = glm::uvec3(k.grid.size);
         f.guideLookupOffset = s.guide.lookupOffset;
     }
     return f;
-}
-
-gpu::FrameUniforms withoutGuide(gpu::FrameUniforms frame) {
-    frame.flags &= ~(HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_ADAPTIVE_GUIDE | HOLLOW_FLAG_GUIDE_LEARNING);
-    return frame;
 }
 
 }  // namespace hollow

@@ -23,7 +23,7 @@ std::uint64_t renderKey(const SceneTables& t, const IntegratorSettings& settings
     hashVector(h, t.texels);
     h.value(makeFrameUniforms(settings, std::uint32_t(t.lights.size())));
     h.value(settings.rouletteDepth);
-    if (settings.guide.enabled()) {
+    if (settings.guided()) {
         hashVector(h, settings.guide.skeleton->importance.points);
     }
     return h.result();

@@ -91,7 +91,7 @@ void WavefrontIntegrator::createBuffers() {
 // per hit; 16-byte placeholders when guiding is off.
 void WavefrontIntegrator::createSkeletonBuffers() {
     createAdaptiveGuideBuffers();
-    if (!settings_.guide.enabled()) {
+    if (!settings_.guided()) {
         importancePoints_ = vk::createBuffer(ctx_, "importance points (unused)", 16);
         nearestNodeGrid_ = vk::createBuffer(ctx_, "nearest-node grid (unused)", 16);
         guides_ = vk::createBuffer(ctx_, "guides (unused)", 16);
@@ -193,7 +193,7 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 8, 0);
     vk::computeBarrier(cmd);
     dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
-    if (settings_.guide.enabled() && !(adaptive_ && adaptive_->retired())) {  // off once guiding retires
+    if (settings_.guided() && !(adaptive_ && adaptive_->retired())) {  // off once guiding retires
         dispatchIndirect(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
     }
     dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
@@ -261,7 +261,7 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     }
     if (adaptive_ && !adaptive_->learning() && learningFrame_) {
         learningFrame_ = false;
-        gpu::FrameUniforms f = adaptiveFrame(makeFrameUniforms(settings_, scene_.lightCount), *adaptive_);
+        gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount, adaptive_->stage());
         vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     }
     for (const auto& [kernel, seconds] : timer_.secondsPerKernel()) {

@@ -86,4 +86,9 @@ Hit traceRay(vec3 origin, vec3 direction, float tMax, bool anyHit) {
     return hit;
 }
 
+// shared/scene_access.h's any-hit query.
+bool sceneOccluded(vec3 origin, vec3 direction, float tMax) {
+    return traceRay(origin, direction, tMax, true).triangle != HOLLOW_INVALID_INDEX;
+}
+
 #endif

@@ -1,6 +1,7 @@
-// The scene accessors the shared shading headers expect, reading the storage buffers.
+// The scene accessors of shared/scene_access.h, reading the storage buffers (sceneOccluded: lib/bvh.glsl).
 #ifndef HOLLOW_SCENE_ACCESS_GLSL
 #define HOLLOW_SCENE_ACCESS_GLSL
+#include "shared/scene_access.h"
 
 Triangle sceneTriangle(uint i) { return triangles[i]; }
 TriangleShading sceneShading(uint i) { return shading[i]; }
@@ -8,7 +9,7 @@ Material sceneMaterial(uint i) { return materials[i]; }
 Light sceneLight(uint i) { return lights[i]; }
 uint sceneLightCount() { return frame.lightCount; }
 TextureInfo sceneTexture(uint i) { return textures[i]; }
-#define HOLLOW_FETCH_TEXEL(i) texels[i]
+uint sceneTexel(uint i) { return texels[i]; }
 
 vec3 skeletonImportancePoint(uint node) { return importancePoints[node]; }
 NodeGuide skeletonNodeGuide(uint node) { return nodeGuides[node]; }

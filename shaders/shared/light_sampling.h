@@ -1,5 +1,5 @@
 // Next-event estimation: pick a light by power through the light list's CDF, then a point on it.
-// Needs the scene accessors described in surface.h, plus sceneLight(i) and sceneLightCount().
+// Reads the lights through sceneLight(i) and sceneLightCount() (scene_access.h).
 #ifndef HOLLOW_LIGHT_SAMPLING_H
 #define HOLLOW_LIGHT_SAMPLING_H
 #include "shared/lights.h"

@@ -4,11 +4,12 @@
 // that holds several (two or three where regions meet) points at a small palette: a header word with
 // the bits per cell b in {1, 2, 4, 8}, then 64 b-bit palette indices (2b words), then the palette's node
 // ids, 16 bits each (two per word) or 32 with HOLLOW_FLAG_WIDE_NODE_IDS. The Cornell box's grid is 16 KB
-// instead of 32 MB dense, so the lookup at every path vertex stays in cache. The includer provides
-// skeletonGridWord(i), word i of the packed array (precompute/skeleton/nearest_node_bricks.h builds it).
+// instead of 32 MB dense, so the lookup at every path vertex stays in cache. Reads word i of the packed array
+// through skeletonGridWord(i) (scene_access.h) (precompute/skeleton/nearest_node_bricks.h builds it).
 #ifndef HOLLOW_NEAREST_NODE_LOOKUP_H
 #define HOLLOW_NEAREST_NODE_LOOKUP_H
 #include "shared/layout.h"
+#include "shared/scene_access.h"
 
 HOLLOW_BEGIN
 

@@ -1,12 +1,13 @@
 // Where the skeleton points at a surface point: the nearest node's importance point, looked up in the
-// nearest-node grid just off the surface on the side the ray came from (method.md section 3). The
-// includer provides skeletonGridWord(i) (see nearest_node_lookup.h), skeletonImportancePoint(node) and
-// skeletonNodeGuide(node) (adaptive c and s). The caller tests that the importance point is visible,
-// then resolveGuide gives the vertex its guide.
+// nearest-node grid just off the surface on the side the ray came from (method.md section 3), through
+// the skeleton accessors of scene_access.h. guideAtVertex is the whole decision, shared by the
+// trace_guide_rays kernel and the CPU backend: the candidate, its visibility test, the vertex's guide.
 #ifndef HOLLOW_SKELETON_GUIDE_H
 #define HOLLOW_SKELETON_GUIDE_H
+#include "shared/intersect.h"
 #include "shared/layout.h"
 #include "shared/nearest_node_lookup.h"
+#include "shared/scene_access.h"
 #include "shared/surface.h"
 
 HOLLOW_BEGIN
@@ -74,9 +75,6 @@ HOLLOW_FN bool guideNeedsVisibility(FrameUniforms frame, GuideCandidate candidat
     return (frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) == 0u || skeletonNodeGuide(candidate.node).probability > 0.0f;
 }
 
-// The guide of a vertex: the candidate's lobe when its importance point is visible (or need not be
-// tested), with c and s from its node (adaptive) or the render's; c = 0 (the BSDF alone) otherwise.
-// c depends on the vertex only.
 // The BSDF alone (c = 0), as at a vertex without a usable skeleton guide.
 HOLLOW_FN GuideWorkItem noGuide(FrameUniforms frame, vec3 axis) {
     GuideWorkItem guide;
@@ -89,6 +87,9 @@ HOLLOW_FN GuideWorkItem noGuide(FrameUniforms frame, vec3 axis) {
     return guide;
 }
 
+// The guide of a vertex: the candidate's lobe when its importance point is visible (or need not be
+// tested), with c and s from its node (adaptive) or the render's; c = 0 (the BSDF alone) otherwise.
+// c depends on the vertex only.
 HOLLOW_FN GuideWorkItem resolveGuide(FrameUniforms frame, GuideCandidate candidate, bool visible) {
     GuideWorkItem guide = noGuide(frame, candidate.axis);
     if (!(candidate.distance > 0.0f) || (guideNeedsVisibility(frame, candidate) && !visible)) {
@@ -102,6 +103,21 @@ HOLLOW_FN GuideWorkItem resolveGuide(FrameUniforms frame, GuideCandidate candida
         guide.exponent = n.exponent;
     }
     return guide;
+}
+
+// The candidate's guide after its visibility test: one any-hit ray to the importance point where needed.
+HOLLOW_FN GuideWorkItem guideOfCandidate(FrameUniforms frame, Surface surf, GuideCandidate candidate) {
+    bool visible = false;
+    if (guideNeedsVisibility(frame, candidate)) {
+        vec3 origin = offsetRayOrigin(surf.position, surf.geometricNormal);
+        visible = !sceneOccluded(origin, candidate.axis, candidate.distance * (1.0f - 1e-4f));
+    }
+    return resolveGuide(frame, candidate, visible);
+}
+
+// The guide of the vertex at surf, `depth` bounces into its path.
+HOLLOW_FN GuideWorkItem guideAtVertex(FrameUniforms frame, Surface surf, uint depth) {
+    return guideOfCandidate(frame, surf, skeletonGuideCandidate(frame, surf, depth));
 }
 
 HOLLOW_END

@@ -1,10 +1,10 @@
 // From a hit to what shading needs: position, normals, uv, BSDF parameters and emitted radiance.
-// The includer provides the scene accessors: sceneTriangle(i), sceneShading(i), sceneMaterial(i),
-// sceneTexture(i) and HOLLOW_FETCH_TEXEL(i) (GLSL: shaders/lib/scene_access.glsl; C++: host/cpu/).
+// Reads the scene through the accessors of scene_access.h.
 #ifndef HOLLOW_SURFACE_H
 #define HOLLOW_SURFACE_H
 #include "shared/bsdf.h"
 #include "shared/layout.h"
+#include "shared/scene_access.h"
 #include "shared/texture.h"
 
 HOLLOW_BEGIN

@@ -1,9 +1,10 @@
-// Bilinear lookup of RGBA8 textures packed in one buffer. The includer defines HOLLOW_FETCH_TEXEL(i) to
-// read the packed texel i, so GPU and CPU share the filtering and colour decoding.
+// Bilinear lookup of RGBA8 textures packed in one buffer, read through sceneTexel(i) (scene_access.h), so
+// GPU and CPU share the filtering and colour decoding.
 #ifndef HOLLOW_TEXTURE_H
 #define HOLLOW_TEXTURE_H
 #include "shared/glsl_cpp.h"
 #include "shared/layout.h"
+#include "shared/scene_access.h"
 
 HOLLOW_BEGIN
 
@@ -27,24 +28,22 @@ HOLLOW_FN uint texelIndex(TextureInfo info, int x, int y) {
     return info.offset + uint(wy) * info.width + uint(wx);
 }
 
-#ifdef HOLLOW_FETCH_TEXEL
 HOLLOW_FN vec4 sampleTextureBilinear(TextureInfo info, vec2 uv) {
     vec2 st = uv * vec2(float(info.width), float(info.height)) - vec2(0.5f);
     vec2 base = floor(st);
     vec2 f = st - base;
     int x = int(base.x);
     int y = int(base.y);
-    vec4 c00 = unpackTexel(HOLLOW_FETCH_TEXEL(texelIndex(info, x, y)));
-    vec4 c10 = unpackTexel(HOLLOW_FETCH_TEXEL(texelIndex(info, x + 1, y)));
-    vec4 c01 = unpackTexel(HOLLOW_FETCH_TEXEL(texelIndex(info, x, y + 1)));
-    vec4 c11 = unpackTexel(HOLLOW_FETCH_TEXEL(texelIndex(info, x + 1, y + 1)));
+    vec4 c00 = unpackTexel(sceneTexel(texelIndex(info, x, y)));
+    vec4 c10 = unpackTexel(sceneTexel(texelIndex(info, x + 1, y)));
+    vec4 c01 = unpackTexel(sceneTexel(texelIndex(info, x, y + 1)));
+    vec4 c11 = unpackTexel(sceneTexel(texelIndex(info, x + 1, y + 1)));
     vec4 c = mix(mix(c00, c10, f.x), mix(c01, c11, f.x), f.y);
     if (info.srgb != 0u) {
         c = vec4(srgbToLinear(vec3(c.x, c.y, c.z)), c.w);
     }
     return c;
 }
-#endif
 
 HOLLOW_END
 #endif

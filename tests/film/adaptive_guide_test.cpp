@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "film/adaptive_guide.h"
-#include "cpu/scene_access.h"  // the shared headers, with their CPU scene accessors
+#include "cpu/scene_binding.h"  // the shared headers, with their CPU scene accessors
 #include "shared/skeleton_sampling.h"
 
 namespace hollow {
@@ -249,10 +249,13 @@ TEST(AdaptiveGuide, StopsLearningOnceEnoughRecordsAreIn) {
     std::vector<gpu::GuideRecord> r = records(g.nodeGuides()[0], 100, cone, 99);
     g.add(r.data(), r.size());
     EXPECT_EQ(g.records(0), before) << "nothing is learned after";
-    gpu::FrameUniforms learning;
-    learning.flags = HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_ADAPTIVE_GUIDE | HOLLOW_FLAG_GUIDE_LEARNING;
-    gpu::FrameUniforms f = adaptiveFrame(learning, g);
-    EXPECT_EQ(f.flags, HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_ADAPTIVE_GUIDE);
+    IntegratorSettings settings;
+    settings.sampler.adaptive = true;
+    settings.guide.skeleton = &k;
+    EXPECT_EQ(makeFrameUniforms(settings, 1).flags & HOLLOW_FLAG_GUIDE_LEARNING, HOLLOW_FLAG_GUIDE_LEARNING);
+    EXPECT_EQ(g.stage(), GuideStage::Fixed);
+    const std::uint32_t guiding = HOLLOW_FLAG_NEE | HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_ADAPTIVE_GUIDE;
+    EXPECT_EQ(makeFrameUniforms(settings, 1, g.stage()).flags & ~HOLLOW_FLAG_WIDE_NODE_IDS, guiding);
 }
 
 }  // namespace

@@ -18,15 +18,17 @@ SkeletonPrecompute skeletonFor(const std::string& path, int gridMax) {
     return precomputeSkeleton(loadSceneFile(path), o);
 }
 
-SkeletonGuide guideFor(const SkeletonPrecompute& k, float c, float s) {
-    return skeletonGuide(k, SkeletonOptions().voxelize.dilation, c, s);
+// --sampler mis with c and s, or skeleton for c = 1.
+TestSampler guideFor(const SkeletonPrecompute& k, float c, float s) {
+    Sampler sampler = c >= 1.0f ? Sampler::Skeleton : Sampler::Mis;
+    return {{sampler, true, c, s}, skeletonGuide(k, SkeletonOptions().voxelize.dilation)};
 }
 
 // --c-skel auto: c and s per node, learned between samples.
-SkeletonGuide autoGuide(const SkeletonPrecompute& k) {
-    SkeletonGuide g = guideFor(k, 0.0f, 8.0f);
-    g.adaptive = true;
-    return g;
+TestSampler autoGuide(const SkeletonPrecompute& k) {
+    TestSampler t = guideFor(k, 0.0f, 8.0f);
+    t.spec.adaptive = true;
+    return t;
 }
 
 class SkeletonSampling : public GpuTest {};
@@ -150,7 +152,9 @@ TEST_F(SkeletonSampling, FallsBackToBsdfWhereTheImportancePointIsHidden) {
     IntegratorSettings settings;
     settings.width = settings.height = 64;
     settings.camera = scene.camera.value_or(defaultCamera(scene));
-    settings.guide = guideFor(k, 0.5f, 8.0f);
+    TestSampler mis = guideFor(k, 0.5f, 8.0f);
+    settings.sampler = mis.spec;
+    settings.guide = mis.guide;
     std::vector<PrimaryGuide> guides = CpuIntegrator(tables, settings).primaryGuides(0);
     EmbreeScene embree(scene);
     std::size_t guided = 0, below = 0, occluded = 0, wrong = 0;

@@ -95,7 +95,7 @@ double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks)
 
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
-                           std::uint32_t seed, Backend backend, SkeletonGuide guide, std::uint32_t maxPathsPerPass) {
+                           std::uint32_t seed, Backend backend, TestSampler sampler, std::uint32_t maxPathsPerPass) {
     Scene scene = loadSceneFile(scenePath);
     std::vector<std::string> warnings;
     SceneTables tables = buildSceneTables(scene, warnings);
@@ -103,12 +103,13 @@ RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::
     job.settings.width = width;
     job.settings.height = height;
     job.settings.maxDepth = maxDepth;
-    job.settings.nee = nee;
+    job.settings.sampler = sampler.spec;
+    job.settings.sampler.nee = nee;
     job.settings.seed = seed;
     job.settings.camera = scene.camera.value_or(defaultCamera(scene));
     job.spp = spp;
     job.backend = backend;
-    job.settings.guide = guide;
+    job.settings.guide = sampler.guide;
     if (maxPathsPerPass) job.settings.maxPathsPerPass = maxPathsPerPass;
     job.quiet = true;
     return renderScene(&ctx, tables, job);

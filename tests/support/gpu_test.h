@@ -41,9 +41,16 @@ FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, s
 // independent renders of the same image stay below 3.
 double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks);
 
+// A sampler with the skeleton it reads; by default BSDF sampling.
+struct TestSampler {
+    SamplerSpec spec{Sampler::Bsdf};
+    SkeletonGuide guide;
+};
+
+// `nee` overrides the sampler's.
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
-                           std::uint32_t seed, Backend backend = Backend::Gpu, SkeletonGuide guide = {},
+                           std::uint32_t seed, Backend backend = Backend::Gpu, TestSampler sampler = {},
                            std::uint32_t maxPathsPerPass = 0);  // 0: the default
 
 }  // namespace hollow::test

@@ -50,7 +50,7 @@ std::string number(double v, const char* format) {
 
 const SamplerRun* findRun(const SceneBench& scene, const std::string& name) {
     for (const SamplerRun& r : scene.runs) {
-        if (r.spec.name == name) return &r;
+        if (r.sampler.name == name) return &r;
     }
     return nullptr;
 }
@@ -107,7 +107,7 @@ void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
         const SamplerRun* nee = findRun(s, "pt+nee");
         for (const SamplerRun& r : s.runs) {
             const ConvergencePoint& last = r.curve.back();
-            md << "| " << s.name << " | " << r.spec.name << " | " << last.samples << " | "
+            md << "| " << s.name << " | " << r.sampler.name << " | " << last.samples << " | "
                << number(last.mse8Bit, "%.2f") << " | " << number(last.mse8Bit - s.reference.floor.mse8Bit, "%.2f")
                << " | " << number(last.relativeMse, "%.3g") << " | " << seconds(reach(s, r, kMseThresholds[0]))
                << " | " << seconds(reach(s, r, kMseThresholds[1])) << " | " << speedups(s, pt, r) << " | "
@@ -135,7 +135,7 @@ void sweepTable(std::ostream& md, const std::vector<SceneBench>& scenes) {
         const SamplerRun* nee = findRun(s, "pt+nee");
         for (const SamplerRun& r : s.runs) {
             const ConvergencePoint& last = r.curve.back();
-            md << "| " << s.name << " | " << r.spec.name << " | " << last.samples << " | "
+            md << "| " << s.name << " | " << r.sampler.name << " | " << last.samples << " | "
                << number(last.mse8Bit, "%.2f") << " | " << number(last.relativeMse, "%.3g") << " | "
                << equalTimeRatio(nee, r, &ConvergencePoint::mse8Bit) << " | "
                << equalTimeRatio(nee, r, &ConvergencePoint::relativeMse) << " |\n";
@@ -180,7 +180,7 @@ void figures(std::ostream& md, const std::vector<SceneBench>& scenes) {
         md << "\n### " << s.name << "\n\n![convergence](" << s.name << "/convergence.png)\n\n![final images]("
            << s.name << "/figure.png)\n\nLeft to right: reference (" << s.reference.spp << " spp)";
         for (const SamplerRun& r : s.runs) {
-            md << ", " << r.spec.name << " (MSE " << number(r.curve.back().mse8Bit, "%.1f") << ")";
+            md << ", " << r.sampler.name << " (MSE " << number(r.curve.back().mse8Bit, "%.1f") << ")";
         }
         const Reference& ref = s.reference;
         md << ". Exposure " << number(ref.tonemap.exposure, "%.3g") << "; reference noise floor (from its halves): "
@@ -198,11 +198,11 @@ void writeConvergenceCsv(const std::string& path, const SceneBench& scene) {
     out << "scene,sampler,nee,c,s,samples,seconds,mse_8bit,relative_mse\n";
     for (const SamplerRun& r : scene.runs) {
         for (const ConvergencePoint& p : r.curve) {
-            out << scene.name << ',' << r.spec.name << ',' << (r.spec.nee ? 1 : 0) << ',';
-            if (r.spec.adaptive) {
+            out << scene.name << ',' << r.sampler.name << ',' << (r.sampler.spec.nee ? 1 : 0) << ',';
+            if (r.sampler.spec.adaptive) {
                 out << "auto,auto";
             } else {
-                out << r.spec.probability << ',' << r.spec.exponent;
+                out << r.sampler.spec.lobeProbability() << ',' << r.sampler.spec.exponent;
             }
             out << ',' << p.samples << ',' << p.seconds << ',' << p.mse8Bit << ','
                 << p.relativeMse << '\n';
@@ -219,7 +219,7 @@ bool plotConvergence(const std::string& directory, const SceneBench& scene) {
     {
         std::ofstream out(data);
         for (const SamplerRun& r : scene.runs) {
-            out << "# " << r.spec.name << "\n";
+            out << "# " << r.sampler.name << "\n";
             for (const ConvergencePoint& p : r.curve) out << p.seconds << ' ' << p.mse8Bit << ' ' << p.samples << '\n';
             out << "\n\n";  // a gnuplot data block per sampler
         }
@@ -232,7 +232,7 @@ bool plotConvergence(const std::string& directory, const SceneBench& scene) {
            << "plot ";
         for (std::size_t i = 0; i < scene.runs.size(); ++i) {
             gp << (i ? ", " : "") << quoted(data.string()) << " index " << i << " using 1:2 with linespoints title "
-               << quoted(scene.runs[i].spec.name);
+               << quoted(scene.runs[i].sampler.name);
         }
         gp << "\n";
     }

@@ -4,15 +4,14 @@
 
 namespace hollow {
 
-SamplerRun runConvergence(const ConvergenceSetup& setup, const SamplerSpec& spec) {
+SamplerRun runConvergence(const ConvergenceSetup& setup, const BenchSampler& sampler) {
     SamplerRun run;
-    run.spec = spec;
+    run.sampler = sampler;
     RenderJob job;
     job.settings = setup.settings;
-    job.settings.nee = spec.nee;
-    if ((spec.probability > 0.0f || spec.adaptive) && setup.skeleton) {
-        job.settings.guide = skeletonGuide(*setup.skeleton, setup.skeletonDilation, spec.probability, spec.exponent);
-        job.settings.guide.adaptive = spec.adaptive;
+    job.settings.sampler = sampler.spec;
+    if (sampler.spec.usesSkeleton() && setup.skeleton) {
+        job.settings.guide = skeletonGuide(*setup.skeleton, setup.skeletonDilation);
     }
     job.backend = setup.backend;
     job.seconds = setup.seconds;

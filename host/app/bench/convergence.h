@@ -9,13 +9,10 @@
 
 namespace hollow {
 
-// How bounces are sampled in a benchmark run. probability 0 is BSDF sampling; 1 the paper's method.
-struct SamplerSpec {
-    std::string name;  // a column of the tables, e.g. "pt", "pt+nee", "skeleton", "mis+nee"
-    bool nee = false;
-    float probability = 0.0f;  // c
-    float exponent = 8.0f;     // s
-    bool adaptive = false;     // --c-skel auto (probability and exponent unused)
+// A sampler of a benchmark run, under the name of its column in the tables.
+struct BenchSampler {
+    std::string name;  // e.g. "pt", "pt+nee", "skeleton", "mis+nee"
+    SamplerSpec spec;
 };
 
 struct ConvergencePoint {
@@ -26,7 +23,7 @@ struct ConvergencePoint {
 };
 
 struct SamplerRun {
-    SamplerSpec spec;
+    BenchSampler sampler;
     std::vector<ConvergencePoint> curve;
     // bench --repeat: the final points of the same sampler's further runs (seeds 1, 2, ...), in order.
     std::vector<ConvergencePoint> repeats;
@@ -46,7 +43,7 @@ struct ConvergenceSetup {
     Tonemap tonemap;
 };
 
-SamplerRun runConvergence(const ConvergenceSetup& setup, const SamplerSpec& spec);
+SamplerRun runConvergence(const ConvergenceSetup& setup, const BenchSampler& sampler);
 
 // Rendering seconds when the curve first reaches `mse` (8-bit), interpolated log-log between checkpoints;
 // negative when it never does within the run.

@@ -101,7 +101,7 @@ void store(const ReferencePaths& p, const std::string& key, const Reference& r, 
 Reference loadOrRenderReference(vk::Context* ctx, const SceneTables& tables, const ReferenceRequest& request) {
     RenderJob job;
     job.settings = request.settings;
-    job.settings.nee = true;
+    job.settings.sampler = SamplerSpec{Sampler::Bsdf, true};
     job.settings.guide = SkeletonGuide{};
     job.settings.seed = kReferenceSeed;
     job.backend = request.backend;

@@ -63,24 +63,26 @@ std::vector<std::string> defaultScenes(const BenchArgs& a) {
     return scenes;
 }
 
-std::vector<SamplerSpec> samplersFor(const Scene& scene, bool sweep) {
+std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep) {
     float c = scene.settings.skeletonProbability.value_or(0.5f);
     float s = scene.settings.skeletonExponent.value_or(8.0f);
+    const SamplerSpec adaptive{Sampler::Mis, true, 0.0f, s, true};
     if (!sweep) {
-        return {{"pt", false, 0.0f, s},    {"pt+nee", true, 0.0f, s}, {"skeleton", false, 1.0f, s},
-                {"mis", false, c, s},      {"mis+nee", true, c, s},   {"auto+nee", true, 0.0f, s, true}};
+        return {{"pt", {Sampler::Bsdf, false, 0.0f, s}},    {"pt+nee", {Sampler::Bsdf, true, 0.0f, s}},
+                {"skeleton", {Sampler::Skeleton, false, 1.0f, s}}, {"mis", {Sampler::Mis, false, c, s}},
+                {"mis+nee", {Sampler::Mis, true, c, s}},   {"auto+nee", adaptive}};
     }
     // Fixed (c, s) pairs against adaptive guiding, all with NEE (issue 8's sweep).
-    std::vector<SamplerSpec> specs = {{"pt+nee", true, 0.0f, s}};
+    std::vector<BenchSampler> samplers = {{"pt+nee", {Sampler::Bsdf, true, 0.0f, s}}};
     for (float sc : {0.1f, 0.25f, 0.5f, 0.75f}) {
         for (float se : {2.0f, 8.0f, 32.0f}) {
             char name[32];
             std::snprintf(name, sizeof name, "c=%g,s=%g", sc, se);
-            specs.push_back({name, true, sc, se});
+            samplers.push_back({name, {Sampler::Mis, true, sc, se}});
         }
     }
-    specs.push_back({"auto+nee", true, 0.0f, s, true});
-    return specs;
+    samplers.push_back({"auto+nee", adaptive});
+    return samplers;
 }
 
 struct BenchContext {
@@ -136,14 +138,14 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     warmup.quiet = true;
     renderScene(b.ctx, tables, warmup);
     // Rounds of every sampler, one seed each: a slow spell of a shared machine hits a round, not a sampler.
-    const std::vector<SamplerSpec> specs = samplersFor(scene, b.args->sweep);
+    const std::vector<BenchSampler> samplers = samplersFor(scene, b.args->sweep);
     for (std::uint32_t round = 0; round < b.args->repeat; ++round) {
         setup.settings.seed = round;
-        for (std::size_t i = 0; i < specs.size(); ++i) {
-            SamplerRun run = runConvergence(setup, specs[i]);
+        for (std::size_t i = 0; i < samplers.size(); ++i) {
+            SamplerRun run = runConvergence(setup, samplers[i]);
             const ConvergencePoint& last = run.curve.back();
             std::string seed = round ? " (seed " + std::to_string(round) + ")" : "";
-            std::fprintf(stderr, "  %-10s %6u spp in %6.2f s: MSE %8.2f, rel. MSE %.3g%s\n", specs[i].name.c_str(),
+            std::fprintf(stderr, "  %-10s %6u spp in %6.2f s: MSE %8.2f, rel. MSE %.3g%s\n", samplers[i].name.c_str(),
                          last.samples, last.seconds, last.mse8Bit, last.relativeMse, seed.c_str());
             if (round == 0) {
                 result.runs.push_back(std::move(run));

@@ -23,6 +23,25 @@
 namespace hollow {
 namespace {
 
+// --sampler's help, from the sampler list.
+std::string samplerHelp() {
+    std::string help = "Bounce sampling:";
+    for (const SamplerInfo& s : samplers()) {
+        help += std::string(" ") + s.name + " (" + s.help + ");";
+    }
+    return help + " (default mis)";
+}
+
+// "skeleton or mis": the samplers that use the skeleton.
+std::string skeletonSamplerNames() {
+    std::string names;
+    for (const SamplerInfo& s : samplers()) {
+        if (!s.usesSkeleton) continue;
+        names += (names.empty() ? "" : " or ") + std::string(s.name);
+    }
+    return names;
+}
+
 struct RenderArgs {
     std::string scene;
     std::uint32_t spp = 0;
@@ -31,11 +50,8 @@ struct RenderArgs {
     std::uint32_t seed = 0;
     bool seedGiven = false;
     std::uint32_t maxDepth = 0;
-    std::string nee;
     std::string backend = "gpu";
-    std::string sampler = "mis";
-    std::string cSkel;  // a number in [0, 1], "auto", or empty (descriptor's, else 0.5)
-    float exponent = -1.0f;
+    SamplerArgs sampler;
     int skeletonGrid = 250;
     std::vector<std::string> outputs;
     std::vector<std::string> aovs;
@@ -85,7 +101,7 @@ void planSamples(const RenderArgs& a, std::uint64_t key, RenderJob& job, std::op
             throw InputError(a.resume, "film", "already holds samples up to " + std::to_string(resumed->endSample) +
                                                    "; ask for more with --spp or --samples");
         }
-        if (job.settings.guide.adaptive) {
+        if (job.settings.sampler.adaptive) {
             std::fprintf(stderr, "warning: --c-skel auto learns again from its prior when resumed: unbiased, but "
                                  "not the image an uninterrupted render would give\n");
         }
@@ -152,7 +168,7 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     job.seconds = a.seconds;
     w.maxDepth = a.maxDepth ? a.maxDepth : s.maxDepth.value_or(8);
     w.seed = a.seedGiven ? a.seed : s.seed.value_or(0);
-    w.nee = a.nee.empty() ? s.nee.value_or(true) : a.nee == "on";
+    w.sampler = resolveSamplerSpec(a.sampler, s);
     w.maxPathsPerPass = a.maxPathsPerPass;
     w.camera = scene.camera.value_or(defaultCamera(scene));
     job.quiet = a.quiet;
@@ -162,7 +178,7 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
 
 // What --c-skel auto did: how many nodes it guides, and whether it retired or settled.
 void printAdaptiveGuide(const RenderJob& job, const RenderResult& r) {
-    if (!job.settings.guide.adaptive || r.nodeGuides.empty() || !job.settings.guide.startNodeGuides.empty()) {
+    if (!job.settings.sampler.adaptive || r.nodeGuides.empty() || !job.settings.guide.startNodeGuides.empty()) {
         return;
     }
     if (r.guideRetired) {
@@ -226,7 +242,7 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
 // The skeleton for --sampler skeleton|mis (from the cache when valid). A scene the skeleton cannot be built
 // for (no positioned light, no void) renders with BSDF sampling, with a warning saying why.
 void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std::optional<SkeletonPrecompute>& holder) {
-    if (a.sampler == "bsdf") {
+    if (!job.settings.sampler.usesSkeleton()) {
         return;
     }
     SkeletonOptions options;
@@ -238,16 +254,10 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
         if (!holder->grid.note.empty()) std::fprintf(stderr, "note: skeleton %s\n", holder->grid.note.c_str());
     } catch (const InputError& e) {
         std::fprintf(stderr, "warning: no skeleton (%s); rendering with --sampler bsdf\n", e.what());
+        job.settings.sampler.sampler = Sampler::Bsdf;
         return;
     }
-    const bool adaptive = a.cSkel == "auto";
-    float c = a.sampler == "skeleton" ? 1.0f
-              : adaptive              ? 0.0f
-              : !a.cSkel.empty()      ? std::stof(a.cSkel)
-                                      : scene.settings.skeletonProbability.value_or(0.5f);
-    float s = a.exponent >= 0.0f ? a.exponent : scene.settings.skeletonExponent.value_or(8.0f);
-    job.settings.guide = skeletonGuide(*holder, options.voxelize.dilation, c, s);
-    job.settings.guide.adaptive = adaptive;
+    job.settings.guide = skeletonGuide(*holder, options.voxelize.dilation);
 }
 
 // --guide-ply: the skeleton graph with the c and s every node ended with (learned, or the render's own).
@@ -256,7 +266,8 @@ void writeGuidePly(const RenderArgs& args, const RenderJob& job, const RenderRes
         return;
     }
     const SkeletonGuide& g = job.settings.guide;
-    if (!g.enabled()) {
+    const SamplerSpec& sampler = job.settings.sampler;
+    if (!job.settings.guided()) {
         std::fprintf(stderr, "warning: no skeleton guide in this render; %s not written\n", args.guidePly.c_str());
         return;
     }
@@ -266,8 +277,8 @@ void writeGuidePly(const RenderArgs& args, const RenderJob& job, const RenderRes
     PlyProperty c{"c", {}}, s{"s", {}};
     for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
         positions.push_back(graph.nodes[i].position);
-        c.values.push_back(g.adaptive ? result.nodeGuides[i].probability : g.probability);
-        s.values.push_back(g.adaptive ? result.nodeGuides[i].exponent : g.exponent);
+        c.values.push_back(sampler.adaptive ? result.nodeGuides[i].probability : sampler.lobeProbability());
+        s.values.push_back(sampler.adaptive ? result.nodeGuides[i].exponent : sampler.exponent);
     }
     for (const SkeletonEdge& e : graph.edges) edges.push_back({e.a, e.b});
     writePly(args.guidePly, positions, edges, {c, s});
@@ -280,7 +291,7 @@ void writeGuideAovs(const RenderArgs& args, const SceneTables& tables, const Ren
     if (args.aovs.empty()) {
         return;
     }
-    if (!job.settings.guide.enabled()) {
+    if (!job.settings.guided()) {
         std::fprintf(stderr, "warning: no skeleton guide in this render; --aov images not written\n");
         return;
     }
@@ -302,19 +313,16 @@ int runRender(const RenderArgs& args) {
     for (const std::string& out : args.outputs) {
         checkImagePath(out);  // fail before any work on an output the render could not write
     }
-    if ((!args.aovs.empty() || !args.guidePly.empty()) && args.sampler == "bsdf") {
-        std::fprintf(stderr, "error: --aov and --guide-ply show the skeleton guide: they need --sampler skeleton or mis\n");
-        return 2;
-    }
-    if (args.cSkel == "auto" && args.sampler != "mis") {
-        std::fprintf(stderr, "error: --c-skel auto needs --sampler mis\n");
-        return 2;
-    }
     Scene scene = loadSceneFile(args.scene);
     for (const std::string& w : scene.warnings) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());
     }
     RenderJob job = makeJob(args, scene);
+    if ((!args.aovs.empty() || !args.guidePly.empty()) && !job.settings.sampler.usesSkeleton()) {
+        std::fprintf(stderr, "error: --aov and --guide-ply show the skeleton guide: they need --sampler %s\n",
+                     skeletonSamplerNames().c_str());
+        return 2;
+    }
     if (std::optional<std::string> inside = cameraInsideGeometry(scene, job.settings.camera)) {
         std::fprintf(stderr, "warning: %s\n", inside->c_str());
     }
@@ -407,7 +415,7 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--max-depth", args->maxDepth,
                     "Maximum bounces; 1 = direct light only (default: descriptor's, else 8)")
         ->check(CLI::Range(1u, 1024u));
-    cmd->add_option("--nee", args->nee,
+    cmd->add_option("--nee", args->sampler.nee,
                     "Next-event estimation with MIS (on) or plain BSDF path tracing (off) (default on)")
         ->check(CLI::IsMember({"on", "off"}));
     cmd->add_option("--out", args->outputs,
@@ -427,26 +435,13 @@ Action addRenderCommand(CLI::App& app) {
                     "gpu: Vulkan compute wavefront kernels; cpu: the Embree + TBB reference, same estimator and "
                     "random numbers (default gpu)")
         ->check(CLI::IsMember({"gpu", "cpu"}));
-    cmd->add_option("--sampler", args->sampler,
-                    "Bounce sampling: bsdf; skeleton (the paper's method, c = 1: biased near surfaces the lobe "
-                    "misses); mis (one-sample balance heuristic of the lobe, probability c, and the BSDF) "
-                    "(default mis)")
-        ->check(CLI::IsMember({"bsdf", "skeleton", "mis"}));
-    cmd->add_option("--c-skel", args->cSkel,
+    cmd->add_option("--sampler", args->sampler.sampler, samplerHelp())->check(CLI::IsMember(samplerNames()));
+    cmd->add_option("--c-skel", args->sampler.cSkel,
                     "Probability c of sampling the skeleton lobe with --sampler mis, in [0, 1], or auto: c and s "
                     "per skeleton node, learned from the render's own paths between samples (unbiased; see "
                     "README) (default: descriptor's render.c_skel, else 0.5)")
-        ->check(CLI::Validator(
-            [](std::string& v) {
-                if (v == "auto") return std::string();
-                char* end = nullptr;
-                float c = std::strtof(v.c_str(), &end);
-                return end != v.c_str() && *end == '\0' && c >= 0.0f && c <= 1.0f
-                           ? std::string()
-                           : "--c-skel " + v + ": expected a number in [0, 1] or auto";
-            },
-            "C|auto"));
-    cmd->add_option("--s", args->exponent,
+        ->check(CLI::Validator([](std::string& v) { return checkSkeletonProbability(v); }, "C|auto"));
+    cmd->add_option("--s", args->sampler.exponent,
                     "Exponent s of the cos^s skeleton lobe (default: descriptor's render.skeleton_exponent, else 8)")
         ->check(CLI::Range(0.0f, 10000.0f));
     cmd->add_option("--skeleton-grid", args->skeletonGrid,

@@ -1,0 +1,79 @@
+#include "film/sampler_spec.h"
+
+#include <cstdlib>
+#include <stdexcept>
+
+namespace hollow {
+
+const std::vector<SamplerInfo>& samplers() {
+    static const std::vector<SamplerInfo> list = {
+        {Sampler::Bsdf, "bsdf", "plain BSDF sampling", false},
+        {Sampler::Skeleton, "skeleton",
+         "the paper's method, c = 1: always the cos^s lobe toward the importance point (biased near surfaces "
+         "the lobe misses)",
+         true},
+        {Sampler::Mis, "mis", "one-sample balance heuristic of the lobe, probability c, and the BSDF", true},
+    };
+    return list;
+}
+
+const SamplerInfo& samplerInfo(Sampler sampler) {
+    for (const SamplerInfo& s : samplers()) {
+        if (s.sampler == sampler) return s;
+    }
+    throw std::logic_error("sampler missing from samplers()");
+}
+
+std::optional<Sampler> samplerNamed(std::string_view name) {
+    for (const SamplerInfo& s : samplers()) {
+        if (name == s.name) return s.sampler;
+    }
+    return std::nullopt;
+}
+
+std::vector<std::string> samplerNames() {
+    std::vector<std::string> names;
+    for (const SamplerInfo& s : samplers()) names.push_back(s.name);
+    return names;
+}
+
+float SamplerSpec::lobeProbability() const {
+    switch (sampler) {
+        case Sampler::Skeleton: return 1.0f;
+        case Sampler::Mis: return adaptive ? 0.0f : probability;  // adaptive: per node (NodeGuide)
+        case Sampler::Bsdf: break;
+    }
+    return 0.0f;
+}
+
+std::string checkSkeletonProbability(const std::string& text) {
+    if (text == "auto") return {};
+    char* end = nullptr;
+    float c = std::strtof(text.c_str(), &end);
+    return end != text.c_str() && *end == '\0' && c >= 0.0f && c <= 1.0f
+               ? std::string()
+               : "--c-skel " + text + ": expected a number in [0, 1] or auto";
+}
+
+SamplerSpec resolveSamplerSpec(const SamplerArgs& a, const RenderSettings& descriptor) {
+    std::optional<Sampler> sampler = samplerNamed(a.sampler);
+    if (!sampler) {
+        throw std::invalid_argument("--sampler " + a.sampler + ": unknown sampler");
+    }
+    SamplerSpec spec;
+    spec.sampler = *sampler;
+    spec.nee = a.nee.empty() ? descriptor.nee.value_or(true) : a.nee == "on";
+    spec.adaptive = a.cSkel == "auto";
+    if (spec.adaptive && spec.sampler != Sampler::Mis) {
+        throw std::invalid_argument("--c-skel auto needs --sampler mis");
+    }
+    if (!spec.adaptive) {
+        std::string error = a.cSkel.empty() ? std::string() : checkSkeletonProbability(a.cSkel);
+        if (!error.empty()) throw std::invalid_argument(error);
+        spec.probability = !a.cSkel.empty() ? std::stof(a.cSkel) : descriptor.skeletonProbability.value_or(0.5f);
+    }
+    spec.exponent = a.exponent >= 0.0f ? a.exponent : descriptor.skeletonExponent.value_or(8.0f);
+    return spec;
+}
+
+}  // namespace hollow

@@ -1,0 +1,66 @@
+// How a render samples each bounce: which sampler, whether it uses a guide, and with which parameters.
+// The command line and the descriptor are parsed once into a SamplerSpec; `render`, `bench` and both
+// integrators take it, and the kernels' frame flags are derived from it (integrator_settings.h).
+// Adding a sampler: a row in kSamplers (sampler_spec.cpp), a value here, and its sampling code in
+// shaders/shared (path_vertex.h's continuePath, with its density in mixturePdf).
+#pragma once
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace hollow {
+
+enum class Sampler {
+    Bsdf,      // BSDF sampling alone
+    Skeleton,  // the paper's method: always the cos^s lobe toward the importance point (c = 1, biased)
+    Mis,       // one-sample balance heuristic of the lobe (probability c) and the BSDF
+};
+
+// One row of the sampler list.
+struct SamplerInfo {
+    Sampler sampler;
+    const char* name;  // the --sampler value
+    const char* help;  // for --help
+    bool usesSkeleton; // needs the skeleton precompute (falls back to bsdf without one)
+};
+
+// Every sampler, in --help's order.
+const std::vector<SamplerInfo>& samplers();
+const SamplerInfo& samplerInfo(Sampler sampler);
+std::optional<Sampler> samplerNamed(std::string_view name);
+std::vector<std::string> samplerNames();
+
+struct SamplerSpec {
+    Sampler sampler = Sampler::Mis;
+    bool nee = true;           // next-event estimation, MIS-weighted against the bounce's density
+    float probability = 0.5f;  // c of Mis (Skeleton always 1, Bsdf 0: see lobeProbability)
+    float exponent = 8.0f;     // s, the lobe exponent
+    bool adaptive = false;     // Mis with c and s per skeleton node, learned during the render
+
+    // c as the kernels use it.
+    float lobeProbability() const;
+    bool usesSkeleton() const { return samplerInfo(sampler).usesSkeleton; }
+    // Whether any bounce may take the lobe (and so the guide lookups are needed).
+    bool guided() const { return usesSkeleton() && (lobeProbability() > 0.0f || adaptive); }
+    std::string name() const { return samplerInfo(sampler).name; }
+};
+
+// The sampler options as typed: empty strings and negative numbers were not given.
+struct SamplerArgs {
+    std::string sampler = "mis";
+    std::string cSkel;       // a number in [0, 1], "auto", or empty
+    float exponent = -1.0f;  // s
+    std::string nee;         // "on", "off" or empty
+};
+
+// Command line over the descriptor's render block over the defaults (nee on, c 0.5, s 8). Throws
+// std::invalid_argument naming the flag for combinations that mean nothing (--c-skel auto without mis).
+SamplerSpec resolveSamplerSpec(const SamplerArgs& args, const RenderSettings& descriptor);
+
+// "--c-skel C" validation for the command line: empty when `text` is a number in [0, 1] or auto.
+std::string checkSkeletonProbability(const std::string& text);
+
+}  // namespace hollow

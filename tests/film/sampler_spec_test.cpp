@@ -1,0 +1,65 @@
+// One sampler spec from the command line and the descriptor: the command line wins, then the
+// descriptor's render block, then the defaults; meaningless combinations are refused naming the flag.
+#include <gtest/gtest.h>
+
+#include "film/integrator_settings.h"
+#include "film/sampler_spec.h"
+
+namespace hollow {
+namespace {
+
+TEST(SamplerSpec, CommandLineOverDescriptorOverDefaults) {
+    RenderSettings descriptor;
+    SamplerSpec defaults = resolveSamplerSpec({}, descriptor);
+    EXPECT_EQ(defaults.sampler, Sampler::Mis);
+    EXPECT_TRUE(defaults.nee);
+    EXPECT_FLOAT_EQ(defaults.lobeProbability(), 0.5f);
+    EXPECT_FLOAT_EQ(defaults.exponent, 8.0f);
+    descriptor.nee = false;
+    descriptor.skeletonProbability = 0.25f;
+    descriptor.skeletonExponent = 2.0f;
+    SamplerSpec fromDescriptor = resolveSamplerSpec({}, descriptor);
+    EXPECT_FALSE(fromDescriptor.nee);
+    EXPECT_FLOAT_EQ(fromDescriptor.lobeProbability(), 0.25f);
+    EXPECT_FLOAT_EQ(fromDescriptor.exponent, 2.0f);
+    SamplerSpec fromFlags = resolveSamplerSpec({"mis", "0.75", 32.0f, "on"}, descriptor);
+    EXPECT_TRUE(fromFlags.nee);
+    EXPECT_FLOAT_EQ(fromFlags.lobeProbability(), 0.75f);
+    EXPECT_FLOAT_EQ(fromFlags.exponent, 32.0f);
+}
+
+TEST(SamplerSpec, EachSamplerSetsTheLobeProbabilityTheKernelsUse) {
+    RenderSettings descriptor;
+    EXPECT_FLOAT_EQ(resolveSamplerSpec({"bsdf", "0.5"}, descriptor).lobeProbability(), 0.0f);
+    EXPECT_FLOAT_EQ(resolveSamplerSpec({"skeleton", "0.5"}, descriptor).lobeProbability(), 1.0f);
+    SamplerSpec adaptive = resolveSamplerSpec({"mis", "auto"}, descriptor);
+    EXPECT_TRUE(adaptive.adaptive);
+    EXPECT_TRUE(adaptive.guided()) << "c = 0 everywhere at first, but per node it is learned";
+    EXPECT_FALSE(resolveSamplerSpec({"bsdf"}, descriptor).guided());
+    EXPECT_FALSE(resolveSamplerSpec({"mis", "0"}, descriptor).guided()) << "c = 0 needs no lookups";
+    for (const SamplerInfo& s : samplers()) {
+        EXPECT_EQ(samplerNamed(s.name), s.sampler);
+        EXPECT_STREQ(samplerInfo(s.sampler).name, s.name);
+    }
+}
+
+TEST(SamplerSpec, RefusesWhatMeansNothing) {
+    RenderSettings descriptor;
+    EXPECT_THROW(resolveSamplerSpec({"skeleton", "auto"}, descriptor), std::invalid_argument);
+    EXPECT_THROW(resolveSamplerSpec({"mis", "1.5"}, descriptor), std::invalid_argument);
+    EXPECT_THROW(resolveSamplerSpec({"cosine"}, descriptor), std::invalid_argument);
+    EXPECT_EQ(checkSkeletonProbability("0.3"), "");
+    EXPECT_NE(checkSkeletonProbability("-0.1"), "");
+}
+
+// The frame flags come from the spec alone: no guide flags without a skeleton or a guided sampler.
+TEST(SamplerSpec, FrameFlagsFollowTheSpec) {
+    IntegratorSettings settings;
+    settings.sampler = resolveSamplerSpec({"mis", "0.5", -1.0f, "off"}, RenderSettings{});
+    EXPECT_EQ(makeFrameUniforms(settings, 1).flags, 0u) << "no skeleton: no guide";
+    settings.sampler.nee = true;
+    EXPECT_EQ(makeFrameUniforms(settings, 1).flags, HOLLOW_FLAG_NEE);
+}
+
+}  // namespace
+}  // namespace hollow

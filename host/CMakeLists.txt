@@ -38,6 +38,7 @@ add_library(hollow_app STATIC
   app/render_job.cpp
   app/progress.cpp
   app/interrupt.cpp
+  app/fault_injection.cpp
   app/skeleton_overlay.cpp
   app/skeleton_ply.cpp
   app/bench/image_metrics.cpp

@@ -1,9 +1,9 @@
-hollow_add_shaders(TARGET hollow_shaders SOURCES
-  generate_camera_rays.comp
-  prepare_dispatch.comp
-  intersect_closest.comp
-  evaluate_materials.comp
-  trace_shadow_rays.comp
-  update_film.comp
-  trace_test_rays.comp
-  trace_guide_rays.comp)
+# Every kernel of shared/kernel_list.h, the one list the host's Kernel enum is made from too.
+file(STRINGS shared/kernel_list.h kernel_lines REGEX "^HOLLOW_KERNEL\\(")
+set(kernel_sources "")
+foreach(line IN LISTS kernel_lines)
+  string(REGEX REPLACE "^HOLLOW_KERNEL\\([A-Za-z]+, ([a-z_]+)\\).*$" "\\1.comp" source "${line}")
+  list(APPEND kernel_sources ${source})
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS shared/kernel_list.h)
+hollow_add_shaders(TARGET hollow_shaders SOURCES ${kernel_sources})

@@ -9,8 +9,10 @@ set(HOLLOW_TEST_ENV
 # Tests that need a Vulkan device (lavapipe in CI); the validation layer is always on in them.
 # Test files mirror the sources they test (tests/skeleton/ tests precompute/skeleton/, ...); support/
 # holds the helpers, corpus/, fuzz/ and cli/ the tests of whole commands. Included from tests/: "support/gpu_test.h".
+hollow_add_shaders(TARGET hollow_test_shaders SOURCES support/trace_test_rays.comp)
 add_executable(hollow_gpu_tests
   support/gpu_test.cpp
+  support/gpu_ray_tracer.cpp
   gpu/furnace_test.cpp
   gpu/bvh_embree_test.cpp
   gpu/nee_convergence_test.cpp
@@ -19,7 +21,7 @@ add_executable(hollow_gpu_tests
   gpu/backend_agreement_test.cpp
   gpu/skeleton_sampling_test.cpp)
 target_include_directories(hollow_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(hollow_gpu_tests PRIVATE hollow_app hollow_warnings GTest::gtest_main)
+target_link_libraries(hollow_gpu_tests PRIVATE hollow_app hollow_test_shaders hollow_warnings GTest::gtest_main)
 target_compile_definitions(hollow_gpu_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_gpu_tests
   PROPERTIES ENVIRONMENT "${HOLLOW_TEST_ENV}" LABELS gpu TIMEOUT 600

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "cpu/cpu_integrator.h"
+#include "app/fault_injection.h"
 #include "app/interrupt.h"
 #include "app/progress.h"
 #include "vk/check.h"
@@ -99,9 +100,7 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
             if ((result.interruptedBy = interruptSignal()) != 0) {
                 break;
             }
-            if (result.samples + 1 == job.injectDeviceLostAt) {
-                throw vk::VulkanError("injected device loss (HOLLOW_INJECT_DEVICE_LOST)", VK_ERROR_DEVICE_LOST);
-            }
+            injectFaultsBeforeSample(result.samples + 1);
             integrator.renderSample(job.firstSample + result.samples, [&](double fraction) {
                 double samples = result.samples + fraction;  // the bar moves with every pass
                 progress.update(samples, pixels * samples / rendering() * 1e-6);

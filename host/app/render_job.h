@@ -33,8 +33,6 @@ struct RenderJob {
     // render with that film, not with nothing. 0: never. The copies' time is not rendering time.
     double safetyCopySeconds = 0.0;
     std::function<void(std::uint32_t samples, const FilmSums& film)> onSafetyCopy;
-    // Tests: fail as a lost device would, instead of rendering this job's sample number N (1-based; 0: never).
-    std::uint32_t injectDeviceLostAt = 0;
 };
 
 struct RenderResult {

@@ -1,4 +1,4 @@
-// The wavefront kernels, in the order of their pipelines. Each name matches shaders/<name>.comp.
+// The wavefront kernels, from the one list in shaders/shared/kernel_list.h, in the order a pass runs them.
 #pragma once
 #include <vector>
 
@@ -7,17 +7,13 @@
 namespace hollow {
 
 enum Kernel : std::size_t {
-    kGenerateCameraRays,
-    kPrepareDispatch,
-    kIntersectClosest,
-    kEvaluateMaterials,
-    kTraceShadowRays,
-    kUpdateFilm,
-    kTraceTestRays,
-    kTraceGuideRays,
+#define HOLLOW_KERNEL(Enum, file) k##Enum,
+#include "shared/kernel_list.h"
+#undef HOLLOW_KERNEL
     kKernelCount
 };
 
+// The SPIR-V of every kernel, indexed by Kernel.
 std::vector<vk::ShaderCode> wavefrontShaders();
 
 }  // namespace hollow

@@ -31,7 +31,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene
     try {
         pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders());
         createBuffers();
-        bindAll(testDummy_, testDummy_);
+        bindAll();
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         alloc.commandPool = ctx.commandPool;
         alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -79,7 +79,6 @@ void WavefrontIntegrator::createBuffers() {
     radiance_ = vk::createBuffer(ctx_, "path radiance", n * sizeof(glm::vec3));
     filmSum_ = vk::createBuffer(ctx_, "film sums", pixels * sizeof(glm::vec4));
     filmSquares_ = vk::createBuffer(ctx_, "film squares", pixels * sizeof(glm::vec4));
-    testDummy_ = vk::createBuffer(ctx_, "unused test binding", sizeof(gpu::TestRay));
     createSkeletonBuffers();
     vk::submitAndWait(ctx_, [&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, filmSum_.buffer, 0, VK_WHOLE_SIZE, 0);
@@ -127,13 +126,13 @@ void WavefrontIntegrator::learnFromPass(std::uint32_t pathCount) {
 
 void WavefrontIntegrator::destroyBuffers() {
     for (vk::Buffer* b : {&frame_, &counters_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
-                          &throughput_, &radiance_, &filmSum_, &filmSquares_, &testDummy_, &importancePoints_,
+                          &throughput_, &radiance_, &filmSum_, &filmSquares_, &importancePoints_,
                           &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_}) {
         vk::destroyBuffer(ctx_, *b);
     }
 }
 
-void WavefrontIntegrator::bindAll(const vk::Buffer& testRays, const vk::Buffer& testHits) {
+void WavefrontIntegrator::bindAll() {
     std::vector<const vk::Buffer*> b(HOLLOW_BINDING_COUNT, nullptr);
     b[BINDING_BVH_NODES] = &scene_.bvhNodes;
     b[BINDING_TRIANGLES] = &scene_.triangles;
@@ -152,8 +151,6 @@ void WavefrontIntegrator::bindAll(const vk::Buffer& testRays, const vk::Buffer& 
     b[BINDING_PATH_RADIANCE] = &radiance_;
     b[BINDING_FILM_SUM] = &filmSum_;
     b[BINDING_FILM_SQUARES] = &filmSquares_;
-    b[BINDING_TEST_RAYS] = &testRays;
-    b[BINDING_TEST_HITS] = &testHits;
     b[BINDING_IMPORTANCE_POINTS] = &importancePoints_;
     b[BINDING_NEAREST_NODE_GRID] = &nearestNodeGrid_;
     b[BINDING_GUIDES] = &guides_;
@@ -289,31 +286,6 @@ void WavefrontIntegrator::loadFilm(const FilmSums& film) {
     }
     vk::uploadBuffer(ctx_, filmSum_, sum.data(), sum.size() * sizeof(glm::vec4));
     vk::uploadBuffer(ctx_, filmSquares_, squares.data(), squares.size() * sizeof(glm::vec4));
-}
-
-std::vector<gpu::TestHit> WavefrontIntegrator::traceRays(const std::vector<gpu::TestRay>& rays) {
-    vk::Buffer rayBuffer = vk::createBufferWith(ctx_, "test rays", rays);
-    vk::Buffer hitBuffer = vk::createBuffer(ctx_, "test hits", sizeof(gpu::TestHit) * std::max<std::size_t>(1, rays.size()));
-    std::vector<gpu::TestHit> hits(rays.size());
-    try {
-        bindAll(rayBuffer, hitBuffer);
-        vk::submitAndWait(ctx_, [&](VkCommandBuffer cmd) {
-            gpu::PushConstants push{0, 0, 0, std::uint32_t(rays.size()), 0};
-            vk::bindPipeline(cmd, pipelines_, kTraceTestRays);
-            vk::pushConstants(cmd, pipelines_, &push, sizeof(push));
-            vkCmdDispatch(cmd, vk::groupCount(std::uint32_t(rays.size()), HOLLOW_WORKGROUP_SIZE), 1, 1);
-        });
-        vk::downloadBuffer(ctx_, hitBuffer, hits.data(), sizeof(gpu::TestHit) * rays.size());
-    } catch (...) {
-        bindAll(testDummy_, testDummy_);
-        vk::destroyBuffer(ctx_, rayBuffer);
-        vk::destroyBuffer(ctx_, hitBuffer);
-        throw;
-    }
-    bindAll(testDummy_, testDummy_);
-    vk::destroyBuffer(ctx_, rayBuffer);
-    vk::destroyBuffer(ctx_, hitBuffer);
-    return hits;
 }
 
 }  // namespace hollow

@@ -31,8 +31,6 @@ public:
     FilmSums readFilm();
     // Continues from these sums (a resumed render); in float on the device.
     void loadFilm(const FilmSums& film);
-    // Closest or any hit of each ray through the GPU BVH (the trace_test_rays kernel), for tests.
-    std::vector<gpu::TestHit> traceRays(const std::vector<gpu::TestRay>& rays);
     const RenderStats& stats() const { return stats_; }
     // Adaptive guiding's learner (what every node's c and s are now, whether it retired); null without it.
     const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
@@ -50,7 +48,7 @@ private:
     void dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, int stage);
     void submitPass(VkCommandBuffer cmd);
     void learnFromPass(std::uint32_t pathCount);
-    void bindAll(const vk::Buffer& testRays, const vk::Buffer& testHits);
+    void bindAll();
 
     vk::Context& ctx_;
     const GpuScene& scene_;
@@ -60,7 +58,7 @@ private:
     bool learningFrame_;       // the uploaded frame may still ask for records (until learning ends)
     vk::PipelineSet pipelines_;
     vk::Buffer frame_, counters_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;
-    vk::Buffer filmSum_, filmSquares_, testDummy_;
+    vk::Buffer filmSum_, filmSquares_;
     vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;
     std::optional<AdaptiveGuide> adaptive_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;

@@ -30,16 +30,13 @@ HOLLOW_BEGIN
 // Film.
 #define BINDING_FILM_SUM 15
 #define BINDING_FILM_SQUARES 16
-// Test kernels.
-#define BINDING_TEST_RAYS 17
-#define BINDING_TEST_HITS 18
 // Skeleton guiding.
-#define BINDING_IMPORTANCE_POINTS 19
-#define BINDING_NEAREST_NODE_GRID 20
-#define BINDING_GUIDES 21
-#define BINDING_NODE_GUIDES 22
-#define BINDING_GUIDE_RECORDS 23
-#define HOLLOW_BINDING_COUNT 24
+#define BINDING_IMPORTANCE_POINTS 17
+#define BINDING_NEAREST_NODE_GRID 18
+#define BINDING_GUIDES 19
+#define BINDING_NODE_GUIDES 20
+#define BINDING_GUIDE_RECORDS 21
+#define HOLLOW_BINDING_COUNT 22
 
 // Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
 struct BvhNode {
@@ -244,22 +241,6 @@ struct GuideRecord {
                         // learner weighs the record's variance by it, as relative MSE weighs pixels
 };
 HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 40);
-
-// Ray in, hit out: the standalone traversal kernel used to check the BVH against Embree.
-struct TestRay {
-    vec3 origin;
-    float tMax;
-    vec3 direction;
-    uint anyHit;
-};
-HOLLOW_STATIC_ASSERT_SIZE(TestRay, 32);
-
-struct TestHit {
-    uint triangle; // HOLLOW_INVALID_INDEX on a miss
-    float t;
-    vec2 barycentrics;
-};
-HOLLOW_STATIC_ASSERT_SIZE(TestHit, 16);
 
 HOLLOW_END
 #endif

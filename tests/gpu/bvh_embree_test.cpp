@@ -3,7 +3,7 @@
 
 #include "scene/embree_scene.h"
 #include "support/gpu_test.h"
-#include "gpu/wavefront.h"
+#include "support/gpu_ray_tracer.h"
 
 namespace hollow::test {
 namespace {
@@ -56,14 +56,7 @@ Comparison compareWithEmbree(vk::Context& ctx, const Scene& scene, std::size_t r
         rays[i].tMax = rays[i].anyHit ? glm::length(hi - lo) * unit(rng) : 3.0e38f;
     }
     GpuScene gpuScene = uploadScene(ctx, tables);
-    IntegratorSettings settings;
-    settings.width = settings.height = 1;
-    settings.camera = defaultCamera(scene);
-    std::vector<gpu::TestHit> hits;
-    {
-        WavefrontIntegrator integrator(ctx, gpuScene, settings);
-        hits = integrator.traceRays(rays);
-    }
+    std::vector<gpu::TestHit> hits = traceRaysOnGpu(ctx, gpuScene, rays);
     destroyScene(ctx, gpuScene);
     Comparison c;
     c.rays = rayCount;

@@ -143,9 +143,6 @@ void writeFilm(const RenderArgs& a, const std::string& firstOutput, std::uint64_
 // device error (or a crash, with --film) loses at most that much work.
 void planSafetyCopies(const RenderArgs& a, std::uint64_t key, RenderJob& job, const std::optional<FilmFile>& resumed) {
     job.safetyCopySeconds = a.checkpointSeconds;
-    if (const char* n = std::getenv("HOLLOW_INJECT_DEVICE_LOST")) {
-        job.injectDeviceLostAt = std::uint32_t(std::strtoul(n, nullptr, 10));
-    }
     if (a.film.empty()) {
         return;
     }

@@ -1,0 +1,38 @@
+#include "support/gpu_ray_tracer.h"
+
+#include <algorithm>
+
+#include "spirv/hollow_test_shaders_spv.h"
+#include "vk/pipelines.h"
+
+namespace hollow::test {
+
+std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene, const std::vector<gpu::TestRay>& rays) {
+    const std::uint32_t count = std::uint32_t(rays.size());
+    vk::PipelineSet pipelines = vk::createPipelineSet(
+        ctx, TEST_BINDING_COUNT, sizeof(count), {{"trace_test_rays", trace_test_rays_spv, sizeof(trace_test_rays_spv)}});
+    vk::Buffer rayBuffer = vk::createBufferWith(ctx, "test rays", rays);
+    vk::Buffer hitBuffer = vk::createBuffer(ctx, "test hits", sizeof(gpu::TestHit) * std::max<std::size_t>(1, rays.size()));
+    std::vector<gpu::TestHit> hits(rays.size());
+    auto release = [&] {
+        vk::destroyBuffer(ctx, rayBuffer);
+        vk::destroyBuffer(ctx, hitBuffer);
+        vk::destroyPipelineSet(ctx, pipelines);
+    };
+    try {
+        vk::bindBuffers(ctx, pipelines, {&scene.bvhNodes, &scene.triangles, &rayBuffer, &hitBuffer});
+        vk::submitAndWait(ctx, [&](VkCommandBuffer cmd) {
+            vk::bindPipeline(cmd, pipelines, 0);
+            vk::pushConstants(cmd, pipelines, &count, sizeof(count));
+            vkCmdDispatch(cmd, vk::groupCount(count, HOLLOW_WORKGROUP_SIZE), 1, 1);
+        });
+        vk::downloadBuffer(ctx, hitBuffer, hits.data(), sizeof(gpu::TestHit) * rays.size());
+    } catch (...) {
+        release();
+        throw;
+    }
+    release();
+    return hits;
+}
+
+}  // namespace hollow::test

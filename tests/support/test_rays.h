@@ -1,0 +1,30 @@
+// Ray in, hit out: the layout of the test-only traversal kernel (trace_test_rays.comp), shared by it and
+// the C++ test that checks the GPU BVH against Embree.
+#ifndef HOLLOW_TEST_RAYS_H
+#define HOLLOW_TEST_RAYS_H
+#include "shared/layout.h"
+
+// The kernel's own bindings: the BVH and triangles at their renderer numbers, then rays and hits.
+#define TEST_BINDING_RAYS 2
+#define TEST_BINDING_HITS 3
+#define TEST_BINDING_COUNT 4
+
+HOLLOW_BEGIN
+
+struct TestRay {
+    vec3 origin;
+    float tMax;
+    vec3 direction;
+    uint anyHit;
+};
+HOLLOW_STATIC_ASSERT_SIZE(TestRay, 32);
+
+struct TestHit {
+    uint triangle;  // HOLLOW_INVALID_INDEX on a miss
+    float t;
+    vec2 barycentrics;
+};
+HOLLOW_STATIC_ASSERT_SIZE(TestHit, 16);
+
+HOLLOW_END
+#endif

@@ -19,7 +19,7 @@ void main() {
     hit.barycentrics = item.barycentrics;
     hit.t = item.t;
     hit.rayDirection = ray.direction;
-    hit.bsdfPdf = ray.bsdfPdf;
+    hit.mixturePdf = ray.mixturePdf;
     hit.throughput = pathThroughput[ray.pixel];
     hit.depth = push.depth;
     hit.pixel = push.pixelOffset + ray.pixel;
@@ -49,7 +49,7 @@ void main() {
         next.origin = result.nextOrigin;
         next.direction = result.nextDirection;
         next.pixel = ray.pixel;
-        next.bsdfPdf = result.nextBsdfPdf;
+        next.mixturePdf = result.nextMixturePdf;
         pushRay((push.depth + 1u) & 1u, next);
     }
 }

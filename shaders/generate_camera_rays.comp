@@ -15,7 +15,7 @@ void main() {
     ray.origin = frame.cameraPosition;
     ray.direction = cameraRayDirection(frame, pixel, push.sampleIndex);
     ray.pixel = i;
-    ray.bsdfPdf = 0.0;
+    ray.mixturePdf = 0.0;
     rayQueue0[i] = ray;
     pathThroughput[i] = vec3(1.0);
     pathRadiance[i] = vec3(0.0);

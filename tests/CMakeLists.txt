@@ -13,6 +13,7 @@ hollow_add_shaders(TARGET hollow_test_shaders SOURCES support/trace_test_rays.co
 add_executable(hollow_gpu_tests
   support/gpu_test.cpp
   support/gpu_ray_tracer.cpp
+  support/block_comparison_test.cpp
   gpu/furnace_test.cpp
   gpu/bvh_embree_test.cpp
   gpu/nee_convergence_test.cpp
@@ -43,7 +44,12 @@ add_executable(hollow_tests
   shared/bsdf_test.cpp
   shared/layout_test.cpp
   shared/sampling_chi_square_test.cpp
-  skeleton/skeleton_test.cpp
+  support/void_grids.cpp
+  skeleton/simple_points_test.cpp
+  skeleton/distance_transform_test.cpp
+  skeleton/thinning_test.cpp
+  skeleton/skeleton_precompute_test.cpp
+  skeleton/skeleton_cache_test.cpp
   skeleton/nearest_node_bricks_test.cpp)
 target_include_directories(hollow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hollow_tests PRIVATE hollow_skeleton hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb)

@@ -65,7 +65,7 @@ gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::Surface& surf, std::uint32_
 gpu::PathHit CpuIntegrator::cameraHit(std::uint32_t pixel, std::uint32_t sampleIndex) const {
     gpu::PathHit hit;
     hit.rayDirection = gpu::cameraRayDirection(frame_, pixel, sampleIndex);
-    hit.bsdfPdf = 0.0f;
+    hit.mixturePdf = 0.0f;
     hit.throughput = glm::vec3(1.0f);
     hit.pixel = pixel;
     hit.sampleIndex = sampleIndex;
@@ -142,7 +142,7 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
         }
         origin = r.nextOrigin;
         hit.rayDirection = r.nextDirection;
-        hit.bsdfPdf = r.nextBsdfPdf;
+        hit.mixturePdf = r.nextMixturePdf;
         hit.throughput = r.nextThroughput;
     }
     return radiance;

@@ -186,7 +186,8 @@ struct RayWorkItem {
     vec3 origin;
     uint pixel;     // index within the pass
     vec3 direction;
-    float bsdfPdf;  // density of the bounce that made this ray (solid angle); 0 for camera rays
+    float mixturePdf;  // density of the bounce that made this ray under its sampling mixture (solid
+                       // angle), what emitter hits are MIS-weighted against; 0 for camera rays
 };
 HOLLOW_STATIC_ASSERT_SIZE(RayWorkItem, 32);
 

@@ -17,7 +17,7 @@ struct PathHit {
     vec2 barycentrics;
     float t;
     vec3 rayDirection;
-    float bsdfPdf;     // density of the bounce that made the ray; 0 for camera rays
+    float mixturePdf;  // density of the bounce that made the ray under its mixture; 0 for camera rays
     vec3 throughput;
     uint depth;        // bounces before this hit
     uint pixel;        // film pixel, for the random numbers
@@ -34,7 +34,7 @@ struct VertexResult {
     bool continues;       // a continuation ray
     vec3 nextOrigin;
     vec3 nextDirection;
-    float nextBsdfPdf;
+    float nextMixturePdf;
     vec3 nextThroughput;
     // The continuation as drawn, kept even when it is then cut (Russian roulette): what adaptive
     // guiding learns from at the first bounce. sampledPdf is 0 when no direction was drawn.
@@ -51,13 +51,13 @@ HOLLOW_FN vec3 emissionAtHit(FrameUniforms frame, PathHit hit, Surface surf) {
         return vec3(0.0f);
     }
     float weight = 1.0f;
-    if (neeEnabled(frame) && hit.bsdfPdf > 0.0f) {
-        weight = powerHeuristic(hit.bsdfPdf, triangleLightPdfAtHit(hit.triangle, hit.rayDirection, hit.t));
+    if (neeEnabled(frame) && hit.mixturePdf > 0.0f) {
+        weight = powerHeuristic(hit.mixturePdf, triangleLightPdfAtHit(hit.triangle, hit.rayDirection, hit.t));
     }
     return hit.throughput * le * weight;
 }
 
-// Density of direction wi (world) under the vertex's sampling mixture; wo and wiLocal in the shading frame.
+// Density of direction wi (world) under the vertex's sampling mixture, given its BSDF density pBsdf.
 HOLLOW_FN float mixturePdf(GuideWorkItem guide, float pBsdf, vec3 wi) {
     if (guide.probability <= 0.0f) {
         return pBsdf;
@@ -65,6 +65,7 @@ HOLLOW_FN float mixturePdf(GuideWorkItem guide, float pBsdf, vec3 wi) {
     return skeletonMixturePdf(guide.probability, skeletonLobePdf(guide.axis, guide.exponent, wi), pBsdf);
 }
 
+// The same from the BSDF: wo and wiLocal in the shading frame, wi in world space.
 HOLLOW_FN float directionPdf(GuideWorkItem guide, BsdfParams bsdf, vec3 wo, vec3 wiLocal, vec3 wi) {
     return mixturePdf(guide, bsdfPdf(bsdf, wo, wiLocal), wi);
 }
@@ -140,7 +141,7 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     result.continues = true;
     result.nextOrigin = offsetRayOrigin(surf.position, surf.geometricNormal);
     result.nextDirection = wi;
-    result.nextBsdfPdf = pdf;
+    result.nextMixturePdf = pdf;
     result.nextThroughput = beta;
 }
 

@@ -11,9 +11,9 @@ class BackendAgreement : public GpuTest {};
 void expectSameImage(vk::Context& ctx, const std::string& scene, std::uint32_t spp, std::uint32_t maxDepth) {
     RenderResult gpuImage = renderForTest(ctx, scene, 64, 64, spp, maxDepth, true, 21, Backend::Gpu);
     RenderResult cpuImage = renderForTest(ctx, scene, 64, 64, spp, maxDepth, true, 22, Backend::Cpu);
-    double z = largestBlockZ(gpuImage.film, cpuImage.film, 4);
-    std::printf("%s: largest block z, GPU vs CPU: %.2f\n", scene.c_str(), z);
-    EXPECT_LT(z, 3.0);
+    BlockComparison z = compareBlocks(gpuImage.film, cpuImage.film, 4);
+    std::printf("%s: largest block z, GPU vs CPU: %.2f (Sidak threshold %.2f)\n", scene.c_str(), z.largestZ, z.threshold());
+    EXPECT_LT(z.largestZ, z.threshold()) << z.comparisons << " comparisons";
 }
 
 TEST_F(BackendAgreement, CornellBox) { expectSameImage(ctx(), repoScene("cornell-box"), 128, 8); }

@@ -15,13 +15,13 @@ TEST_F(NeeConvergence, CornellBoxNeeOnEqualsNeeOff) {
     const std::string scene = repoScene("cornell-box");
     RenderResult withNee = renderForTest(ctx(), scene, kSize, kSize, 128, 8, true, 1);
     RenderResult withoutNee = renderForTest(ctx(), scene, kSize, kSize, 512, 8, false, 2);
-    double z = largestBlockZ(withNee.film, withoutNee.film, kBlocks);
-    std::printf("largest block z, NEE on vs off: %.2f\n", z);
-    EXPECT_LT(z, 3.0);
+    BlockComparison z = compareBlocks(withNee.film, withoutNee.film, kBlocks);
+    std::printf("largest block z, NEE on vs off: %.2f (Sidak threshold %.2f)\n", z.largestZ, z.threshold());
+    EXPECT_LT(z.largestZ, z.threshold()) << z.comparisons << " comparisons";
     RenderResult directOnly = renderForTest(ctx(), scene, kSize, kSize, 128, 1, true, 3);
-    double zDirect = largestBlockZ(withNee.film, directOnly.film, kBlocks);
-    std::printf("largest block z, full vs direct only: %.2f\n", zDirect);
-    EXPECT_GT(zDirect, 3.0) << "the comparison cannot see missing bounces";
+    BlockComparison zDirect = compareBlocks(withNee.film, directOnly.film, kBlocks);
+    std::printf("largest block z, full vs direct only: %.2f\n", zDirect.largestZ);
+    EXPECT_GT(zDirect.largestZ, zDirect.threshold()) << "the comparison cannot see missing bounces";
 }
 
 }  // namespace

@@ -40,7 +40,7 @@ TEST_F(SkeletonSampling, FurnaceExactWithMisOnBothBackends) {
         for (bool nee : {true, false}) {
             RenderResult r = renderForTest(ctx(), scene, 32, 32, 64, 64, nee, 9, backend, guideFor(k, 0.5f, 8.0f));
             FilmStats s = blockStats(r.film, 0, 0, 32, 32, -1);
-            EXPECT_NEAR(s.mean, 2.0, 3.0 * s.standardError)
+            EXPECT_NEAR(s.mean, 2.0, sidakZThreshold(4) * s.standardError)  // 2 backends x NEE on, off
                 << (backend == Backend::Gpu ? "gpu" : "cpu") << " NEE " << nee << " se " << s.standardError;
         }
     }
@@ -62,11 +62,11 @@ void expectMisMatchesBsdf(vk::Context& ctx, const std::string& scene, int gridMa
     RenderResult bsdf = renderForTest(ctx, scene, 48, 48, spp, 12, nee, 11);
     RenderResult mis = renderForTest(ctx, scene, 48, 48, spp, 12, nee, 12, Backend::Gpu,
                                      adaptive ? autoGuide(k) : guideFor(k, 0.5f, 8.0f));
-    double z = largestBlockZ(bsdf.film, mis.film, 4);
+    BlockComparison z = compareBlocks(bsdf.film, mis.film, 4);
     std::printf("%s NEE %s: largest block z, bsdf vs %s: %.2f\n", scene.c_str(), nee ? "on" : "off",
-                adaptive ? "auto" : "mis", z);
+                adaptive ? "auto" : "mis", z.largestZ);
     EXPECT_GT(blockStats(bsdf.film, 0, 0, 48, 48, -1).mean, 0.0) << "nothing to compare";
-    EXPECT_LT(z, 3.0);
+    EXPECT_LT(z.largestZ, z.threshold()) << z.comparisons << " comparisons";
 }
 
 TEST_F(SkeletonSampling, CorridorMisMatchesBsdfWithNee) { expectMisMatchesBsdf(ctx(), repoScene("corridor-1"), 96, true, 64); }
@@ -100,7 +100,7 @@ TEST_F(SkeletonSampling, FurnaceExactWithAutoOnBothBackends) {
         for (bool nee : {true, false}) {
             RenderResult r = renderForTest(ctx(), scene, 32, 32, 64, 64, nee, 19, backend, autoGuide(k));
             FilmStats s = blockStats(r.film, 0, 0, 32, 32, -1);
-            EXPECT_NEAR(s.mean, 2.0, 3.0 * s.standardError)
+            EXPECT_NEAR(s.mean, 2.0, sidakZThreshold(4) * s.standardError)  // 2 backends x NEE on, off
                 << (backend == Backend::Gpu ? "gpu" : "cpu") << " NEE " << nee << " se " << s.standardError;
         }
     }

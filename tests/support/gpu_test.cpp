@@ -75,8 +75,20 @@ FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, s
     return stats;
 }
 
-double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks) {
-    double worst = 0.0;
+double sidakZThreshold(std::size_t comparisons, double alpha) {
+    const double perTest = 1.0 - std::pow(1.0 - alpha, 1.0 / double(comparisons));
+    // Two-sided: P(|Z| > z) = erfc(z / sqrt 2), decreasing in z; bisection to far below test precision.
+    double lo = 0.0, hi = 40.0;
+    for (int i = 0; i < 200; ++i) {
+        double mid = 0.5 * (lo + hi);
+        (std::erfc(mid / std::sqrt(2.0)) > perTest ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+BlockComparison compareBlocks(const FilmSums& a, const FilmSums& b, std::uint32_t blocks) {
+    BlockComparison result;
+    double& worst = result.largestZ;
     const std::uint32_t step = a.width / blocks;
     for (std::uint32_t by = 0; by < blocks; ++by) {
         for (std::uint32_t bx = 0; bx < blocks; ++bx) {
@@ -86,11 +98,12 @@ double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks)
                 double se = std::hypot(sa.standardError, sb.standardError);
                 if (se > 0.0) {
                     worst = std::max(worst, std::abs(sa.mean - sb.mean) / se);
+                    result.comparisons++;
                 }
             }
         }
     }
-    return worst;
+    return result;
 }
 
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,

@@ -37,9 +37,18 @@ struct FilmStats {
 FilmStats blockStats(const FilmSums& film, std::uint32_t x0, std::uint32_t y0, std::uint32_t x1, std::uint32_t y1,
                      int channel);
 
-// The largest |difference| / standard error over blocks x blocks blocks and the three channels: two
-// independent renders of the same image stay below 3.
-double largestBlockZ(const FilmSums& a, const FilmSums& b, std::uint32_t blocks);
+// The |z| that each of `comparisons` independent two-sided z-tests must stay below so that the family
+// raises a false alarm with probability `alpha` (Sidak: 1 - (1 - alpha)^(1/m) per test).
+double sidakZThreshold(std::size_t comparisons, double alpha = 0.01);
+
+// Two renders compared per block: the largest |difference| / standard error over blocks x blocks blocks
+// and the three channels, and the threshold two independent renders of the same image stay below.
+struct BlockComparison {
+    double largestZ = 0.0;
+    std::size_t comparisons = 0;
+    double threshold() const { return sidakZThreshold(comparisons); }
+};
+BlockComparison compareBlocks(const FilmSums& a, const FilmSums& b, std::uint32_t blocks);
 
 // A sampler with the skeleton it reads; by default BSDF sampling.
 struct TestSampler {

@@ -38,11 +38,23 @@ target_include_directories(hollow_host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
 gtest_discover_tests(hollow_host_tests PROPERTIES LABELS cpu TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
 # CPU-only tests: scene loading, layouts, sampling math.
+# Where glslang's scalar layout puts every member of shared/layout.h, for layout_test.cpp.
+set(GLSL_OFFSETS ${CMAKE_CURRENT_BINARY_DIR}/include/generated/glsl_layout_offsets.h)
+add_custom_command(
+  OUTPUT ${GLSL_OFFSETS}
+  COMMAND ${CMAKE_COMMAND} -DGLSLANG=${GLSLANG_VALIDATOR} -DSHADERS=${PROJECT_SOURCE_DIR}/shaders
+          -DOUT=${GLSL_OFFSETS} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/layout_reflection
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/shared/glsl_layout_offsets.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/shaders/shared/layout.h ${PROJECT_SOURCE_DIR}/shaders/shared/glsl_cpp.h
+          ${CMAKE_CURRENT_SOURCE_DIR}/shared/glsl_layout_offsets.cmake
+  COMMENT "glslang reflection of shared/layout.h"
+  VERBATIM)
 add_executable(hollow_tests
   scene/scene_load_test.cpp
   tools/generated_scenes_test.cpp
   shared/bsdf_test.cpp
   shared/layout_test.cpp
+  ${GLSL_OFFSETS}
   shared/sampling_chi_square_test.cpp
   support/void_grids.cpp
   skeleton/simple_points_test.cpp
@@ -51,7 +63,7 @@ add_executable(hollow_tests
   skeleton/skeleton_precompute_test.cpp
   skeleton/skeleton_cache_test.cpp
   skeleton/nearest_node_bricks_test.cpp)
-target_include_directories(hollow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hollow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(hollow_tests PRIVATE hollow_skeleton hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb)
 target_compile_definitions(hollow_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_tests PROPERTIES LABELS cpu TIMEOUT 300 DISCOVERY_TIMEOUT 60)

@@ -50,7 +50,9 @@ add_custom_command(
   COMMENT "glslang reflection of shared/layout.h"
   VERBATIM)
 add_executable(hollow_tests
-  scene/scene_load_test.cpp
+  support/gltf_fixtures.cpp
+  scene/gltf_load_test.cpp
+  scene/scene_descriptor_test.cpp
   tools/generated_scenes_test.cpp
   shared/bsdf_test.cpp
   shared/layout_test.cpp

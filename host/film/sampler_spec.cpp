@@ -7,12 +7,13 @@ namespace hollow {
 
 const std::vector<SamplerInfo>& samplers() {
     static const std::vector<SamplerInfo> list = {
-        {Sampler::Bsdf, "bsdf", "plain BSDF sampling", false},
+        {Sampler::Bsdf, "bsdf", "plain BSDF sampling", false, 0.0f},
         {Sampler::Skeleton, "skeleton",
-         "the paper's method, c = 1: always the cos^s lobe toward the importance point (biased near surfaces "
-         "the lobe misses)",
-         true},
-        {Sampler::Mis, "mis", "one-sample balance heuristic of the lobe, probability c, and the BSDF", true},
+         "the paper's method, c = 1: always the cos^s lobe toward the importance point; biased near surfaces "
+         "the lobe misses",
+         true, 1.0f},
+        {Sampler::Mis, "mis", "one-sample balance heuristic of the lobe, probability c, and the BSDF", true,
+         kProbabilityFromSpec},
     };
     return list;
 }
@@ -38,12 +39,9 @@ std::vector<std::string> samplerNames() {
 }
 
 float SamplerSpec::lobeProbability() const {
-    switch (sampler) {
-        case Sampler::Skeleton: return 1.0f;
-        case Sampler::Mis: return adaptive ? 0.0f : probability;  // adaptive: per node (NodeGuide)
-        case Sampler::Bsdf: break;
-    }
-    return 0.0f;
+    const float fixed = samplerInfo(sampler).lobeProbability;
+    if (fixed != kProbabilityFromSpec) return fixed;
+    return adaptive ? 0.0f : probability;  // adaptive: c per node (NodeGuide)
 }
 
 std::string checkSkeletonProbability(const std::string& text) {

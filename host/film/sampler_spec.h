@@ -1,7 +1,7 @@
 // How a render samples each bounce: which sampler, whether it uses a guide, and with which parameters.
 // The command line and the descriptor are parsed once into a SamplerSpec; `render`, `bench` and both
 // integrators take it, and the kernels' frame flags are derived from it (integrator_settings.h).
-// Adding a sampler: a row in kSamplers (sampler_spec.cpp), a value here, and its sampling code in
+// Adding a sampler: a value here, its row in samplers() (sampler_spec.cpp), and its sampling code in
 // shaders/shared (path_vertex.h's continuePath, with its density in mixturePdf).
 #pragma once
 #include <optional>
@@ -25,7 +25,9 @@ struct SamplerInfo {
     const char* name;  // the --sampler value
     const char* help;  // for --help
     bool usesSkeleton; // needs the skeleton precompute (falls back to bsdf without one)
+    float lobeProbability;  // c the sampler always uses, or kProbabilityFromSpec (SamplerSpec::probability)
 };
+inline constexpr float kProbabilityFromSpec = -1.0f;
 
 // Every sampler, in --help's order.
 const std::vector<SamplerInfo>& samplers();

@@ -27,9 +27,10 @@ namespace {
 std::string samplerHelp() {
     std::string help = "Bounce sampling:";
     for (const SamplerInfo& s : samplers()) {
-        help += std::string(" ") + s.name + " (" + s.help + ");";
+        help += std::string(" ") + s.name + " (" + s.help + "),";
     }
-    return help + " (default mis)";
+    help.back() = '.';
+    return help + " Default mis";
 }
 
 // "skeleton or mis": the samplers that use the skeleton.

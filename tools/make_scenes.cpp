@@ -60,7 +60,7 @@ void cornellBox(const std::string& root) {
     std::filesystem::create_directories(dir);
     w.write(dir, "cornell-box");
     writeDescriptor(dir, "cornell-box", "Classic Cornell box, Lambert walls, 17/12/4 ceiling light",
-                    {{"width", 512}, {"height", 512}, {"spp", 64}, {"max_depth", 8}});
+                    {{"width", 512}, {"height", 512}, {"spp", 64}});
     std::printf("cornell-box: %zu triangles\n", w.triangleCount());
 }
 
@@ -109,7 +109,7 @@ void writeCorridor(const std::string& root, const std::string& name, const Floor
     std::string dir = root + "/" + name;
     std::filesystem::create_directories(dir);
     w.write(dir, name);
-    writeDescriptor(dir, name, comment, {{"width", 512}, {"height", 512}, {"spp", 64}, {"max_depth", 12}});
+    writeDescriptor(dir, name, comment, {{"width", 512}, {"height", 512}, {"spp", 64}});
     std::printf("%s: %zu triangles\n", name.c_str(), w.triangleCount());
 }
 

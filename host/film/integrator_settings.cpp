@@ -57,6 +57,8 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t 
     f.seed = s.seed;
     f.flags = frameFlags(s, stage);
     f.rouletteDepth = s.rouletteDepth;
+    f.rouletteFloor = s.rouletteFloor;
+    f.rouletteFloorDepth = s.rouletteFloorDepth;
     // The skeleton's fields stay set when adaptive guiding retires: only the flags say it is off.
     if (s.guided()) {
         const SkeletonPrecompute& k = *s.guide.skeleton;

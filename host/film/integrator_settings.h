@@ -11,6 +11,14 @@
 
 namespace hollow {
 
+// Full transport by default: 64 bounces leave less than a 4096-spp render's noise of the light of a room
+// lit through two doors (a depth of 8 cut 24 %). Russian roulette survives with at least 0.8 up to
+// bounce 16, so the long, dim paths that carry indirect light are not thrown away, and by throughput
+// alone after it, so the tail stays short (equal-time measurements in the issue 15 note).
+inline constexpr std::uint32_t kDefaultMaxDepth = 64;
+inline constexpr float kDefaultRouletteFloor = 0.8f;
+inline constexpr std::uint32_t kDefaultRouletteFloorDepth = 16;
+
 // The skeleton data a guided sampler reads.
 struct SkeletonGuide {
     const SkeletonPrecompute* skeleton = nullptr;
@@ -27,9 +35,11 @@ SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton, int dilation);
 struct IntegratorSettings {
     std::uint32_t width = 512;
     std::uint32_t height = 512;
-    std::uint32_t maxDepth = 8;
+    std::uint32_t maxDepth = kDefaultMaxDepth;
     std::uint32_t seed = 0;
     std::uint32_t rouletteDepth = 3;           // Russian roulette from this bounce on
+    float rouletteFloor = kDefaultRouletteFloor;  // ... surviving with at least this probability
+    std::uint32_t rouletteFloorDepth = kDefaultRouletteFloorDepth;  // ... at bounces before this one
     std::uint32_t maxPathsPerPass = 1u << 20;  // GPU: bounds the queue buffers
     Camera camera;
     SamplerSpec sampler;

@@ -14,8 +14,11 @@ constexpr VkDeviceSize dispatchOffset(int stage) {
     return offsetof(gpu::QueueCounters, dispatch) + sizeof(gpu::DispatchArgs) * VkDeviceSize(stage);
 }
 
-// Enough queries for every dispatch of one pass: camera + film + 8 per depth, two timestamps each.
-std::uint32_t timestampCapacity(std::uint32_t maxDepth) { return 2 * (2 + 8 * (maxDepth + 1)) + 8; }
+// Bounces recorded per submission; between submissions the pass checks whether any path is left.
+constexpr std::uint32_t kDepthsPerSubmit = 8;
+
+// Enough queries for every dispatch of one submission: camera + film + 8 per depth, two timestamps each.
+constexpr std::uint32_t kTimestampCapacity = 2 * (2 + 8 * kDepthsPerSubmit) + 8;
 
 }  // namespace
 
@@ -26,7 +29,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene
       passCapacity_(std::min<std::uint32_t>(settings.width * settings.height, settings.maxPathsPerPass)),
       passPaths_(std::min<std::uint32_t>(passCapacity_, 65536)),  // grows to the device's speed
       learningFrame_(true),
-      timer_(ctx, timestampCapacity(settings.maxDepth)) {
+      timer_(ctx, kTimestampCapacity) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
         pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders());
@@ -197,48 +200,68 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     dispatchIndirect(cmd, kTraceShadowRays, push, HOLLOW_DISPATCH_SHADOW);
 }
 
-void WavefrontIntegrator::recordPass(VkCommandBuffer cmd, std::uint32_t sampleIndex, std::uint32_t pixelOffset,
-                                     std::uint32_t pixelCount) {
+// Records commands with `record`, submits them and waits; the kernel timer covers them.
+void WavefrontIntegrator::submit(const std::function<void(VkCommandBuffer)>& record) {
+    HOLLOW_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-    HOLLOW_VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
-    timer_.reset(cmd);
-    vkCmdFillBuffer(cmd, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
-    vk::computeBarrier(cmd);
-    gpu::PushConstants push{sampleIndex, 0, pixelOffset, pixelCount, 0};
-    dispatch(cmd, kGenerateCameraRays, push, pixelCount);
-    for (std::uint32_t depth = 0; depth <= settings_.maxDepth; ++depth) {
-        push.depth = depth;
-        recordDepth(cmd, push);
-    }
-    dispatch(cmd, kUpdateFilm, push, pixelCount);
-    HOLLOW_VK_CHECK(vkEndCommandBuffer(cmd));
-}
-
-void WavefrontIntegrator::submitPass(VkCommandBuffer cmd) {
-    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
-    submit.commandBufferCount = 1;
-    submit.pCommandBuffers = &cmd;
+    HOLLOW_VK_CHECK(vkBeginCommandBuffer(cmd_, &begin));
+    timer_.reset(cmd_);
+    record(cmd_);
+    HOLLOW_VK_CHECK(vkEndCommandBuffer(cmd_));
+    VkSubmitInfo info{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    info.commandBufferCount = 1;
+    info.pCommandBuffers = &cmd_;
     HOLLOW_VK_CHECK(vkResetFences(ctx_.device, 1, &fence_));
-    HOLLOW_VK_CHECK(vkQueueSubmit(ctx_.queue, 1, &submit, fence_));
+    HOLLOW_VK_CHECK(vkQueueSubmit(ctx_.queue, 1, &info, fence_));
     HOLLOW_VK_CHECK(vkWaitForFences(ctx_.device, 1, &fence_, VK_TRUE, UINT64_MAX));
     timer_.collect();
+}
+
+// One pass: camera rays, the bounces, the film update. The bounces go in submissions of kDepthsPerSubmit,
+// and after each the next ray queue's size is read back: once no path is left, the empty depths up to
+// --max-depth are not recorded at all (with 64 bounces their fixed cost was most of a pass's).
+gpu::QueueCounters WavefrontIntegrator::tracePass(std::uint32_t sampleIndex, std::uint32_t pixelOffset,
+                                                  std::uint32_t pixelCount) {
+    const gpu::PushConstants push{sampleIndex, 0, pixelOffset, pixelCount, 0};
+    gpu::QueueCounters counters{};
+    bool filmUpdated = false;
+    for (std::uint32_t first = 0; first <= settings_.maxDepth && !filmUpdated; first += kDepthsPerSubmit) {
+        const std::uint32_t end = std::min(first + kDepthsPerSubmit, settings_.maxDepth + 1);
+        filmUpdated = end == settings_.maxDepth + 1;
+        submit([&](VkCommandBuffer cmd) {
+            if (first == 0) {
+                vkCmdFillBuffer(cmd, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
+                vk::computeBarrier(cmd);
+                dispatch(cmd, kGenerateCameraRays, push, pixelCount);
+            }
+            for (std::uint32_t depth = first; depth < end; ++depth) {
+                gpu::PushConstants p = push;
+                p.depth = depth;
+                recordDepth(cmd, p);
+            }
+            if (filmUpdated) dispatch(cmd, kUpdateFilm, push, pixelCount);
+        });
+        vk::downloadBuffer(ctx_, counters_, &counters, sizeof(counters));
+        if (counters.rayCount[end & 1u] == 0) break;  // no path reaches depth `end`
+    }
+    if (!filmUpdated) {
+        submit([&](VkCommandBuffer cmd) { dispatch(cmd, kUpdateFilm, push, pixelCount); });
+        vk::downloadBuffer(ctx_, counters_, &counters, sizeof(counters));
+    }
+    return counters;
 }
 
 void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass) {
     // Random numbers depend on (pixel, sample) only and every pixel's path is traced within one pass,
     // so how the pixels are split into passes changes nothing in the image.
     constexpr double kTargetPassSeconds = 0.25;
-    constexpr std::uint32_t kMinPassPaths = 16384;
+    constexpr std::uint32_t kMinPassPaths = 65536;
     const std::uint32_t pixels = settings_.width * settings_.height;
     for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
         count = std::min(passPaths_, pixels - offset);
         auto start = std::chrono::steady_clock::now();
-        HOLLOW_VK_CHECK(vkResetCommandBuffer(cmd_, 0));
-        recordPass(cmd_, sampleIndex, offset, count);
-        submitPass(cmd_);
-        gpu::QueueCounters counters;
-        vk::downloadBuffer(ctx_, counters_, &counters, sizeof(counters));
+        const gpu::QueueCounters counters = tracePass(sampleIndex, offset, count);
         stats_.cameraPaths += count;
         stats_.rays += counters.totalRays;
         stats_.shadowRays += counters.totalShadowRays;

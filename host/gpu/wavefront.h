@@ -41,12 +41,11 @@ private:
     void createSkeletonBuffers();
     void createAdaptiveGuideBuffers();
     void destroyBuffers();
-    void recordPass(VkCommandBuffer cmd, std::uint32_t sampleIndex, std::uint32_t pixelOffset,
-                    std::uint32_t pixelCount);
+    gpu::QueueCounters tracePass(std::uint32_t sampleIndex, std::uint32_t pixelOffset, std::uint32_t pixelCount);
+    void submit(const std::function<void(VkCommandBuffer)>& record);
     void recordDepth(VkCommandBuffer cmd, gpu::PushConstants push);
     void dispatch(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, std::uint32_t threads);
     void dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, int stage);
-    void submitPass(VkCommandBuffer cmd);
     void learnFromPass(std::uint32_t pathCount);
     void bindAll();
 

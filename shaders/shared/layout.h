@@ -145,8 +145,10 @@ struct FrameUniforms {
     float skeletonCellSize;
     uvec3 skeletonSize;
     float guideLookupOffset; // the grid is read at x + n * offset, on the side the ray came from
+    float rouletteFloor;     // Russian roulette survives with at least this probability ...
+    uint rouletteFloorDepth; // ... at bounces before this one
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 128);
+HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 136);
 
 // Per-dispatch values.
 struct PushConstants {

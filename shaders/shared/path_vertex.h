@@ -128,8 +128,11 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     }
     vec3 beta = hit.throughput * bsdfEval(bsdf, wo, wiLocal) * (abs(wiLocal.z) / pdf);
     if (hit.depth + 1u >= frame.rouletteDepth) {
-        // Survive with probability min(1, q): MIS weights can push throughput above 1.
-        float survive = min(1.0f, maxComponent(beta));
+        // Survive with probability min(1, max(q, floor)): MIS weights can push throughput above 1, and
+        // the floor keeps the long, dim paths that carry indirect light (throughput falls as albedo^k
+        // while the light may lie behind a door). Past rouletteFloorDepth, q alone ends the tail.
+        float floorProbability = hit.depth < frame.rouletteFloorDepth ? frame.rouletteFloor : 0.0f;
+        float survive = min(1.0f, max(maxComponent(beta), floorProbability));
         if (u.w >= survive) {
             return;
         }

@@ -108,7 +108,8 @@ BlockComparison compareBlocks(const FilmSums& a, const FilmSums& b, std::uint32_
 
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
-                           std::uint32_t seed, Backend backend, TestSampler sampler, std::uint32_t maxPathsPerPass) {
+                           std::uint32_t seed, Backend backend, TestSampler sampler, std::uint32_t maxPathsPerPass,
+                           const std::function<void(IntegratorSettings&)>& adjust) {
     Scene scene = loadSceneFile(scenePath);
     std::vector<std::string> warnings;
     SceneTables tables = buildSceneTables(scene, warnings);
@@ -124,6 +125,7 @@ RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::
     job.backend = backend;
     job.settings.guide = sampler.guide;
     if (maxPathsPerPass) job.settings.maxPathsPerPass = maxPathsPerPass;
+    if (adjust) adjust(job.settings);
     job.quiet = true;
     return renderScene(&ctx, tables, job);
 }

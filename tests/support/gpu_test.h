@@ -3,6 +3,7 @@
 #pragma once
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -60,6 +61,7 @@ struct TestSampler {
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
                            std::uint32_t seed, Backend backend = Backend::Gpu, TestSampler sampler = {},
-                           std::uint32_t maxPathsPerPass = 0);  // 0: the default
+                           std::uint32_t maxPathsPerPass = 0,  // 0: the default
+                           const std::function<void(IntegratorSettings&)>& adjust = {});
 
 }  // namespace hollow::test

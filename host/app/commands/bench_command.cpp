@@ -110,7 +110,7 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     setup.backend = b.args->backend == "cpu" ? Backend::Cpu : Backend::Gpu;
     setup.settings.width = b.size.width;
     setup.settings.height = b.size.height;
-    setup.settings.maxDepth = scene.settings.maxDepth.value_or(8);
+    setup.settings.maxDepth = scene.settings.maxDepth.value_or(kDefaultMaxDepth);
     setup.settings.camera = scene.camera.value_or(defaultCamera(scene));
     setup.skeleton = &result.skeleton;
     setup.skeletonDilation = options.voxelize.dilation;

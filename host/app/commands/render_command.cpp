@@ -164,7 +164,7 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     }
     job.spp = a.spp ? a.spp : s.spp.value_or(64);
     job.seconds = a.seconds;
-    w.maxDepth = a.maxDepth ? a.maxDepth : s.maxDepth.value_or(8);
+    w.maxDepth = a.maxDepth ? a.maxDepth : s.maxDepth.value_or(kDefaultMaxDepth);
     w.seed = a.seedGiven ? a.seed : s.seed.value_or(0);
     w.sampler = resolveSamplerSpec(a.sampler, s);
     w.maxPathsPerPass = a.maxPathsPerPass;
@@ -411,7 +411,7 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--seed", args->seed, "Seed of the counter-based RNG; same seed, same image (default 0)")
         ->each([args](const std::string&) { args->seedGiven = true; });
     cmd->add_option("--max-depth", args->maxDepth,
-                    "Maximum bounces; 1 = direct light only (default: descriptor's, else 8)")
+                    "Maximum bounces; 1 = direct light only (default: descriptor's, else " + std::to_string(kDefaultMaxDepth) + ")")
         ->check(CLI::Range(1u, 1024u));
     cmd->add_option("--nee", args->sampler.nee,
                     "Next-event estimation with MIS (on) or plain BSDF path tracing (off) (default on)")

@@ -134,7 +134,7 @@ void writeOverlay(const SkeletonArgs& a, const Scene& scene, const SkeletonPreco
     job.quiet = true;
     job.settings.width = scene.settings.width.value_or(512);
     job.settings.height = scene.settings.height.value_or(512);
-    job.settings.maxDepth = scene.settings.maxDepth.value_or(8);
+    job.settings.maxDepth = scene.settings.maxDepth.value_or(kDefaultMaxDepth);
     job.settings.camera = scene.camera.value_or(defaultCamera(scene));
     Image image = filmMean(renderScene(nullptr, tables, job).film);
     drawSkeletonOverlay(image, job.settings, r.graph, a.importanceOut.empty() ? nullptr : &r.importance.points);

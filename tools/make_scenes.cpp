@@ -1,8 +1,9 @@
-// Generates the scenes in scenes/: cornell-box, corridor-1, corridor-2 and furnace, each as glTF + bin +
+// Generates the scenes in scenes/: cornell-box, corridor-1, corridor-2, door-ajar and furnace, each as glTF + bin +
 // a descriptor. The outputs are committed; rerun after editing: `build/tools/make_scenes scenes`.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 
@@ -95,8 +96,10 @@ void addSideRoomLight(GltfWriter& w, const FloorPlan& p, int col0, std::uint32_t
     w.addQuad({x, 0.4f, 3.5f}, {0.0f, 1.5f, 0.0f}, {0.0f, 0.0f, 2.5f}, light);  // faces +x, into the room
 }
 
-void writeCorridor(const std::string& root, const std::string& name, const FloorPlan& plan, int roomColumn,
-                   glm::vec3 eye, glm::vec3 target, const std::string& comment) {
+// A floor plan with grey Lambert walls and one emissive panel placed by addLight, seen from eye.
+void writeLitPlan(const std::string& root, const std::string& name, const FloorPlan& plan,
+                  const std::function<void(GltfWriter&, std::uint32_t light)>& addLight, glm::vec3 eye,
+                  glm::vec3 target, const std::string& comment) {
     GltfWriter w;
     PlanMaterials m;
     m.floor = w.addMaterial({"floor", {0.5f, 0.5f, 0.5f}, {}});
@@ -104,13 +107,20 @@ void writeCorridor(const std::string& root, const std::string& name, const Floor
     m.ceiling = w.addMaterial({"ceiling", {0.7f, 0.7f, 0.7f}, {}});
     std::uint32_t light = w.addMaterial({"light", {0.0f, 0.0f, 0.0f}, {40.0f, 38.0f, 34.0f}});
     addFloorPlan(w, plan, m);
-    addSideRoomLight(w, plan, roomColumn, light);
+    addLight(w, light);
     w.setCamera(eye, target, {0, 1, 0}, 60.0f, 1.0f);
     std::string dir = root + "/" + name;
     std::filesystem::create_directories(dir);
     w.write(dir, name);
     writeDescriptor(dir, name, comment, {{"width", 512}, {"height", 512}, {"spp", 64}});
     std::printf("%s: %zu triangles\n", name.c_str(), w.triangleCount());
+}
+
+void writeCorridor(const std::string& root, const std::string& name, const FloorPlan& plan, int roomColumn,
+                   glm::vec3 eye, glm::vec3 target, const std::string& comment) {
+    writeLitPlan(
+        root, name, plan, [&](GltfWriter& w, std::uint32_t light) { addSideRoomLight(w, plan, roomColumn, light); },
+        eye, target, comment);
 }
 
 void corridor1(const std::string& root) {
@@ -129,6 +139,25 @@ void corridor2(const std::string& root) {
     addSideRoom(p, 18);
     writeCorridor(root, "corridor-2", p, 18, {1.2f, 1.5f, 14.0f}, {8.0f, 1.2f, 14.0f},
                   "Longer corridor with two turns, lit the same way as corridor-1");
+}
+
+// After Veach's ajar door, the standard guiding test: two 4 m x 4 m rooms whose shared wall has a doorway
+// closed but for a slit a hand's width (10 cm) over the door's 2 m height. The light is a panel on the lit
+// room's face of that wall, beside the slit, facing into the lit room: as in the corridors, no point of the
+// camera's room sees it, so every path to it passes the slit after bouncing in the lit room.
+void doorAjar(const std::string& root) {
+    FloorPlan p = solidPlan(84, 42);
+    p.cell = 0.1f;
+    fill(p, 1, 1, 40, 40, '.');    // the camera's room, x 0.1..4.1
+    fill(p, 43, 1, 82, 40, '.');   // the lit room, x 4.3..8.3
+    fill(p, 41, 20, 42, 20, 'd');  // the slit through the 20 cm wall: z 2.0..2.1
+    auto panel = [](GltfWriter& w, std::uint32_t light) {
+        // 1.5 m x 1.4 m, 1 cm in front of the wall's lit face, 0.5 m clear of the slit; faces +x.
+        w.addQuad({4.31f, 0.4f, 2.6f}, {0.0f, 1.5f, 0.0f}, {0.0f, 0.0f, 1.4f}, light);
+    };
+    writeLitPlan(root, "door-ajar", p, panel, {0.6f, 1.5f, 3.6f}, {4.1f, 1.0f, 2.05f},
+                 "Two rooms joined by a doorway closed but for a 10 cm slit; the light, in the far room, is seen "
+                 "by no point of the camera's room (after Veach's ajar door)");
 }
 
 // Every surface emits Le = 1 and reflects with Lambert albedo 0.5: the radiance is Le / (1 - a) = 2.
@@ -159,6 +188,7 @@ int main(int argc, char** argv) {
         hollow::tools::cornellBox(argv[1]);
         hollow::tools::corridor1(argv[1]);
         hollow::tools::corridor2(argv[1]);
+        hollow::tools::doorAjar(argv[1]);
         hollow::tools::furnace(argv[1]);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());

@@ -1,5 +1,5 @@
-// Properties the generated scenes promise: the corridors' light is invisible from every corridor point,
-// the furnace is closed, the Cornell box light faces down.
+// Properties the generated scenes promise: the corridors' and door-ajar's light is invisible from every
+// point of the camera's side, the furnace is closed, the Cornell box light faces down.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -51,9 +51,9 @@ std::size_t visiblePairs(const std::string& name, const std::vector<Box>& corrid
     return visible;
 }
 
-// Corridor cells of the floor plans in tools/make_scenes.cpp (0.5 m cells), shrunk off the walls.
-Box cells(int col0, int row0, int col1, int row1) {
-    const float c = 0.5f, e = 1e-3f;
+// Room cells of the floor plans in tools/make_scenes.cpp (0.5 m cells unless given), shrunk off the walls.
+Box cells(int col0, int row0, int col1, int row1, float c = 0.5f) {
+    const float e = 1e-3f;
     return {{col0 * c + e, e, row0 * c + e}, {(col1 + 1) * c - e, 2.5f - e, (row1 + 1) * c - e}};
 }
 
@@ -71,6 +71,21 @@ TEST(GeneratedScenes, SideRoomSeesTheLight) {
     EXPECT_GT(visiblePairs("corridor-1", {cells(6, 1, 15, 16)}, 20000), 1000u);
 }
 
+TEST(GeneratedScenes, DoorAjarCameraRoomCannotSeeItsLight) {
+    EXPECT_EQ(visiblePairs("door-ajar", {cells(1, 1, 40, 40, 0.1f)}, 200000), 0u);
+}
+
+// The check has power there too: the lit room sees its light, and the slit is open (rays from the camera
+// room pass it into the lit room).
+TEST(GeneratedScenes, DoorAjarLitRoomSeesTheLightThroughAnOpenSlit) {
+    EXPECT_GT(visiblePairs("door-ajar", {cells(43, 1, 82, 40, 0.1f)}, 20000), 1000u);
+    Scene scene = loadSceneFile(scenePath("door-ajar"));
+    EmbreeScene embree(scene);
+    std::optional<EmbreeHit> h = embree.intersect(glm::vec3(2.0f, 1.0f, 2.05f), glm::vec3(1, 0, 0), 1e30f);
+    ASSERT_TRUE(h.has_value());
+    EXPECT_GT(2.0f + h->t, 8.2f) << "the ray through the slit must reach the lit room's far wall";
+}
+
 // Every ray from inside the furnace hits a wall: no leaks to the outside.
 TEST(GeneratedScenes, FurnaceIsClosed) {
     Scene scene = loadSceneFile(scenePath("furnace"));
@@ -86,7 +101,7 @@ TEST(GeneratedScenes, FurnaceIsClosed) {
 // The camera check warns outside the furnace (every wall faces inward) and inside corridor-1's wall,
 // and stays quiet where the scenes' own cameras stand.
 TEST(GeneratedScenes, CameraInsideGeometryIsNoticed) {
-    for (const char* name : {"furnace", "corridor-1", "cornell-box"}) {
+    for (const char* name : {"furnace", "corridor-1", "cornell-box", "door-ajar"}) {
         Scene scene = loadSceneFile(scenePath(name));
         EXPECT_FALSE(cameraInsideGeometry(scene, scene.camera.value_or(defaultCamera(scene))).has_value()) << name;
     }

@@ -52,7 +52,8 @@ std::string resolveScene(const std::string& s) {
 }
 
 std::vector<std::string> defaultScenes(const BenchArgs& a) {
-    std::vector<std::string> scenes = {repoScene("corridor-1"), repoScene("corridor-2"), repoScene("cornell-box")};
+    std::vector<std::string> scenes = {repoScene("corridor-1"), repoScene("corridor-2"), repoScene("door-ajar"),
+                                       repoScene("cornell-box")};
     std::string sponza = a.sponza.empty() ? repoScene("sponza") : a.sponza;
     std::filesystem::path shared = std::filesystem::path(HOLLOW_SOURCE_DIR) / ".." / "shared" / "scenes";
     if (!a.sponza.empty() || std::filesystem::exists(shared / "sponza_lod4_decimated")) {
@@ -210,7 +211,7 @@ Action addBenchCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "bench", "The paper's per-scene benchmark: time to reach an MSE for each sampler, Tables 1 and 2, plots");
     cmd->add_option("scenes", args->scenes,
-                    "Scene names from scenes/ or descriptor paths (default: corridor-1 corridor-2 cornell-box, and "
+                    "Scene names from scenes/ or descriptor paths (default: corridor-1 corridor-2 door-ajar cornell-box, and "
                     "sponza when ../shared/scenes is present)");
     cmd->add_option("--sponza", args->sponza, "Sponza descriptor to add to the default scenes")->check(CLI::ExistingFile);
     cmd->add_flag("--quick", args->quick,

@@ -9,9 +9,18 @@ scene=$2
 out=$3
 fresh_dir "$out"
 common=(render "$scene" --backend cpu --res 32x32 --max-depth 4 --seed 7 --quiet)
-"$hollow" "${common[@]}" --spp 1000000 --out "$out/cut.exr" 2>"$out/cut.log" &
+# The film's safety copies show that rendering has begun: interrupt only then, however loaded the machine
+# (a fixed sleep once fired before the first sample on a busy one).
+"$hollow" "${common[@]}" --spp 1000000 --out "$out/cut.exr" --film "$out/cut.film" --checkpoint-every 0.2 \
+  2>"$out/cut.log" &
 pid=$!
-sleep 3
+for _ in $(seq 600); do
+  [ -s "$out/cut.film" ] && break
+  kill -0 $pid 2>/dev/null || break
+  sleep 0.1
+done
+[ -s "$out/cut.film" ] || { cat "$out/cut.log"; fail "no film copy within 60 s of starting the render"; }
+sleep 0.5
 kill -INT $pid
 wait $pid
 status=$?

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 
 #include "vk/check.h"
 
@@ -13,6 +14,10 @@ namespace {
 constexpr VkDeviceSize dispatchOffset(int stage) {
     return offsetof(gpu::QueueCounters, dispatch) + sizeof(gpu::DispatchArgs) * VkDeviceSize(stage);
 }
+
+// Passes start at, and never shrink below, this many paths: fewer would pay each bounce's fixed cost
+// several times per sample.
+constexpr std::uint32_t kMinPassPaths = 65536;
 
 // Bounces recorded per submission; between submissions the pass checks whether any path is left.
 constexpr std::uint32_t kDepthsPerSubmit = 8;
@@ -27,7 +32,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene
       scene_(scene),
       settings_(settings),
       passCapacity_(std::min<std::uint32_t>(settings.width * settings.height, settings.maxPathsPerPass)),
-      passPaths_(std::min<std::uint32_t>(passCapacity_, 65536)),  // grows to the device's speed
+      passPaths_(std::min(passCapacity_, kMinPassPaths)),  // grows to the device's speed
       learningFrame_(true),
       timer_(ctx, kTimestampCapacity) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
@@ -74,6 +79,7 @@ void WavefrontIntegrator::createBuffers() {
     vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     counters_ = vk::createBuffer(ctx_, "queue counters", sizeof(gpu::QueueCounters),
                                  VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+    countersReadback_ = vk::createReadbackBuffer(ctx_, "queue counters (host copy)", sizeof(gpu::QueueCounters));
     rayQueue_[0] = vk::createBuffer(ctx_, "ray queue 0", n * sizeof(gpu::RayWorkItem));
     rayQueue_[1] = vk::createBuffer(ctx_, "ray queue 1", n * sizeof(gpu::RayWorkItem));
     hitQueue_ = vk::createBuffer(ctx_, "hit queue", n * sizeof(gpu::HitWorkItem));
@@ -128,7 +134,7 @@ void WavefrontIntegrator::learnFromPass(std::uint32_t pathCount) {
 }
 
 void WavefrontIntegrator::destroyBuffers() {
-    for (vk::Buffer* b : {&frame_, &counters_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
+    for (vk::Buffer* b : {&frame_, &counters_, &countersReadback_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
                           &throughput_, &radiance_, &filmSum_, &filmSquares_, &importancePoints_,
                           &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_}) {
         vk::destroyBuffer(ctx_, *b);
@@ -241,13 +247,17 @@ gpu::QueueCounters WavefrontIntegrator::tracePass(std::uint32_t sampleIndex, std
                 recordDepth(cmd, p);
             }
             if (filmUpdated) dispatch(cmd, kUpdateFilm, push, pixelCount);
+            vk::recordReadback(cmd, counters_, countersReadback_, sizeof(counters));
         });
-        vk::downloadBuffer(ctx_, counters_, &counters, sizeof(counters));
+        std::memcpy(&counters, countersReadback_.mapped, sizeof(counters));
         if (counters.rayCount[end & 1u] == 0) break;  // no path reaches depth `end`
     }
     if (!filmUpdated) {
-        submit([&](VkCommandBuffer cmd) { dispatch(cmd, kUpdateFilm, push, pixelCount); });
-        vk::downloadBuffer(ctx_, counters_, &counters, sizeof(counters));
+        submit([&](VkCommandBuffer cmd) {
+            dispatch(cmd, kUpdateFilm, push, pixelCount);
+            vk::recordReadback(cmd, counters_, countersReadback_, sizeof(counters));
+        });
+        std::memcpy(&counters, countersReadback_.mapped, sizeof(counters));
     }
     return counters;
 }
@@ -256,7 +266,6 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     // Random numbers depend on (pixel, sample) only and every pixel's path is traced within one pass,
     // so how the pixels are split into passes changes nothing in the image.
     constexpr double kTargetPassSeconds = 0.25;
-    constexpr std::uint32_t kMinPassPaths = 65536;
     const std::uint32_t pixels = settings_.width * settings_.height;
     for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
         count = std::min(passPaths_, pixels - offset);

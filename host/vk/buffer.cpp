@@ -92,6 +92,10 @@ Buffer createBuffer(Context& ctx, const std::string& name, VkDeviceSize size, Vk
     return allocate(ctx, name, size, usage, false);
 }
 
+Buffer createReadbackBuffer(Context& ctx, const std::string& name, VkDeviceSize size) {
+    return allocate(ctx, name, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, true);
+}
+
 void destroyBuffer(Context& ctx, Buffer& buffer) {
     if (buffer.memory) {
         if (buffer.mapped) {

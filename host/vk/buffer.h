@@ -19,6 +19,9 @@ struct Buffer {
 // Throws DeviceLimitError when size exceeds maxStorageBufferRange or maxMemoryAllocationSize (names the
 // buffer and both numbers). Extra usage bits (indirect, transfer) can be added.
 Buffer createBuffer(Context& ctx, const std::string& name, VkDeviceSize size, VkBufferUsageFlags extraUsage = 0);
+// Host-visible memory that copies land in (vk/pipelines.h recordReadback), read through `mapped` once the
+// commands have completed: no staging buffer or extra submission per read.
+Buffer createReadbackBuffer(Context& ctx, const std::string& name, VkDeviceSize size);
 void destroyBuffer(Context& ctx, Buffer& buffer);
 
 void uploadBuffer(Context& ctx, Buffer& buffer, const void* data, VkDeviceSize size);

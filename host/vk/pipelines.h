@@ -38,4 +38,8 @@ std::uint32_t groupCount(std::uint32_t threads, std::uint32_t groupSize);
 // Makes every earlier compute and transfer write visible to later compute reads and indirect dispatches.
 void computeBarrier(VkCommandBuffer cmd);
 
+// Copies `bytes` of `from` into a readback buffer after every earlier compute write, visible to the host
+// once the submission's fence has signalled.
+void recordReadback(VkCommandBuffer cmd, const Buffer& from, const Buffer& readback, VkDeviceSize bytes);
+
 }  // namespace hollow::vk

@@ -30,7 +30,7 @@ std::string samplerHelp() {
         help += std::string(" ") + s.name + " (" + s.help + "),";
     }
     help.back() = '.';
-    return help + " Default mis";
+    return help + " Default " + SamplerArgs{}.sampler;
 }
 
 // "skeleton or mis": the samplers that use the skeleton.

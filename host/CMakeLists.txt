@@ -1,6 +1,7 @@
 # The host, a stack of layers; each folder includes only from the ones below it (tools/check_layers.sh):
 #   vk/    the Vulkan layer (device, buffers, pipelines, timestamps)
 #   film/  film, film files, integrator settings, render key and the guide learner; no Vulkan
+#   guide/ the learned guide field: quadtrees, priors, the field's passes (on film/)
 #   gpu/   the wavefront integrator, its kernels and the GPU scene   (on vk/ and film/)
 #   cpu/   the Embree + TBB reference integrator                     (on film/)
 #   app/   render jobs, progress, the benchmark, commands and main   (on everything)
@@ -25,8 +26,16 @@ add_library(hollow_film STATIC
 target_include_directories(hollow_film PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hollow_film PUBLIC hollow_skeleton PRIVATE hollow_warnings OpenEXR::OpenEXR PkgConfig::STB)
 
+add_library(hollow_guide STATIC
+  guide/directional_quadtree.cpp
+  guide/field_prior.cpp
+  guide/field_roots.cpp
+  guide/guide_field.cpp)
+target_include_directories(hollow_guide PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(hollow_guide PUBLIC hollow_film PRIVATE hollow_warnings TBB::tbb)
+
 add_library(hollow_cpu STATIC cpu/cpu_integrator.cpp cpu/guide_aov.cpp)
-target_link_libraries(hollow_cpu PUBLIC hollow_film PRIVATE hollow_warnings TBB::tbb)
+target_link_libraries(hollow_cpu PUBLIC hollow_guide PRIVATE hollow_warnings TBB::tbb)
 
 add_library(hollow_gpu STATIC
   gpu/kernels.cpp

@@ -6,7 +6,7 @@
 #include "lib/bindings.glsl"
 #include "lib/bvh.glsl"
 #include "lib/scene_access.glsl"
-#include "shared/skeleton_guide.h"
+#include "shared/vertex_guide.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -16,5 +16,5 @@ void main() {
     HitWorkItem hit = hitQueue[i];
     RayWorkItem ray = readRay(push.depth & 1u, hit.ray);
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, ray.direction);
-    guides[i] = guideAtVertex(frame, surf, push.depth);
+    guides[i] = vertexGuide(frame, surf, push.depth);
 }

@@ -57,6 +57,7 @@ add_executable(hollow_tests
   shared/bsdf_test.cpp
   shared/layout_test.cpp
   ${GLSL_OFFSETS}
+  support/chi_square.cpp
   shared/sampling_chi_square_test.cpp
   support/void_grids.cpp
   skeleton/simple_points_test.cpp

@@ -13,9 +13,10 @@ declare -A allowed=(
   [precompute/skeleton]="shared scene skeleton"
   [host/vk]="vk"
   [host/film]="shared scene skeleton film"
-  [host/cpu]="shared scene skeleton film cpu"
-  [host/gpu]="shared scene skeleton vk film gpu spirv"
-  [host/app]="shared scene skeleton vk film cpu gpu app spirv"
+  [host/guide]="shared scene skeleton film guide"
+  [host/cpu]="shared scene skeleton film guide cpu"
+  [host/gpu]="shared scene skeleton vk film guide gpu spirv"
+  [host/app]="shared scene skeleton vk film guide cpu gpu app spirv"
   [tools]="tools"
 )
 # The layer of a file: the longest folder of `allowed` that holds it; tests may include any layer.

@@ -124,6 +124,11 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
         result.guideRetired = guide->retired();
         result.guideSettledAt = guide->settledAt();
     }
+    if constexpr (requires { integrator.guideField(); }) {
+        if (const GuideField* field = integrator.guideField()) {
+            result.guideField = RenderResult::FieldSummary{field->leafCount(), field->bytes(), field->passes()};
+        }
+    }
     return result;
 }
 

@@ -1,6 +1,7 @@
 // One render from scene tables to film on either backend: runs samples until the sample count or the time
 // budget is reached, and reports progress.
 #pragma once
+#include <optional>
 #include <functional>
 
 #include "film/film.h"
@@ -41,6 +42,12 @@ struct RenderResult {
     std::vector<gpu::NodeGuide> nodeGuides;  // adaptive guiding: what every node ended with
     bool guideRetired = false;               // adaptive guiding retired: plain bsdf + NEE since
     std::uint32_t guideSettledAt = 0;        // the sample of this job after which it learned no more; 0: never
+    struct FieldSummary {
+        std::size_t leaves = 0;
+        std::size_t bytes = 0;  // what the kernels read: spatial and quadtree nodes
+        std::uint32_t passes = 0;
+    };
+    std::optional<FieldSummary> guideField;  // --sampler guide, ppg: the learned field at the end
     std::uint32_t samples = 0;  // rendered by this job (startFilm's not included)
     double seconds = 0.0;
     int interruptedBy = 0;      // the signal that stopped it early (interrupt.h), else 0

@@ -2,9 +2,10 @@
 
 #include <atomic>
 
-#include <tbb/blocked_range.h>
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
+
+#include "guide/field_roots.h"
 
 namespace hollow {
 namespace {
@@ -18,12 +19,20 @@ std::vector<glm::vec3> tablePositions(const SceneTables& t) {
     return p;
 }
 
+// Pixels are rendered in blocks of this many, each block's records kept apart so that the field
+// learns them in pixel order whatever the schedule.
+constexpr std::uint32_t kPixelBlock = 256;
+
+// Whether the sample ends a guide field pass: pass k holds samples 2^k - 1 .. 2^(k+1) - 2.
+bool endsFieldPass(std::uint32_t sampleIndex) { return ((sampleIndex + 2u) & (sampleIndex + 1u)) == 0u; }
+
 }  // namespace
 
 struct CpuIntegrator::PathCounts {
     std::uint64_t rays = 0;
     std::uint64_t shadowRays = 0;
     std::uint64_t nonFinite = 0;
+    std::vector<gpu::FieldVertex> fieldVertices;  // scratch: the path's vertices the field will learn from
 };
 
 CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings& settings)
@@ -41,6 +50,11 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
             records_.resize(std::size_t(settings.width) * settings.height);
         }
     }
+    if (settings.sampler.learnsField()) {
+        field_.emplace(settings.guided() ? skeletonFieldRoots(*settings.guide.skeleton) : sceneFieldRoot(tables),
+                       GuideFieldOptions{});
+        scene_.field = &*field_;
+    }
     film_ = emptyFilm(settings.width, settings.height);
 }
 
@@ -48,6 +62,11 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
 // importance point is visible. `node` (for the AOVs) receives the nearest node, even where the guide
 // falls back, and asks for the lobe even at nodes of c = 0.
 gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::Surface& surf, std::uint32_t depth, std::uint32_t* node) const {
+    if ((frame_.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u) {
+        gpu::GuideWorkItem g = gpu::fieldGuideAtVertex(frame_, surf);
+        if (node) *node = g.node;
+        return g;
+    }
     if ((frame_.flags & HOLLOW_FLAG_GUIDE) == 0u) {
         return gpu::noGuide(frame_, glm::vec3(0.0f, 0.0f, 1.0f));
     }
@@ -99,12 +118,14 @@ std::vector<PrimaryGuide> CpuIntegrator::primaryGuides(std::uint32_t sampleIndex
 }
 
 // The wavefront depth loop for one path, in the same order: extend, shade, shadow.
-// record: where adaptive guiding learns from this path's first bounce (else null).
+// record: where adaptive guiding learns from this path's first bounce (else null); fieldRecords: where
+// the guide field's records of the path go (else null).
 glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts,
-                                   gpu::GuideRecord* record) const {
+                                   gpu::GuideRecord* record, std::vector<gpu::GuideFieldRecord>* fieldRecords) const {
     if (record) {
         *record = gpu::noGuideRecord();
     }
+    counts.fieldVertices.clear();
     glm::vec3 radiance(0.0f);
     gpu::PathHit hit = cameraHit(pixel, sampleIndex);
     glm::vec3 origin = frame_.cameraPosition;
@@ -137,6 +158,9 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
                 }
             }
         }
+        if (fieldRecords && gpu::fieldVertexRecorded(frame_, guide, r)) {
+            counts.fieldVertices.push_back(gpu::beginFieldVertex(guide, surf, r, radiance));
+        }
         if (!r.continues) {
             break;
         }
@@ -145,25 +169,60 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
         hit.mixturePdf = r.nextMixturePdf;
         hit.throughput = r.nextThroughput;
     }
+    if (fieldRecords) {
+        for (const gpu::FieldVertex& v : counts.fieldVertices) {
+            fieldRecords->push_back(gpu::finishFieldVertex(v, radiance));
+        }
+    }
     return radiance;
+}
+
+void CpuIntegrator::renderPixels(std::uint32_t first, std::uint32_t end, std::uint32_t sampleIndex,
+                                 PathCounts& counts, std::vector<gpu::GuideFieldRecord>* fieldRecords) {
+    for (std::uint32_t p = first; p != end; ++p) {
+        gpu::GuideRecord* record = records_.empty() ? nullptr : &records_[p];
+        glm::vec3 radiance = tracePath(p, sampleIndex, counts, record, fieldRecords);
+        if (record) {
+            gpu::finishGuideRecord(*record, radiance, gpu::pixelMeanLuminance(glm::vec4(film_.sum[p])));
+        }
+        addSample(film_, p, radiance, counts.nonFinite);
+    }
+}
+
+// Between samples: adaptive guiding and the guide field learn from the sample's records, in pixel order.
+void CpuIntegrator::learnFromSample(std::uint32_t sampleIndex) {
+    if (adaptive_) {
+        adaptive_->add(records_.data(), records_.size());
+        adaptive_->endSample();  // the bound guides are the learner's own: updated in place
+        if (!adaptive_->learning() && !records_.empty()) {
+            frame_ = makeFrameUniforms(settings_, std::uint32_t(tables_.lights.size()), adaptive_->stage());
+            records_.clear();
+        }
+    }
+    if (field_) {
+        for (const std::vector<gpu::GuideFieldRecord>& block : fieldRecords_) {
+            field_->add(block.data(), block.size());
+        }
+        if (endsFieldPass(sampleIndex)) {
+            field_->endPass();
+        }
+    }
 }
 
 void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass) {
     tbb::combinable<PathCounts> counts;
     const std::uint32_t pixels = settings_.width * settings_.height;
+    const std::uint32_t blocks = (pixels + kPixelBlock - 1) / kPixelBlock;
+    if (field_) {
+        fieldRecords_.resize(blocks);
+        for (auto& block : fieldRecords_) block.clear();
+    }
     // Each pixel is written by one task and its random numbers depend only on (pixel, sample): the
     // result does not depend on the thread count or schedule.
-    tbb::parallel_for(tbb::blocked_range<std::uint32_t>(0, pixels, 256), [&](const tbb::blocked_range<std::uint32_t>& r) {
+    tbb::parallel_for(std::uint32_t(0), blocks, [&](std::uint32_t b) {
         SceneBinding binding(scene_);
-        PathCounts& local = counts.local();
-        for (std::uint32_t p = r.begin(); p != r.end(); ++p) {
-            gpu::GuideRecord* record = records_.empty() ? nullptr : &records_[p];
-            glm::vec3 radiance = tracePath(p, sampleIndex, local, record);
-            if (record) {
-                gpu::finishGuideRecord(*record, radiance, gpu::pixelMeanLuminance(glm::vec4(film_.sum[p])));
-            }
-            addSample(film_, p, radiance, local.nonFinite);
-        }
+        renderPixels(b * kPixelBlock, std::min(pixels, (b + 1) * kPixelBlock), sampleIndex, counts.local(),
+                     field_ ? &fieldRecords_[b] : nullptr);
     });
     counts.combine_each([&](const PathCounts& c) {
         stats_.rays += c.rays;
@@ -171,14 +230,7 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
         stats_.nonFiniteSamples += c.nonFinite;
     });
     stats_.cameraPaths += pixels;
-    if (adaptive_) {
-        adaptive_->add(records_.data(), records_.size());  // in pixel order: deterministic
-        adaptive_->endSample();  // the bound guides are the learner's own: updated in place
-        if (!adaptive_->learning() && !records_.empty()) {
-            frame_ = makeFrameUniforms(settings_, std::uint32_t(tables_.lights.size()), adaptive_->stage());
-            records_.clear();
-        }
-    }
+    learnFromSample(sampleIndex);
     if (onPass) onPass(1.0);
 }
 

@@ -12,6 +12,7 @@
 #include "film/integrator_settings.h"
 #include "scene/scene_tables.h"
 #include "cpu/scene_binding.h"
+#include "guide/guide_field.h"
 
 namespace hollow {
 
@@ -38,13 +39,18 @@ public:
     const RenderStats& stats() const { return stats_; }
     // Adaptive guiding's learner (what every node's c and s are now, whether it retired); null without it.
     const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
+    // The learned guide field (--sampler guide, ppg) as the next sample will read it; null without one.
+    const GuideField* guideField() const { return field_ ? &*field_ : nullptr; }
     // The first vertex of sample sampleIndex's camera ray in every pixel, as tracePath sees it.
     std::vector<PrimaryGuide> primaryGuides(std::uint32_t sampleIndex) const;
 
 private:
     struct PathCounts;
     glm::vec3 tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts,
-                        gpu::GuideRecord* record) const;
+                        gpu::GuideRecord* record, std::vector<gpu::GuideFieldRecord>* fieldRecords) const;
+    void renderPixels(std::uint32_t first, std::uint32_t end, std::uint32_t sampleIndex, PathCounts& counts,
+                      std::vector<gpu::GuideFieldRecord>* fieldRecords);
+    void learnFromSample(std::uint32_t sampleIndex);
     gpu::GuideWorkItem guideAt(const gpu::Surface& surf, std::uint32_t depth, std::uint32_t* node = nullptr) const;
     gpu::PathHit cameraHit(std::uint32_t pixel, std::uint32_t sampleIndex) const;
 
@@ -57,6 +63,8 @@ private:
     FilmSums film_;
     RenderStats stats_;
     std::vector<gpu::GuideRecord> records_;  // per pixel, this sample's first bounces
+    std::optional<GuideField> field_;
+    std::vector<std::vector<gpu::GuideFieldRecord>> fieldRecords_;  // per block of pixels, this sample's
 };
 
 }  // namespace hollow

@@ -4,6 +4,7 @@
 #pragma once
 #include <vector>
 
+#include "guide/guide_field.h"
 #include "scene/embree_scene.h"
 #include "scene/scene_tables.h"
 #include "shared/scene_access.h"
@@ -17,6 +18,7 @@ struct BoundScene {
     const EmbreeScene* embree = nullptr;
     const SkeletonPrecompute* skeleton = nullptr;
     const std::vector<gpu::NodeGuide>* nodeGuides = nullptr;
+    const GuideField* field = nullptr;
 };
 
 inline const BoundScene*& threadBoundScene() {
@@ -58,9 +60,13 @@ inline vec3 skeletonImportancePoint(uint node) { return threadBoundScene()->skel
 inline NodeGuide skeletonNodeGuide(uint node) { return (*threadBoundScene()->nodeGuides)[node]; }
 inline uint skeletonGridWord(uint i) { return threadBoundScene()->skeleton->nearestNodeBricks.words[i]; }
 
+inline GuideSpatialNode guideSpatialNode(uint i) { return threadBoundScene()->field->spatialNodes()[i]; }
+inline GuideQuadNode guideQuadNode(uint i) { return threadBoundScene()->field->quadNodes()[i]; }
+
 }  // namespace hollow::gpu
 
 #include "shared/camera.h"
+#include "shared/field_record.h"
 #include "shared/guide_record.h"
 #include "shared/path_vertex.h"
-#include "shared/skeleton_guide.h"
+#include "shared/vertex_guide.h"

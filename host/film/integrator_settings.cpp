@@ -7,13 +7,19 @@ namespace {
 
 std::uint32_t frameFlags(const IntegratorSettings& s, GuideStage stage) {
     std::uint32_t flags = s.sampler.nee ? HOLLOW_FLAG_NEE : 0u;
+    if (s.sampler.learnsField()) {
+        flags |= HOLLOW_FLAG_GUIDE_FIELD;
+    }
     if (!s.guided() || stage == GuideStage::Retired) {
         return flags;
     }
-    flags |= HOLLOW_FLAG_GUIDE;
     if (s.guide.skeleton->nearestNodeBricks.wideIds) {
         flags |= HOLLOW_FLAG_WIDE_NODE_IDS;
     }
+    if (s.sampler.learnsField()) {
+        return flags | HOLLOW_FLAG_FIELD_ON_SKELETON;  // no lobe: the field replaces it
+    }
+    flags |= HOLLOW_FLAG_GUIDE;
     if (s.sampler.adaptive) {
         flags |= HOLLOW_FLAG_ADAPTIVE_GUIDE;
         flags |= stage == GuideStage::Learning ? HOLLOW_FLAG_GUIDE_LEARNING : 0u;

@@ -14,6 +14,14 @@ const std::vector<SamplerInfo>& samplers() {
          true, 1.0f},
         {Sampler::Mis, "mis", "one-sample balance heuristic of the lobe, probability c, and the BSDF", true,
          kProbabilityFromSpec},
+        {Sampler::Guide, "guide",
+         "a guide field learned from the render's own paths in passes of doubling length, one cell tree per "
+         "skeleton node region, starting from the skeleton's prior; mixed with the BSDF (CPU backend)",
+         true, 0.0f},
+        {Sampler::Ppg, "ppg",
+         "practical path guiding (Mueller 2017) as a baseline: the same learning on one spatial tree over the "
+         "scene with a uniform prior, no skeleton (CPU backend)",
+         false, 0.0f},
     };
     return list;
 }

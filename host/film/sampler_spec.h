@@ -17,6 +17,8 @@ enum class Sampler {
     Bsdf,      // BSDF sampling alone
     Skeleton,  // the paper's method: always the cos^s lobe toward the importance point (c = 1, biased)
     Mis,       // one-sample balance heuristic of the lobe (probability c) and the BSDF
+    Guide,     // the learned guide field on the skeleton's node regions, from the skeleton's prior
+    Ppg,       // the same learning on a spatial tree over the scene, uniform prior (Müller et al. 2017)
 };
 
 // One row of the sampler list.
@@ -45,8 +47,12 @@ struct SamplerSpec {
     // c as the kernels use it.
     float lobeProbability() const;
     bool usesSkeleton() const { return samplerInfo(sampler).usesSkeleton; }
-    // Whether any bounce may take the lobe (and so the guide lookups are needed).
-    bool guided() const { return usesSkeleton() && (lobeProbability() > 0.0f || adaptive); }
+    // Whether the render learns a guide field (host/guide) between passes.
+    bool learnsField() const { return sampler == Sampler::Guide || sampler == Sampler::Ppg; }
+    // Whether any bounce may read the skeleton (the lobe, or the field's node regions).
+    bool guided() const {
+        return usesSkeleton() && (lobeProbability() > 0.0f || adaptive || sampler == Sampler::Guide);
+    }
     std::string name() const { return samplerInfo(sampler).name; }
 };
 

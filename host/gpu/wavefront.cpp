@@ -89,6 +89,8 @@ void WavefrontIntegrator::createBuffers() {
     filmSum_ = vk::createBuffer(ctx_, "film sums", pixels * sizeof(glm::vec4));
     filmSquares_ = vk::createBuffer(ctx_, "film squares", pixels * sizeof(glm::vec4));
     createSkeletonBuffers();
+    guideSpatialNodes_ = vk::createBuffer(ctx_, "guide field spatial nodes (unused)", 16);
+    guideQuadNodes_ = vk::createBuffer(ctx_, "guide field quadtree nodes (unused)", 32);
     vk::submitAndWait(ctx_, [&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, filmSum_.buffer, 0, VK_WHOLE_SIZE, 0);
         vkCmdFillBuffer(cmd, filmSquares_.buffer, 0, VK_WHOLE_SIZE, 0);
@@ -136,7 +138,8 @@ void WavefrontIntegrator::learnFromPass(std::uint32_t pathCount) {
 void WavefrontIntegrator::destroyBuffers() {
     for (vk::Buffer* b : {&frame_, &counters_, &countersReadback_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
                           &throughput_, &radiance_, &filmSum_, &filmSquares_, &importancePoints_,
-                          &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_}) {
+                          &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_, &guideSpatialNodes_,
+                          &guideQuadNodes_}) {
         vk::destroyBuffer(ctx_, *b);
     }
 }
@@ -165,6 +168,8 @@ void WavefrontIntegrator::bindAll() {
     b[BINDING_GUIDES] = &guides_;
     b[BINDING_NODE_GUIDES] = &nodeGuideBuffer_;
     b[BINDING_GUIDE_RECORDS] = &guideRecords_;
+    b[BINDING_GUIDE_SPATIAL_NODES] = &guideSpatialNodes_;
+    b[BINDING_GUIDE_QUAD_NODES] = &guideQuadNodes_;
     vk::bindBuffers(ctx_, pipelines_, b);
 }
 

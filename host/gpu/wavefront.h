@@ -59,6 +59,7 @@ private:
     vk::Buffer frame_, counters_, countersReadback_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;
     vk::Buffer filmSum_, filmSquares_;
     vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;
+    vk::Buffer guideSpatialNodes_, guideQuadNodes_;  // placeholders: the guide field runs on the CPU so far
     std::optional<AdaptiveGuide> adaptive_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;

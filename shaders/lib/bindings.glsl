@@ -29,6 +29,8 @@ layout(scalar, binding = BINDING_NEAREST_NODE_GRID) readonly buffer NearestNodeG
 layout(scalar, binding = BINDING_GUIDES) buffer Guides { GuideWorkItem guides[]; };
 layout(scalar, binding = BINDING_NODE_GUIDES) readonly buffer NodeGuides { NodeGuide nodeGuides[]; };
 layout(scalar, binding = BINDING_GUIDE_RECORDS) buffer GuideRecords { GuideRecord guideRecords[]; };
+layout(scalar, binding = BINDING_GUIDE_SPATIAL_NODES) readonly buffer GuideSpatialNodes { GuideSpatialNode guideSpatialNodes[]; };
+layout(scalar, binding = BINDING_GUIDE_QUAD_NODES) readonly buffer GuideQuadNodes { GuideQuadNode guideQuadNodes[]; };
 
 bool adaptiveGuide() { return (frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) != 0u; }
 // Adaptive guiding is still learning: paths write their GuideRecord.

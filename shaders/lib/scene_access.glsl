@@ -16,4 +16,7 @@ NodeGuide skeletonNodeGuide(uint node) { return nodeGuides[node]; }
 
 uint skeletonGridWord(uint i) { return nearestNodeWords[i]; }
 
+GuideSpatialNode guideSpatialNode(uint i) { return guideSpatialNodes[i]; }
+GuideQuadNode guideQuadNode(uint i) { return guideQuadNodes[i]; }
+
 #endif

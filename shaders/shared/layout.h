@@ -36,7 +36,10 @@ HOLLOW_BEGIN
 #define BINDING_GUIDES 19
 #define BINDING_NODE_GUIDES 20
 #define BINDING_GUIDE_RECORDS 21
-#define HOLLOW_BINDING_COUNT 22
+// The learned guide field (guide_field.h).
+#define BINDING_GUIDE_SPATIAL_NODES 22
+#define BINDING_GUIDE_QUAD_NODES 23
+#define HOLLOW_BINDING_COUNT 24
 
 // Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
 struct BvhNode {
@@ -118,6 +121,8 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 #define HOLLOW_FLAG_WIDE_NODE_IDS 4u // nearest-node bricks hold 32-bit ids (else two 16-bit ids per word)
 #define HOLLOW_FLAG_ADAPTIVE_GUIDE 8u // c and s per skeleton node (NodeGuide), learned between samples
 #define HOLLOW_FLAG_GUIDE_LEARNING 16u // adaptive guiding records first bounces (not given fixed node guides)
+#define HOLLOW_FLAG_GUIDE_FIELD 32u    // bounces mix the learned guide field with the BSDF (guide_field.h)
+#define HOLLOW_FLAG_FIELD_ON_SKELETON 64u // the field's spatial roots are the skeleton's node regions
 
 // The nearest-node grid's bricks (see nearest_node_lookup.h).
 #define HOLLOW_NODE_BRICK_SIZE 4u
@@ -218,7 +223,10 @@ struct GuideWorkItem {
     float probability;
     float exponent;
     uint node;  // the skeleton node whose guide applies; HOLLOW_INVALID_INDEX where the guide falls back
-    uint pad0;
+    // The guide field's leaf (GuideSpatialNode index) whose distribution replaces the lobe, with
+    // probability c; HOLLOW_INVALID_INDEX for the skeleton lobe. Then axis is the surface normal the
+    // distribution's product with the cosine is taken against.
+    uint fieldLeaf;
     uint pad1;
 };
 HOLLOW_STATIC_ASSERT_SIZE(GuideWorkItem, 32);
@@ -244,6 +252,45 @@ struct GuideRecord {
                         // learner weighs the record's variance by it, as relative MSE weighs pixels
 };
 HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 40);
+
+// The learned guide field (guide_field.h). Spatial cells form binary trees (Mueller 2017's S-tree), one
+// root per skeleton node (HOLLOW_FLAG_FIELD_ON_SKELETON) or one over the scene; each leaf holds a
+// quadtree over the equal-area square of directions.
+#define HOLLOW_GUIDE_SPATIAL_LEAF 3u
+#define HOLLOW_GUIDE_MAX_QUAD_DEPTH 10u
+// Quadtree levels whose quadrants are weighted by the cosine bound (quadrants are 1/64 of the sphere
+// after them, and the bound hardly differs between siblings deeper down).
+#define HOLLOW_GUIDE_COSINE_LEVELS 3u
+
+struct GuideSpatialNode {
+    uint axis;     // 0, 1, 2: interior, split across x, y or z; HOLLOW_GUIDE_SPATIAL_LEAF: a leaf
+    float split;   // interior: the plane; positions at or above it go to child + 1
+    uint child;    // interior: the first child; leaf: the root of its quadtree (GuideQuadNode index)
+    float guideProbability; // leaf: c, the probability of sampling the field rather than the BSDF
+};
+HOLLOW_STATIC_ASSERT_SIZE(GuideSpatialNode, 16);
+
+// One quadtree node: its four quadrants' flux (child i covers x half i & 1, y half i >> 1) and their
+// nodes, 0 for a quadrant that is a leaf (a root is never a child).
+struct GuideQuadNode {
+    vec4 flux;
+    uvec4 child;
+};
+HOLLOW_STATIC_ASSERT_SIZE(GuideQuadNode, 32);
+
+// What the field learns from: one path vertex whose continuation was drawn, and the radiance that came
+// back through it (field_record.h).
+struct GuideFieldRecord {
+    vec3 position;
+    uint root;          // the spatial root the vertex looked up
+    vec3 direction;     // the continuation, world space
+    float radiance;     // luminance of the incident radiance estimate along it (not the vertex's own NEE)
+    float mixturePdf;   // its density under the vertex's mixture
+    float guidePdf;     // ... under the field alone (0 where its quadtree had nothing above the surface)
+    float bsdfPdf;      // ... under the BSDF alone
+    float bsdfCosine;   // luminance of f * |cos| toward it
+};
+HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 48);
 
 HOLLOW_END
 #endif

@@ -4,6 +4,7 @@
 // skeleton lobe (probability c) and the BSDF (1 - c), weighted by the mixture density.
 #ifndef HOLLOW_PATH_VERTEX_H
 #define HOLLOW_PATH_VERTEX_H
+#include "shared/guide_field.h"
 #include "shared/intersect.h"
 #include "shared/light_sampling.h"
 #include "shared/rng.h"
@@ -41,6 +42,8 @@ struct VertexResult {
     vec3 sampledDirection;
     float sampledPdf;      // under the vertex's mixture
     float sampledBsdfPdf;  // under BSDF sampling alone
+    float sampledGuidePdf; // under the guide alone (0 where the vertex samples the BSDF alone)
+    float sampledBsdfCosine; // luminance of f * |cos| toward it
 };
 
 HOLLOW_FN bool neeEnabled(FrameUniforms frame) { return (frame.flags & HOLLOW_FLAG_NEE) != 0u; }
@@ -57,12 +60,30 @@ HOLLOW_FN vec3 emissionAtHit(FrameUniforms frame, PathHit hit, Surface surf) {
     return hit.throughput * le * weight;
 }
 
+// Density of direction wi under the guide alone: the field's leaf, or the skeleton lobe.
+HOLLOW_FN float guidePdf(GuideWorkItem guide, vec3 wi) {
+    if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
+        return guideQuadtreePdf(guideSpatialNode(guide.fieldLeaf).child, guide.axis, wi);
+    }
+    return skeletonLobePdf(guide.axis, guide.exponent, wi);
+}
+
+// A direction from the guide alone, with its density under the guide; false where it has none.
+HOLLOW_FN bool sampleGuide(GuideWorkItem guide, vec3 u, HOLLOW_OUT(vec3) wi, HOLLOW_OUT(float) pdf) {
+    if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
+        return sampleGuideQuadtree(guideSpatialNode(guide.fieldLeaf).child, guide.axis, u, wi, pdf);
+    }
+    wi = sampleSkeletonLobe(guide.axis, guide.exponent, vec2(u.x, u.y));
+    pdf = skeletonLobePdf(guide.axis, guide.exponent, wi);
+    return true;
+}
+
 // Density of direction wi (world) under the vertex's sampling mixture, given its BSDF density pBsdf.
 HOLLOW_FN float mixturePdf(GuideWorkItem guide, float pBsdf, vec3 wi) {
     if (guide.probability <= 0.0f) {
         return pBsdf;
     }
-    return skeletonMixturePdf(guide.probability, skeletonLobePdf(guide.axis, guide.exponent, wi), pBsdf);
+    return skeletonMixturePdf(guide.probability, guidePdf(guide, wi), pBsdf);
 }
 
 // The same from the BSDF: wo and wiLocal in the shading frame, wi in world space.
@@ -104,8 +125,11 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     vec3 wi;
     float pdf;
     vec4 g = random4(hit.pixel, hit.sampleIndex, frame.seed, rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
+    float pGuide = -1.0f;  // not known yet
     if (guide.probability > 0.0f && g.x < guide.probability) {
-        wi = sampleSkeletonLobe(guide.axis, guide.exponent, vec2(g.y, g.z));
+        if (!sampleGuide(guide, vec3(g.y, g.z, g.w), wi, pGuide)) {
+            return;
+        }
         wiLocal = toLocal(wi, t, b, n);
     } else {
         if (!bsdfSample(bsdf, wo, vec3(u), wiLocal, pdf)) {
@@ -115,10 +139,15 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     }
     // Both strategies' densities for whichever drew the direction (balance heuristic, one sample).
     float pBsdf = bsdfPdf(bsdf, wo, wiLocal);
-    pdf = mixturePdf(guide, pBsdf, wi);
+    if (pGuide < 0.0f) {
+        // The field's density also where c = 0: what the field learns c from.
+        pGuide = guide.probability > 0.0f || guide.fieldLeaf != HOLLOW_INVALID_INDEX ? guidePdf(guide, wi) : 0.0f;
+    }
+    pdf = guide.probability > 0.0f ? skeletonMixturePdf(guide.probability, pGuide, pBsdf) : pBsdf;
     result.sampledDirection = wi;
     result.sampledPdf = pdf;
     result.sampledBsdfPdf = pBsdf;
+    result.sampledGuidePdf = pGuide;
     if (!(pdf > 0.0f) || wiLocal.z <= 0.0f) {
         return;
     }
@@ -126,7 +155,9 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     if (dot(wi, surf.geometricNormal) <= 0.0f) {
         return;
     }
-    vec3 beta = hit.throughput * bsdfEval(bsdf, wo, wiLocal) * (abs(wiLocal.z) / pdf);
+    vec3 fCos = bsdfEval(bsdf, wo, wiLocal) * abs(wiLocal.z);
+    result.sampledBsdfCosine = luminance(fCos);
+    vec3 beta = hit.throughput * fCos / pdf;
     if (hit.depth + 1u >= frame.rouletteDepth) {
         // Survive with probability min(1, max(q, floor)): MIS weights can push throughput above 1, and
         // the floor keeps the long, dim paths that carry indirect light (throughput falls as albedo^k
@@ -155,6 +186,8 @@ HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, Surface
     result.continues = false;
     result.sampledPdf = 0.0f;
     result.sampledBsdfPdf = 0.0f;
+    result.sampledGuidePdf = 0.0f;
+    result.sampledBsdfCosine = 0.0f;
     result.sampledDirection = vec3(0.0f);
     result.emitted = emissionAtHit(frame, hit, surf);
     if (hit.depth >= frame.maxDepth) {

@@ -23,5 +23,9 @@ HOLLOW_FN vec3 skeletonImportancePoint(uint node);
 HOLLOW_FN NodeGuide skeletonNodeGuide(uint node);  // adaptive c and s
 HOLLOW_FN uint skeletonGridWord(uint i);           // word i of the nearest-node bricks (nearest_node_lookup.h)
 
+// The guide field (guide_field.h).
+HOLLOW_FN GuideSpatialNode guideSpatialNode(uint i);
+HOLLOW_FN GuideQuadNode guideQuadNode(uint i);
+
 HOLLOW_END
 #endif

@@ -29,24 +29,34 @@ HOLLOW_FN bool guideLobeNeeded(FrameUniforms frame, uint node, uint depth) {
     return depth == 0u && (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u;
 }
 
-HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface surf, uint depth) {
-    GuideCandidate g;
-    g.axis = surf.geometricNormal;
-    g.distance = 0.0f;
-    g.probability = 0.0f;
-    g.node = HOLLOW_INVALID_INDEX;
-    if ((frame.flags & HOLLOW_FLAG_GUIDE) == 0u || frame.skeletonNodeCount == 0u) {
-        return g;
+// The skeleton node of the void a surface point faces, read just off the surface on the ray's side;
+// HOLLOW_INVALID_INDEX outside the grid or without a skeleton.
+HOLLOW_FN uint nearestSkeletonNode(FrameUniforms frame, Surface surf) {
+    if (frame.skeletonNodeCount == 0u) {
+        return HOLLOW_INVALID_INDEX;
     }
     vec3 p = surf.position + surf.geometricNormal * frame.guideLookupOffset;
     vec3 cell = (p - frame.skeletonOrigin) / frame.skeletonCellSize;
     // Inside the grid (NaN fails too); then truncation is floor, which costs more on CPUs without SSE4.1.
     if (!(cell.x >= 0.0f && cell.y >= 0.0f && cell.z >= 0.0f && cell.x < float(frame.skeletonSize.x) &&
           cell.y < float(frame.skeletonSize.y) && cell.z < float(frame.skeletonSize.z))) {
-        return g;
+        return HOLLOW_INVALID_INDEX;
     }
     uint node = nearestNodeOfCell(frame, uvec3(cell));
-    if (node == HOLLOW_INVALID_INDEX || node >= frame.skeletonNodeCount) {
+    return node < frame.skeletonNodeCount ? node : HOLLOW_INVALID_INDEX;
+}
+
+HOLLOW_FN GuideCandidate skeletonGuideCandidate(FrameUniforms frame, Surface surf, uint depth) {
+    GuideCandidate g;
+    g.axis = surf.geometricNormal;
+    g.distance = 0.0f;
+    g.probability = 0.0f;
+    g.node = HOLLOW_INVALID_INDEX;
+    if ((frame.flags & HOLLOW_FLAG_GUIDE) == 0u) {
+        return g;
+    }
+    uint node = nearestSkeletonNode(frame, surf);
+    if (node == HOLLOW_INVALID_INDEX) {
         return g;
     }
     g.node = node;
@@ -82,7 +92,7 @@ HOLLOW_FN GuideWorkItem noGuide(FrameUniforms frame, vec3 axis) {
     guide.probability = 0.0f;
     guide.exponent = frame.guideExponent;
     guide.node = HOLLOW_INVALID_INDEX;
-    guide.pad0 = 0u;
+    guide.fieldLeaf = HOLLOW_INVALID_INDEX;
     guide.pad1 = 0u;
     return guide;
 }

@@ -64,14 +64,23 @@ std::vector<std::string> defaultScenes(const BenchArgs& a) {
     return scenes;
 }
 
-std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep) {
+// The learned guide fields run on the CPU backend only so far: their rows join CPU benchmarks.
+std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep, Backend backend) {
     float c = scene.settings.skeletonProbability.value_or(0.5f);
     float s = scene.settings.skeletonExponent.value_or(8.0f);
     const SamplerSpec adaptive{Sampler::Mis, true, 0.0f, s, true};
     if (!sweep) {
-        return {{"pt", {Sampler::Bsdf, false, 0.0f, s}},    {"pt+nee", {Sampler::Bsdf, true, 0.0f, s}},
-                {"skeleton", {Sampler::Skeleton, false, 1.0f, s}}, {"mis", {Sampler::Mis, false, c, s}},
-                {"mis+nee", {Sampler::Mis, true, c, s}},   {"auto+nee", adaptive}};
+        std::vector<BenchSampler> samplers = {
+            {"pt", {Sampler::Bsdf, false, 0.0f, s}},          {"pt+nee", {Sampler::Bsdf, true, 0.0f, s}},
+            {"skeleton", {Sampler::Skeleton, false, 1.0f, s}}, {"mis", {Sampler::Mis, false, c, s}},
+            {"mis+nee", {Sampler::Mis, true, c, s}},           {"auto+nee", adaptive}};
+        if (backend == Backend::Cpu) {
+            samplers.insert(samplers.end(), {{"guide", {Sampler::Guide, false, 0.0f, s}},
+                                             {"guide+nee", {Sampler::Guide, true, 0.0f, s}},
+                                             {"ppg", {Sampler::Ppg, false, 0.0f, s}},
+                                             {"ppg+nee", {Sampler::Ppg, true, 0.0f, s}}});
+        }
+        return samplers;
     }
     // Fixed (c, s) pairs against adaptive guiding, all with NEE (issue 8's sweep).
     std::vector<BenchSampler> samplers = {{"pt+nee", {Sampler::Bsdf, true, 0.0f, s}}};
@@ -139,7 +148,7 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     warmup.quiet = true;
     renderScene(b.ctx, tables, warmup);
     // Rounds of every sampler, one seed each: a slow spell of a shared machine hits a round, not a sampler.
-    const std::vector<BenchSampler> samplers = samplersFor(scene, b.args->sweep);
+    const std::vector<BenchSampler> samplers = samplersFor(scene, b.args->sweep, setup.backend);
     for (std::uint32_t round = 0; round < b.args->repeat; ++round) {
         setup.settings.seed = round;
         for (std::size_t i = 0; i < samplers.size(); ++i) {

@@ -102,9 +102,10 @@ void planSamples(const RenderArgs& a, std::uint64_t key, RenderJob& job, std::op
             throw InputError(a.resume, "film", "already holds samples up to " + std::to_string(resumed->endSample) +
                                                    "; ask for more with --spp or --samples");
         }
-        if (job.settings.sampler.adaptive) {
-            std::fprintf(stderr, "warning: --c-skel auto learns again from its prior when resumed: unbiased, but "
-                                 "not the image an uninterrupted render would give\n");
+        if (job.settings.sampler.adaptive || job.settings.sampler.learnsField()) {
+            std::fprintf(stderr, "warning: --sampler %s learns again from its prior when resumed: unbiased, but "
+                                 "not the image an uninterrupted render would give\n",
+                         job.settings.sampler.adaptive ? "mis --c-skel auto" : job.settings.sampler.name().c_str());
         }
         first = resumed->endSample;
         job.startFilm = &resumed->film;
@@ -171,6 +172,11 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     w.camera = scene.camera.value_or(defaultCamera(scene));
     job.quiet = a.quiet;
     job.backend = a.backend == "cpu" ? Backend::Cpu : Backend::Gpu;
+    if (w.sampler.learnsField() && job.backend == Backend::Gpu) {
+        throw std::invalid_argument("--sampler " + w.sampler.name() +
+                                    " runs on --backend cpu only so far: the kernels can read the field but do not "
+                                    "write its records yet");
+    }
     return job;
 }
 
@@ -212,6 +218,10 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                      r.safetyCopies, r.safetyCopySeconds, 100.0 * r.safetyCopySeconds / r.seconds);
     }
     printAdaptiveGuide(job, r);
+    if (r.guideField) {
+        std::fprintf(stderr, "guide field: %zu leaves after %u passes, %.2f MiB\n", r.guideField->leaves,
+                     r.guideField->passes, double(r.guideField->bytes) / double(1 << 20));
+    }
     std::fprintf(stderr, "scene: %zu triangles, %u BVH nodes (built in %.3f s), %zu lights\n",
                  tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());
     if (kernelTotal > 0.0) {
@@ -251,8 +261,11 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
         if (!a.quiet) std::fprintf(stderr, "skeleton: %s\n", status.c_str());
         if (!holder->grid.note.empty()) std::fprintf(stderr, "note: skeleton %s\n", holder->grid.note.c_str());
     } catch (const InputError& e) {
-        std::fprintf(stderr, "warning: no skeleton (%s); rendering with --sampler bsdf\n", e.what());
-        job.settings.sampler.sampler = Sampler::Bsdf;
+        // The field learns without a skeleton too, from one uniform root (what ppg does).
+        const Sampler fallback = job.settings.sampler.learnsField() ? Sampler::Ppg : Sampler::Bsdf;
+        job.settings.sampler.sampler = fallback;
+        std::fprintf(stderr, "warning: no skeleton (%s); rendering with --sampler %s\n", e.what(),
+                     samplerInfo(fallback).name);
         return;
     }
     job.settings.guide = skeletonGuide(*holder, options.voxelize.dilation);

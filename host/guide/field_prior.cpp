@@ -1,0 +1,111 @@
+#include "guide/field_prior.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include "shared/equal_area.h"
+
+namespace hollow {
+namespace {
+
+constexpr int kConeDirections = 64;
+constexpr float kMinHalfAngle = 0.05f;  // radians: a cone narrower than the quadtree resolves is a spike
+constexpr float kMaxHalfAngle = 1.0f;
+
+// A cone from `from` to the disk of radius r around `to`; none when they coincide.
+std::optional<PriorCone> coneToward(glm::vec3 from, glm::vec3 to, float radius, float weight) {
+    glm::vec3 d = to - from;
+    float distance = glm::length(d);
+    if (!(distance > 1e-6f)) return std::nullopt;
+    float halfAngle = std::clamp(std::atan2(radius, distance), kMinHalfAngle, kMaxHalfAngle);
+    return PriorCone{d / distance, std::cos(halfAngle), weight};
+}
+
+std::vector<std::vector<std::uint32_t>> neighbours(const SkeletonGraph& graph) {
+    std::vector<std::vector<std::uint32_t>> adjacent(graph.nodes.size());
+    for (const SkeletonEdge& e : graph.edges) {
+        adjacent[e.a].push_back(e.b);
+        adjacent[e.b].push_back(e.a);
+    }
+    return adjacent;
+}
+
+// The node of least radius on n's descent to the light node (always to the neighbour of least path
+// cost), n itself and the light node excluded; n when there is none.
+std::uint32_t openingOnTheWay(const SkeletonPrecompute& k, const std::vector<std::vector<std::uint32_t>>& adjacent,
+                              std::uint32_t n) {
+    const std::vector<float>& cost = k.importance.pathCost;
+    std::uint32_t opening = n;
+    float least = std::numeric_limits<float>::infinity();
+    std::uint32_t at = n;
+    for (std::size_t steps = 0; steps < k.graph.nodes.size() && at != k.importance.lightNode; ++steps) {
+        std::uint32_t next = at;
+        for (std::uint32_t m : adjacent[at]) {
+            if (cost[m] < cost[next]) next = m;
+        }
+        if (next == at) break;  // no way down: unreachable or a local minimum
+        at = next;
+        if (at != k.importance.lightNode && k.graph.nodes[at].radius < least) {
+            least = k.graph.nodes[at].radius;
+            opening = at;
+        }
+    }
+    return opening;
+}
+
+}  // namespace
+
+std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& k) {
+    const auto adjacent = neighbours(k.graph);
+    std::vector<FieldPrior> priors(k.graph.nodes.size());
+    for (std::uint32_t n = 0; n < priors.size(); ++n) {
+        const SkeletonNode& node = k.graph.nodes[n];
+        std::vector<PriorCone> cones;
+        if (auto c = coneToward(node.position, k.importance.points[n], node.radius, 1.0f)) cones.push_back(*c);
+        std::uint32_t opening = openingOnTheWay(k, adjacent, n);
+        if (opening != n) {
+            const SkeletonNode& o = k.graph.nodes[opening];
+            if (auto c = coneToward(node.position, o.position, o.radius, 1.0f)) cones.push_back(*c);
+        }
+        FieldPrior& p = priors[n];
+        p.uniformWeight = cones.empty() ? 1.0f : 0.2f;
+        for (PriorCone& c : cones) c.weight = 0.8f / float(cones.size());
+        p.cones = std::move(cones);
+    }
+    return priors;
+}
+
+void splatPrior(DirectionalQuadtree& tree, const FieldPrior& prior, float weight) {
+    tree.splatUniform(weight * prior.uniformWeight);
+    const float golden = 2.39996323f;
+    for (const PriorCone& c : prior.cones) {
+        glm::vec3 t, b;
+        gpu::orthonormalBasis(c.axis, t, b);
+        const float each = weight * c.weight / float(kConeDirections);
+        // A Fibonacci spiral: even in solid angle over the cap.
+        for (int j = 0; j < kConeDirections; ++j) {
+            float z = 1.0f - (1.0f - c.cosHalfAngle) * (float(j) + 0.5f) / float(kConeDirections);
+            float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
+            float phi = golden * float(j);
+            glm::vec3 w = t * (r * std::cos(phi)) + b * (r * std::sin(phi)) + c.axis * z;
+            tree.splat(gpu::directionToSquare(glm::normalize(w)), each);
+        }
+    }
+}
+
+DirectionalQuadtree priorTree(const FieldPrior& prior, float splitFraction, std::uint32_t maxDepth,
+                              std::uint32_t maxNodes) {
+    DirectionalQuadtree tree;
+    splatPrior(tree, prior, 1.0f);
+    for (std::uint32_t level = 1; level < maxDepth; ++level) {
+        DirectionalQuadtree finer = tree.refined(splitFraction, maxDepth, maxNodes);
+        splatPrior(finer, prior, 1.0f);
+        if (finer.nodes().size() == tree.nodes().size()) return finer;
+        tree = std::move(finer);
+    }
+    return tree;
+}
+
+}  // namespace hollow

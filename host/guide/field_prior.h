@@ -1,0 +1,39 @@
+// What a guide field cell holds before any record: the skeleton's guess at where its light comes from
+// (design/guiding.md section 3), or nothing but a uniform distribution (the PPG baseline). A prior is
+// a few cones of directions and a uniform share; it is splatted into a cell's quadtree as pseudo-records.
+#pragma once
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "guide/directional_quadtree.h"
+#include "skeleton/skeleton_precompute.h"
+
+namespace hollow {
+
+struct PriorCone {
+    glm::vec3 axis;
+    float cosHalfAngle;
+    float weight;  // share of the prior
+};
+
+struct FieldPrior {
+    std::vector<PriorCone> cones;
+    float uniformWeight = 1.0f;  // the rest of the prior, spread over the sphere
+};
+
+// Per skeleton node, seen from the node: a cone toward its importance point, and a cone across the
+// opening on its way to the light, the node of least void radius on its descent to the light node
+// (pathCost), as a disk of that radius facing the node. Each carries 0.4, the uniform share 0.2; a node
+// without one of them gives its share to the other.
+std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& skeleton);
+
+// Adds the prior, of total weight `weight`, to the tree: each cone as a fixed spiral of directions.
+void splatPrior(DirectionalQuadtree& tree, const FieldPrior& prior, float weight);
+
+// A tree holding the prior alone, refined until its structure resolves it (splitFraction, maxDepth as
+// DirectionalQuadtree::refined). Its total flux is 1.
+DirectionalQuadtree priorTree(const FieldPrior& prior, float splitFraction, std::uint32_t maxDepth,
+                              std::uint32_t maxNodes);
+
+}  // namespace hollow

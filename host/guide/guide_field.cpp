@@ -1,0 +1,149 @@
+#include "guide/guide_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <tbb/parallel_for.h>
+
+#include "shared/equal_area.h"
+
+namespace hollow {
+
+GuideField::GuideField(std::vector<FieldRoot> roots, const GuideFieldOptions& options)
+    : roots_(std::move(roots)), options_(options) {
+    if (roots_.empty()) throw std::invalid_argument("a guide field needs at least one spatial root");
+    for (std::uint32_t r = 0; r < roots_.size(); ++r) {
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability});
+        leafOfNode_.push_back(r);
+        Leaf leaf{r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability};
+        leaf.sampling = priorTree(roots_[r].prior, options_.quadSplitFraction, options_.maxQuadDepth,
+                                  options_.maxQuadNodes);
+        leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
+        leaves_.push_back(std::move(leaf));
+    }
+    flatten();
+}
+
+std::uint32_t GuideField::leafAt(std::uint32_t root, glm::vec3 p) const {
+    std::uint32_t i = root;
+    while (spatial_[i].axis != HOLLOW_GUIDE_SPATIAL_LEAF) {
+        i = spatial_[i].child + (p[int(spatial_[i].axis)] >= spatial_[i].split ? 1u : 0u);
+    }
+    return i;
+}
+
+// Records go to their leaves in parallel, each leaf's in their given order: the sums, and so the field,
+// do not depend on the thread count.
+void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
+    std::vector<std::uint32_t> leafOf(count, HOLLOW_INVALID_INDEX);
+    tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
+        const gpu::GuideFieldRecord& r = records[k];
+        if (r.root < roots_.size() && r.mixturePdf > 0.0f && std::isfinite(r.radiance / r.mixturePdf)) {
+            leafOf[k] = leafOfNode_[leafAt(r.root, r.position)];
+        }
+    });
+    // Counting sort by leaf, stable.
+    std::vector<std::size_t> start(leaves_.size() + 1, 0);
+    for (std::uint32_t l : leafOf) {
+        if (l != HOLLOW_INVALID_INDEX) ++start[l + 1];
+    }
+    for (std::size_t l = 0; l < leaves_.size(); ++l) start[l + 1] += start[l];
+    std::vector<std::size_t> order(start.back());
+    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    for (std::size_t k = 0; k < count; ++k) {
+        if (leafOf[k] != HOLLOW_INVALID_INDEX) order[next[leafOf[k]]++] = k;
+    }
+    tbb::parallel_for(std::size_t(0), leaves_.size(), [&](std::size_t l) {
+        Leaf& leaf = leaves_[l];
+        for (std::size_t j = start[l]; j < start[l + 1]; ++j) {
+            const gpu::GuideFieldRecord& r = records[order[j]];
+            leaf.collecting.splat(gpu::directionToSquare(r.direction), r.radiance / r.mixturePdf);
+            leaf.records += 1.0;
+            // E[(f L)^2 / (p_drawn p_c)] over the drawn directions is the second moment under c.
+            const double estimate = double(r.bsdfCosine) * double(r.radiance);
+            for (std::size_t c = 0; c < kGuideProbabilityCandidates.size(); ++c) {
+                const double pc = kGuideProbabilityCandidates[c];
+                const double mixture = pc * r.guidePdf + (1.0 - pc) * r.bsdfPdf;
+                leaf.secondMoment[c] += mixture > 0.0 ? estimate * estimate / (double(r.mixturePdf) * mixture) : 0.0;
+            }
+        }
+    });
+}
+
+// The candidate c of least second moment, once the leaf has records enough to tell.
+void GuideField::learnProbability(Leaf& leaf) const {
+    if (leaf.records < options_.minRecordsForProbability) return;
+    std::size_t best = 0;
+    for (std::size_t c = 1; c < kGuideProbabilityCandidates.size(); ++c) {
+        if (leaf.secondMoment[c] < leaf.secondMoment[best]) best = c;
+    }
+    leaf.guideProbability = kGuideProbabilityCandidates[best];
+}
+
+// The leaf becomes two across the longest side of its box; both start from its distributions.
+void GuideField::splitLeaf(std::size_t index) {
+    Leaf first = leaves_[index];
+    glm::vec3 extent = first.hi - first.lo;
+    std::uint32_t axis = extent.x >= extent.y && extent.x >= extent.z ? 0u : (extent.y >= extent.z ? 1u : 2u);
+    float split = 0.5f * (first.lo[int(axis)] + first.hi[int(axis)]);
+    std::uint32_t child = std::uint32_t(spatial_.size());
+    spatial_[first.node] = {axis, split, child, 0.0f};
+    first.secondMoment = {};
+    leafOfNode_[first.node] = HOLLOW_INVALID_INDEX;
+    Leaf second = first;
+    first.node = child;
+    first.hi[int(axis)] = split;
+    second.node = child + 1;
+    second.lo[int(axis)] = split;
+    second.secondMoment = {};
+    for (int i = 0; i < 2; ++i) {
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, first.guideProbability});
+    }
+    leafOfNode_.push_back(std::uint32_t(index));
+    leafOfNode_.push_back(std::uint32_t(leaves_.size()));
+    leaves_[index] = std::move(first);
+    leaves_.push_back(std::move(second));
+}
+
+void GuideField::endPass() {
+    const double splitAt = options_.spatialSplitRecords * std::sqrt(std::pow(2.0, double(passes_)));
+    const std::size_t leafCount = leaves_.size();
+    for (std::size_t i = 0; i < leafCount; ++i) {
+        Leaf& leaf = leaves_[i];
+        const float flux = leaf.collecting.totalFlux();
+        const float k = options_.priorCount;
+        leaf.sampling = std::move(leaf.collecting);
+        if (flux > 0.0f && leaf.records > 0.0) {
+            // The prior keeps the share K / (K + n) of the flux.
+            splatPrior(leaf.sampling, roots_[leaf.root].prior, flux * k / float(leaf.records));
+        } else {
+            leaf.sampling = priorTree(roots_[leaf.root].prior, options_.quadSplitFraction, options_.maxQuadDepth,
+                                      options_.maxQuadNodes);
+        }
+        leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
+        learnProbability(leaf);
+        leaf.secondMoment = {};
+        const bool split = leaf.records > splitAt && bytes() + 2 * sizeof(gpu::GuideSpatialNode) +
+                                                             leaf.sampling.nodes().size() * sizeof(gpu::GuideQuadNode) <=
+                                                         options_.maxBytes;
+        leaf.records = 0.0;
+        if (split) splitLeaf(i);
+    }
+    ++passes_;
+    flatten();
+}
+
+void GuideField::flatten() {
+    quads_.clear();
+    for (const Leaf& leaf : leaves_) {
+        spatial_[leaf.node].child = leaf.sampling.appendTo(quads_);
+        spatial_[leaf.node].guideProbability = leaf.guideProbability;
+    }
+}
+
+std::size_t GuideField::bytes() const {
+    return spatial_.size() * sizeof(gpu::GuideSpatialNode) + quads_.size() * sizeof(gpu::GuideQuadNode);
+}
+
+}  // namespace hollow

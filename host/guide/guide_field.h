@@ -1,0 +1,85 @@
+// The learned guide field (design/guiding.md section 3): spatial cells, each a binary tree of leaves
+// with a directional quadtree, learned on the host from the records of the render's own paths and read
+// by the kernels and the CPU backend through shared/guide_field.h.
+//
+// Passes: the field is fixed during a pass; records of the pass are collected into trees shaped by the
+// last distribution, and at the pass's end they become the next distribution, with the prior mixed in
+// by its pseudo-count K (share K / (K + records)). Leaves split in two past c * sqrt(2^pass) records
+// (Müller et al. 2017's S-tree rule). Every pass's samples are unbiased: the field a sample is drawn
+// from depends only on earlier passes, and the estimator divides by the density it was drawn with.
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "guide/directional_quadtree.h"
+#include "guide/field_prior.h"
+
+namespace hollow {
+
+struct GuideFieldOptions {
+    float priorCount = 32.0f;          // K: the prior counts as this many records
+    float quadSplitFraction = 0.01f;   // a quadrant with more of its cell's flux is subdivided
+    std::uint32_t maxQuadDepth = HOLLOW_GUIDE_MAX_QUAD_DEPTH;
+    std::uint32_t maxQuadNodes = 1024; // per leaf
+    float spatialSplitRecords = 2000.0f;  // c of the S-tree rule
+    std::size_t maxBytes = std::size_t(64) << 20;  // spatial and quadtree nodes together
+    float guideProbability = 0.5f;     // c of every leaf until it has learned its own
+    double minRecordsForProbability = 256.0;  // a leaf learns c from a pass with at least this many records
+};
+
+// The c a leaf chooses from: the one of least estimated second moment of the vertex's estimate
+// (f cos L_i / mixture density) over its pass's records. 0 turns the field off there.
+inline constexpr std::array<float, 6> kGuideProbabilityCandidates = {0.0f, 0.1f, 0.3f, 0.5f, 0.7f, 0.9f};
+
+// One spatial root: its box and its prior.
+struct FieldRoot {
+    glm::vec3 lo, hi;
+    FieldPrior prior;
+};
+
+class GuideField {
+public:
+    GuideField(std::vector<FieldRoot> roots, const GuideFieldOptions& options);
+
+    // A pass's records, in a fixed order (the result depends on it only through float sums).
+    void add(const gpu::GuideFieldRecord* records, std::size_t count);
+    // The pass's records become the distribution the next pass samples.
+    void endPass();
+
+    // What the kernels read: the roots are nodes 0 .. roots - 1.
+    const std::vector<gpu::GuideSpatialNode>& spatialNodes() const { return spatial_; }
+    const std::vector<gpu::GuideQuadNode>& quadNodes() const { return quads_; }
+    std::size_t bytes() const;
+    std::uint32_t passes() const { return passes_; }
+    std::size_t leafCount() const { return leaves_.size(); }
+    std::uint32_t rootCount() const { return std::uint32_t(roots_.size()); }
+    // The leaf holding p under root (what guideFieldLeaf finds), as an index into spatialNodes().
+    std::uint32_t leafAt(std::uint32_t root, glm::vec3 p) const;
+
+private:
+    struct Leaf {
+        std::uint32_t node;  // its spatial node
+        std::uint32_t root;
+        glm::vec3 lo, hi;
+        DirectionalQuadtree sampling, collecting;
+        double records = 0.0;
+        float guideProbability;
+        std::array<double, kGuideProbabilityCandidates.size()> secondMoment{};  // per candidate c, this pass
+    };
+    void learnProbability(Leaf& leaf) const;
+    void splitLeaf(std::size_t leaf);
+    void flatten();
+
+    std::vector<FieldRoot> roots_;
+    GuideFieldOptions options_;
+    std::vector<gpu::GuideSpatialNode> spatial_;
+    std::vector<std::uint32_t> leafOfNode_;  // per spatial node: its Leaf, or HOLLOW_INVALID_INDEX
+    std::vector<Leaf> leaves_;
+    std::vector<gpu::GuideQuadNode> quads_;
+    std::uint32_t passes_ = 0;
+};
+
+}  // namespace hollow

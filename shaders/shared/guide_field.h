@@ -1,0 +1,197 @@
+// The learned guide field, shared by the kernels and the CPU backend: find a vertex's spatial leaf, then
+// sample or evaluate its directional quadtree times a bound of the cosine (design/guiding.md section 3).
+// Directions live on the equal-area square (equal_area.h), so a leaf is sampled uniformly.
+// The product: at every level a quadrant's flux is weighted by the largest cosine any of its directions
+// makes with the surface normal. Quadrants wholly below the surface get nothing, and the density stays
+// exact because evaluation walks the same weights.
+#ifndef HOLLOW_GUIDE_FIELD_H
+#define HOLLOW_GUIDE_FIELD_H
+#include "shared/equal_area.h"
+#include "shared/layout.h"
+#include "shared/scene_access.h"
+
+HOLLOW_BEGIN
+
+// The surface normal as the cosine bound needs it: its phi on the square, and its length in xy.
+struct GuideNormal {
+    vec3 n;
+    float phi;  // y of the square
+    float rho;
+};
+
+HOLLOW_FN GuideNormal guideNormal(vec3 n) {
+    GuideNormal g;
+    g.n = n;
+    g.phi = directionToSquare(n).y;
+    g.rho = length(vec2(n.x, n.y));
+    return g;
+}
+
+// The largest n.xy . (cos phi, sin phi) over the square's y range [y0, y1], given its value at either end.
+HOLLOW_FN float phiRangeBound(GuideNormal g, float y0, float y1, float atY0, float atY1) {
+    return g.phi >= y0 && g.phi <= y1 ? g.rho : max(atY0, atY1);
+}
+
+// The largest n.z z + a sqrt(1 - z^2) over z in [z0, z1] (s = sqrt(1 - z^2) at either end): a sinusoid in
+// theta, largest at its peak z = n.z / |(n.z, a)| when a > 0 and the peak is in range, else at an end.
+HOLLOW_FN float zRangeBound(float nz, float a, float z0, float s0, float z1, float s1) {
+    float best = max(nz * z0 + a * s0, nz * z1 + a * s1);
+    if (a > 0.0f) {
+        float r = sqrt(nz * nz + a * a);
+        float zPeak = nz / r;
+        if (zPeak >= z0 && zPeak <= z1) {
+            best = r;
+        }
+    }
+    return best;
+}
+
+// Where a walk down a quadtree is: the node's rectangle [lo, lo + size] of the square, and the cosine and
+// sine of its phi range's ends and of half its width (pi size), carried down instead of recomputed.
+struct QuadCursor {
+    vec2 lo;
+    float size;
+    vec2 csLo;
+    vec2 csHi;
+    vec2 csHalf;
+};
+
+HOLLOW_FN QuadCursor rootCursor() {
+    QuadCursor c;
+    c.lo = vec2(0.0f);
+    c.size = 1.0f;
+    c.csLo = vec2(1.0f, 0.0f);
+    c.csHi = vec2(1.0f, 0.0f);
+    c.csHalf = vec2(-1.0f, 0.0f);
+    return c;
+}
+
+// (cos, sin) of phi at the middle of the cursor's phi range.
+HOLLOW_FN vec2 cursorMiddle(QuadCursor c) {
+    return vec2(c.csLo.x * c.csHalf.x - c.csLo.y * c.csHalf.y, c.csLo.y * c.csHalf.x + c.csLo.x * c.csHalf.y);
+}
+
+// The four quadrants' sampling weights at the cursor's node `depth` levels down: flux times the largest
+// n . w of the quadrant's directions (the phi range first, then the z range), flux alone past the
+// cosine levels.
+HOLLOW_FN vec4 quadrantWeights(GuideQuadNode q, GuideNormal g, QuadCursor c, uint depth) {
+    if (depth >= HOLLOW_GUIDE_COSINE_LEVELS) {
+        return q.flux;
+    }
+    float h = 0.5f * c.size;
+    vec3 y = vec3(c.lo.y, c.lo.y + h, c.lo.y + c.size);
+    vec2 mid = cursorMiddle(c);
+    vec3 along = vec3(dot(vec2(g.n.x, g.n.y), c.csLo), dot(vec2(g.n.x, g.n.y), mid), dot(vec2(g.n.x, g.n.y), c.csHi));
+    float aLow = phiRangeBound(g, y.x, y.y, along.x, along.y);
+    float aHigh = phiRangeBound(g, y.y, y.z, along.y, along.z);
+    vec3 z = 2.0f * vec3(c.lo.x, c.lo.x + h, c.lo.x + c.size) - 1.0f;
+    vec3 sz = sqrt(max(vec3(0.0f), 1.0f - z * z));
+    vec4 bound = vec4(zRangeBound(g.n.z, aLow, z.x, sz.x, z.y, sz.y), zRangeBound(g.n.z, aLow, z.y, sz.y, z.z, sz.z),
+                      zRangeBound(g.n.z, aHigh, z.x, sz.x, z.y, sz.y), zRangeBound(g.n.z, aHigh, z.y, sz.y, z.z, sz.z));
+    return q.flux * max(vec4(0.0f), bound);
+}
+
+// The cursor moved into quadrant i (x half i & 1, y half i >> 1).
+HOLLOW_FN QuadCursor descend(QuadCursor c, uint i) {
+    vec2 mid = cursorMiddle(c);
+    float h = 0.5f * c.size;
+    c.lo += vec2(float(i & 1u), float(i >> 1u)) * h;
+    c.size = h;
+    if ((i >> 1u) == 0u) {
+        c.csHi = mid;
+    } else {
+        c.csLo = mid;
+    }
+    // Half angle; the sine from sin / 2 cos where that is precise (small angles), else from the cosine.
+    float cosHalf = sqrt(max(0.0f, 0.5f * (1.0f + c.csHalf.x)));
+    float sinHalf = cosHalf > 0.5f ? c.csHalf.y / (2.0f * cosHalf) : sqrt(max(0.0f, 0.5f * (1.0f - c.csHalf.x)));
+    c.csHalf = vec2(cosHalf, sinHalf);
+    return c;
+}
+
+// Whether the quadtree at root has any weight above the surface of normal n (else it cannot sample).
+HOLLOW_FN bool guideQuadtreeUsable(uint root, vec3 n) {
+    vec4 w = quadrantWeights(guideQuadNode(root), guideNormal(n), rootCursor(), 0u);
+    return w.x + w.y + w.z + w.w > 0.0f;
+}
+
+// Density (solid angle) of direction w under the quadtree at root times the cosine bound of normal n.
+HOLLOW_FN float guideQuadtreePdf(uint root, vec3 n, vec3 w) {
+    GuideNormal g = guideNormal(n);
+    vec2 s = directionToSquare(w);
+    QuadCursor c = rootCursor();
+    float density = 1.0f;  // on the unit square
+    uint node = root;
+    for (uint depth = 0u; depth < HOLLOW_GUIDE_MAX_QUAD_DEPTH; ++depth) {
+        GuideQuadNode q = guideQuadNode(node);
+        vec4 weights = quadrantWeights(q, g, c, depth);
+        float total = weights.x + weights.y + weights.z + weights.w;
+        float h = 0.5f * c.size;
+        uint i = (s.x >= c.lo.x + h ? 1u : 0u) + (s.y >= c.lo.y + h ? 2u : 0u);
+        if (!(total > 0.0f) || !(weights[i] > 0.0f)) {
+            return 0.0f;
+        }
+        density *= 4.0f * weights[i] / total;
+        c = descend(c, i);
+        node = q.child[i];
+        if (node == 0u) {
+            break;
+        }
+    }
+    return density * (0.25f * HOLLOW_INV_PI);
+}
+
+// A direction from the quadtree at root times the cosine bound of normal n, with its density (what
+// guideQuadtreePdf gives): u.x picks the quadrants (and is rescaled at each level), u.yz the point within
+// the leaf. False where nothing is above the surface.
+HOLLOW_FN bool sampleGuideQuadtree(uint root, vec3 n, vec3 u, HOLLOW_OUT(vec3) w, HOLLOW_OUT(float) pdf) {
+    GuideNormal g = guideNormal(n);
+    float density = 1.0f;
+    QuadCursor c = rootCursor();
+    float r = u.x;
+    uint node = root;
+    for (uint depth = 0u; depth < HOLLOW_GUIDE_MAX_QUAD_DEPTH; ++depth) {
+        GuideQuadNode q = guideQuadNode(node);
+        vec4 weights = quadrantWeights(q, g, c, depth);
+        float total = weights.x + weights.y + weights.z + weights.w;
+        if (!(total > 0.0f)) {
+            return false;
+        }
+        float target = r * total;
+        uint i = 0u;
+        float below = 0.0f;
+        while (i < 3u && (target >= below + weights[i] || !(weights[i] > 0.0f))) {
+            below += weights[i];
+            ++i;
+        }
+        if (!(weights[i] > 0.0f)) {
+            return false;  // rounding put u.x past the last quadrant with weight
+        }
+        r = clamp((target - below) / weights[i], 0.0f, 0.99999994f);
+        density *= 4.0f * weights[i] / total;
+        c = descend(c, i);
+        node = q.child[i];
+        if (node == 0u) {
+            break;
+        }
+    }
+    w = squareToDirection(c.lo + vec2(u.y, u.z) * c.size);
+    pdf = density * (0.25f * HOLLOW_INV_PI);
+    return true;
+}
+
+// The spatial leaf holding position p, from the root of the vertex's cell.
+HOLLOW_FN uint guideFieldLeaf(uint root, vec3 p) {
+    uint i = root;
+    for (uint level = 0u; level < 64u; ++level) {
+        GuideSpatialNode s = guideSpatialNode(i);
+        if (s.axis == HOLLOW_GUIDE_SPATIAL_LEAF) {
+            return i;
+        }
+        i = s.child + (p[s.axis] >= s.split ? 1u : 0u);
+    }
+    return HOLLOW_INVALID_INDEX;
+}
+
+HOLLOW_END
+#endif

@@ -1,0 +1,50 @@
+// The whole guide decision at a path vertex, shared by the trace_guide_rays kernel and the CPU backend:
+// the learned field's leaf where the field is on, else the skeleton lobe (skeleton_guide.h).
+#ifndef HOLLOW_VERTEX_GUIDE_H
+#define HOLLOW_VERTEX_GUIDE_H
+#include "shared/guide_field.h"
+#include "shared/skeleton_guide.h"
+
+HOLLOW_BEGIN
+
+// The field's spatial root of the vertex: its skeleton node's, or the one root over the scene.
+HOLLOW_FN uint guideFieldRoot(FrameUniforms frame, Surface surf) {
+    if ((frame.flags & HOLLOW_FLAG_FIELD_ON_SKELETON) == 0u) {
+        return 0u;
+    }
+    return nearestSkeletonNode(frame, surf);
+}
+
+// The vertex's root (node: for its record, even where the field cannot sample), and where the leaf's
+// quadtree has weight above the surface, the leaf and its c (which may be 0: the BSDF alone, with the
+// field's density still taken for the record). No occlusion ray: the field learned where light comes
+// from.
+HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
+    GuideWorkItem g = noGuide(frame, surf.geometricNormal);
+    uint root = guideFieldRoot(frame, surf);
+    if (root == HOLLOW_INVALID_INDEX) {
+        return g;
+    }
+    g.node = root;
+    uint leaf = guideFieldLeaf(root, surf.position);
+    if (leaf == HOLLOW_INVALID_INDEX) {
+        return g;
+    }
+    GuideSpatialNode s = guideSpatialNode(leaf);
+    if (guideQuadtreeUsable(s.child, surf.geometricNormal)) {
+        g.fieldLeaf = leaf;
+        g.probability = s.guideProbability;
+    }
+    return g;
+}
+
+// The guide of the vertex at surf, `depth` bounces into its path.
+HOLLOW_FN GuideWorkItem vertexGuide(FrameUniforms frame, Surface surf, uint depth) {
+    if ((frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u) {
+        return fieldGuideAtVertex(frame, surf);
+    }
+    return guideAtVertex(frame, surf, depth);
+}
+
+HOLLOW_END
+#endif

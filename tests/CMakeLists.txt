@@ -20,7 +20,8 @@ add_executable(hollow_gpu_tests
   vk/environment_test.cpp
   gpu/determinism_test.cpp
   gpu/backend_agreement_test.cpp
-  gpu/skeleton_sampling_test.cpp)
+  gpu/skeleton_sampling_test.cpp
+  gpu/guide_field_render_test.cpp)
 target_include_directories(hollow_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hollow_gpu_tests PRIVATE hollow_app hollow_test_shaders hollow_warnings GTest::gtest_main)
 target_compile_definitions(hollow_gpu_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -31,7 +32,9 @@ gtest_discover_tests(hollow_gpu_tests
 # Host code that needs no device: the benchmark's metrics, adaptive guiding's learner.
 add_executable(hollow_host_tests app/bench/image_metrics_test.cpp film/adaptive_guide_test.cpp
   film/sampler_spec_test.cpp cpu/cpu_integrator_test.cpp
-  app/film_resume_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp)
+  app/film_resume_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp
+  guide/directional_quadtree_test.cpp guide/guide_field_test.cpp guide/guide_field_sampling_test.cpp
+  support/chi_square.cpp)
 target_link_libraries(hollow_host_tests PRIVATE hollow_app hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hollow_host_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(hollow_host_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -124,9 +124,7 @@ void GuideField::endPass() {
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
         learnProbability(leaf);
         leaf.secondMoment = {};
-        const bool split = leaf.records > splitAt && bytes() + 2 * sizeof(gpu::GuideSpatialNode) +
-                                                             leaf.sampling.nodes().size() * sizeof(gpu::GuideQuadNode) <=
-                                                         options_.maxBytes;
+        const bool split = leaf.records > splitAt && worstCaseBytes(leaves_.size() + 1, spatial_.size() + 2) <= options_.maxBytes;
         leaf.records = 0.0;
         if (split) splitLeaf(i);
     }
@@ -140,6 +138,12 @@ void GuideField::flatten() {
         spatial_[leaf.node].child = leaf.sampling.appendTo(quads_);
         spatial_[leaf.node].guideProbability = leaf.guideProbability;
     }
+}
+
+// Every leaf's quadtree may grow to maxQuadNodes in later passes without a split: a split is allowed
+// only while the field stays within maxBytes even then.
+std::size_t GuideField::worstCaseBytes(std::size_t leaves, std::size_t spatialNodes) const {
+    return leaves * options_.maxQuadNodes * sizeof(gpu::GuideQuadNode) + spatialNodes * sizeof(gpu::GuideSpatialNode);
 }
 
 std::size_t GuideField::bytes() const {

@@ -70,6 +70,7 @@ private:
         std::array<double, kGuideProbabilityCandidates.size()> secondMoment{};  // per candidate c, this pass
     };
     void learnProbability(Leaf& leaf) const;
+    std::size_t worstCaseBytes(std::size_t leaves, std::size_t spatialNodes) const;
     void splitLeaf(std::size_t leaf);
     void flatten();
 

@@ -82,20 +82,7 @@ std::vector<double> expectedCounts(const std::function<float(vec3)>& pdf) {
 
 }  // namespace
 
-// p-value that the samples follow the pdf. `sample` returns false when a draw fails (it then counts in
-// no bin, matching a pdf that integrates to the success rate).
-double chiSquarePValue(const std::function<bool(vec3, vec3&)>& sample, const std::function<float(vec3)>& pdf,
-                       unsigned seed) {
-    std::vector<double> observed(kThetaBins * kPhiBins, 0.0);
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    for (int i = 0; i < kSamples; ++i) {
-        vec3 w;
-        if (sample(vec3(unit(rng), unit(rng), unit(rng)), w)) {
-            observed[std::size_t(binOf(w))] += 1.0;
-        }
-    }
-    std::vector<double> expected = expectedCounts(pdf);
+double chiSquarePValue(const std::vector<double>& observed, const std::vector<double>& expected) {
     // Pool bins whose expected count is below 5 into one.
     double chi2 = 0.0, pooledObserved = 0.0, pooledExpected = 0.0;
     int dof = -1;
@@ -115,6 +102,20 @@ double chiSquarePValue(const std::function<bool(vec3, vec3&)>& sample, const std
         return 0.0;  // samples where the pdf says none can be
     }
     return upperGammaQ(0.5 * dof, 0.5 * chi2);
+}
+
+double chiSquarePValue(const std::function<bool(vec3, vec3&)>& sample, const std::function<float(vec3)>& pdf,
+                       unsigned seed) {
+    std::vector<double> observed(kThetaBins * kPhiBins, 0.0);
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (int i = 0; i < kSamples; ++i) {
+        vec3 w;
+        if (sample(vec3(unit(rng), unit(rng), unit(rng)), w)) {
+            observed[std::size_t(binOf(w))] += 1.0;
+        }
+    }
+    return chiSquarePValue(observed, expectedCounts(pdf));
 }
 
 }  // namespace hollow::gpu

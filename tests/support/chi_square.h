@@ -3,6 +3,7 @@
 // (theta, phi), bins with expected counts below 5 pooled, one million samples.
 #pragma once
 #include <functional>
+#include <vector>
 
 #include "shared/glsl_cpp.h"
 #include "shared/sampling.h"
@@ -14,5 +15,8 @@ namespace hollow::gpu {
 // success rate).
 double chiSquarePValue(const std::function<bool(vec3, vec3&)>& sample, const std::function<float(vec3)>& pdf,
                        unsigned seed);
+
+// p-value of observed bin counts against expected ones, bins expected below 5 pooled into one.
+double chiSquarePValue(const std::vector<double>& observed, const std::vector<double>& expected);
 
 }  // namespace hollow::gpu

@@ -1,0 +1,112 @@
+// How the guide field learns (guide/guide_field.h): the prior guides before any record, leaves split
+// where records pile up and stay within the memory bound, each leaf picks its guide probability by its
+// records' second moments, and the result does not depend on the thread count.
+#include <cstring>
+
+#include <gtest/gtest.h>
+#include <tbb/task_arena.h>
+
+#include "cpu/scene_binding.h"
+#include "guide/trained_field.h"
+
+namespace hollow::test {
+namespace {
+
+float fieldPdf(const GuideField& field, glm::vec3 p, glm::vec3 n, glm::vec3 w) {
+    BoundScene scene{nullptr, nullptr, nullptr, nullptr, &field};
+    SceneBinding binding(scene);
+    return gpu::guideQuadtreePdf(field.spatialNodes()[field.leafAt(0, p)].child, n, w);
+}
+
+TEST(GuideField, ThePriorGuidesBeforeAnyRecord) {
+    const glm::vec3 down(0.0f, 0.0f, -1.0f);
+    FieldPrior prior{{PriorCone{down, std::cos(glm::radians(20.0f)), 0.8f}}, 0.2f};
+    GuideField field({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), prior}}, {});
+    const float uniform = 0.25f * HOLLOW_INV_PI;
+    // A surface seeing both the cone and the side direction.
+    const glm::vec3 n = glm::normalize(glm::vec3(0.6f, 0.0f, -0.8f)), side(1.0f, 0.0f, 0.0f);
+    EXPECT_GT(fieldPdf(field, glm::vec3(0.5f), n, down), 5.0f * uniform);
+    EXPECT_GT(fieldPdf(field, glm::vec3(0.5f), n, down), 10.0f * fieldPdf(field, glm::vec3(0.5f), n, side));
+}
+
+TEST(GuideField, LeavesSplitWhereRecordsPileUpAndKernelsFindThem) {
+    GuideFieldOptions options;
+    options.spatialSplitRecords = 1000.0f;
+    // A leaf splits once per pass past 1000 sqrt(2^pass) records: 20000 a pass split 1, 2, then 4 leaves.
+    GuideField field = trainedField(3, 20000, options);
+    EXPECT_EQ(field.leafCount(), 8u);
+    BoundScene scene{nullptr, nullptr, nullptr, nullptr, &field};
+    SceneBinding binding(scene);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (int i = 0; i < 1000; ++i) {
+        glm::vec3 p(unit(rng), unit(rng), unit(rng));
+        ASSERT_EQ(gpu::guideFieldLeaf(0, p), field.leafAt(0, p));
+    }
+}
+
+TEST(GuideField, StaysWithinItsMemoryBound) {
+    GuideFieldOptions options;
+    options.spatialSplitRecords = 10.0f;  // every leaf wants to split, every pass
+    options.maxBytes = std::size_t(256) << 10;
+    GuideField field = trainedField(8, 20000, options);
+    EXPECT_LE(field.bytes(), options.maxBytes);
+    EXPECT_GT(field.leafCount(), 2u) << "the bound must be what stopped the splitting";
+}
+
+TEST(GuideField, SameFieldWhateverTheThreadCount) {
+    auto trainWith = [](int threads) {
+        tbb::task_arena arena(threads);
+        return arena.execute([] { return trainedField(3, 40000); });
+    };
+    GuideField one = trainWith(1), two = trainWith(2);
+    ASSERT_EQ(one.quadNodes().size(), two.quadNodes().size());
+    ASSERT_EQ(one.spatialNodes().size(), two.spatialNodes().size());
+    EXPECT_EQ(std::memcmp(one.quadNodes().data(), two.quadNodes().data(), one.quadNodes().size() * sizeof(gpu::GuideQuadNode)), 0);
+    EXPECT_EQ(std::memcmp(one.spatialNodes().data(), two.spatialNodes().data(),
+                          one.spatialNodes().size() * sizeof(gpu::GuideSpatialNode)), 0);
+}
+
+// Records of an integrand that is 1 inside a cone around `light` and 0 elsewhere, drawn with c = 0.5
+// from a guide uniform over a cone around `guided` and a uniform "BSDF". The leaf should choose the
+// largest c when the guide covers the light, and c = 0 when it misses it.
+float learnedProbability(glm::vec3 light, glm::vec3 guided) {
+    const float cosHalf = std::cos(glm::radians(15.0f));
+    const float coneSolidAngle = 2.0f * HOLLOW_PI * (1.0f - cosHalf), uniform = 0.25f * HOLLOW_INV_PI;
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    glm::vec3 t = glm::normalize(glm::cross(guided, glm::vec3(0.3f, 0.4f, 0.5f))), b = glm::cross(guided, t);
+    std::vector<gpu::GuideFieldRecord> records;
+    for (int i = 0; i < 4000; ++i) {
+        glm::vec3 w;
+        if (unit(rng) < 0.5f) {
+            float z = 1.0f - unit(rng) * (1.0f - cosHalf), phi = 2.0f * HOLLOW_PI * unit(rng);
+            float s = std::sqrt(1.0f - z * z);
+            w = s * std::cos(phi) * t + s * std::sin(phi) * b + z * guided;
+        } else {
+            w = gpu::squareToDirection(glm::vec2(unit(rng), unit(rng)));
+        }
+        gpu::GuideFieldRecord r{};
+        r.position = glm::vec3(0.5f);
+        r.direction = w;
+        r.guidePdf = glm::dot(w, guided) >= cosHalf ? 1.0f / coneSolidAngle : 0.0f;
+        r.bsdfPdf = uniform;
+        r.mixturePdf = 0.5f * r.guidePdf + 0.5f * r.bsdfPdf;
+        r.radiance = glm::dot(w, light) >= cosHalf ? 1.0f : 0.0f;
+        r.bsdfCosine = 1.0f;
+        records.push_back(r);
+    }
+    GuideField field(unitCubeRoot(), {});
+    field.add(records.data(), records.size());
+    field.endPass();
+    return field.spatialNodes()[field.leafAt(0, glm::vec3(0.5f))].guideProbability;
+}
+
+TEST(GuideField, EachLeafLearnsWhetherGuidingPays) {
+    const glm::vec3 up(0.0f, 0.0f, 1.0f), side(1.0f, 0.0f, 0.0f);
+    EXPECT_EQ(learnedProbability(up, up), kGuideProbabilityCandidates.back());
+    EXPECT_EQ(learnedProbability(up, side), 0.0f);
+}
+
+}  // namespace
+}  // namespace hollow::test

@@ -1,0 +1,53 @@
+// A guide field trained on synthetic records, for the tests of its sampling and learning: one root over
+// the unit cube, records whose directions pile up in a cone, as the light through a doorway would.
+#pragma once
+#include <random>
+#include <vector>
+
+#include "guide/guide_field.h"
+#include "shared/equal_area.h"
+
+namespace hollow::test {
+
+inline const glm::vec3 kRecordCone = glm::normalize(glm::vec3(0.3f, 0.5f, 0.8f));
+
+// `count` records at uniform positions in the unit cube: 70 % of directions within 25 degrees of
+// kRecordCone, the rest uniform over the sphere.
+inline std::vector<gpu::GuideFieldRecord> syntheticRecords(std::size_t count, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const float cosHalf = std::cos(glm::radians(25.0f));
+    glm::vec3 t = glm::normalize(glm::cross(kRecordCone, glm::vec3(1.0f, 0.0f, 0.0f)));
+    glm::vec3 b = glm::cross(kRecordCone, t);
+    std::vector<gpu::GuideFieldRecord> records;
+    for (std::size_t i = 0; i < count; ++i) {
+        gpu::GuideFieldRecord r{};
+        r.position = glm::vec3(unit(rng), unit(rng), unit(rng));
+        r.root = 0;
+        const bool inCone = unit(rng) < 0.7f;
+        const float z = inCone ? 1.0f - unit(rng) * (1.0f - cosHalf) : 2.0f * unit(rng) - 1.0f;
+        const float phi = 2.0f * HOLLOW_PI * unit(rng), s = std::sqrt(std::max(0.0f, 1.0f - z * z));
+        r.direction = inCone ? s * std::cos(phi) * t + s * std::sin(phi) * b + z * kRecordCone
+                             : gpu::squareToDirection(glm::vec2(0.5f * (z + 1.0f), phi * 0.5f * HOLLOW_INV_PI));
+        r.radiance = 1.0f;
+        r.mixturePdf = r.guidePdf = r.bsdfPdf = 0.25f * HOLLOW_INV_PI;
+        r.bsdfCosine = 0.5f;
+        records.push_back(r);
+    }
+    return records;
+}
+
+inline std::vector<FieldRoot> unitCubeRoot() { return {FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}}}; }
+
+// A field after `passes` passes of `perPass` synthetic records each.
+inline GuideField trainedField(std::uint32_t passes, std::size_t perPass, const GuideFieldOptions& options = {}) {
+    GuideField field(unitCubeRoot(), options);
+    for (std::uint32_t p = 0; p < passes; ++p) {
+        std::vector<gpu::GuideFieldRecord> records = syntheticRecords(perPass, 100 + p);
+        field.add(records.data(), records.size());
+        field.endPass();
+    }
+    return field;
+}
+
+}  // namespace hollow::test

@@ -75,17 +75,11 @@ float learnedProbability(glm::vec3 light, glm::vec3 guided) {
     const float coneSolidAngle = 2.0f * HOLLOW_PI * (1.0f - cosHalf), uniform = 0.25f * HOLLOW_INV_PI;
     std::mt19937 rng(9);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    glm::vec3 t = glm::normalize(glm::cross(guided, glm::vec3(0.3f, 0.4f, 0.5f))), b = glm::cross(guided, t);
     std::vector<gpu::GuideFieldRecord> records;
     for (int i = 0; i < 4000; ++i) {
-        glm::vec3 w;
-        if (unit(rng) < 0.5f) {
-            float z = 1.0f - unit(rng) * (1.0f - cosHalf), phi = 2.0f * HOLLOW_PI * unit(rng);
-            float s = std::sqrt(1.0f - z * z);
-            w = s * std::cos(phi) * t + s * std::sin(phi) * b + z * guided;
-        } else {
-            w = gpu::squareToDirection(glm::vec2(unit(rng), unit(rng)));
-        }
+        const bool fromGuide = unit(rng) < 0.5f;
+        const float u1 = unit(rng), u2 = unit(rng);
+        glm::vec3 w = fromGuide ? directionInCone(guided, cosHalf, u1, u2) : gpu::squareToDirection(glm::vec2(u1, u2));
         gpu::GuideFieldRecord r{};
         r.position = glm::vec3(0.5f);
         r.direction = w;

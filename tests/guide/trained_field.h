@@ -11,24 +11,29 @@ namespace hollow::test {
 
 inline const glm::vec3 kRecordCone = glm::normalize(glm::vec3(0.3f, 0.5f, 0.8f));
 
+// A direction uniform in solid angle within the cone of axis and cos(half angle) cosHalf.
+inline glm::vec3 directionInCone(glm::vec3 axis, float cosHalf, float u1, float u2) {
+    glm::vec3 t, b;
+    gpu::orthonormalBasis(axis, t, b);
+    const float z = 1.0f - u1 * (1.0f - cosHalf), phi = 2.0f * HOLLOW_PI * u2;
+    const float s = std::sqrt(std::max(0.0f, 1.0f - z * z));
+    return s * std::cos(phi) * t + s * std::sin(phi) * b + z * axis;
+}
+
 // `count` records at uniform positions in the unit cube: 70 % of directions within 25 degrees of
 // kRecordCone, the rest uniform over the sphere.
 inline std::vector<gpu::GuideFieldRecord> syntheticRecords(std::size_t count, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const float cosHalf = std::cos(glm::radians(25.0f));
-    glm::vec3 t = glm::normalize(glm::cross(kRecordCone, glm::vec3(1.0f, 0.0f, 0.0f)));
-    glm::vec3 b = glm::cross(kRecordCone, t);
     std::vector<gpu::GuideFieldRecord> records;
     for (std::size_t i = 0; i < count; ++i) {
         gpu::GuideFieldRecord r{};
         r.position = glm::vec3(unit(rng), unit(rng), unit(rng));
         r.root = 0;
         const bool inCone = unit(rng) < 0.7f;
-        const float z = inCone ? 1.0f - unit(rng) * (1.0f - cosHalf) : 2.0f * unit(rng) - 1.0f;
-        const float phi = 2.0f * HOLLOW_PI * unit(rng), s = std::sqrt(std::max(0.0f, 1.0f - z * z));
-        r.direction = inCone ? s * std::cos(phi) * t + s * std::sin(phi) * b + z * kRecordCone
-                             : gpu::squareToDirection(glm::vec2(0.5f * (z + 1.0f), phi * 0.5f * HOLLOW_INV_PI));
+        const float u1 = unit(rng), u2 = unit(rng);
+        r.direction = inCone ? directionInCone(kRecordCone, cosHalf, u1, u2) : gpu::squareToDirection(glm::vec2(u1, u2));
         r.radiance = 1.0f;
         r.mixturePdf = r.guidePdf = r.bsdfPdf = 0.25f * HOLLOW_INV_PI;
         r.bsdfCosine = 0.5f;

@@ -24,6 +24,7 @@ void main() {
     hit.depth = push.depth;
     hit.pixel = push.pixelOffset + ray.pixel;
     hit.sampleIndex = push.sampleIndex;
+    hit.branch = 0u;
     GuideWorkItem guide = noGuide(frame, vec3(0.0, 0.0, 1.0));
     if ((frame.flags & HOLLOW_FLAG_GUIDE) != 0u) {
         guide = guides[i];

@@ -32,7 +32,6 @@ struct CpuIntegrator::PathCounts {
     std::uint64_t rays = 0;
     std::uint64_t shadowRays = 0;
     std::uint64_t nonFinite = 0;
-    std::vector<gpu::FieldVertex> fieldVertices;  // scratch: the path's vertices the field will learn from
 };
 
 CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings& settings)
@@ -88,6 +87,8 @@ gpu::PathHit CpuIntegrator::cameraHit(std::uint32_t pixel, std::uint32_t sampleI
     hit.throughput = glm::vec3(1.0f);
     hit.pixel = pixel;
     hit.sampleIndex = sampleIndex;
+    hit.depth = 0;
+    hit.branch = 0;
     return hit;
 }
 
@@ -117,64 +118,97 @@ std::vector<PrimaryGuide> CpuIntegrator::primaryGuides(std::uint32_t sampleIndex
     return guides;
 }
 
-// The wavefront depth loop for one path, in the same order: extend, shade, shadow.
-// record: where adaptive guiding learns from this path's first bounce (else null); fieldRecords: where
-// the guide field's records of the path go (else null).
+// One camera sample's path, and the copies guided roulette splits it into: depth first, so that what a
+// vertex's continuation gathers is everything added to `radiance` while its subtree is traced.
+struct CpuIntegrator::PathState {
+    PathCounts& counts;
+    gpu::GuideRecord* record;  // adaptive guiding's record of the path (never split), or null
+    std::vector<gpu::GuideFieldRecord>* fieldRecords;  // the guide field's records, or null
+    float estimate = 0.0f;     // what the path is expected to bring, from its first vertex: guided roulette's I
+    glm::vec3 radiance = glm::vec3(0.0f);
+    std::uint32_t splitsLeft = HOLLOW_MAX_PATH_SPLITS;
+};
+
+// The wavefront stages for one path, in the same order: extend, shade, shadow. record: where adaptive
+// guiding learns from the path's first bounce (else null); fieldRecords: where the guide field's
+// records of the path go (else null).
 glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts,
                                    gpu::GuideRecord* record, std::vector<gpu::GuideFieldRecord>* fieldRecords) const {
     if (record) {
         *record = gpu::noGuideRecord();
     }
-    counts.fieldVertices.clear();
-    glm::vec3 radiance(0.0f);
-    gpu::PathHit hit = cameraHit(pixel, sampleIndex);
-    glm::vec3 origin = frame_.cameraPosition;
-    for (std::uint32_t depth = 0; depth <= settings_.maxDepth; ++depth) {
-        counts.rays++;
-        if (record) {
-            gpu::recordRayTraced(*record, depth);
-        }
-        std::optional<EmbreeHit> h = embree_->intersect(origin, hit.rayDirection, 3.0e38f);
-        if (!h) {
-            break;
-        }
-        hit.triangle = h->triangle;
-        hit.barycentrics = h->barycentrics;
-        hit.t = h->t;
-        hit.depth = depth;
-        gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
-        gpu::GuideWorkItem guide = guideAt(surf, depth);
-        gpu::VertexResult r = gpu::shadePathVertex(frame_, hit, surf, guide);
-        radiance += r.emitted;
-        if (record) {
-            gpu::recordVertex(*record, depth, guide, r);
-        }
-        if (r.shadowRay) {
-            counts.shadowRays++;
-            if (!embree_->occluded(r.shadowOrigin, r.shadowDirection, r.shadowTMax)) {
-                radiance += r.shadowRadiance;
-                if (record) {
-                    gpu::recordDirectLight(*record, depth, r.shadowRadiance);
-                }
+    PathState path{counts, record, fieldRecords};
+    traceRay(path, cameraHit(pixel, sampleIndex), frame_.cameraPosition);
+    return path.radiance;
+}
+
+// The ray of `hit` (direction, density, throughput, depth) from origin, and everything after it.
+void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin) const {
+    path.counts.rays++;
+    if (path.record) {
+        gpu::recordRayTraced(*path.record, hit.depth);
+    }
+    std::optional<EmbreeHit> h = embree_->intersect(origin, hit.rayDirection, 3.0e38f);
+    if (!h) {
+        return;
+    }
+    hit.triangle = h->triangle;
+    hit.barycentrics = h->barycentrics;
+    hit.t = h->t;
+    gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
+    gpu::GuideWorkItem guide = guideAt(surf, hit.depth);
+    glm::vec3 emitted = gpu::emissionAtHit(frame_, hit, surf);
+    path.radiance += emitted;
+    if (hit.depth == 0) {
+        path.estimate = gpu::pathEstimate(emitted, guide);
+    }
+    gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.estimate, path.splitsLeft + 1u);
+    path.splitsLeft -= d.copies > 1u ? d.copies - 1u : 0u;
+    for (std::uint32_t c = 0; c < d.copies; ++c) {
+        gpu::PathHit copy = hit;
+        copy.throughput *= d.weight;
+        copy.branch = gpu::splitBranch(hit.branch, hit.depth, c);
+        scatter(path, copy, surf, guide, c == 0 ? emitted : glm::vec3(0.0f));
+    }
+}
+
+// One copy's light sample and continuation at the vertex of hit (emitted: the vertex's emission, for
+// adaptive guiding's record).
+void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu::Surface& surf,
+                            const gpu::GuideWorkItem& guide, glm::vec3 emitted) const {
+    gpu::VertexResult r = gpu::scatterAtVertex(frame_, hit, surf, guide);
+    r.emitted = emitted;
+    if (path.record) {
+        gpu::recordVertex(*path.record, hit.depth, guide, r);
+    }
+    glm::vec3 ownLight(0.0f);
+    if (r.shadowRay) {
+        path.counts.shadowRays++;
+        if (!embree_->occluded(r.shadowOrigin, r.shadowDirection, r.shadowTMax)) {
+            ownLight = r.shadowRadiance;
+            path.radiance += ownLight;
+            if (path.record) {
+                gpu::recordDirectLight(*path.record, hit.depth, r.shadowRadiance);
             }
         }
-        if (fieldRecords && gpu::fieldVertexRecorded(frame_, guide, r)) {
-            counts.fieldVertices.push_back(gpu::beginFieldVertex(guide, surf, r, radiance));
-        }
-        if (!r.continues) {
-            break;
-        }
-        origin = r.nextOrigin;
-        hit.rayDirection = r.nextDirection;
-        hit.mixturePdf = r.nextMixturePdf;
-        hit.throughput = r.nextThroughput;
     }
-    if (fieldRecords) {
-        for (const gpu::FieldVertex& v : counts.fieldVertices) {
-            fieldRecords->push_back(gpu::finishFieldVertex(v, radiance));
-        }
+    if (!r.continues) {
+        return;
     }
-    return radiance;
+    const bool recorded = path.fieldRecords && gpu::fieldVertexRecorded(frame_, guide, r);
+    gpu::FieldVertex vertex{};
+    if (recorded) {
+        vertex = gpu::beginFieldVertex(guide, surf, hit, r, path.radiance, ownLight);
+    }
+    gpu::PathHit next = hit;
+    next.rayDirection = r.nextDirection;
+    next.mixturePdf = r.nextMixturePdf;
+    next.throughput = r.nextThroughput;
+    next.depth = hit.depth + 1u;
+    traceRay(path, next, r.nextOrigin);
+    if (recorded) {
+        path.fieldRecords->push_back(gpu::finishFieldVertex(vertex, path.radiance));
+    }
 }
 
 void CpuIntegrator::renderPixels(std::uint32_t first, std::uint32_t end, std::uint32_t sampleIndex,

@@ -46,8 +46,12 @@ public:
 
 private:
     struct PathCounts;
-    glm::vec3 tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts,
-                        gpu::GuideRecord* record, std::vector<gpu::GuideFieldRecord>* fieldRecords) const;
+    struct PathState;
+    glm::vec3 tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts, gpu::GuideRecord* record,
+                        std::vector<gpu::GuideFieldRecord>* fieldRecords) const;
+    void traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin) const;
+    void scatter(PathState& path, const gpu::PathHit& hit, const gpu::Surface& surf, const gpu::GuideWorkItem& guide,
+                 glm::vec3 emitted) const;
     void renderPixels(std::uint32_t first, std::uint32_t end, std::uint32_t sampleIndex, PathCounts& counts,
                       std::vector<gpu::GuideFieldRecord>* fieldRecords);
     void learnFromSample(std::uint32_t sampleIndex);

@@ -79,6 +79,10 @@ SamplerSpec resolveSamplerSpec(const SamplerArgs& a, const RenderSettings& descr
         spec.probability = !a.cSkel.empty() ? std::stof(a.cSkel) : descriptor.skeletonProbability.value_or(0.5f);
     }
     spec.exponent = a.exponent >= 0.0f ? a.exponent : descriptor.skeletonExponent.value_or(8.0f);
+    if (a.roulette == "guided" && !spec.learnsField()) {
+        throw std::invalid_argument("--roulette guided needs a sampler that learns a guide field (guide, ppg)");
+    }
+    spec.guidedRoulette = spec.learnsField() && a.roulette != "throughput";
     return spec;
 }
 

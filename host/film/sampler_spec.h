@@ -43,6 +43,9 @@ struct SamplerSpec {
     float probability = 0.5f;  // c of Mis (Skeleton always 1, Bsdf 0: see lobeProbability)
     float exponent = 8.0f;     // s, the lobe exponent
     bool adaptive = false;     // Mis with c and s per skeleton node, learned during the render
+    // Russian roulette and splitting by expected contribution (shared/guided_roulette.h), from the
+    // field's L_o; else roulette by throughput. Only samplers that learn a field have an L_o.
+    bool guidedRoulette = false;
 
     // c as the kernels use it.
     float lobeProbability() const;
@@ -62,6 +65,7 @@ struct SamplerArgs {
     std::string cSkel;       // a number in [0, 1], "auto", or empty
     float exponent = -1.0f;  // s
     std::string nee;         // "on", "off" or empty
+    std::string roulette;    // "guided", "throughput" or empty (guided where the sampler learns a field)
 };
 
 // Command line over the descriptor's render block over the defaults (nee on, c 0.5, s 8). Throws

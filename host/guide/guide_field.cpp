@@ -14,7 +14,7 @@ GuideField::GuideField(std::vector<FieldRoot> roots, const GuideFieldOptions& op
     : roots_(std::move(roots)), options_(options) {
     if (roots_.empty()) throw std::invalid_argument("a guide field needs at least one spatial root");
     for (std::uint32_t r = 0; r < roots_.size(); ++r) {
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability});
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f});
         leafOfNode_.push_back(r);
         Leaf leaf{r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability};
         leaf.sampling = priorTree(roots_[r].prior, options_.quadSplitFraction, options_.maxQuadDepth,
@@ -60,6 +60,7 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
             const gpu::GuideFieldRecord& r = records[order[j]];
             leaf.collecting.splat(gpu::directionToSquare(r.direction), r.radiance / r.mixturePdf);
             leaf.records += 1.0;
+            leaf.outgoingSum += std::isfinite(r.outgoing) ? double(r.outgoing) : 0.0;
             // E[(f L)^2 / (p_drawn p_c)] over the drawn directions is the second moment under c.
             const double estimate = double(r.bsdfCosine) * double(r.radiance);
             for (std::size_t c = 0; c < kGuideProbabilityCandidates.size(); ++c) {
@@ -88,7 +89,7 @@ void GuideField::splitLeaf(std::size_t index) {
     std::uint32_t axis = extent.x >= extent.y && extent.x >= extent.z ? 0u : (extent.y >= extent.z ? 1u : 2u);
     float split = 0.5f * (first.lo[int(axis)] + first.hi[int(axis)]);
     std::uint32_t child = std::uint32_t(spatial_.size());
-    spatial_[first.node] = {axis, split, child, 0.0f};
+    spatial_[first.node] = {axis, split, child, 0.0f, 0.0f};
     first.secondMoment = {};
     leafOfNode_[first.node] = HOLLOW_INVALID_INDEX;
     Leaf second = first;
@@ -98,7 +99,7 @@ void GuideField::splitLeaf(std::size_t index) {
     second.lo[int(axis)] = split;
     second.secondMoment = {};
     for (int i = 0; i < 2; ++i) {
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, first.guideProbability});
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, first.guideProbability, first.outgoingRadiance});
     }
     leafOfNode_.push_back(std::uint32_t(index));
     leafOfNode_.push_back(std::uint32_t(leaves_.size()));
@@ -123,6 +124,10 @@ void GuideField::endPass() {
         }
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
         learnProbability(leaf);
+        if (leaf.records >= options_.minRecordsForOutgoing) {
+            leaf.outgoingRadiance = float(leaf.outgoingSum / leaf.records);
+        }
+        leaf.outgoingSum = 0.0;
         leaf.secondMoment = {};
         const bool split = leaf.records > splitAt && worstCaseBytes(leaves_.size() + 1, spatial_.size() + 2) <= options_.maxBytes;
         leaf.records = 0.0;
@@ -137,6 +142,7 @@ void GuideField::flatten() {
     for (const Leaf& leaf : leaves_) {
         spatial_[leaf.node].child = leaf.sampling.appendTo(quads_);
         spatial_[leaf.node].guideProbability = leaf.guideProbability;
+        spatial_[leaf.node].outgoingRadiance = leaf.outgoingRadiance;
     }
 }
 

@@ -5,7 +5,8 @@
 // Passes: the field is fixed during a pass; records of the pass are collected into trees shaped by the
 // last distribution, and at the pass's end they become the next distribution, with the prior mixed in
 // by its pseudo-count K (share K / (K + records)). Leaves split in two past c * sqrt(2^pass) records
-// (Müller et al. 2017's S-tree rule). Every pass's samples are unbiased: the field a sample is drawn
+// (Müller et al. 2017's S-tree rule). Each leaf also learns the mean of what its vertices sent back (L_o),
+// which guided roulette weighs paths by (shared/guided_roulette.h). Every pass's samples are unbiased: the field a sample is drawn
 // from depends only on earlier passes, and the estimator divides by the density it was drawn with.
 #pragma once
 #include <array>
@@ -28,6 +29,7 @@ struct GuideFieldOptions {
     std::size_t maxBytes = std::size_t(64) << 20;  // spatial and quadtree nodes together
     float guideProbability = 0.5f;     // c of every leaf until it has learned its own
     double minRecordsForProbability = 256.0;  // a leaf learns c from a pass with at least this many records
+    double minRecordsForOutgoing = 32.0;      // ... and its L_o (guided roulette) from at least this many
 };
 
 // The c a leaf chooses from: the one of least estimated second moment of the vertex's estimate
@@ -68,6 +70,8 @@ private:
         double records = 0.0;
         float guideProbability;
         std::array<double, kGuideProbabilityCandidates.size()> secondMoment{};  // per candidate c, this pass
+        double outgoingSum = 0.0;     // of the records' L_o, this pass
+        float outgoingRadiance = 0.0f;  // L_o as the kernels read it: the mean of the last pass with enough
     };
     void learnProbability(Leaf& leaf) const;
     std::size_t worstCaseBytes(std::size_t leaves, std::size_t spatialNodes) const;

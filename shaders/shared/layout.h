@@ -123,6 +123,7 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 #define HOLLOW_FLAG_GUIDE_LEARNING 16u // adaptive guiding records first bounces (not given fixed node guides)
 #define HOLLOW_FLAG_GUIDE_FIELD 32u    // bounces mix the learned guide field with the BSDF (guide_field.h)
 #define HOLLOW_FLAG_FIELD_ON_SKELETON 64u // the field's spatial roots are the skeleton's node regions
+#define HOLLOW_FLAG_GUIDED_ROULETTE 128u  // roulette and splitting by expected contribution (guided_roulette.h)
 
 // The nearest-node grid's bricks (see nearest_node_lookup.h).
 #define HOLLOW_NODE_BRICK_SIZE 4u
@@ -227,7 +228,8 @@ struct GuideWorkItem {
     // probability c; HOLLOW_INVALID_INDEX for the skeleton lobe. Then axis is the surface normal the
     // distribution's product with the cosine is taken against.
     uint fieldLeaf;
-    uint pad1;
+    // The field leaf's estimate of the radiance a vertex there sends back (luminance); 0 where unknown.
+    float outgoingRadiance;
 };
 HOLLOW_STATIC_ASSERT_SIZE(GuideWorkItem, 32);
 
@@ -267,8 +269,10 @@ struct GuideSpatialNode {
     float split;   // interior: the plane; positions at or above it go to child + 1
     uint child;    // interior: the first child; leaf: the root of its quadtree (GuideQuadNode index)
     float guideProbability; // leaf: c, the probability of sampling the field rather than the BSDF
+    float outgoingRadiance; // leaf: mean luminance its vertices sent back toward their paths (light
+                            // sample and continuation, per unit throughput); 0 until it has learned it
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideSpatialNode, 16);
+HOLLOW_STATIC_ASSERT_SIZE(GuideSpatialNode, 20);
 
 // One quadtree node: its four quadrants' flux (child i covers x half i & 1, y half i >> 1) and their
 // nodes, 0 for a quadrant that is a leaf (a root is never a child).
@@ -289,8 +293,10 @@ struct GuideFieldRecord {
     float guidePdf;     // ... under the field alone (0 where its quadtree had nothing above the surface)
     float bsdfPdf;      // ... under the BSDF alone
     float bsdfCosine;   // luminance of f * |cos| toward it
+    float outgoing;     // luminance of what the vertex sent back (light sample and continuation) per unit
+                        // of the throughput that reached it
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 48);
+HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 52);
 
 HOLLOW_END
 #endif

@@ -5,6 +5,7 @@
 #ifndef HOLLOW_PATH_VERTEX_H
 #define HOLLOW_PATH_VERTEX_H
 #include "shared/guide_field.h"
+#include "shared/guided_roulette.h"
 #include "shared/intersect.h"
 #include "shared/light_sampling.h"
 #include "shared/rng.h"
@@ -23,7 +24,11 @@ struct PathHit {
     uint depth;        // bounces before this hit
     uint pixel;        // film pixel, for the random numbers
     uint sampleIndex;
+    uint branch;       // 0, or the copy a split made (guided_roulette.h): its own random numbers
 };
+
+// The seed of the path's random numbers: the render's, and the branch where the path split.
+HOLLOW_FN uint pathSeed(FrameUniforms frame, PathHit hit) { return frame.seed ^ hit.branch; }
 
 struct VertexResult {
     vec3 emitted;         // added to the path's radiance now
@@ -93,7 +98,7 @@ HOLLOW_FN float directionPdf(GuideWorkItem guide, BsdfParams bsdf, vec3 wo, vec3
 
 HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
                                  GuideWorkItem guide, HOLLOW_INOUT(VertexResult) result) {
-    vec3 u = vec3(random4(hit.pixel, hit.sampleIndex, frame.seed,
+    vec3 u = vec3(random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit),
                           rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)));
     LightSample ls = sampleLight(surf.position, u);
     if (ls.pdf <= 0.0f || maxComponent(ls.radiance) <= 0.0f || dot(ls.direction, surf.geometricNormal) <= 0.0f) {
@@ -118,13 +123,13 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
 
 HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
                             GuideWorkItem guide, HOLLOW_INOUT(VertexResult) result) {
-    vec4 u = random4(hit.pixel, hit.sampleIndex, frame.seed, rngDimension(hit.depth, HOLLOW_RNG_STREAM_BSDF));
+    vec4 u = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_BSDF));
     vec3 n = surf.shadingNormal;
     vec3 wo = toLocal(-hit.rayDirection, t, b, n);
     vec3 wiLocal;
     vec3 wi;
     float pdf;
-    vec4 g = random4(hit.pixel, hit.sampleIndex, frame.seed, rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
+    vec4 g = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
     float pGuide = -1.0f;  // not known yet
     if (guide.probability > 0.0f && g.x < guide.probability) {
         if (!sampleGuide(guide, vec3(g.y, g.z, g.w), wi, pGuide)) {
@@ -158,12 +163,11 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     vec3 fCos = bsdfEval(bsdf, wo, wiLocal) * abs(wiLocal.z);
     result.sampledBsdfCosine = luminance(fCos);
     vec3 beta = hit.throughput * fCos / pdf;
-    if (hit.depth + 1u >= frame.rouletteDepth) {
-        // Survive with probability min(1, max(q, floor)): MIS weights can push throughput above 1, and
-        // the floor keeps the long, dim paths that carry indirect light (throughput falls as albedo^k
-        // while the light may lie behind a door). Past rouletteFloorDepth, q alone ends the tail.
-        float floorProbability = hit.depth < frame.rouletteFloorDepth ? frame.rouletteFloor : 0.0f;
-        float survive = min(1.0f, max(maxComponent(beta), floorProbability));
+    // Survive with probability min(1, max(beta, floor)): the floor keeps the long, dim paths that carry
+    // indirect light (throughput falls as albedo^k while the light may lie behind a door). Past
+    // rouletteFloorDepth, beta alone ends the tail. Guided roulette decides at the next vertex instead.
+    if (hit.depth + 1u >= frame.rouletteDepth && !guidedRoulette(frame)) {
+        float survive = throughputSurvival(frame, hit.depth + 1u, beta);
         if (u.w >= survive) {
             return;
         }
@@ -179,9 +183,29 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     result.nextThroughput = beta;
 }
 
-// surf: makeSurface of the hit (the CPU path has it already from the guide lookup).
-HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, Surface surf, GuideWorkItem guide) {
+// What becomes of a path arriving at the vertex of hit (guided_roulette.h): one copy of weight 1 unless
+// guided roulette is on. Its random number is the light stream's fourth, which light sampling leaves.
+HOLLOW_FN RouletteDecision vertexRoulette(FrameUniforms frame, PathHit hit, GuideWorkItem guide, float pathEstimate,
+                                          uint maxCopies) {
+    if (!guidedRoulette(frame)) {
+        RouletteDecision d;
+        d.copies = 1u;
+        d.weight = 1.0f;
+        return d;
+    }
+    float u = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)).w;
+    return arrivalRoulette(frame, hit.depth, hit.throughput, guide.outgoingRadiance, pathEstimate, maxCopies, u);
+}
+
+// Guided roulette's I for a path whose first vertex emitted `emitted` and has guide `guide`: what the
+// path is expected to bring (0 where the field does not know).
+HOLLOW_FN float pathEstimate(vec3 emitted, GuideWorkItem guide) {
+    return guide.outgoingRadiance > 0.0f ? luminance(emitted) + guide.outgoingRadiance : 0.0f;
+}
+
+HOLLOW_FN VertexResult emptyVertexResult() {
     VertexResult result;
+    result.emitted = vec3(0.0f);
     result.shadowRay = false;
     result.continues = false;
     result.sampledPdf = 0.0f;
@@ -189,7 +213,13 @@ HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, Surface
     result.sampledGuidePdf = 0.0f;
     result.sampledBsdfCosine = 0.0f;
     result.sampledDirection = vec3(0.0f);
-    result.emitted = emissionAtHit(frame, hit, surf);
+    return result;
+}
+
+// What the vertex scatters, its emission left out (emitted stays 0): the light sample and the
+// continuation. A split path scatters once per copy (guided_roulette.h) but emits once.
+HOLLOW_FN VertexResult scatterAtVertex(FrameUniforms frame, PathHit hit, Surface surf, GuideWorkItem guide) {
+    VertexResult result = emptyVertexResult();
     if (hit.depth >= frame.maxDepth) {
         return result;
     }
@@ -201,6 +231,13 @@ HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, Surface
         sampleDirectLight(frame, hit, surf, bsdf, t, b, guide, result);
     }
     continuePath(frame, hit, surf, bsdf, t, b, guide, result);
+    return result;
+}
+
+// surf: makeSurface of the hit (the CPU path has it already from the guide lookup).
+HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, Surface surf, GuideWorkItem guide) {
+    VertexResult result = scatterAtVertex(frame, hit, surf, guide);
+    result.emitted = emissionAtHit(frame, hit, surf);
     return result;
 }
 

@@ -93,7 +93,7 @@ HOLLOW_FN GuideWorkItem noGuide(FrameUniforms frame, vec3 axis) {
     guide.exponent = frame.guideExponent;
     guide.node = HOLLOW_INVALID_INDEX;
     guide.fieldLeaf = HOLLOW_INVALID_INDEX;
-    guide.pad1 = 0u;
+    guide.outgoingRadiance = 0.0f;
     return guide;
 }
 

@@ -31,6 +31,7 @@ HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
         return g;
     }
     GuideSpatialNode s = guideSpatialNode(leaf);
+    g.outgoingRadiance = s.outgoingRadiance;
     if (guideQuadtreeUsable(s.child, surf.geometricNormal)) {
         g.fieldLeaf = leaf;
         g.probability = s.guideProbability;

@@ -1,6 +1,7 @@
 // The guide field end to end (--sampler guide, ppg; CPU backend so far): the furnace stays exact, with
-// Russian roulette acting from the first bounce too; corridor-1 converges to BSDF sampling's image; and
-// the image does not depend on the thread count, though the field learns from every thread's paths.
+// guided roulette and splitting or roulette by throughput, acting from the first bounce too; corridor-1
+// converges to BSDF sampling's image; and the image does not depend on the thread count, though the
+// field learns from every thread's paths and paths split.
 #include <cstring>
 
 #include <tbb/task_arena.h>
@@ -16,10 +17,11 @@ struct FieldSampler {
     SkeletonPrecompute skeleton;  // what sampler.guide points into, for guide
 };
 
-// --sampler guide (with the scene's skeleton) or ppg.
-std::unique_ptr<FieldSampler> fieldSampler(Sampler which, const std::string& scene, int gridMax) {
+// --sampler guide (with the scene's skeleton) or ppg, with guided roulette (their default) or by throughput.
+std::unique_ptr<FieldSampler> fieldSampler(Sampler which, const std::string& scene, int gridMax, bool guidedRoulette = true) {
     auto s = std::make_unique<FieldSampler>();
     s->sampler.spec = SamplerSpec{which};
+    s->sampler.spec.guidedRoulette = guidedRoulette;
     if (which == Sampler::Guide) {
         SkeletonOptions o;
         o.voxelize.gridMax = gridMax;
@@ -29,42 +31,53 @@ std::unique_ptr<FieldSampler> fieldSampler(Sampler which, const std::string& sce
     return s;
 }
 
-const char* name(Sampler s) { return s == Sampler::Guide ? "guide" : "ppg"; }
+std::string name(Sampler s, bool guidedRoulette) {
+    return std::string(s == Sampler::Guide ? "guide" : "ppg") + (guidedRoulette ? ", guided roulette" : ", roulette by throughput");
+}
 
 class GuideFieldRender : public GpuTest {};
 
+// Russian roulette from the first bounce, so that guided roulette and splitting act at every vertex.
+void rouletteFromBounceOne(IntegratorSettings& settings) { settings.rouletteDepth = 1; }
+
 TEST_F(GuideFieldRender, FurnaceExactWithGuideAndPpg) {
     const std::string scene = repoScene("furnace");
-    const std::size_t comparisons = 2 * 2 * 2;  // samplers x NEE x roulette
+    const std::size_t comparisons = 2 * 2 * 2 * 2;  // samplers x roulette kinds x NEE x roulette depths
     for (Sampler which : {Sampler::Guide, Sampler::Ppg}) {
-        auto s = fieldSampler(which, scene, 48);
-        for (bool nee : {true, false}) {
-            for (bool earlyRoulette : {false, true}) {
-                RenderResult r = renderForTest(ctx(), scene, 32, 32, 64, 64, nee, 31, Backend::Cpu, s->sampler, 0,
-                                               [&](IntegratorSettings& settings) {
-                                                   if (earlyRoulette) settings.rouletteDepth = 1;
-                                               });
-                ASSERT_TRUE(r.guideField.has_value()) << "the render must have learned a field";
-                FilmStats f = blockStats(r.film, 0, 0, 32, 32, -1);
-                EXPECT_NEAR(f.mean, 2.0, sidakZThreshold(comparisons) * f.standardError)
-                    << name(which) << " NEE " << nee << " roulette from bounce 1 " << earlyRoulette << " se "
-                    << f.standardError;
-                EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+        for (bool guidedRoulette : {true, false}) {
+            auto s = fieldSampler(which, scene, 48, guidedRoulette);
+            for (bool nee : {true, false}) {
+                for (bool earlyRoulette : {false, true}) {
+                    RenderResult r = renderForTest(ctx(), scene, 32, 32, 64, 64, nee, 31, Backend::Cpu, s->sampler, 0,
+                                                   [&](IntegratorSettings& settings) {
+                                                       if (earlyRoulette) rouletteFromBounceOne(settings);
+                                                   });
+                    ASSERT_TRUE(r.guideField.has_value()) << "the render must have learned a field";
+                    FilmStats f = blockStats(r.film, 0, 0, 32, 32, -1);
+                    EXPECT_NEAR(f.mean, 2.0, sidakZThreshold(comparisons) * f.standardError)
+                        << name(which, guidedRoulette) << " NEE " << nee << " roulette from bounce 1 " << earlyRoulette
+                        << " se " << f.standardError;
+                    EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+                }
             }
         }
     }
 }
 
+// Guided roulette and splitting from the first bounce (guide, ppg), and roulette by throughput (guide).
 TEST_F(GuideFieldRender, CorridorMatchesBsdf) {
     const std::string scene = repoScene("corridor-1");
     RenderResult bsdf = renderForTest(ctx(), scene, 48, 48, 64, 64, true, 32, Backend::Cpu);
     ASSERT_GT(blockStats(bsdf.film, 0, 0, 48, 48, -1).mean, 0.0) << "nothing to compare";
-    for (Sampler which : {Sampler::Guide, Sampler::Ppg}) {
-        auto s = fieldSampler(which, scene, 96);
-        RenderResult guided = renderForTest(ctx(), scene, 48, 48, 64, 64, true, 33, Backend::Cpu, s->sampler);
+    const std::size_t renders = 3;
+    for (auto [which, guidedRoulette] : {std::pair{Sampler::Guide, true}, {Sampler::Ppg, true}, {Sampler::Guide, false}}) {
+        auto s = fieldSampler(which, scene, 96, guidedRoulette);
+        RenderResult guided = renderForTest(ctx(), scene, 48, 48, 64, 64, true, 33, Backend::Cpu, s->sampler, 0,
+                                            guidedRoulette ? rouletteFromBounceOne : [](IntegratorSettings&) {});
         BlockComparison z = compareBlocks(bsdf.film, guided.film, 4);
-        std::printf("corridor-1: largest block z, bsdf vs %s: %.2f\n", name(which), z.largestZ);
-        EXPECT_LT(z.largestZ, sidakZThreshold(2 * z.comparisons)) << name(which) << ", " << z.comparisons << " comparisons";
+        std::printf("corridor-1: largest block z, bsdf vs %s: %.2f\n", name(which, guidedRoulette).c_str(), z.largestZ);
+        EXPECT_LT(z.largestZ, sidakZThreshold(renders * z.comparisons))
+            << name(which, guidedRoulette) << ", " << z.comparisons << " comparisons";
     }
 }
 

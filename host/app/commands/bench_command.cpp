@@ -1,9 +1,11 @@
 // `hollow bench`: the paper's per-scene benchmark. For each scene: a cached high-spp reference, then
 // every sampler for the same rendering time in the same process, MSE against the reference along the way;
 // a CSV, a convergence plot and the final images per scene, and report.md with Tables 1 and 2.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <thread>
 
 #include "app/bench/bench_report.h"
@@ -30,6 +32,7 @@ struct BenchArgs {
     bool deviceGiven = false;
     bool validate = false;
     std::uint32_t repeat = 1;
+    std::vector<std::string> samplers;  // only these rows (and pt+nee); empty: all
 };
 
 // Full run and --quick: (resolution, seconds per sampler, reference spp, skeleton grid).
@@ -64,7 +67,15 @@ std::vector<std::string> defaultScenes(const BenchArgs& a) {
     return scenes;
 }
 
-// The learned guide fields run on the CPU backend only so far: their rows join CPU benchmarks.
+// A row of a sampler that learns a guide field, with guided roulette or by throughput.
+BenchSampler fieldRow(const std::string& name, Sampler sampler, bool nee, bool guidedRoulette, float s) {
+    SamplerSpec spec{sampler, nee, 0.0f, s};
+    spec.guidedRoulette = guidedRoulette;
+    return {name, spec};
+}
+
+// The learned guide fields run on the CPU backend only so far: their rows join CPU benchmarks. The
+// "/trr" rows take Russian roulette by throughput instead of guided roulette: what the roulette is worth.
 std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep, Backend backend) {
     float c = scene.settings.skeletonProbability.value_or(0.5f);
     float s = scene.settings.skeletonExponent.value_or(8.0f);
@@ -75,10 +86,12 @@ std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep, Backend ba
             {"skeleton", {Sampler::Skeleton, false, 1.0f, s}}, {"mis", {Sampler::Mis, false, c, s}},
             {"mis+nee", {Sampler::Mis, true, c, s}},           {"auto+nee", adaptive}};
         if (backend == Backend::Cpu) {
-            samplers.insert(samplers.end(), {{"guide", {Sampler::Guide, false, 0.0f, s}},
-                                             {"guide+nee", {Sampler::Guide, true, 0.0f, s}},
-                                             {"ppg", {Sampler::Ppg, false, 0.0f, s}},
-                                             {"ppg+nee", {Sampler::Ppg, true, 0.0f, s}}});
+            samplers.insert(samplers.end(), {fieldRow("guide", Sampler::Guide, false, true, s),
+                                             fieldRow("guide+nee", Sampler::Guide, true, true, s),
+                                             fieldRow("guide+nee/trr", Sampler::Guide, true, false, s),
+                                             fieldRow("ppg", Sampler::Ppg, false, true, s),
+                                             fieldRow("ppg+nee", Sampler::Ppg, true, true, s),
+                                             fieldRow("ppg+nee/trr", Sampler::Ppg, true, false, s)});
         }
         return samplers;
     }
@@ -93,6 +106,20 @@ std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep, Backend ba
     }
     samplers.push_back({"auto+nee", adaptive});
     return samplers;
+}
+
+// The rows --samplers names, and pt+nee, the baseline every ratio is taken against.
+std::vector<BenchSampler> selectedSamplers(std::vector<BenchSampler> all, const BenchArgs& a) {
+    for (const std::string& name : a.samplers) {
+        if (std::none_of(all.begin(), all.end(), [&](const BenchSampler& r) { return r.name == name; })) {
+            throw std::invalid_argument("--samplers " + name + ": no such row in this benchmark");
+        }
+    }
+    if (a.samplers.empty()) return all;
+    std::erase_if(all, [&](const BenchSampler& r) {
+        return r.name != "pt+nee" && std::find(a.samplers.begin(), a.samplers.end(), r.name) == a.samplers.end();
+    });
+    return all;
 }
 
 struct BenchContext {
@@ -148,7 +175,7 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     warmup.quiet = true;
     renderScene(b.ctx, tables, warmup);
     // Rounds of every sampler, one seed each: a slow spell of a shared machine hits a round, not a sampler.
-    const std::vector<BenchSampler> samplers = samplersFor(scene, b.args->sweep, setup.backend);
+    const std::vector<BenchSampler> samplers = selectedSamplers(samplersFor(scene, b.args->sweep, setup.backend), *b.args);
     for (std::uint32_t round = 0; round < b.args->repeat; ++round) {
         setup.settings.seed = round;
         for (std::size_t i = 0; i < samplers.size(); ++i) {
@@ -233,6 +260,10 @@ Action addBenchCommand(CLI::App& app) {
                     "Run every sampler N times, in N rounds with seeds 0 to N-1; equal-time ratios are then the "
                     "geometric mean of the rounds' ratios, with their range (default 1)")
         ->check(CLI::Range(1u, 100u));
+    cmd->add_option("--samplers", args->samplers,
+                    "Only these rows, by the names the report gives them (pt+nee, the baseline, always runs); "
+                    "e.g. --samplers pt,guide+nee")
+        ->delimiter(',');
     cmd->add_option("--out", args->out, "Output folder (default bench-out); references are cached in OUT/reference");
     cmd->add_option("--res", args->resolution, "Film size WIDTHxHEIGHT (overrides the run size)");
     cmd->add_option("--time", args->seconds, "Rendering seconds per sampler (overrides the run size)")

@@ -429,6 +429,12 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--nee", args->sampler.nee,
                     "Next-event estimation with MIS (on) or plain BSDF path tracing (off) (default on)")
         ->check(CLI::IsMember({"on", "off"}));
+    cmd->add_option("--roulette", args->sampler.roulette,
+                    "Russian roulette: guided (by each path's expected contribution, from the guide field's estimate "
+                    "of the light a vertex sends back, with splitting where it is large; --sampler guide and ppg, "
+                    "their default) or throughput (survive with max(throughput, 0.8) to bounce 16, then "
+                    "throughput; every other sampler's)")
+        ->check(CLI::IsMember({"guided", "throughput"}));
     cmd->add_option("--out", args->outputs,
                     "Output image, .exr (linear float) or .png (sRGB, clamped to [0,1]); repeatable "
                     "(default: render.exr and render.png)");

@@ -1,0 +1,93 @@
+// Russian roulette and splitting, shared by the kernels and the CPU backend.
+//
+// By throughput (every sampler): a path survives a bounce with probability min(1, max(beta, floor)).
+// Guided (HOLLOW_FLAG_GUIDED_ROULETTE, samplers that learn a field): Vorba & Krivanek 2016's adjoint-
+// driven roulette and splitting. At each vertex, before its light sample and continuation, the path's
+// expected contribution relative to its pixel is r = beta * L_o / I, with L_o the field leaf's estimate of
+// what a vertex there sends back and I what the whole path is expected to bring: the emission at its
+// first vertex plus that vertex's L_o. (The pixel's running mean as I, as Vorba & Krivanek have it,
+// measured 3.2-3.8x worse in relative MSE on corridor-1: its noise in dim pixels makes fireflies. The
+// first vertex's estimate depends on the field alone, so resumed and sharded renders decide alike.) Inside the weight window around 1 the
+// path goes on as it is; below it, it survives with probability r (weight 1 / r); above it, it splits
+// into about r copies of weight 1 / copies, each drawing its own light sample and continuation. Any
+// survival probability and any copy count chosen from what is known before the vertex keep the
+// estimator unbiased, whatever the estimates; they only decide where the paths go.
+#ifndef HOLLOW_GUIDED_ROULETTE_H
+#define HOLLOW_GUIDED_ROULETTE_H
+#include "shared/layout.h"
+#include "shared/rng.h"
+#include "shared/sampling.h"
+
+HOLLOW_BEGIN
+
+// The weight window's width s (Vorba & Krivanek use 5): r in [2 / (1 + s), 2 s / (1 + s)] goes on as it is.
+#define HOLLOW_ROULETTE_WINDOW 5.0f
+// Copies one vertex may split into, and the least survival probability, so that a poor estimate
+// cannot blow a path up into a tree or give it a large weight (0.05 and 0.2 measured alike).
+#define HOLLOW_MAX_SPLIT 4u
+#define HOLLOW_MIN_SURVIVAL 0.2f
+// Copies beyond the first that one camera path may make in all.
+#define HOLLOW_MAX_PATH_SPLITS 16u
+
+// The probability that a path with throughput beta survives to bounce `bounce` (rouletteDepth on): at
+// least rouletteFloor before rouletteFloorDepth, as MIS weights can push throughput above 1.
+HOLLOW_FN float throughputSurvival(FrameUniforms frame, uint bounce, vec3 beta) {
+    float floorProbability = bounce <= frame.rouletteFloorDepth ? frame.rouletteFloor : 0.0f;
+    return min(1.0f, max(maxComponent(beta), floorProbability));
+}
+
+HOLLOW_FN bool guidedRoulette(FrameUniforms frame) { return (frame.flags & HOLLOW_FLAG_GUIDED_ROULETTE) != 0u; }
+
+// What becomes of a path arriving at a vertex: `copies` paths (0: it ends) each of throughput * weight.
+struct RouletteDecision {
+    uint copies;
+    float weight;
+};
+
+// The guided decision at a vertex `depth` bounces in. outgoing: the field's L_o there (0: unknown, then
+// roulette by throughput); pathEstimate: I (0: unknown); maxCopies: what the path may still spend; u
+// uniform in [0, 1).
+HOLLOW_FN RouletteDecision arrivalRoulette(FrameUniforms frame, uint depth, vec3 throughput, float outgoing,
+                                           float pathEstimate, uint maxCopies, float u) {
+    RouletteDecision d;
+    d.copies = 1u;
+    d.weight = 1.0f;
+    if (depth < frame.rouletteDepth) {
+        return d;
+    }
+    float survive;
+    if (outgoing > 0.0f && pathEstimate > 0.0f) {
+        float ratio = luminance(throughput) * outgoing / pathEstimate;
+        if (ratio > 2.0f * HOLLOW_ROULETTE_WINDOW / (1.0f + HOLLOW_ROULETTE_WINDOW)) {
+            // Rounded at random, so that the copies' count averages r where the caps allow.
+            uint copies = min(min(HOLLOW_MAX_SPLIT, maxCopies), uint(min(ratio + u, 64.0f)));
+            d.copies = max(1u, copies);
+            d.weight = 1.0f / float(d.copies);
+            return d;
+        }
+        if (ratio >= 2.0f / (1.0f + HOLLOW_ROULETTE_WINDOW)) {
+            return d;
+        }
+        survive = max(ratio, HOLLOW_MIN_SURVIVAL);
+    } else {
+        survive = throughputSurvival(frame, depth, throughput);
+    }
+    if (u >= survive) {
+        d.copies = 0u;
+    } else {
+        d.weight = 1.0f / survive;
+    }
+    return d;
+}
+
+// The random-number branch of copy `copy` of a path on branch `parent` split at `depth`: copy 0 keeps its
+// parent's, so a path that never splits draws what it would without splitting.
+HOLLOW_FN uint splitBranch(uint parent, uint depth, uint copy) {
+    if (copy == 0u) {
+        return parent;
+    }
+    return pcg4d(uvec4(parent, depth, copy, 0x9e3779b9u)).x | 1u;
+}
+
+HOLLOW_END
+#endif

@@ -12,24 +12,27 @@
 
 HOLLOW_BEGIN
 
-// The surface normal as the cosine bound needs it: its phi on the square, and its length in xy.
+// The surface normal as the cosine bound needs it: with its length in xy.
 struct GuideNormal {
     vec3 n;
-    float phi;  // y of the square
     float rho;
 };
 
 HOLLOW_FN GuideNormal guideNormal(vec3 n) {
     GuideNormal g;
     g.n = n;
-    g.phi = directionToSquare(n).y;
     g.rho = length(vec2(n.x, n.y));
     return g;
 }
 
-// The largest n.xy . (cos phi, sin phi) over the square's y range [y0, y1], given its value at either end.
-HOLLOW_FN float phiRangeBound(GuideNormal g, float y0, float y1, float atY0, float atY1) {
-    return g.phi >= y0 && g.phi <= y1 ? g.rho : max(atY0, atY1);
+HOLLOW_FN float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
+
+// The largest n.xy . (cos phi, sin phi) over the arc of phi from csA to csB (their cosines and sines; the
+// arc at most pi wide), given its value at either end: rho where the normal's own phi lies on the arc
+// (tested by cross products, with no angle computed), else the larger end.
+HOLLOW_FN float phiRangeBound(GuideNormal g, vec2 csA, vec2 csB, float atA, float atB) {
+    vec2 nxy = vec2(g.n.x, g.n.y);
+    return cross2(csA, nxy) >= 0.0f && cross2(nxy, csB) >= 0.0f ? g.rho : max(atA, atB);
 }
 
 // The largest n.z z + a sqrt(1 - z^2) over z in [z0, z1] (s = sqrt(1 - z^2) at either end): a sinusoid in
@@ -79,11 +82,10 @@ HOLLOW_FN vec4 quadrantWeights(GuideQuadNode q, GuideNormal g, QuadCursor c, uin
         return q.flux;
     }
     float h = 0.5f * c.size;
-    vec3 y = vec3(c.lo.y, c.lo.y + h, c.lo.y + c.size);
     vec2 mid = cursorMiddle(c);
     vec3 along = vec3(dot(vec2(g.n.x, g.n.y), c.csLo), dot(vec2(g.n.x, g.n.y), mid), dot(vec2(g.n.x, g.n.y), c.csHi));
-    float aLow = phiRangeBound(g, y.x, y.y, along.x, along.y);
-    float aHigh = phiRangeBound(g, y.y, y.z, along.y, along.z);
+    float aLow = phiRangeBound(g, c.csLo, mid, along.x, along.y);
+    float aHigh = phiRangeBound(g, mid, c.csHi, along.y, along.z);
     vec3 z = 2.0f * vec3(c.lo.x, c.lo.x + h, c.lo.x + c.size) - 1.0f;
     vec3 sz = sqrt(max(vec3(0.0f), 1.0f - z * z));
     vec4 bound = vec4(zRangeBound(g.n.z, aLow, z.x, sz.x, z.y, sz.y), zRangeBound(g.n.z, aLow, z.y, sz.y, z.z, sz.z),

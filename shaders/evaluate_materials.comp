@@ -40,7 +40,7 @@ void main() {
         shadow.direction = result.shadowDirection;
         shadow.tMax = result.shadowTMax;
         shadow.pixel = ray.pixel;
-        shadow.radiance = result.shadowRadiance;
+        shadow.radiance = result.shadowRadiance * shadowWeight(guide, result);
         uint slot = atomicAdd(counters.shadowCount, 1u);
         shadowQueue[slot] = shadow;
     }

@@ -185,10 +185,10 @@ void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu:
     if (r.shadowRay) {
         path.counts.shadowRays++;
         if (!embree_->occluded(r.shadowOrigin, r.shadowDirection, r.shadowTMax)) {
-            ownLight = r.shadowRadiance;
+            ownLight = r.shadowRadiance * gpu::shadowWeight(guide, r);
             path.radiance += ownLight;
             if (path.record) {
-                gpu::recordDirectLight(*path.record, hit.depth, r.shadowRadiance);
+                gpu::recordDirectLight(*path.record, hit.depth, ownLight);
             }
         }
     }

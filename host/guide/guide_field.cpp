@@ -92,6 +92,7 @@ void GuideField::splitLeaf(std::size_t index) {
     spatial_[first.node] = {axis, split, child, 0.0f, 0.0f};
     first.secondMoment = {};
     leafOfNode_[first.node] = HOLLOW_INVALID_INDEX;
+    first.depth += 1;
     Leaf second = first;
     first.node = child;
     first.hi[int(axis)] = split;
@@ -105,6 +106,19 @@ void GuideField::splitLeaf(std::size_t index) {
     leafOfNode_.push_back(std::uint32_t(leaves_.size()));
     leaves_[index] = std::move(first);
     leaves_.push_back(std::move(second));
+}
+
+// PPG's rule: a leaf of more than splitAt records splits, and its halves, each assumed to hold half the
+// records, split again while they hold more, as far as the memory bound and the depth bound allow.
+void GuideField::splitWhileCrowded(std::size_t index, double records, double splitAt) {
+    if (records <= splitAt || leaves_[index].depth >= kMaxSpatialDepth ||
+        worstCaseBytes(leaves_.size() + 1, spatial_.size() + 2) > options_.maxBytes) {
+        return;
+    }
+    const std::size_t second = leaves_.size();
+    splitLeaf(index);
+    splitWhileCrowded(index, 0.5 * records, splitAt);
+    splitWhileCrowded(second, 0.5 * records, splitAt);
 }
 
 void GuideField::endPass() {
@@ -129,9 +143,9 @@ void GuideField::endPass() {
         }
         leaf.outgoingSum = 0.0;
         leaf.secondMoment = {};
-        const bool split = leaf.records > splitAt && worstCaseBytes(leaves_.size() + 1, spatial_.size() + 2) <= options_.maxBytes;
+        const double records = leaf.records;
         leaf.records = 0.0;
-        if (split) splitLeaf(i);
+        splitWhileCrowded(i, records, splitAt);
     }
     ++passes_;
     flatten();

@@ -4,8 +4,8 @@
 //
 // Passes: the field is fixed during a pass; records of the pass are collected into trees shaped by the
 // last distribution, and at the pass's end they become the next distribution, with the prior mixed in
-// by its pseudo-count K (share K / (K + records)). Leaves split in two past c * sqrt(2^pass) records
-// (Müller et al. 2017's S-tree rule). Each leaf also learns the mean of what its vertices sent back (L_o),
+// by its pseudo-count K (share K / (K + records)). Leaves split in two past c * sqrt(2^pass) records, and
+// their halves again while half the records are still past it (Müller et al. 2017's S-tree rule). Each leaf also learns the mean of what its vertices sent back (L_o),
 // which guided roulette weighs paths by (shared/guided_roulette.h). Every pass's samples are unbiased: the field a sample is drawn
 // from depends only on earlier passes, and the estimator divides by the density it was drawn with.
 #pragma once
@@ -19,6 +19,9 @@
 #include "guide/field_prior.h"
 
 namespace hollow {
+
+// Below the kernels' bound on a spatial walk (guideFieldLeaf's 64 levels).
+inline constexpr std::uint32_t kMaxSpatialDepth = 48;
 
 struct GuideFieldOptions {
     float priorCount = 32.0f;          // K: the prior counts as this many records
@@ -70,12 +73,14 @@ private:
         double records = 0.0;
         float guideProbability;
         std::array<double, kGuideProbabilityCandidates.size()> secondMoment{};  // per candidate c, this pass
+        std::uint32_t depth = 0;      // splits between it and its root
         double outgoingSum = 0.0;     // of the records' L_o, this pass
         float outgoingRadiance = 0.0f;  // L_o as the kernels read it: the mean of the last pass with enough
     };
     void learnProbability(Leaf& leaf) const;
     std::size_t worstCaseBytes(std::size_t leaves, std::size_t spatialNodes) const;
     void splitLeaf(std::size_t leaf);
+    void splitWhileCrowded(std::size_t leaf, double records, double splitAt);
     void flatten();
 
     std::vector<FieldRoot> roots_;

@@ -36,7 +36,11 @@ struct VertexResult {
     vec3 shadowOrigin;
     vec3 shadowDirection;
     float shadowTMax;
-    vec3 shadowRadiance;  // added if the shadow ray is unoccluded
+    vec3 shadowRadiance;  // added if the shadow ray is unoccluded, times shadowWeight (MIS)
+    // The light sample's densities, for its MIS weight (shadowWeight): taken only once the shadow ray
+    // is known to be unoccluded, as the weight walks the guide's quadtree.
+    float shadowLightPdf;  // 0: a delta light, weight 1
+    float shadowBsdfPdf;
     bool continues;       // a continuation ray
     vec3 nextOrigin;
     vec3 nextDirection;
@@ -97,7 +101,7 @@ HOLLOW_FN float directionPdf(GuideWorkItem guide, BsdfParams bsdf, vec3 wo, vec3
 }
 
 HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
-                                 GuideWorkItem guide, HOLLOW_INOUT(VertexResult) result) {
+                                 HOLLOW_INOUT(VertexResult) result) {
     vec3 u = vec3(random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit),
                           rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)));
     LightSample ls = sampleLight(surf.position, u);
@@ -111,14 +115,23 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
     if (maxComponent(f) <= 0.0f) {
         return;
     }
-    // Emitter hits are weighted against the density that actually drew the direction: the mixture.
-    float weight = ls.isDelta ? 1.0f : powerHeuristic(ls.pdf, directionPdf(guide, bsdf, wo, wi, ls.direction));
     result.shadowRay = true;
     result.shadowOrigin = offsetRayOrigin(surf.position, surf.geometricNormal);
     result.shadowDirection = ls.direction;
     // Stop short of the sampled point so the emitter itself does not occlude it.
     result.shadowTMax = ls.distance >= HOLLOW_INFINITE_DISTANCE ? ls.distance : ls.distance * (1.0f - 1e-4f);
-    result.shadowRadiance = hit.throughput * f * ls.radiance * (weight / ls.pdf);
+    result.shadowRadiance = hit.throughput * f * ls.radiance / ls.pdf;
+    result.shadowLightPdf = ls.isDelta ? 0.0f : ls.pdf;
+    result.shadowBsdfPdf = bsdfPdf(bsdf, wo, wi);
+}
+
+// The light sample's MIS weight: emitter hits are weighted against the density that actually drew the
+// direction, the mixture.
+HOLLOW_FN float shadowWeight(GuideWorkItem guide, VertexResult v) {
+    if (v.shadowLightPdf <= 0.0f) {
+        return 1.0f;
+    }
+    return powerHeuristic(v.shadowLightPdf, mixturePdf(guide, v.shadowBsdfPdf, v.shadowDirection));
 }
 
 HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
@@ -213,6 +226,8 @@ HOLLOW_FN VertexResult emptyVertexResult() {
     result.sampledGuidePdf = 0.0f;
     result.sampledBsdfCosine = 0.0f;
     result.sampledDirection = vec3(0.0f);
+    result.shadowLightPdf = 0.0f;
+    result.shadowBsdfPdf = 0.0f;
     return result;
 }
 
@@ -228,7 +243,7 @@ HOLLOW_FN VertexResult scatterAtVertex(FrameUniforms frame, PathHit hit, Surface
     vec3 b;
     orthonormalBasis(surf.shadingNormal, t, b);
     if (neeEnabled(frame) && frame.lightCount > 0u) {
-        sampleDirectLight(frame, hit, surf, bsdf, t, b, guide, result);
+        sampleDirectLight(frame, hit, surf, bsdf, t, b, result);
     }
     continuePath(frame, hit, surf, bsdf, t, b, guide, result);
     return result;

@@ -32,9 +32,10 @@ TEST(GuideField, ThePriorGuidesBeforeAnyRecord) {
 TEST(GuideField, LeavesSplitWhereRecordsPileUpAndKernelsFindThem) {
     GuideFieldOptions options;
     options.spatialSplitRecords = 1000.0f;
-    // A leaf splits once per pass past 1000 sqrt(2^pass) records: 20000 a pass split 1, 2, then 4 leaves.
+    // A leaf splits past 1000 sqrt(2^pass) records, and its halves (each taken to hold half) again: the
+    // first pass's 20000 records make 32 leaves of 625, and later passes, 625 a leaf, split none.
     GuideField field = trainedField(3, 20000, options);
-    EXPECT_EQ(field.leafCount(), 8u);
+    EXPECT_EQ(field.leafCount(), 32u);
     BoundScene scene{nullptr, nullptr, nullptr, nullptr, &field};
     SceneBinding binding(scene);
     std::mt19937 rng(3);

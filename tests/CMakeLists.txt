@@ -91,7 +91,7 @@ hollow_cli_failure(missing_file "does not exist" render --spp 1 /nonexistent/sce
 hollow_cli_failure(broken_json "broken.json: json: parse error" render --spp 1 ${BAD_INPUT_DIR}/broken.json)
 hollow_cli_failure(wrong_type "wrong_type.json: render.spp: expected an integer" render --spp 1 ${BAD_INPUT_DIR}/wrong_type.json)
 hollow_cli_failure(bad_resolution "--res 0x5" render --res 0x5 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
-hollow_cli_failure(guided_roulette_needs_field "--roulette guided needs a sampler that learns a guide field" render --spp 1 --res 8x8 --sampler bsdf --roulette guided ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(guided_roulette_needs_field "--roulette guided needs --sampler guide, ppg or bsdf" render --spp 1 --res 8x8 --sampler mis --roulette guided ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(aov_needs_skeleton "--aov and --guide-ply show the skeleton guide: they need --sampler skeleton or mis" render --spp 1 --res 8x8 --sampler bsdf --aov c ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(auto_needs_mis "--c-skel auto needs --sampler mis" render --spp 1 --res 8x8 --sampler skeleton --c-skel auto ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(bad_c_skel "--c-skel 1.5: expected a number in \\[0, 1\\] or auto" render --spp 1 --res 8x8 --c-skel 1.5 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)

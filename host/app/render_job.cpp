@@ -1,6 +1,7 @@
 #include "app/render_job.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -31,7 +32,9 @@ public:
         job_.checkpoint(samples, rendering, integrator.readFilm());
         paused_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         lastCalled_ = samples;
+        // Growing by checkpointGrowth, and at every power of two too (the bench's equal-spp ratios).
         next_ = std::max(samples + 1, std::uint32_t(std::ceil(double(samples) * job_.checkpointGrowth)));
+        next_ = std::min(next_, std::bit_ceil(samples + 1));
     }
     double paused() const { return paused_; }
 

@@ -32,6 +32,8 @@ struct CpuIntegrator::PathCounts {
     std::uint64_t rays = 0;
     std::uint64_t shadowRays = 0;
     std::uint64_t nonFinite = 0;
+    std::uint64_t splitCopies = 0;
+    std::uint64_t rouletteEnded = 0;
 };
 
 CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings& settings)
@@ -50,8 +52,10 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
         }
     }
     if (settings.sampler.learnsField()) {
+        GuideFieldOptions options;
+        options.directional = settings.sampler.samplesField();
         field_.emplace(settings.guided() ? skeletonFieldRoots(*settings.guide.skeleton) : sceneFieldRoot(tables),
-                       GuideFieldOptions{});
+                       options);
         scene_.field = &*field_;
     }
     film_ = emptyFilm(settings.width, settings.height);
@@ -164,6 +168,8 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     }
     gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.estimate, path.splitsLeft + 1u);
     path.splitsLeft -= d.copies > 1u ? d.copies - 1u : 0u;
+    path.counts.splitCopies += d.copies > 1u ? d.copies - 1u : 0u;
+    path.counts.rouletteEnded += d.copies == 0u ? 1u : 0u;
     for (std::uint32_t c = 0; c < d.copies; ++c) {
         gpu::PathHit copy = hit;
         copy.throughput *= d.weight;
@@ -262,6 +268,8 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
         stats_.rays += c.rays;
         stats_.shadowRays += c.shadowRays;
         stats_.nonFiniteSamples += c.nonFinite;
+        stats_.splitCopies += c.splitCopies;
+        stats_.rouletteEnded += c.rouletteEnded;
     });
     stats_.cameraPaths += pixels;
     learnFromSample(sampleIndex);

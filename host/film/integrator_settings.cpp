@@ -10,6 +10,9 @@ std::uint32_t frameFlags(const IntegratorSettings& s, GuideStage stage) {
     if (s.sampler.learnsField()) {
         flags |= HOLLOW_FLAG_GUIDE_FIELD;
     }
+    if (s.sampler.samplesField()) {
+        flags |= HOLLOW_FLAG_FIELD_SAMPLING;
+    }
     if (s.sampler.guidedRoulette) {
         flags |= HOLLOW_FLAG_GUIDED_ROULETTE;
     }

@@ -79,10 +79,11 @@ SamplerSpec resolveSamplerSpec(const SamplerArgs& a, const RenderSettings& descr
         spec.probability = !a.cSkel.empty() ? std::stof(a.cSkel) : descriptor.skeletonProbability.value_or(0.5f);
     }
     spec.exponent = a.exponent >= 0.0f ? a.exponent : descriptor.skeletonExponent.value_or(8.0f);
-    if (a.roulette == "guided" && !spec.learnsField()) {
-        throw std::invalid_argument("--roulette guided needs a sampler that learns a guide field (guide, ppg)");
+    if (a.roulette == "guided" && !spec.samplesField() && spec.sampler != Sampler::Bsdf) {
+        throw std::invalid_argument("--roulette guided needs --sampler guide, ppg or bsdf (the skeleton lobe's "
+                                    "samplers learn no guide field)");
     }
-    spec.guidedRoulette = spec.learnsField() && a.roulette != "throughput";
+    spec.guidedRoulette = spec.samplesField() ? a.roulette != "throughput" : a.roulette == "guided";
     return spec;
 }
 

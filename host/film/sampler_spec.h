@@ -43,15 +43,18 @@ struct SamplerSpec {
     float probability = 0.5f;  // c of Mis (Skeleton always 1, Bsdf 0: see lobeProbability)
     float exponent = 8.0f;     // s, the lobe exponent
     bool adaptive = false;     // Mis with c and s per skeleton node, learned during the render
-    // Russian roulette and splitting by expected contribution (shared/guided_roulette.h), from the
-    // field's L_o; else roulette by throughput. Only samplers that learn a field have an L_o.
+    // Russian roulette and splitting by expected contribution (shared/guided_roulette.h), from a guide
+    // field's L_o; else roulette by throughput. Guide and ppg sample their field; bsdf with guided
+    // roulette learns one only for its L_o.
     bool guidedRoulette = false;
 
     // c as the kernels use it.
     float lobeProbability() const;
     bool usesSkeleton() const { return samplerInfo(sampler).usesSkeleton; }
-    // Whether the render learns a guide field (host/guide) between passes.
-    bool learnsField() const { return sampler == Sampler::Guide || sampler == Sampler::Ppg; }
+    // Whether bounces sample a learned guide field (host/guide).
+    bool samplesField() const { return sampler == Sampler::Guide || sampler == Sampler::Ppg; }
+    // Whether the render learns a guide field between passes: to sample it, or for guided roulette.
+    bool learnsField() const { return samplesField() || guidedRoulette; }
     // Whether any bounce may read the skeleton (the lobe, or the field's node regions).
     bool guided() const {
         return usesSkeleton() && (lobeProbability() > 0.0f || adaptive || sampler == Sampler::Guide);
@@ -65,7 +68,7 @@ struct SamplerArgs {
     std::string cSkel;       // a number in [0, 1], "auto", or empty
     float exponent = -1.0f;  // s
     std::string nee;         // "on", "off" or empty
-    std::string roulette;    // "guided", "throughput" or empty (guided where the sampler learns a field)
+    std::string roulette;    // "guided", "throughput" or empty (guided where the sampler samples a field)
 };
 
 // Command line over the descriptor's render block over the defaults (nee on, c 0.5, s 8). Throws

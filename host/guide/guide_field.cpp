@@ -58,9 +58,10 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
         Leaf& leaf = leaves_[l];
         for (std::size_t j = start[l]; j < start[l + 1]; ++j) {
             const gpu::GuideFieldRecord& r = records[order[j]];
-            leaf.collecting.splat(gpu::directionToSquare(r.direction), r.radiance / r.mixturePdf);
             leaf.records += 1.0;
             leaf.outgoingSum += std::isfinite(r.outgoing) ? double(r.outgoing) : 0.0;
+            if (!options_.directional) continue;
+            leaf.collecting.splat(gpu::directionToSquare(r.direction), r.radiance / r.mixturePdf);
             // E[(f L)^2 / (p_drawn p_c)] over the drawn directions is the second moment under c.
             const double estimate = double(r.bsdfCosine) * double(r.radiance);
             for (std::size_t c = 0; c < kGuideProbabilityCandidates.size(); ++c) {

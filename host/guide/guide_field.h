@@ -33,6 +33,7 @@ struct GuideFieldOptions {
     float guideProbability = 0.5f;     // c of every leaf until it has learned its own
     double minRecordsForProbability = 256.0;  // a leaf learns c from a pass with at least this many records
     double minRecordsForOutgoing = 32.0;      // ... and its L_o (guided roulette) from at least this many
+    bool directional = true;  // false: leaves learn only L_o, for guided roulette where nothing samples them
 };
 
 // The c a leaf chooses from: the one of least estimated second moment of the vertex's estimate

@@ -121,7 +121,8 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 #define HOLLOW_FLAG_WIDE_NODE_IDS 4u // nearest-node bricks hold 32-bit ids (else two 16-bit ids per word)
 #define HOLLOW_FLAG_ADAPTIVE_GUIDE 8u // c and s per skeleton node (NodeGuide), learned between samples
 #define HOLLOW_FLAG_GUIDE_LEARNING 16u // adaptive guiding records first bounces (not given fixed node guides)
-#define HOLLOW_FLAG_GUIDE_FIELD 32u    // bounces mix the learned guide field with the BSDF (guide_field.h)
+#define HOLLOW_FLAG_GUIDE_FIELD 32u    // vertices look up and learn the guide field (guide_field.h) ...
+#define HOLLOW_FLAG_FIELD_SAMPLING 256u // ... and bounces mix it with the BSDF (else it serves guided roulette)
 #define HOLLOW_FLAG_FIELD_ON_SKELETON 64u // the field's spatial roots are the skeleton's node regions
 #define HOLLOW_FLAG_GUIDED_ROULETTE 128u  // roulette and splitting by expected contribution (guided_roulette.h)
 

@@ -15,8 +15,8 @@ HOLLOW_FN uint guideFieldRoot(FrameUniforms frame, Surface surf) {
     return nearestSkeletonNode(frame, surf);
 }
 
-// The vertex's root (node: for its record, even where the field cannot sample), and where the leaf's
-// quadtree has weight above the surface, the leaf and its c (which may be 0: the BSDF alone, with the
+// The vertex's root (node: for its record, even where the field cannot sample), its leaf's L_o, and
+// where bounces sample the field and the leaf's quadtree has weight above the surface, the leaf and its c (which may be 0: the BSDF alone, with the
 // field's density still taken for the record). No occlusion ray: the field learned where light comes
 // from.
 HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
@@ -32,7 +32,7 @@ HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
     }
     GuideSpatialNode s = guideSpatialNode(leaf);
     g.outgoingRadiance = s.outgoingRadiance;
-    if (guideQuadtreeUsable(s.child, surf.geometricNormal)) {
+    if ((frame.flags & HOLLOW_FLAG_FIELD_SAMPLING) != 0u && guideQuadtreeUsable(s.child, surf.geometricNormal)) {
         g.fieldLeaf = leaf;
         g.probability = s.guideProbability;
     }

@@ -48,8 +48,8 @@ TEST(SamplerSpec, RefusesWhatMeansNothing) {
     EXPECT_THROW(resolveSamplerSpec({"skeleton", "auto"}, descriptor), std::invalid_argument);
     EXPECT_THROW(resolveSamplerSpec({"mis", "1.5"}, descriptor), std::invalid_argument);
     EXPECT_THROW(resolveSamplerSpec({"cosine"}, descriptor), std::invalid_argument);
-    EXPECT_THROW(resolveSamplerSpec({"bsdf", "", -1.0f, "", "guided"}, descriptor), std::invalid_argument)
-        << "guided roulette reads a guide field";
+    EXPECT_THROW(resolveSamplerSpec({"mis", "", -1.0f, "", "guided"}, descriptor), std::invalid_argument)
+        << "guided roulette reads a guide field, which the lobe's samplers do not learn";
     EXPECT_EQ(checkSkeletonProbability("0.3"), "");
     EXPECT_NE(checkSkeletonProbability("-0.1"), "");
 }
@@ -63,13 +63,19 @@ TEST(SamplerSpec, FrameFlagsFollowTheSpec) {
     EXPECT_EQ(makeFrameUniforms(settings, 1).flags, HOLLOW_FLAG_NEE);
 }
 
-TEST(SamplerSpec, GuidedRouletteWhereTheSamplerLearnsAField) {
+TEST(SamplerSpec, GuidedRouletteWhereAFieldIsLearned) {
     RenderSettings descriptor;
     EXPECT_TRUE(resolveSamplerSpec({"ppg"}, descriptor).guidedRoulette) << "the default of the field samplers";
     EXPECT_FALSE(resolveSamplerSpec({"ppg", "", -1.0f, "", "throughput"}, descriptor).guidedRoulette);
     EXPECT_FALSE(resolveSamplerSpec({"mis"}, descriptor).guidedRoulette);
+    EXPECT_FALSE(resolveSamplerSpec({"bsdf"}, descriptor).guidedRoulette) << "bsdf asks for it";
     IntegratorSettings settings;
     settings.sampler = resolveSamplerSpec({"ppg", "", -1.0f, "off"}, descriptor);
+    EXPECT_EQ(makeFrameUniforms(settings, 1).flags,
+              HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_FIELD_SAMPLING | HOLLOW_FLAG_GUIDED_ROULETTE);
+    // bsdf learns a field for its L_o alone: looked up and learned, never sampled.
+    settings.sampler = resolveSamplerSpec({"bsdf", "", -1.0f, "off", "guided"}, descriptor);
+    EXPECT_TRUE(settings.sampler.learnsField());
     EXPECT_EQ(makeFrameUniforms(settings, 1).flags, HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_GUIDED_ROULETTE);
 }
 

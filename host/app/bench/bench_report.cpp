@@ -126,6 +126,48 @@ void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
     }
 }
 
+// The run's point at exactly `samples` spp, if it has one.
+const ConvergencePoint* pointAt(const SamplerRun& run, std::uint32_t samples) {
+    for (const ConvergencePoint& p : run.curve) {
+        if (p.samples == samples) return &p;
+    }
+    return nullptr;
+}
+
+// Relative MSE of baseline over run at equal spp, at 1, 4, 16 and 64 spp (first round): "a / b / c / d".
+std::string equalSppRatios(const SamplerRun* baseline, const SamplerRun& run) {
+    std::string out;
+    for (std::uint32_t spp : {1u, 4u, 16u, 64u}) {
+        if (!out.empty()) out += " / ";
+        const ConvergencePoint* a = baseline ? pointAt(*baseline, spp) : nullptr;
+        const ConvergencePoint* b = pointAt(run, spp);
+        out += a && b && b->relativeMse > 0.0 ? number(a->relativeMse / b->relativeMse, "%.2fx") : "—";
+    }
+    return out;
+}
+
+// Equal time against pt, pt+nee and pt+nee/grr (the unguided baselines) in both metrics, and equal spp
+// against pt+nee and ppg+nee: what the guide field is worth, and what its prior is worth early.
+void ratioTable(std::ostream& md, const std::vector<SceneBench>& scenes) {
+    md << "| scene | sampler | equal-time 8-bit MSE ratio vs pt / pt+nee / pt+nee/grr | equal-time rel. MSE ratio vs "
+          "pt / pt+nee / pt+nee/grr | rel. MSE ratio at 1 / 4 / 16 / 64 spp vs pt+nee | ... vs ppg+nee |\n"
+          "|---|---|---|---|---|---|\n";
+    for (const SceneBench& s : scenes) {
+        const SamplerRun* pt = findRun(s, "pt");
+        const SamplerRun* nee = findRun(s, "pt+nee");
+        const SamplerRun* grr = findRun(s, "pt+nee/grr");
+        const SamplerRun* ppg = findRun(s, "ppg+nee");
+        for (const SamplerRun& r : s.runs) {
+            md << "| " << s.name << " | " << r.sampler.name << " | ";
+            for (double ConvergencePoint::*mse : {&ConvergencePoint::mse8Bit, &ConvergencePoint::relativeMse}) {
+                md << equalTimeRatio(pt, r, mse) << " / " << equalTimeRatio(nee, r, mse) << " / "
+                   << equalTimeRatio(grr, r, mse) << " | ";
+            }
+            md << equalSppRatios(nee, r) << " | " << equalSppRatios(ppg, r) << " |\n";
+        }
+    }
+}
+
 // The sweep (bench --sweep): equal-time 8-bit MSE of pt+nee over each sampler's, > 1 where it wins.
 void sweepTable(std::ostream& md, const std::vector<SceneBench>& scenes) {
     md << "| scene | sampler | spp | MSE (8-bit) | rel. MSE | equal-time 8-bit MSE ratio vs pt+nee | "
@@ -275,7 +317,10 @@ void writeReport(const std::string& path, const BenchSetup& setup, const std::ve
           "NEE; skeleton = the paper's method (c = 1, no NEE); mis = one-sample balance heuristic of the skeleton "
           "lobe and the BSDF; mis+nee = the same with NEE; "
           "auto+nee = adaptive guiding with NEE (--c-skel auto: c and s per skeleton node, learned between "
-          "samples). MSE is over 8-bit sRGB values (0..255) after the "
+          "samples); on the CPU backend also pt+nee/grr = pt+nee with guided roulette and splitting (from a "
+          "field learned for its L_o alone), guide = the learned guide field on the skeleton's node regions with "
+          "guided roulette, ppg = the same field over the scene with a uniform prior (practical path guiding), "
+          "+nee with NEE, /trr with roulette by throughput instead. MSE is over 8-bit sRGB values (0..255) after the "
           "scene's exposure (its reference's mean luminance to 0.18); rel. MSE is (x - r)^2 / (r^2 + 0.01) on "
           "exposed linear values. Both are measured against the reference and so include its own noise floor "
           "(estimated from its two halves, below each figure); the seconds to reach an MSE are read where the "
@@ -293,6 +338,8 @@ void writeReport(const std::string& path, const BenchSetup& setup, const std::ve
     } else {
         md << "## Table 1: seconds to reach an MSE\n\n";
         tableOne(md, scenes);
+        md << "\n## Table 3: equal-time and equal-spp ratios (> 1: the row's sampler has the lower error)\n\n";
+        ratioTable(md, scenes);
     }
     md << "\n## Table 2: skeleton precompute (single run, not cached)\n\n";
     tableTwo(md, scenes);

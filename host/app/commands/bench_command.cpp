@@ -75,7 +75,8 @@ BenchSampler fieldRow(const std::string& name, Sampler sampler, bool nee, bool g
 }
 
 // The learned guide fields run on the CPU backend only so far: their rows join CPU benchmarks. The
-// "/trr" rows take Russian roulette by throughput instead of guided roulette: what the roulette is worth.
+// "/trr" rows take Russian roulette by throughput instead of guided roulette, "/grr" guided roulette
+// instead of by throughput: what the roulette is worth.
 std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep, Backend backend) {
     float c = scene.settings.skeletonProbability.value_or(0.5f);
     float s = scene.settings.skeletonExponent.value_or(8.0f);
@@ -86,7 +87,8 @@ std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep, Backend ba
             {"skeleton", {Sampler::Skeleton, false, 1.0f, s}}, {"mis", {Sampler::Mis, false, c, s}},
             {"mis+nee", {Sampler::Mis, true, c, s}},           {"auto+nee", adaptive}};
         if (backend == Backend::Cpu) {
-            samplers.insert(samplers.end(), {fieldRow("guide", Sampler::Guide, false, true, s),
+            samplers.insert(samplers.end(), {fieldRow("pt+nee/grr", Sampler::Bsdf, true, true, s),
+                                             fieldRow("guide", Sampler::Guide, false, true, s),
                                              fieldRow("guide+nee", Sampler::Guide, true, true, s),
                                              fieldRow("guide+nee/trr", Sampler::Guide, true, false, s),
                                              fieldRow("ppg", Sampler::Ppg, false, true, s),

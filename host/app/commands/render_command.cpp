@@ -173,9 +173,9 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     job.quiet = a.quiet;
     job.backend = a.backend == "cpu" ? Backend::Cpu : Backend::Gpu;
     if (w.sampler.learnsField() && job.backend == Backend::Gpu) {
-        throw std::invalid_argument("--sampler " + w.sampler.name() +
-                                    " runs on --backend cpu only so far: the kernels can read the field but do not "
-                                    "write its records yet");
+        throw std::invalid_argument((w.sampler.samplesField() ? "--sampler " + w.sampler.name() : "--roulette guided") +
+                                    " runs on --backend cpu only so far: the kernels can read the guide field but "
+                                    "do not write its records yet");
     }
     return job;
 }
@@ -221,6 +221,11 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
     if (r.guideField) {
         std::fprintf(stderr, "guide field: %zu leaves after %u passes, %.2f MiB\n", r.guideField->leaves,
                      r.guideField->passes, double(r.guideField->bytes) / double(1 << 20));
+    }
+    if (job.settings.sampler.guidedRoulette) {
+        std::fprintf(stderr, "guided roulette: %.3f copies split off and %.3f paths ended per camera path\n",
+                     double(r.stats.splitCopies) / double(r.stats.cameraPaths),
+                     double(r.stats.rouletteEnded) / double(r.stats.cameraPaths));
     }
     std::fprintf(stderr, "scene: %zu triangles, %u BVH nodes (built in %.3f s), %zu lights\n",
                  tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs every Debian 12 package Hollow needs to build, test and benchmark. Run as root.
+# Installs every Debian 12 package Hollow needs to build, test and benchmark (Slurm and munge for the
+# farm test, tools/slurm). Run as root.
 set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
@@ -7,6 +8,7 @@ packages=(
   libglm-dev libtinygltf-dev libstb-dev nlohmann-json3-dev libopenexr-dev
   libembree-dev libtbb-dev libcli11-dev libgtest-dev
   gnuplot-nox imagemagick assimp-testmodels
+  slurm-wlm munge
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -112,6 +112,11 @@ set_tests_properties(cli.render_smoke PROPERTIES LABELS "cli;gpu" TIMEOUT 300 EN
 add_test(NAME cli.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_resume.sh ${HOLLOW_BIN}
   ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/interrupt)
 set_tests_properties(cli.interrupt_resume PROPERTIES LABELS cli TIMEOUT 300 ENVIRONMENT "${HOLLOW_TEST_ENV}")
+# tools/slurm on a single-node Slurm started by the test: shards merged, and a requeued shard, equal one render.
+add_test(NAME cli.slurm_farm COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_farm.sh ${HOLLOW_BIN}
+  ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/slurm_farm)
+set_tests_properties(cli.slurm_farm PROPERTIES LABELS "cli;farm" TIMEOUT 900 SKIP_RETURN_CODE 77
+  ENVIRONMENT "${HOLLOW_TEST_ENV}")
 
 # Limits: a buffer beyond the device's maxStorageBufferRange, a voxel grid beyond memory, lights of zero
 # area or power: each refused naming the file, the element and the numbers, never a black image.

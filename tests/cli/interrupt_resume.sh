@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # interrupt_resume.sh HOLLOW SCENE OUTDIR: a CPU render interrupted by SIGINT writes its image and film and
 # exits 130; resumed to N samples its film is byte-identical to an uninterrupted render of N samples; and
-# two shards merged with `hollow merge` give the same image, byte for byte.
+# two shards merged with `hollow merge` give the same image, byte for byte; overlapping and missing sample
+# ranges are refused, and --allow-partial merges what exists.
 set -u
 . "$(dirname "$0")/common.sh"
 hollow=$1
@@ -40,4 +41,11 @@ half=$((n / 2))
 cmp "$out/merged.exr" "$out/whole.exr" || fail "merged image differs from the uninterrupted one"
 "$hollow" merge "$out/a.film" "$out/a.film" --out "$out/bad.exr" 2>"$out/overlap.log" && fail "overlapping shards merged"
 grep -q "overlap" "$out/overlap.log" || { cat "$out/overlap.log"; fail "overlap not explained"; }
+# A missing range is named and refused; --allow-partial merges what exists and says how much that is.
+"$hollow" merge "$out/a.film" --spp $n --out "$out/part.exr" 2>"$out/missing.log" && fail "a shard short merged"
+grep -q "samples $half to $((n - 1)) in no shard" "$out/missing.log" || { cat "$out/missing.log"; fail "missing range not named"; }
+"$hollow" merge "$out/b.film" --out "$out/part.exr" 2>"$out/missing.log" && fail "shards without samples 0 to $((half - 1)) merged"
+"$hollow" merge "$out/a.film" --spp $n --allow-partial --out "$out/part.exr" 2>"$out/partial.log" || fail "--allow-partial"
+grep -q "$half of $n samples per pixel" "$out/partial.log" || { cat "$out/partial.log"; fail "partial merge did not say how many samples"; }
+cmp "$out/part.exr" "$out/a.exr" || fail "the partial merge differs from its one shard's image"
 echo "ok: interrupted after $done_samples samples, resumed to $n; shards 0:$half and $half:$n merged; all equal"

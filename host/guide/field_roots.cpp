@@ -1,32 +1,121 @@
 #include "guide/field_roots.h"
 
+#include <numeric>
+
 #include "scene/scene.h"
 
 namespace hollow {
+namespace {
 
-std::vector<FieldRoot> skeletonFieldRoots(const SkeletonPrecompute& k) {
-    std::vector<FieldPrior> priors = skeletonFieldPriors(k);
-    std::vector<Bounds> regions(priors.size());
+// Per node: its region's box in the nearest-node grid and its cell count.
+struct NodeRegion {
+    Bounds box;
+    double cells = 0.0;
+};
+
+std::vector<NodeRegion> nodeRegions(const SkeletonPrecompute& k) {
+    std::vector<NodeRegion> regions(k.graph.nodes.size());
     const GridShape& shape = k.nearestNode.shape;
     for (std::size_t c = 0; c < k.nearestNode.node.size(); ++c) {
         std::uint32_t n = k.nearestNode.node[c];
         if (n >= regions.size()) continue;
         glm::vec3 corner = shape.origin + glm::vec3(shape.coords(c)) * shape.cellSize;
-        regions[n].extend(corner);
-        regions[n].extend(corner + shape.cellSize);
+        regions[n].box.extend(corner);
+        regions[n].box.extend(corner + shape.cellSize);
+        regions[n].cells += 1.0;
     }
-    std::vector<FieldRoot> roots;
     for (std::size_t n = 0; n < regions.size(); ++n) {
-        if (regions[n].empty()) {  // a node no cell chose: a box around it
-            regions[n].extend(k.graph.nodes[n].position - shape.cellSize);
-            regions[n].extend(k.graph.nodes[n].position + shape.cellSize);
+        if (regions[n].box.empty()) {  // a node no cell chose: a box around it
+            regions[n].box.extend(k.graph.nodes[n].position - shape.cellSize);
+            regions[n].box.extend(k.graph.nodes[n].position + shape.cellSize);
         }
-        roots.push_back(FieldRoot{regions[n].min, regions[n].max, std::move(priors[n])});
     }
-    return roots;
+    return regions;
 }
 
-std::vector<FieldRoot> sceneFieldRoot(const SceneTables& tables) {
+// The nodes in depth-first preorder over the graph, component after component: consecutive nodes
+// mostly neighbour along a branch, so runs of them are connected pieces of the void.
+std::vector<std::uint32_t> depthFirstOrder(const SkeletonGraph& g) {
+    std::vector<std::vector<std::uint32_t>> neighbours(g.nodes.size());
+    for (const SkeletonEdge& e : g.edges) {
+        neighbours[e.a].push_back(e.b);
+        neighbours[e.b].push_back(e.a);
+    }
+    std::vector<std::uint32_t> order, stack;
+    std::vector<bool> seen(g.nodes.size(), false);
+    for (std::uint32_t start = 0; start < g.nodes.size(); ++start) {
+        if (seen[start]) continue;
+        stack.push_back(start);
+        seen[start] = true;
+        while (!stack.empty()) {
+            std::uint32_t n = stack.back();
+            stack.pop_back();
+            order.push_back(n);
+            for (auto it = neighbours[n].rbegin(); it != neighbours[n].rend(); ++it) {
+                if (!seen[*it]) {
+                    seen[*it] = true;
+                    stack.push_back(*it);
+                }
+            }
+        }
+    }
+    return order;
+}
+
+// Adds node's prior to the root's, as the share `share` of the root's prior.
+void mixPrior(FieldPrior& into, const FieldPrior& node, float share) {
+    for (PriorCone c : node.cones) {
+        c.weight *= share;
+        into.cones.push_back(c);
+    }
+    into.uniformWeight += share * node.uniformWeight;
+}
+
+}  // namespace
+
+FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots) {
+    std::vector<FieldPrior> priors = skeletonFieldPriors(k);
+    std::vector<NodeRegion> regions = nodeRegions(k);
+    FieldRoots out;
+    if (regions.size() <= maxRoots) {
+        for (std::size_t n = 0; n < regions.size(); ++n) {
+            out.roots.push_back(FieldRoot{regions[n].box.min, regions[n].box.max, std::move(priors[n])});
+        }
+        return out;
+    }
+    const double total = std::accumulate(regions.begin(), regions.end(), 0.0,
+                                         [](double s, const NodeRegion& r) { return s + std::max(r.cells, 1.0); });
+    const double perRoot = total / double(maxRoots);
+    out.rootOfEntry.assign(regions.size(), 0u);
+    std::vector<std::uint32_t> members;
+    auto closeRoot = [&]() {
+        double cells = 0.0;
+        Bounds box;
+        for (std::uint32_t n : members) {
+            cells += std::max(regions[n].cells, 1.0);
+            box.extend(regions[n].box.min);
+            box.extend(regions[n].box.max);
+        }
+        FieldPrior prior;
+        prior.uniformWeight = 0.0f;
+        for (std::uint32_t n : members) {
+            mixPrior(prior, priors[n], float(std::max(regions[n].cells, 1.0) / cells));
+            out.rootOfEntry[n] = std::uint32_t(out.roots.size());
+        }
+        out.roots.push_back(FieldRoot{box.min, box.max, std::move(prior)});
+        members.clear();
+    };
+    double filled = 0.0;
+    for (std::uint32_t n : depthFirstOrder(k.graph)) {
+        members.push_back(n);
+        filled += std::max(regions[n].cells, 1.0);
+        if (out.roots.size() + 1 < maxRoots && filled >= perRoot * double(out.roots.size() + 1)) closeRoot();
+    }
+    if (!members.empty()) closeRoot();
+    return out;
+}
+
+FieldRoots sceneFieldRoot(const SceneTables& tables) {
     Bounds bounds;
     for (const gpu::Triangle& t : tables.triangles) {
         bounds.extend(t.p0);
@@ -37,7 +126,9 @@ std::vector<FieldRoot> sceneFieldRoot(const SceneTables& tables) {
         bounds.extend(glm::vec3(-1.0f));
         bounds.extend(glm::vec3(1.0f));
     }
-    return {FieldRoot{bounds.min, bounds.max, FieldPrior{}}};
+    FieldRoots out;
+    out.roots = {FieldRoot{bounds.min, bounds.max, FieldPrior{}}};
+    return out;
 }
 
 }  // namespace hollow

@@ -1,6 +1,9 @@
-// The spatial roots of a guide field: one per skeleton node, over the cells of its region in the
-// nearest-node grid (so a cell never straddles a wall), with the skeleton's prior; or one over the
-// scene with a uniform prior (the PPG baseline).
+// The spatial roots of a guide field: on the skeleton, the regions of its nodes in the nearest-node grid
+// (so a cell never straddles a wall), with the skeleton's prior; or one over the scene with a uniform
+// prior (the PPG baseline). A skeleton of many nodes (thinning leaves thousands in Sponza) would spread
+// the records too thin to learn from: its nodes are then grouped, along the graph, into at most
+// kMaxSkeletonRoots roots of about equal void volume, each with the volume-weighted mixture of its
+// nodes' priors. The kernels still look up a node; the field redirects it to its root.
 #pragma once
 #include <vector>
 
@@ -10,7 +13,9 @@
 
 namespace hollow {
 
-std::vector<FieldRoot> skeletonFieldRoots(const SkeletonPrecompute& skeleton);
-std::vector<FieldRoot> sceneFieldRoot(const SceneTables& tables);
+inline constexpr std::size_t kMaxSkeletonRoots = 64;
+
+FieldRoots skeletonFieldRoots(const SkeletonPrecompute& skeleton, std::size_t maxRoots = kMaxSkeletonRoots);
+FieldRoots sceneFieldRoot(const SceneTables& tables);
 
 }  // namespace hollow

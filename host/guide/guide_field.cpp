@@ -10,13 +10,18 @@
 
 namespace hollow {
 
-GuideField::GuideField(std::vector<FieldRoot> roots, const GuideFieldOptions& options)
-    : roots_(std::move(roots)), options_(options) {
+GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
+    : roots_(std::move(roots.roots)), rootBase_(std::uint32_t(roots.rootOfEntry.size())), options_(options) {
     if (roots_.empty()) throw std::invalid_argument("a guide field needs at least one spatial root");
+    for (std::uint32_t root : roots.rootOfEntry) {
+        if (root >= roots_.size()) throw std::invalid_argument("a guide field entry leads to no root");
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_REDIRECT, 0.0f, rootBase_ + root, 0.0f, 0.0f});
+        leafOfNode_.push_back(HOLLOW_INVALID_INDEX);
+    }
     for (std::uint32_t r = 0; r < roots_.size(); ++r) {
         spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f});
         leafOfNode_.push_back(r);
-        Leaf leaf{r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability};
+        Leaf leaf{rootBase_ + r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability};
         leaf.sampling = priorTree(roots_[r].prior, options_.quadSplitFraction, options_.maxQuadDepth,
                                   options_.maxQuadNodes);
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
@@ -25,10 +30,11 @@ GuideField::GuideField(std::vector<FieldRoot> roots, const GuideFieldOptions& op
     flatten();
 }
 
-std::uint32_t GuideField::leafAt(std::uint32_t root, glm::vec3 p) const {
-    std::uint32_t i = root;
+std::uint32_t GuideField::leafAt(std::uint32_t entry, glm::vec3 p) const {
+    std::uint32_t i = entry;
     while (spatial_[i].axis != HOLLOW_GUIDE_SPATIAL_LEAF) {
-        i = spatial_[i].child + (p[int(spatial_[i].axis)] >= spatial_[i].split ? 1u : 0u);
+        const gpu::GuideSpatialNode& s = spatial_[i];
+        i = s.axis == HOLLOW_GUIDE_SPATIAL_REDIRECT ? s.child : s.child + (p[int(s.axis)] >= s.split ? 1u : 0u);
     }
     return i;
 }
@@ -39,7 +45,7 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
     std::vector<std::uint32_t> leafOf(count, HOLLOW_INVALID_INDEX);
     tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
         const gpu::GuideFieldRecord& r = records[k];
-        if (r.root < roots_.size() && r.mixturePdf > 0.0f && std::isfinite(r.radiance / r.mixturePdf)) {
+        if (r.root < entryCount() && r.mixturePdf > 0.0f && std::isfinite(r.radiance / r.mixturePdf)) {
             leafOf[k] = leafOfNode_[leafAt(r.root, r.position)];
         }
     });

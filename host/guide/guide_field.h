@@ -46,24 +46,34 @@ struct FieldRoot {
     FieldPrior prior;
 };
 
+// The roots, and what leads to them: entry e (what the kernels look up, a skeleton node) belongs to root
+// rootOfEntry[e]; with no rootOfEntry, entry e is root e.
+struct FieldRoots {
+    std::vector<FieldRoot> roots;
+    std::vector<std::uint32_t> rootOfEntry;
+};
+
 class GuideField {
 public:
-    GuideField(std::vector<FieldRoot> roots, const GuideFieldOptions& options);
+    GuideField(FieldRoots roots, const GuideFieldOptions& options);
+    GuideField(std::vector<FieldRoot> roots, const GuideFieldOptions& options)
+        : GuideField(FieldRoots{std::move(roots), {}}, options) {}
 
     // A pass's records, in a fixed order (the result depends on it only through float sums).
     void add(const gpu::GuideFieldRecord* records, std::size_t count);
     // The pass's records become the distribution the next pass samples.
     void endPass();
 
-    // What the kernels read: the roots are nodes 0 .. roots - 1.
+    // What the kernels read: the entries are nodes 0 .. entries - 1 (the roots, or redirects to them).
     const std::vector<gpu::GuideSpatialNode>& spatialNodes() const { return spatial_; }
     const std::vector<gpu::GuideQuadNode>& quadNodes() const { return quads_; }
     std::size_t bytes() const;
     std::uint32_t passes() const { return passes_; }
     std::size_t leafCount() const { return leaves_.size(); }
     std::uint32_t rootCount() const { return std::uint32_t(roots_.size()); }
-    // The leaf holding p under root (what guideFieldLeaf finds), as an index into spatialNodes().
-    std::uint32_t leafAt(std::uint32_t root, glm::vec3 p) const;
+    std::uint32_t entryCount() const { return rootBase_ ? rootBase_ : rootCount(); }
+    // The leaf holding p under entry (what guideFieldLeaf finds), as an index into spatialNodes().
+    std::uint32_t leafAt(std::uint32_t entry, glm::vec3 p) const;
 
 private:
     struct Leaf {
@@ -85,6 +95,7 @@ private:
     void flatten();
 
     std::vector<FieldRoot> roots_;
+    std::uint32_t rootBase_ = 0;  // the spatial node of root 0: after the redirect entries, if any
     GuideFieldOptions options_;
     std::vector<gpu::GuideSpatialNode> spatial_;
     std::vector<std::uint32_t> leafOfNode_;  // per spatial node: its Leaf, or HOLLOW_INVALID_INDEX

@@ -182,7 +182,7 @@ HOLLOW_FN bool sampleGuideQuadtree(uint root, vec3 n, vec3 u, HOLLOW_OUT(vec3) w
     return true;
 }
 
-// The spatial leaf holding position p, from the root of the vertex's cell.
+// The spatial leaf holding position p, from the entry of the vertex's cell (its root, or a redirect to it).
 HOLLOW_FN uint guideFieldLeaf(uint root, vec3 p) {
     uint i = root;
     for (uint level = 0u; level < 64u; ++level) {
@@ -190,7 +190,7 @@ HOLLOW_FN uint guideFieldLeaf(uint root, vec3 p) {
         if (s.axis == HOLLOW_GUIDE_SPATIAL_LEAF) {
             return i;
         }
-        i = s.child + (p[s.axis] >= s.split ? 1u : 0u);
+        i = s.axis == HOLLOW_GUIDE_SPATIAL_REDIRECT ? s.child : s.child + (p[s.axis] >= s.split ? 1u : 0u);
     }
     return HOLLOW_INVALID_INDEX;
 }

@@ -260,13 +260,15 @@ HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 40);
 // root per skeleton node (HOLLOW_FLAG_FIELD_ON_SKELETON) or one over the scene; each leaf holds a
 // quadtree over the equal-area square of directions.
 #define HOLLOW_GUIDE_SPATIAL_LEAF 3u
+#define HOLLOW_GUIDE_SPATIAL_REDIRECT 4u  // an entry (a skeleton node) that leads to its root, `child`
 #define HOLLOW_GUIDE_MAX_QUAD_DEPTH 10u
 // Quadtree levels whose quadrants are weighted by the cosine bound (quadrants are 1/64 of the sphere
 // after them, and the bound hardly differs between siblings deeper down).
 #define HOLLOW_GUIDE_COSINE_LEVELS 3u
 
 struct GuideSpatialNode {
-    uint axis;     // 0, 1, 2: interior, split across x, y or z; HOLLOW_GUIDE_SPATIAL_LEAF: a leaf
+    uint axis;     // 0, 1, 2: interior, split across x, y or z; HOLLOW_GUIDE_SPATIAL_LEAF: a leaf;
+                   // HOLLOW_GUIDE_SPATIAL_REDIRECT: an entry whose root is node `child`
     float split;   // interior: the plane; positions at or above it go to child + 1
     uint child;    // interior: the first child; leaf: the root of its quadtree (GuideQuadNode index)
     float guideProbability; // leaf: c, the probability of sampling the field rather than the BSDF

@@ -7,7 +7,9 @@
 #include <tbb/task_arena.h>
 
 #include "cpu/scene_binding.h"
+#include "guide/field_roots.h"
 #include "guide/trained_field.h"
+#include "scene/scene_descriptor.h"
 
 namespace hollow::test {
 namespace {
@@ -101,6 +103,46 @@ TEST(GuideField, EachLeafLearnsWhetherGuidingPays) {
     const glm::vec3 up(0.0f, 0.0f, 1.0f), side(1.0f, 0.0f, 0.0f);
     EXPECT_EQ(learnedProbability(up, up), kGuideProbabilityCandidates.back());
     EXPECT_EQ(learnedProbability(up, side), 0.0f);
+}
+
+// A skeleton of more nodes than roots: every node leads to one root, roots hold whole runs of nodes and
+// mix their priors, and the kernels' walk from a node finds the host's leaf of the node's root.
+TEST(FieldRoots, ManyNodesAreGroupedIntoFewRoots) {
+    SkeletonOptions o;
+    o.voxelize.gridMax = 96;
+    const SkeletonPrecompute k =
+        precomputeSkeleton(loadSceneFile(std::string(HOLLOW_SOURCE_DIR) + "/scenes/corridor-1/corridor-1.json"), o);
+    const std::size_t maxRoots = 6;
+    ASSERT_GT(k.graph.nodes.size(), 2 * maxRoots) << "the corridor's skeleton must have nodes enough to group";
+    FieldRoots grouped = skeletonFieldRoots(k, maxRoots);
+    ASSERT_EQ(grouped.rootOfEntry.size(), k.graph.nodes.size());
+    EXPECT_LE(grouped.roots.size(), maxRoots);
+    std::vector<int> members(grouped.roots.size(), 0);
+    for (std::uint32_t r : grouped.rootOfEntry) {
+        ASSERT_LT(r, grouped.roots.size());
+        ++members[r];
+    }
+    for (std::size_t r = 0; r < grouped.roots.size(); ++r) {
+        EXPECT_GE(members[r], 1) << "root " << r << " holds no node";
+        float weight = grouped.roots[r].prior.uniformWeight;
+        for (const PriorCone& c : grouped.roots[r].prior.cones) weight += c.weight;
+        EXPECT_NEAR(weight, 1.0f, 1e-4f) << "root " << r << "'s prior mixes its nodes' by share";
+    }
+    EXPECT_GT(*std::max_element(members.begin(), members.end()), 1) << "nodes were grouped";
+    EXPECT_TRUE(skeletonFieldRoots(k, 10000).rootOfEntry.empty()) << "few nodes: one root each";
+
+    GuideField field(grouped, {});
+    EXPECT_EQ(field.entryCount(), k.graph.nodes.size());
+    BoundScene scene{nullptr, nullptr, nullptr, nullptr, &field};
+    SceneBinding binding(scene);
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (std::uint32_t node = 0; node < k.graph.nodes.size(); ++node) {
+        const FieldRoot& root = grouped.roots[grouped.rootOfEntry[node]];
+        glm::vec3 p = root.lo + glm::vec3(unit(rng), unit(rng), unit(rng)) * (root.hi - root.lo);
+        EXPECT_EQ(gpu::guideFieldLeaf(node, p), field.leafAt(node, p));
+        EXPECT_EQ(field.spatialNodes()[field.leafAt(node, p)].axis, HOLLOW_GUIDE_SPATIAL_LEAF);
+    }
 }
 
 }  // namespace

@@ -33,12 +33,12 @@ cleanup() {
   wait 2>/dev/null
 }
 trap cleanup EXIT
-host=$(hostname -s)
+host=$(hostname -s)  # the daemons talk over 127.0.0.1: no name resolution needed
 port=$((20000 + RANDOM % 20000))
 mkdir -p "$out/state" "$out/spool"
 cat >"$out/slurm.conf" <<CONF
 ClusterName=hollowtest
-SlurmctldHost=$host
+SlurmctldHost=$host(127.0.0.1)
 SlurmctldPort=$port
 SlurmdPort=$((port + 1))
 AuthType=auth/munge
@@ -63,7 +63,7 @@ MpiDefault=none
 ReturnToService=2
 KillWait=10
 MinJobAge=600
-NodeName=$host CPUs=$(nproc) State=UNKNOWN
+NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) State=UNKNOWN
 PartitionName=test Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 CONF
 export SLURM_CONF="$out/slurm.conf"

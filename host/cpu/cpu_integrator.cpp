@@ -61,6 +61,24 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
     film_ = emptyFilm(settings.width, settings.height);
 }
 
+FilmSums CpuIntegrator::readFilm() const {
+    FilmSums film = film_;
+    film.learned = field_ ? field_->learnedState() : std::vector<std::uint8_t>{};
+    return film;
+}
+
+void CpuIntegrator::loadFilm(const FilmSums& film) {
+    film_ = film;
+    film_.learned.clear();
+    if (field_ && !film.learned.empty()) {
+        try {
+            field_->restore(film.learned);
+        } catch (const std::runtime_error& e) {
+            throw std::runtime_error(std::string("the film's guide field cannot be continued: ") + e.what());
+        }
+    }
+}
+
 // The trace_guide_rays kernel on the CPU (the same guideAtVertex): c at this vertex, zero unless the
 // importance point is visible. `node` (for the AOVs) receives the nearest node, even where the guide
 // falls back, and asks for the lobe even at nodes of c = 0.

@@ -34,8 +34,10 @@ public:
 
     // onPass(1.0) when the sample is done (one pass: a CPU sample is short).
     void renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass = {});
-    FilmSums readFilm() const { return film_; }
-    void loadFilm(const FilmSums& film) { film_ = film; }
+    // The film, with what the guide field learned (FilmSums::learned).
+    FilmSums readFilm() const;
+    // Continues a film: with its learned state, the field goes on as it was (else it learns again).
+    void loadFilm(const FilmSums& film);
     const RenderStats& stats() const { return stats_; }
     // Adaptive guiding's learner (what every node's c and s are now, whether it retired); null without it.
     const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }

@@ -17,6 +17,9 @@ struct FilmSums {
     std::uint32_t height = 0;
     std::vector<glm::dvec4> sum;
     std::vector<glm::dvec4> squares;
+    // What the render learned up to these samples (the guide field, host/guide), so that a resumed render
+    // goes on exactly as the uninterrupted one; empty where nothing is learned, or for a merge of shards.
+    std::vector<std::uint8_t> learned;
 };
 
 struct RenderStats {

@@ -20,9 +20,9 @@ struct Header {
     std::uint32_t height;
     std::uint32_t firstSample;
     std::uint32_t endSample;
-    std::uint32_t pad;
+    std::uint32_t learnedBytes;  // version 2: the learned state after the squares (version 1: none)
     std::uint64_t renderKey;
-    std::uint64_t checksum;  // of the payload: sums then squares
+    std::uint64_t checksum;  // of the payload: sums, squares, then the learned state
 };
 static_assert(sizeof(Header) == 48, "film file header layout");
 
@@ -30,6 +30,7 @@ std::uint64_t checksum(const FilmSums& film) {
     Hash h;
     h.bytes(film.sum.data(), film.sum.size() * sizeof(glm::dvec4));
     h.bytes(film.squares.data(), film.squares.size() * sizeof(glm::dvec4));
+    h.bytes(film.learned.data(), film.learned.size());
     return h.result();
 }
 
@@ -44,6 +45,7 @@ void writeFilmFile(const std::string& path, const FilmFile& file) {
     h.firstSample = file.firstSample;
     h.endSample = file.endSample;
     h.renderKey = file.renderKey;
+    h.learnedBytes = std::uint32_t(file.film.learned.size());
     h.checksum = checksum(file.film);
     std::string temp = path + ".partial";
     {
@@ -52,6 +54,7 @@ void writeFilmFile(const std::string& path, const FilmFile& file) {
         out.write(reinterpret_cast<const char*>(file.film.sum.data()), std::streamsize(file.film.sum.size() * sizeof(glm::dvec4)));
         out.write(reinterpret_cast<const char*>(file.film.squares.data()),
                   std::streamsize(file.film.squares.size() * sizeof(glm::dvec4)));
+        out.write(reinterpret_cast<const char*>(file.film.learned.data()), std::streamsize(file.film.learned.size()));
         if (!out) {
             throw std::runtime_error(path + ": cannot write the film file");
         }
@@ -72,13 +75,14 @@ FilmFile readFilmFile(const std::string& path) {
         throw InputError(path, "header", "not a Hollow film file");
     }
     std::memcpy(&h, data.data(), sizeof h);
-    if (h.version != kFilmFileVersion) {
+    if (h.version != kFilmFileVersion && h.version != 1) {
         throw InputError(path, "header", "film file version " + std::to_string(h.version) + ", expected " +
                                              std::to_string(kFilmFileVersion));
     }
     const std::size_t pixels = std::size_t(h.width) * h.height;
+    const std::size_t learned = h.version == 1 ? 0 : h.learnedBytes;
     if (h.width == 0 || h.height == 0 || h.width > 16384 || h.height > 16384 || h.endSample < h.firstSample ||
-        data.size() != sizeof h + 2 * pixels * sizeof(glm::dvec4)) {
+        data.size() != sizeof h + 2 * pixels * sizeof(glm::dvec4) + learned) {
         throw InputError(path, "header", "size " + std::to_string(data.size()) + " bytes does not match a " +
                                              std::to_string(h.width) + "x" + std::to_string(h.height) +
                                              " film (truncated or corrupt)");
@@ -90,6 +94,8 @@ FilmFile readFilmFile(const std::string& path) {
     f.film = emptyFilm(h.width, h.height);
     std::memcpy(f.film.sum.data(), data.data() + sizeof h, pixels * sizeof(glm::dvec4));
     std::memcpy(f.film.squares.data(), data.data() + sizeof h + pixels * sizeof(glm::dvec4), pixels * sizeof(glm::dvec4));
+    const char* learnedStart = data.data() + sizeof h + 2 * pixels * sizeof(glm::dvec4);
+    f.film.learned.assign(learnedStart, learnedStart + learned);
     if (checksum(f.film) != h.checksum) {
         throw InputError(path, "payload", "checksum mismatch (corrupt film file)");
     }

@@ -10,7 +10,8 @@
 
 namespace hollow {
 
-inline constexpr std::uint32_t kFilmFileVersion = 1;
+// 2 added the learned state (FilmSums::learned); version 1 files are read as having none.
+inline constexpr std::uint32_t kFilmFileVersion = 2;
 
 struct FilmFile {
     std::uint64_t renderKey = 0;   // render_key.h: only films of the same render combine

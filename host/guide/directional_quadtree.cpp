@@ -1,5 +1,7 @@
 #include "guide/directional_quadtree.h"
 
+#include <stdexcept>
+
 #include <deque>
 
 namespace hollow {
@@ -19,6 +21,18 @@ std::uint32_t quadrantOf(glm::vec2 s, glm::vec2& lo, float& size) {
 }  // namespace
 
 DirectionalQuadtree::DirectionalQuadtree() : nodes_{emptyNode()} {}
+
+DirectionalQuadtree DirectionalQuadtree::fromNodes(std::vector<gpu::GuideQuadNode> nodes) {
+    if (nodes.empty()) throw std::runtime_error("learned state: a quadtree without a root");
+    for (const gpu::GuideQuadNode& n : nodes) {
+        for (int i = 0; i < 4; ++i) {
+            if (n.child[i] >= nodes.size()) throw std::runtime_error("learned state: a quadtree child out of range");
+        }
+    }
+    DirectionalQuadtree tree;
+    tree.nodes_ = std::move(nodes);
+    return tree;
+}
 
 void DirectionalQuadtree::splat(glm::vec2 s, float weight) {
     glm::vec2 lo(0.0f);

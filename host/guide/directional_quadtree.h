@@ -31,6 +31,8 @@ public:
     std::uint32_t appendTo(std::vector<gpu::GuideQuadNode>& out) const;
 
     const std::vector<gpu::GuideQuadNode>& nodes() const { return nodes_; }
+    // A tree of these nodes (as nodes() gave them: root first, children by index, 0 for a leaf).
+    static DirectionalQuadtree fromNodes(std::vector<gpu::GuideQuadNode> nodes);
     std::uint32_t depth() const;
 
 private:

@@ -6,6 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include "film/byte_stream.h"
 #include "shared/equal_area.h"
 
 namespace hollow {
@@ -171,6 +172,71 @@ void GuideField::flatten() {
 // only while the field stays within maxBytes even then.
 std::size_t GuideField::worstCaseBytes(std::size_t leaves, std::size_t spatialNodes) const {
     return leaves * options_.maxQuadNodes * sizeof(gpu::GuideQuadNode) + spatialNodes * sizeof(gpu::GuideSpatialNode);
+}
+
+// The learned state: the pass count, the spatial nodes, and every leaf's fields and two quadtrees (the
+// kernels' quadtree nodes follow from them).
+std::vector<std::uint8_t> GuideField::learnedState() const {
+    ByteWriter w;
+    w.put(passes_);
+    w.put(std::uint32_t(roots_.size()));
+    w.put(rootBase_);
+    w.putVector(spatial_);
+    w.putVector(leafOfNode_);
+    w.put(std::uint64_t(leaves_.size()));
+    for (const Leaf& l : leaves_) {
+        w.put(l.node);
+        w.put(l.root);
+        w.put(l.lo);
+        w.put(l.hi);
+        w.put(l.records);
+        w.put(l.guideProbability);
+        w.put(l.secondMoment);
+        w.put(l.depth);
+        w.put(l.outgoingSum);
+        w.put(l.outgoingRadiance);
+        w.putVector(l.sampling.nodes());
+        w.putVector(l.collecting.nodes());
+    }
+    return w.take();
+}
+
+void GuideField::restore(const std::vector<std::uint8_t>& state) {
+    ByteReader r(state);
+    const auto passes = r.get<std::uint32_t>();
+    if (r.get<std::uint32_t>() != roots_.size() || r.get<std::uint32_t>() != rootBase_) {
+        throw std::runtime_error("learned state: a field of other roots");
+    }
+    std::vector<gpu::GuideSpatialNode> spatial = r.getVector<gpu::GuideSpatialNode>();
+    std::vector<std::uint32_t> leafOfNode = r.getVector<std::uint32_t>();
+    const auto count = r.get<std::uint64_t>();
+    if (leafOfNode.size() != spatial.size() || count > spatial.size()) {
+        throw std::runtime_error("learned state: inconsistent spatial tree");
+    }
+    std::vector<Leaf> leaves;
+    for (std::uint64_t i = 0; i < count; ++i) {
+        Leaf l;
+        l.node = r.get<std::uint32_t>();
+        l.root = r.get<std::uint32_t>();
+        l.lo = r.get<glm::vec3>();
+        l.hi = r.get<glm::vec3>();
+        l.records = r.get<double>();
+        l.guideProbability = r.get<float>();
+        l.secondMoment = r.get<decltype(l.secondMoment)>();
+        l.depth = r.get<std::uint32_t>();
+        l.outgoingSum = r.get<double>();
+        l.outgoingRadiance = r.get<float>();
+        l.sampling = DirectionalQuadtree::fromNodes(r.getVector<gpu::GuideQuadNode>());
+        l.collecting = DirectionalQuadtree::fromNodes(r.getVector<gpu::GuideQuadNode>());
+        if (l.node >= spatial.size() || l.root >= roots_.size()) throw std::runtime_error("learned state: a leaf out of range");
+        leaves.push_back(std::move(l));
+    }
+    r.expectEnd();
+    passes_ = passes;
+    spatial_ = std::move(spatial);
+    leafOfNode_ = std::move(leafOfNode);
+    leaves_ = std::move(leaves);
+    flatten();
 }
 
 std::size_t GuideField::bytes() const {

@@ -75,6 +75,12 @@ public:
     // The leaf holding p under entry (what guideFieldLeaf finds), as an index into spatialNodes().
     std::uint32_t leafAt(std::uint32_t entry, glm::vec3 p) const;
 
+    // Everything learned so far, records of the pass under way included, as bytes; restore() on a field
+    // built from the same roots and options makes it this field again, bit for bit (exact resume).
+    std::vector<std::uint8_t> learnedState() const;
+    // Throws std::runtime_error where the bytes are not a state of such a field.
+    void restore(const std::vector<std::uint8_t>& state);
+
 private:
     struct Leaf {
         std::uint32_t node;  // its spatial node

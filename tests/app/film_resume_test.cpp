@@ -26,8 +26,10 @@ protected:
         camera_ = scene.camera.value_or(defaultCamera(scene));
     }
 
-    FilmSums render(std::uint32_t first, std::uint32_t count, const FilmSums* start = nullptr) {
+    FilmSums render(std::uint32_t first, std::uint32_t count, const FilmSums* start = nullptr,
+                    SamplerSpec sampler = SamplerSpec{Sampler::Bsdf}) {
         RenderJob job;
+        job.settings.sampler = sampler;
         job.settings.width = 24;
         job.settings.height = 24;
         job.settings.maxDepth = 5;
@@ -65,6 +67,25 @@ TEST_F(FilmResume, ResumedRenderEqualsUninterrupted) {
     FilmSums firstPart = render(0, 5);
     EXPECT_FALSE(identical(whole, firstPart)) << "the comparison must be able to fail";
     EXPECT_TRUE(identical(whole, render(5, 7, &firstPart)));
+}
+
+// The guide field (ppg, with guided roulette) goes on from what the film holds: resumed mid-pass (after
+// sample 4 of pass 2, samples 3 to 6), through the file format, the image is the uninterrupted one.
+TEST_F(FilmResume, ResumedGuidedRenderEqualsUninterrupted) {
+    SamplerSpec ppg{Sampler::Ppg};
+    ppg.guidedRoulette = true;
+    FilmSums whole = render(0, 12, nullptr, ppg);
+    FilmSums firstPart = render(0, 5, nullptr, ppg);
+    ASSERT_FALSE(firstPart.learned.empty()) << "the film must hold the field";
+    std::string path = (std::filesystem::temp_directory_path() / ("hollow_guided_" + std::to_string(::getpid()) + ".film")).string();
+    writeFilmFile(path, FilmFile{0x1234, 0, 5, firstPart});
+    FilmFile back = readFilmFile(path);
+    std::filesystem::remove(path);
+    EXPECT_EQ(back.film.learned, firstPart.learned);
+    EXPECT_TRUE(identical(whole, render(5, 7, &back.film, ppg)));
+    FilmSums relearned = firstPart;
+    relearned.learned.clear();
+    EXPECT_FALSE(identical(whole, render(5, 7, &relearned, ppg))) << "the comparison must be able to fail";
 }
 
 TEST_F(FilmResume, ThreeShardsMergeToTheUninterruptedRender) {

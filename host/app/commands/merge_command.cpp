@@ -74,8 +74,10 @@ void checkCoverage(const std::vector<Shard>& shards, std::uint32_t spp, bool all
     for (const std::string& m : missing) std::fprintf(stderr, "warning: %s in no shard (--allow-partial)\n", m.c_str());
 }
 
+// The shards' sums; not what they learned, which no later render could continue from.
 FilmFile mergeShards(const std::vector<Shard>& shards) {
     FilmFile merged = shards.front().file;
+    merged.film.learned.clear();
     for (std::size_t i = 1; i < shards.size(); ++i) {
         accumulate(merged.film, shards[i].file.film);
         merged.endSample = shards[i].file.endSample;

@@ -102,10 +102,14 @@ void planSamples(const RenderArgs& a, std::uint64_t key, RenderJob& job, std::op
             throw InputError(a.resume, "film", "already holds samples up to " + std::to_string(resumed->endSample) +
                                                    "; ask for more with --spp or --samples");
         }
-        if (job.settings.sampler.adaptive || job.settings.sampler.learnsField()) {
-            std::fprintf(stderr, "warning: --sampler %s learns again from its prior when resumed: unbiased, but "
+        // A guide field goes on from the film's learned state; adaptive guiding keeps none yet.
+        const bool relearns = job.settings.sampler.adaptive ||
+                              (job.settings.sampler.learnsField() && resumed->film.learned.empty());
+        if (relearns) {
+            std::fprintf(stderr, "warning: --sampler %s learns again from its prior when resumed%s: unbiased, but "
                                  "not the image an uninterrupted render would give\n",
-                         job.settings.sampler.adaptive ? "mis --c-skel auto" : job.settings.sampler.name().c_str());
+                         job.settings.sampler.adaptive ? "mis --c-skel auto" : job.settings.sampler.name().c_str(),
+                         job.settings.sampler.adaptive ? "" : " (the film holds no learned field: merged, or older)");
         }
         first = resumed->endSample;
         job.startFilm = &resumed->film;

@@ -63,7 +63,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
 
 FilmSums CpuIntegrator::readFilm() const {
     FilmSums film = film_;
-    film.learned = field_ ? field_->learnedState() : std::vector<std::uint8_t>{};
+    film.learned = field_ ? field_->learnedState() : std::string();
     return film;
 }
 

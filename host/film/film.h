@@ -1,6 +1,7 @@
 // Per-pixel running sums both backends produce, and the statistics every renderer reports.
 #pragma once
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -19,7 +20,7 @@ struct FilmSums {
     std::vector<glm::dvec4> squares;
     // What the render learned up to these samples (the guide field, host/guide), so that a resumed render
     // goes on exactly as the uninterrupted one; empty where nothing is learned, or for a merge of shards.
-    std::vector<std::uint8_t> learned;
+    std::string learned;  // bytes
 };
 
 struct RenderStats {

@@ -6,7 +6,7 @@
 
 #include <tbb/parallel_for.h>
 
-#include "film/byte_stream.h"
+#include "scene/byte_archive.h"
 #include "shared/equal_area.h"
 
 namespace hollow {
@@ -174,68 +174,66 @@ std::size_t GuideField::worstCaseBytes(std::size_t leaves, std::size_t spatialNo
     return leaves * options_.maxQuadNodes * sizeof(gpu::GuideQuadNode) + spatialNodes * sizeof(gpu::GuideSpatialNode);
 }
 
-// The learned state: the pass count, the spatial nodes, and every leaf's fields and two quadtrees (the
-// kernels' quadtree nodes follow from them).
-std::vector<std::uint8_t> GuideField::learnedState() const {
-    ByteWriter w;
-    w.put(passes_);
-    w.put(std::uint32_t(roots_.size()));
-    w.put(rootBase_);
-    w.putVector(spatial_);
-    w.putVector(leafOfNode_);
-    w.put(std::uint64_t(leaves_.size()));
-    for (const Leaf& l : leaves_) {
-        w.put(l.node);
-        w.put(l.root);
-        w.put(l.lo);
-        w.put(l.hi);
-        w.put(l.records);
-        w.put(l.guideProbability);
-        w.put(l.secondMoment);
-        w.put(l.depth);
-        w.put(l.outgoingSum);
-        w.put(l.outgoingRadiance);
-        w.putVector(l.sampling.nodes());
-        w.putVector(l.collecting.nodes());
+namespace {
+
+template <typename Archive, typename Tree>
+void transferTree(Archive& a, Tree& tree) {
+    if constexpr (Archive::reading) {
+        std::vector<gpu::GuideQuadNode> nodes;
+        a.field(nodes);
+        tree = DirectionalQuadtree::fromNodes(std::move(nodes));
+    } else {
+        a.field(tree.nodes());
     }
-    return w.take();
 }
 
-void GuideField::restore(const std::vector<std::uint8_t>& state) {
-    ByteReader r(state);
-    const auto passes = r.get<std::uint32_t>();
-    if (r.get<std::uint32_t>() != roots_.size() || r.get<std::uint32_t>() != rootBase_) {
-        throw std::runtime_error("learned state: a field of other roots");
+}  // namespace
+
+// The learned state's format: the pass count, the spatial nodes, and every leaf's fields and two
+// quadtrees (the kernels' quadtree nodes follow from them). Field is GuideField or const GuideField.
+template <typename Archive, typename Field>
+void GuideField::transfer(Archive& a, Field& f) {
+    std::uint32_t roots = std::uint32_t(f.roots_.size()), base = f.rootBase_;
+    a.field(roots);
+    a.field(base);
+    if (roots != f.roots_.size() || base != f.rootBase_) throw std::runtime_error("a field of other roots");
+    a.field(f.passes_);
+    a.field(f.spatial_);
+    a.field(f.leafOfNode_);
+    const std::size_t leaves = a.count(f.leaves_.size(), f.spatial_.size());
+    if constexpr (Archive::reading) f.leaves_.resize(leaves);
+    for (auto& l : f.leaves_) {
+        a.field(l.node);
+        a.field(l.root);
+        a.field(l.lo);
+        a.field(l.hi);
+        a.field(l.records);
+        a.field(l.guideProbability);
+        a.field(l.secondMoment);
+        a.field(l.depth);
+        a.field(l.outgoingSum);
+        a.field(l.outgoingRadiance);
+        transferTree(a, l.sampling);
+        transferTree(a, l.collecting);
     }
-    std::vector<gpu::GuideSpatialNode> spatial = r.getVector<gpu::GuideSpatialNode>();
-    std::vector<std::uint32_t> leafOfNode = r.getVector<std::uint32_t>();
-    const auto count = r.get<std::uint64_t>();
-    if (leafOfNode.size() != spatial.size() || count > spatial.size()) {
-        throw std::runtime_error("learned state: inconsistent spatial tree");
+}
+
+std::string GuideField::learnedState() const {
+    ArchiveWriter w;
+    transfer(w, *this);
+    return w.data();
+}
+
+void GuideField::restore(const std::string& state) {
+    GuideField restored = *this;
+    ArchiveReader r(state);
+    transfer(r, restored);
+    if (!r.atEnd()) throw std::runtime_error("bytes left over");
+    if (restored.leafOfNode_.size() != restored.spatial_.size()) throw std::runtime_error("inconsistent spatial tree");
+    for (const Leaf& l : restored.leaves_) {
+        if (l.node >= restored.spatial_.size() || l.root >= roots_.size()) throw std::runtime_error("a leaf out of range");
     }
-    std::vector<Leaf> leaves;
-    for (std::uint64_t i = 0; i < count; ++i) {
-        Leaf l;
-        l.node = r.get<std::uint32_t>();
-        l.root = r.get<std::uint32_t>();
-        l.lo = r.get<glm::vec3>();
-        l.hi = r.get<glm::vec3>();
-        l.records = r.get<double>();
-        l.guideProbability = r.get<float>();
-        l.secondMoment = r.get<decltype(l.secondMoment)>();
-        l.depth = r.get<std::uint32_t>();
-        l.outgoingSum = r.get<double>();
-        l.outgoingRadiance = r.get<float>();
-        l.sampling = DirectionalQuadtree::fromNodes(r.getVector<gpu::GuideQuadNode>());
-        l.collecting = DirectionalQuadtree::fromNodes(r.getVector<gpu::GuideQuadNode>());
-        if (l.node >= spatial.size() || l.root >= roots_.size()) throw std::runtime_error("learned state: a leaf out of range");
-        leaves.push_back(std::move(l));
-    }
-    r.expectEnd();
-    passes_ = passes;
-    spatial_ = std::move(spatial);
-    leafOfNode_ = std::move(leafOfNode);
-    leaves_ = std::move(leaves);
+    *this = std::move(restored);
     flatten();
 }
 

@@ -11,6 +11,7 @@
 #pragma once
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -77,9 +78,9 @@ public:
 
     // Everything learned so far, records of the pass under way included, as bytes; restore() on a field
     // built from the same roots and options makes it this field again, bit for bit (exact resume).
-    std::vector<std::uint8_t> learnedState() const;
-    // Throws std::runtime_error where the bytes are not a state of such a field.
-    void restore(const std::vector<std::uint8_t>& state);
+    std::string learnedState() const;
+    // Throws std::runtime_error where the bytes are not a state of such a field (and stays as it was).
+    void restore(const std::string& state);
 
 private:
     struct Leaf {
@@ -94,6 +95,8 @@ private:
         double outgoingSum = 0.0;     // of the records' L_o, this pass
         float outgoingRadiance = 0.0f;  // L_o as the kernels read it: the mean of the last pass with enough
     };
+    template <typename Archive, typename Field>
+    static void transfer(Archive& a, Field& field);
     void learnProbability(Leaf& leaf) const;
     std::size_t worstCaseBytes(std::size_t leaves, std::size_t spatialNodes) const;
     void splitLeaf(std::size_t leaf);

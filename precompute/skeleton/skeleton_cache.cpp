@@ -7,6 +7,7 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "scene/byte_archive.h"
 #include "scene/content_hash.h"
 
 namespace hollow {
@@ -17,81 +18,17 @@ constexpr char kMagic[8] = {'H', 'O', 'L', 'L', 'O', 'W', 'S', 'K'};
 // Counts (std::size_t) are stored as their 8 bytes.
 static_assert(sizeof(std::size_t) == sizeof(std::uint64_t), "the cache format stores std::size_t as 64 bits");
 
-// Writer and Reader expose the same field() calls, so one field list (transfer below) defines the format
-// for both directions.
-class Writer {
-public:
-    template <typename T>
-    void field(const T& v) { raw(&v, sizeof(T)); }
-    template <typename T>
-    void field(const std::vector<T>& v) {
-        field(std::uint64_t(v.size()));
-        raw(v.data(), v.size() * sizeof(T));
+// The stage reports, one by one (a name string each).
+template <typename Archive, typename Stages>
+void transferStages(Archive& a, Stages& stages) {
+    const std::size_t n = a.count(stages.size(), 64);
+    if constexpr (Archive::reading) stages.resize(n);
+    for (auto& st : stages) {
+        a.field(st.name);
+        a.field(st.seconds);
+        a.field(st.bytes);
     }
-    void field(const std::string& s) {
-        field(std::uint64_t(s.size()));
-        raw(s.data(), s.size());
-    }
-    void field(const std::vector<StageReport>& stages) {
-        field(std::uint64_t(stages.size()));
-        for (const StageReport& st : stages) {
-            field(st.name);
-            field(st.seconds);
-            field(st.bytes);
-        }
-    }
-    const std::string& data() const { return out_; }
-
-private:
-    void raw(const void* p, std::size_t n) {
-        if (n) out_.append(static_cast<const char*>(p), n);
-    }
-    std::string out_;
-};
-
-class Reader {
-public:
-    explicit Reader(const std::string& data) : data_(data) {}
-    template <typename T>
-    void field(T& v) { raw(&v, sizeof(T)); }
-    template <typename T>
-    void field(std::vector<T>& v) {
-        v.resize(count(sizeof(T)));
-        raw(v.data(), v.size() * sizeof(T));
-    }
-    void field(std::string& s) {
-        s.resize(count(1));
-        raw(s.data(), s.size());
-    }
-    void field(std::vector<StageReport>& stages) {
-        std::uint64_t n;
-        field(n);
-        if (n > 64) throw std::runtime_error("too many stages");
-        stages.resize(n);
-        for (StageReport& st : stages) {
-            field(st.name);
-            field(st.seconds);
-            field(st.bytes);
-        }
-    }
-
-private:
-    // An element count, refused when the remaining bytes cannot hold that many elements.
-    std::size_t count(std::size_t elementBytes) {
-        std::uint64_t n;
-        field(n);
-        if (n > (data_.size() - pos_) / elementBytes) throw std::runtime_error("truncated array");
-        return std::size_t(n);
-    }
-    void raw(void* p, std::size_t n) {
-        if (n == 0) return;  // an empty vector's data() may be null
-        if (n > data_.size() - pos_) throw std::runtime_error("truncated");
-        std::memcpy(p, data_.data() + pos_, n);
-        pos_ += n;
-    }
-    const std::string& data_;
-    std::size_t pos_ = 0;
-};
+}
 
 // The cache format: every stored field, in order.
 template <typename Archive, typename Result>
@@ -120,17 +57,17 @@ void transfer(Archive& a, Result& r) {
     a.field(r.importance.pathCost);
     a.field(r.importance.seesLight);
     a.field(r.importance.visibilityTests);
-    a.field(r.stages);
+    transferStages(a, r.stages);
 }
 
 std::string serialize(const SkeletonPrecompute& r) {
-    Writer w;
+    ArchiveWriter w;
     transfer(w, r);
     return w.data();
 }
 
 SkeletonPrecompute deserialize(const std::string& data) {
-    Reader rd(data);
+    ArchiveReader rd(data);
     SkeletonPrecompute r;
     transfer(rd, r);
     r.nearestNode.shape = r.grid;

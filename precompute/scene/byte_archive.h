@@ -1,0 +1,94 @@
+// Plain-bytes archives for the formats Hollow writes itself (skeleton cache, a film's learned state).
+// ArchiveWriter and ArchiveReader take the same field() calls, so one field list, a template over the
+// archive, defines a format for both directions. Values and vectors of trivially copyable types and
+// strings are stored as their bytes, vectors and strings after a 64-bit count. A reader that would run
+// past its end throws std::runtime_error; callers name the file.
+#pragma once
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace hollow {
+
+class ArchiveWriter {
+public:
+    static constexpr bool reading = false;
+    template <typename T>
+    void field(const T& v) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        raw(&v, sizeof(T));
+    }
+    template <typename T>
+    void field(const std::vector<T>& v) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        field(std::uint64_t(v.size()));
+        raw(v.data(), v.size() * sizeof(T));
+    }
+    void field(const std::string& s) {
+        field(std::uint64_t(s.size()));
+        raw(s.data(), s.size());
+    }
+    // The count of elements the caller transfers one by one next.
+    std::size_t count(std::size_t n, std::size_t /*limit*/) {
+        field(std::uint64_t(n));
+        return n;
+    }
+    const std::string& data() const { return out_; }
+
+private:
+    void raw(const void* p, std::size_t n) {
+        if (n) out_.append(static_cast<const char*>(p), n);
+    }
+    std::string out_;
+};
+
+class ArchiveReader {
+public:
+    static constexpr bool reading = true;
+    explicit ArchiveReader(const std::string& data) : data_(data) {}
+    template <typename T>
+    void field(T& v) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        raw(&v, sizeof(T));
+    }
+    template <typename T>
+    void field(std::vector<T>& v) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        v.resize(elements(sizeof(T)));
+        raw(v.data(), v.size() * sizeof(T));
+    }
+    void field(std::string& s) {
+        s.resize(elements(1));
+        raw(s.data(), s.size());
+    }
+    // The count the writer stored; refused past `limit`.
+    std::size_t count(std::size_t /*current*/, std::size_t limit) {
+        std::uint64_t n = 0;
+        field(n);
+        if (n > limit) throw std::runtime_error("a count past its limit");
+        return std::size_t(n);
+    }
+    bool atEnd() const { return pos_ == data_.size(); }
+
+private:
+    // An element count, refused when the remaining bytes cannot hold that many elements.
+    std::size_t elements(std::size_t elementBytes) {
+        std::uint64_t n = 0;
+        field(n);
+        if (n > (data_.size() - pos_) / elementBytes) throw std::runtime_error("truncated array");
+        return std::size_t(n);
+    }
+    void raw(void* p, std::size_t n) {
+        if (n == 0) return;  // an empty vector's data() may be null
+        if (n > data_.size() - pos_) throw std::runtime_error("truncated");
+        std::memcpy(p, data_.data() + pos_, n);
+        pos_ += n;
+    }
+    const std::string& data_;
+    std::size_t pos_ = 0;
+};
+
+}  // namespace hollow

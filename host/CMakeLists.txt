@@ -3,7 +3,7 @@
 #   film/  film, film files, integrator settings, render key and the guide learner; no Vulkan
 #   guide/ the learned guide field: quadtrees, priors, the field's passes (on film/)
 #   gpu/   the wavefront integrator, its kernels and the GPU scene   (on vk/ and film/)
-#   cpu/   the Embree + TBB reference integrator                     (on film/)
+#   cpu/   the Embree + TBB reference integrator                     (on guide/ and film/)
 #   app/   render jobs, progress, the benchmark, commands and main   (on everything)
 # Headers are included by folder: "film/film.h", "gpu/wavefront.h".
 add_library(hollow_vk STATIC

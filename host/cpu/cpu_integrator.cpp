@@ -184,9 +184,13 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     if (hit.depth == 0) {
         path.estimate = gpu::pathEstimate(emitted, guide);
     }
+    if (hit.depth >= settings_.maxDepth) {
+        return;  // the vertex only emits: nothing to decide or scatter
+    }
     gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.estimate, path.splitsLeft + 1u);
-    path.splitsLeft -= d.copies > 1u ? d.copies - 1u : 0u;
-    path.counts.splitCopies += d.copies > 1u ? d.copies - 1u : 0u;
+    const std::uint32_t added = d.copies > 1u ? d.copies - 1u : 0u;
+    path.splitsLeft -= added;
+    path.counts.splitCopies += added;
     path.counts.rouletteEnded += d.copies == 0u ? 1u : 0u;
     for (std::uint32_t c = 0; c < d.copies; ++c) {
         gpu::PathHit copy = hit;

@@ -95,11 +95,6 @@ HOLLOW_FN float mixturePdf(GuideWorkItem guide, float pBsdf, vec3 wi) {
     return skeletonMixturePdf(guide.probability, guidePdf(guide, wi), pBsdf);
 }
 
-// The same from the BSDF: wo and wiLocal in the shading frame, wi in world space.
-HOLLOW_FN float directionPdf(GuideWorkItem guide, BsdfParams bsdf, vec3 wo, vec3 wiLocal, vec3 wi) {
-    return mixturePdf(guide, bsdfPdf(bsdf, wo, wiLocal), wi);
-}
-
 HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
                                  HOLLOW_INOUT(VertexResult) result) {
     vec3 u = vec3(random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit),

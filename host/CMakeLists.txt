@@ -2,7 +2,7 @@
 #   vk/    the Vulkan layer (device, buffers, pipelines, timestamps)
 #   film/  film, film files, integrator settings, render key and the guide learner; no Vulkan
 #   guide/ the learned guide field: quadtrees, priors, the field's passes (on film/)
-#   gpu/   the wavefront integrator, its kernels and the GPU scene   (on vk/ and film/)
+#   gpu/   the wavefront integrator, its kernels and the GPU scene   (on vk/, guide/ and film/)
 #   cpu/   the Embree + TBB reference integrator                     (on guide/ and film/)
 #   app/   render jobs, progress, the benchmark, commands and main   (on everything)
 # Headers are included by folder: "film/film.h", "gpu/wavefront.h".
@@ -30,7 +30,8 @@ add_library(hollow_guide STATIC
   guide/directional_quadtree.cpp
   guide/field_prior.cpp
   guide/field_roots.cpp
-  guide/guide_field.cpp)
+  guide/guide_field.cpp
+  guide/render_field.cpp)
 target_include_directories(hollow_guide PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hollow_guide PUBLIC hollow_film PRIVATE hollow_warnings TBB::tbb)
 
@@ -41,7 +42,7 @@ add_library(hollow_gpu STATIC
   gpu/kernels.cpp
   gpu/gpu_scene.cpp
   gpu/wavefront.cpp)
-target_link_libraries(hollow_gpu PUBLIC hollow_vk hollow_film PRIVATE hollow_warnings hollow_shaders)
+target_link_libraries(hollow_gpu PUBLIC hollow_vk hollow_guide PRIVATE hollow_warnings hollow_shaders)
 
 add_library(hollow_app STATIC
   app/render_job.cpp
@@ -50,6 +51,7 @@ add_library(hollow_app STATIC
   app/fault_injection.cpp
   app/skeleton_overlay.cpp
   app/skeleton_ply.cpp
+  app/guide_picture.cpp
   app/bench/image_metrics.cpp
   app/bench/reference.cpp
   app/bench/convergence.cpp

@@ -4,8 +4,33 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/scene_access.glsl"
+#include "lib/field_vertices.glsl"
 #include "shared/guide_record.h"
 #include "shared/skeleton_guide.h"
+
+// The vertex's emission, then guided roulette's decision on the arriving path (its throughput scaled by
+// the survivor's weight in hit), then, if it goes on, its light sample and continuation. The kernels do
+// not split: a path the roulette would split goes on as one copy of weight 1 (unbiased, as any copy
+// count is; the CPU backend splits). The first vertex sets the path's estimate I.
+VertexResult shadeArrivingPath(inout PathHit hit, Surface surf, GuideWorkItem guide, uint path) {
+    vec3 emitted = emissionAtHit(frame, hit, surf);
+    if (fieldLearning() && hit.depth == 0u) {
+        pathFieldStates[path].estimate = pathEstimate(emitted, guide);
+    }
+    VertexResult result = emptyVertexResult();
+    if (hit.depth < frame.maxDepth) {
+        float estimate = fieldLearning() ? pathFieldStates[path].estimate : 0.0;
+        RouletteDecision d = vertexRoulette(frame, hit, guide, estimate, 1u);
+        if (d.copies > 0u) {
+            hit.throughput *= d.weight;
+            result = scatterAtVertex(frame, hit, surf, guide);
+        } else {
+            atomicAdd(counters.rouletteEnded, 1u);
+        }
+    }
+    result.emitted = emitted;
+    return result;
+}
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -26,13 +51,18 @@ void main() {
     hit.sampleIndex = push.sampleIndex;
     hit.branch = 0u;
     GuideWorkItem guide = noGuide(frame, vec3(0.0, 0.0, 1.0));
-    if ((frame.flags & HOLLOW_FLAG_GUIDE) != 0u) {
-        guide = guides[i];
+    if ((frame.flags & (HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_GUIDE_FIELD)) != 0u) {
+        guide = guides[i];  // trace_guide_rays' (the skeleton lobe's or the field's)
     }
-    VertexResult result = shadePathVertex(frame, hit, makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection), guide);
+    Surface surf = makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
+    VertexResult result = shadeArrivingPath(hit, surf, guide, ray.pixel);
     pathRadiance[ray.pixel] += result.emitted;
     if (guideLearning()) {
         recordVertex(guideRecords[ray.pixel], push.depth, guide, result);
+    }
+    if (fieldLearning() && fieldVertexRecorded(frame, guide, result)) {
+        storeFieldVertex(push.depth, ray.pixel,
+                         beginFieldVertex(guide, surf, hit, result, pathRadiance[ray.pixel], vec3(0.0)));
     }
     if (result.shadowRay) {
         ShadowWorkItem shadow;

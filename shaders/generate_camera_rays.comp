@@ -22,6 +22,10 @@ void main() {
     if (guideLearning()) {
         guideRecords[i] = noGuideRecord();  // until its first bounce writes one
     }
+    if (fieldLearning()) {
+        pathFieldStates[i].recordedDepths = 0u;
+        pathFieldStates[i].estimate = 0.0;  // until the first vertex: what a miss brings
+    }
     if (i == 0u) {
         counters.rayCount[0] = push.pixelCount;
     }

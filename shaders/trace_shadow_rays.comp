@@ -3,6 +3,7 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/bvh.glsl"
+#include "lib/field_vertices.glsl"
 #include "shared/guide_record.h"
 
 void main() {
@@ -16,6 +17,9 @@ void main() {
         pathRadiance[item.pixel] += item.radiance;
         if (guideLearning()) {
             recordDirectLight(guideRecords[item.pixel], push.depth, item.radiance);
+        }
+        if (fieldLearning()) {
+            addOwnLight(push.depth, item.pixel, item.radiance);
         }
     }
 }

@@ -93,6 +93,8 @@ hollow_cli_failure(wrong_type "wrong_type.json: render.spp: expected an integer"
 hollow_cli_failure(bad_resolution "--res 0x5" render --res 0x5 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(guided_roulette_needs_field "--roulette guided needs --sampler guide, ppg or bsdf" render --spp 1 --res 8x8 --sampler mis --roulette guided ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(aov_needs_skeleton "--aov and --guide-ply show the skeleton guide: they need --sampler skeleton or mis" render --spp 1 --res 8x8 --sampler bsdf --aov c ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(guide_at_needs_field "--guide-at shows the learned guide field: it needs --sampler guide or ppg" render --spp 1 --res 8x8 --sampler bsdf --guide-at 0,0,0 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(bad_guide_at "--guide-at 1,2: expected X,Y,Z" render --spp 1 --res 8x8 --sampler ppg --guide-at 1,2 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(auto_needs_mis "--c-skel auto needs --sampler mis" render --spp 1 --res 8x8 --sampler skeleton --c-skel auto ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(bad_c_skel "--c-skel 1.5: expected a number in \\[0, 1\\] or auto" render --spp 1 --res 8x8 --c-skel 1.5 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(bad_output_extension "output must end in .exr or .png" render --spp 1 --res 8x8 --out x.jpg ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
@@ -145,7 +147,7 @@ set_tests_properties(cli.bench_quick PROPERTIES LABELS "cli;gpu" TIMEOUT 600 ENV
 # --help documents every flag of `render`.
 add_test(NAME cli.render_help COMMAND ${HOLLOW_BIN} render --help)
 set_tests_properties(cli.render_help PROPERTIES LABELS cli
-  PASS_REGULAR_EXPRESSION "--spp.*--time.*--res.*--seed.*--max-depth.*--nee.*--out.*--aov.*--backend.*--sampler.*--c-skel.*--s .*--skeleton-grid.*--device.*--max-paths-per-pass.*--samples.*--film.*--checkpoint-every.*--resume.*--validate.*--quiet")
+  PASS_REGULAR_EXPRESSION "--spp.*--time.*--res.*--seed.*--max-depth.*--nee.*--out.*--aov.*--guide-at.*--backend.*--sampler.*--c-skel.*--s .*--skeleton-grid.*--device.*--max-paths-per-pass.*--samples.*--film.*--checkpoint-every.*--resume.*--validate.*--quiet")
 
 # The skeleton commands produce their report and PLY files.
 add_test(NAME cli.precompute_json COMMAND ${HOLLOW_BIN} precompute ${PROJECT_SOURCE_DIR}/scenes/corridor-1/corridor-1.json

@@ -139,7 +139,7 @@ RenderResult renderGpu(vk::Context& ctx, const SceneTables& tables, const Render
     GpuScene scene = uploadScene(ctx, tables);
     RenderResult result;
     try {
-        WavefrontIntegrator integrator(ctx, scene, job.settings);
+        WavefrontIntegrator integrator(ctx, tables, scene, job.settings);
         result = runSamples(integrator, job);
     } catch (...) {
         destroyScene(ctx, scene);

@@ -5,7 +5,7 @@
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
 
-#include "guide/field_roots.h"
+#include "guide/render_field.h"
 
 namespace hollow {
 namespace {
@@ -23,9 +23,6 @@ std::vector<glm::vec3> tablePositions(const SceneTables& t) {
 // learns them in pixel order whatever the schedule.
 constexpr std::uint32_t kPixelBlock = 256;
 
-// Whether the sample ends a guide field pass: pass k holds samples 2^k - 1 .. 2^(k+1) - 2.
-bool endsFieldPass(std::uint32_t sampleIndex) { return ((sampleIndex + 2u) & (sampleIndex + 1u)) == 0u; }
-
 }  // namespace
 
 struct CpuIntegrator::PathCounts {
@@ -41,7 +38,8 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
       settings_(settings),
       embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
       adaptive_(adaptiveGuideFor(settings)),
-      frame_(makeFrameUniforms(settings, std::uint32_t(tables.lights.size()))) {
+      frame_(makeFrameUniforms(settings, std::uint32_t(tables.lights.size()))),
+      field_(renderField(settings, tables)) {
     scene_.tables = &tables_;
     scene_.embree = embree_.get();
     scene_.skeleton = settings.guided() ? settings.guide.skeleton : nullptr;
@@ -51,11 +49,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
             records_.resize(std::size_t(settings.width) * settings.height);
         }
     }
-    if (settings.sampler.learnsField()) {
-        GuideFieldOptions options;
-        options.directional = settings.sampler.samplesField();
-        field_.emplace(settings.guided() ? skeletonFieldRoots(*settings.guide.skeleton) : sceneFieldRoot(tables),
-                       options);
+    if (field_) {
         scene_.field = &*field_;
     }
     film_ = emptyFilm(settings.width, settings.height);
@@ -70,12 +64,8 @@ FilmSums CpuIntegrator::readFilm() const {
 void CpuIntegrator::loadFilm(const FilmSums& film) {
     film_ = film;
     film_.learned.clear();
-    if (field_ && !film.learned.empty()) {
-        try {
-            field_->restore(film.learned);
-        } catch (const std::runtime_error& e) {
-            throw std::runtime_error(std::string("the film's guide field cannot be continued: ") + e.what());
-        }
+    if (field_) {
+        restoreField(*field_, film.learned);
     }
 }
 

@@ -16,11 +16,11 @@ const std::vector<SamplerInfo>& samplers() {
          kProbabilityFromSpec},
         {Sampler::Guide, "guide",
          "a guide field learned from the render's own paths in passes of doubling length, one cell tree per "
-         "skeleton node region, starting from the skeleton's prior; mixed with the BSDF (CPU backend)",
+         "skeleton node region, starting from the skeleton's prior; mixed with the BSDF",
          true, 0.0f},
         {Sampler::Ppg, "ppg",
          "practical path guiding (Mueller 2017) as a baseline: the same learning on one spatial tree over the "
-         "scene with a uniform prior, no skeleton (CPU backend)",
+         "scene with a uniform prior, no skeleton",
          false, 0.0f},
     };
     return list;

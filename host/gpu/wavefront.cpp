@@ -1,11 +1,13 @@
 #include "gpu/wavefront.h"
 
 #include <algorithm>
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
 
+#include "guide/render_field.h"
 #include "vk/check.h"
 
 namespace hollow {
@@ -19,21 +21,41 @@ constexpr VkDeviceSize dispatchOffset(int stage) {
 // several times per sample.
 constexpr std::uint32_t kMinPassPaths = 65536;
 
+// Passes of a render that learns a guide field hold at most this many paths: each keeps up to
+// HOLLOW_FIELD_RECORDED_DEPTHS field vertices (100 bytes each, 79 MB in all), under lavapipe's 128 MiB
+// storage buffer range.
+constexpr std::uint32_t kFieldPassPaths = 65536;
+
 // Bounces recorded per submission; between submissions the pass checks whether any path is left.
 constexpr std::uint32_t kDepthsPerSubmit = 8;
 
 // Enough queries for every dispatch of one submission: camera + film + 8 per depth, two timestamps each.
 constexpr std::uint32_t kTimestampCapacity = 2 * (2 + 8 * kDepthsPerSubmit) + 8;
 
+// Buffers of at least `bytes`, grown by doubling: the descriptor set is rewritten only when one grows.
+bool ensureCapacity(vk::Context& ctx, vk::Buffer& buffer, const char* name, VkDeviceSize bytes) {
+    if (buffer.buffer && buffer.size >= bytes) {
+        return false;
+    }
+    VkDeviceSize size = buffer.buffer ? buffer.size : VkDeviceSize(4096);
+    while (size < bytes) size *= 2;
+    vk::destroyBuffer(ctx, buffer);
+    buffer = vk::createBuffer(ctx, name, size);
+    return true;
+}
+
 }  // namespace
 
-WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene, const IntegratorSettings& settings)
+WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const SceneTables& tables, const GpuScene& scene,
+                                         const IntegratorSettings& settings)
     : ctx_(ctx),
       scene_(scene),
       settings_(settings),
-      passCapacity_(std::min<std::uint32_t>(settings.width * settings.height, settings.maxPathsPerPass)),
+      passCapacity_(std::min({settings.width * settings.height, settings.maxPathsPerPass,
+                              settings.sampler.learnsField() ? kFieldPassPaths : settings.maxPathsPerPass})),
       passPaths_(std::min(passCapacity_, kMinPassPaths)),  // grows to the device's speed
       learningFrame_(true),
+      field_(renderField(settings, tables)),
       timer_(ctx, kTimestampCapacity) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
@@ -89,8 +111,7 @@ void WavefrontIntegrator::createBuffers() {
     filmSum_ = vk::createBuffer(ctx_, "film sums", pixels * sizeof(glm::vec4));
     filmSquares_ = vk::createBuffer(ctx_, "film squares", pixels * sizeof(glm::vec4));
     createSkeletonBuffers();
-    guideSpatialNodes_ = vk::createBuffer(ctx_, "guide field spatial nodes (unused)", 16);
-    guideQuadNodes_ = vk::createBuffer(ctx_, "guide field quadtree nodes (unused)", 32);
+    createFieldBuffers();
     vk::submitAndWait(ctx_, [&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, filmSum_.buffer, 0, VK_WHOLE_SIZE, 0);
         vkCmdFillBuffer(cmd, filmSquares_.buffer, 0, VK_WHOLE_SIZE, 0);
@@ -98,19 +119,76 @@ void WavefrontIntegrator::createBuffers() {
 }
 
 // Importance points and the nearest-node grid (as bricks, see nearest_node_lookup.h), plus one guide
-// per hit; 16-byte placeholders when guiding is off.
+// per hit where the skeleton or the field guides; 16-byte placeholders otherwise.
 void WavefrontIntegrator::createSkeletonBuffers() {
     createAdaptiveGuideBuffers();
+    guides_ = settings_.guided() || field_
+                  ? vk::createBuffer(ctx_, "guides", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideWorkItem))
+                  : vk::createBuffer(ctx_, "guides (unused)", 16);
     if (!settings_.guided()) {
         importancePoints_ = vk::createBuffer(ctx_, "importance points (unused)", 16);
         nearestNodeGrid_ = vk::createBuffer(ctx_, "nearest-node grid (unused)", 16);
-        guides_ = vk::createBuffer(ctx_, "guides (unused)", 16);
         return;
     }
     const SkeletonPrecompute& k = *settings_.guide.skeleton;
     importancePoints_ = vk::createBufferWith(ctx_, "importance points", k.importance.points);
     nearestNodeGrid_ = vk::createBufferWith(ctx_, "nearest-node grid", k.nearestNodeBricks.words);
-    guides_ = vk::createBuffer(ctx_, "guides", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideWorkItem));
+}
+
+// The guide field's nodes (sized to the field, grown as it grows: uploadField), and per path of a pass
+// its field vertices and state; placeholders without a field.
+void WavefrontIntegrator::createFieldBuffers() {
+    if (!field_) {
+        guideSpatialNodes_ = vk::createBuffer(ctx_, "guide field spatial nodes (unused)", 16);
+        guideQuadNodes_ = vk::createBuffer(ctx_, "guide field quadtree nodes (unused)", 32);
+        fieldVertices_ = vk::createBuffer(ctx_, "field vertices (unused)", sizeof(gpu::FieldVertex));
+        pathFieldStates_ = vk::createBuffer(ctx_, "path field states (unused)", sizeof(gpu::PathFieldState));
+        return;
+    }
+    const VkDeviceSize n = passCapacity_;
+    fieldVertices_ = vk::createBuffer(ctx_, "field vertices", n * HOLLOW_FIELD_RECORDED_DEPTHS * sizeof(gpu::FieldVertex));
+    pathFieldStates_ = vk::createBuffer(ctx_, "path field states", n * sizeof(gpu::PathFieldState));
+    uploadField();
+}
+
+// The field as the next pass samples it (between passes: no kernel is running).
+void WavefrontIntegrator::uploadField() {
+    const std::vector<gpu::GuideSpatialNode>& spatial = field_->spatialNodes();
+    const std::vector<gpu::GuideQuadNode>& quads = field_->quadNodes();
+    const VkDeviceSize spatialBytes = spatial.size() * sizeof(gpu::GuideSpatialNode);
+    const VkDeviceSize quadBytes = quads.size() * sizeof(gpu::GuideQuadNode);
+    bool grown = ensureCapacity(ctx_, guideSpatialNodes_, "guide field spatial nodes", spatialBytes);
+    grown = ensureCapacity(ctx_, guideQuadNodes_, "guide field quadtree nodes", quadBytes) || grown;
+    vk::uploadBuffer(ctx_, guideSpatialNodes_, spatial.data(), spatialBytes);
+    vk::uploadBuffer(ctx_, guideQuadNodes_, quads.data(), quadBytes);
+    if (grown && pipelines_.set) {
+        bindAll();
+    }
+}
+
+// The pass's finished field vertices, path by path and bounce by bounce: the order does not depend on
+// how the pixels were split into passes.
+void WavefrontIntegrator::learnFieldFromPass(std::uint32_t pathCount) {
+    std::vector<gpu::PathFieldState> states(pathCount);
+    vk::downloadBuffer(ctx_, pathFieldStates_, states.data(), states.size() * sizeof(gpu::PathFieldState));
+    std::uint32_t depths = 0;  // layers holding any vertex
+    for (const gpu::PathFieldState& s : states) {
+        depths = std::max<std::uint32_t>(depths, std::bit_width(s.recordedDepths));
+    }
+    if (depths == 0) {
+        return;
+    }
+    std::vector<gpu::FieldVertex> vertices(std::size_t(depths) * pathCount);
+    vk::downloadBuffer(ctx_, fieldVertices_, vertices.data(), vertices.size() * sizeof(gpu::FieldVertex));
+    std::vector<gpu::GuideFieldRecord> records;
+    for (std::uint32_t p = 0; p < pathCount; ++p) {
+        for (std::uint32_t d = 0; d < depths; ++d) {
+            if ((states[p].recordedDepths >> d) & 1u) {
+                records.push_back(vertices[std::size_t(d) * pathCount + p].record);
+            }
+        }
+    }
+    field_->add(records.data(), records.size());
 }
 
 // Adaptive guiding: every node's c and s, and one learning record per path of the pass (placeholders
@@ -139,7 +217,7 @@ void WavefrontIntegrator::destroyBuffers() {
     for (vk::Buffer* b : {&frame_, &counters_, &countersReadback_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
                           &throughput_, &radiance_, &filmSum_, &filmSquares_, &importancePoints_,
                           &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_, &guideSpatialNodes_,
-                          &guideQuadNodes_}) {
+                          &guideQuadNodes_, &fieldVertices_, &pathFieldStates_}) {
         vk::destroyBuffer(ctx_, *b);
     }
 }
@@ -170,6 +248,8 @@ void WavefrontIntegrator::bindAll() {
     b[BINDING_GUIDE_RECORDS] = &guideRecords_;
     b[BINDING_GUIDE_SPATIAL_NODES] = &guideSpatialNodes_;
     b[BINDING_GUIDE_QUAD_NODES] = &guideQuadNodes_;
+    b[BINDING_FIELD_VERTICES] = &fieldVertices_;
+    b[BINDING_PATH_FIELD_STATES] = &pathFieldStates_;
     vk::bindBuffers(ctx_, pipelines_, b);
 }
 
@@ -204,7 +284,7 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 8, 0);
     vk::computeBarrier(cmd);
     dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
-    if (settings_.guided() && !(adaptive_ && adaptive_->retired())) {  // off once guiding retires
+    if (field_ || (settings_.guided() && !(adaptive_ && adaptive_->retired()))) {  // off once guiding retires
         dispatchIndirect(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
     }
     dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
@@ -280,7 +360,11 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
         stats_.rays += counters.totalRays;
         stats_.shadowRays += counters.totalShadowRays;
         stats_.nonFiniteSamples += counters.nonFiniteCount;
+        stats_.rouletteEnded += counters.rouletteEnded;
         learnFromPass(count);
+        if (field_) {
+            learnFieldFromPass(count);
+        }
         double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (seconds > 0.0) {
             double paths = double(count) * kTargetPassSeconds / seconds;
@@ -292,6 +376,10 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     if (adaptive_ && adaptive_->endSample()) {
         const std::vector<gpu::NodeGuide>& g = adaptive_->nodeGuides();
         vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
+    }
+    if (field_ && endsFieldPass(sampleIndex)) {
+        field_->endPass();
+        uploadField();
     }
     if (adaptive_ && !adaptive_->learning() && learningFrame_) {
         learningFrame_ = false;
@@ -312,6 +400,7 @@ FilmSums WavefrontIntegrator::readFilm() {
         film.sum[i] = glm::dvec4(sum[i]);
         film.squares[i] = glm::dvec4(squares[i]);
     }
+    film.learned = field_ ? field_->learnedState() : std::string();
     return film;
 }
 
@@ -323,6 +412,10 @@ void WavefrontIntegrator::loadFilm(const FilmSums& film) {
     }
     vk::uploadBuffer(ctx_, filmSum_, sum.data(), sum.size() * sizeof(glm::vec4));
     vk::uploadBuffer(ctx_, filmSquares_, squares.data(), squares.size() * sizeof(glm::vec4));
+    if (field_) {
+        restoreField(*field_, film.learned);
+        uploadField();
+    }
 }
 
 }  // namespace hollow

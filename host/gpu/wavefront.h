@@ -11,6 +11,7 @@
 #include "film/integrator_settings.h"
 #include "gpu/gpu_scene.h"
 #include "gpu/kernels.h"
+#include "guide/guide_field.h"
 #include "scene/scene.h"
 #include "vk/pipelines.h"
 #include "vk/timestamps.h"
@@ -19,7 +20,9 @@ namespace hollow {
 
 class WavefrontIntegrator {
 public:
-    WavefrontIntegrator(vk::Context& ctx, const GpuScene& scene, const IntegratorSettings& settings);
+    // tables: what `scene` was uploaded from (the guide field's roots).
+    WavefrontIntegrator(vk::Context& ctx, const SceneTables& tables, const GpuScene& scene,
+                        const IntegratorSettings& settings);
     ~WavefrontIntegrator();
     WavefrontIntegrator(const WavefrontIntegrator&) = delete;
     WavefrontIntegrator& operator=(const WavefrontIntegrator&) = delete;
@@ -28,18 +31,25 @@ public:
     // maxPathsPerPass paths sized to take about a quarter second each; onPass(fraction of the sample
     // done) after each. The image does not depend on the pass sizes.
     void renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass = {});
+    // The film, with what the guide field learned (FilmSums::learned).
     FilmSums readFilm();
-    // Continues from these sums (a resumed render); in float on the device.
+    // Continues from these sums (a resumed render; in float on the device), and the field from what it
+    // had learned.
     void loadFilm(const FilmSums& film);
     const RenderStats& stats() const { return stats_; }
     // Adaptive guiding's learner (what every node's c and s are now, whether it retired); null without it.
     const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
+    // The learned guide field (--sampler guide, ppg) as the next sample will read it; null without one.
+    const GuideField* guideField() const { return field_ ? &*field_ : nullptr; }
 
 private:
     void release();
     void createBuffers();
     void createSkeletonBuffers();
     void createAdaptiveGuideBuffers();
+    void createFieldBuffers();
+    void uploadField();
+    void learnFieldFromPass(std::uint32_t pathCount);
     void destroyBuffers();
     gpu::QueueCounters tracePass(std::uint32_t sampleIndex, std::uint32_t pixelOffset, std::uint32_t pixelCount);
     void submit(const std::function<void(VkCommandBuffer)>& record);
@@ -59,8 +69,9 @@ private:
     vk::Buffer frame_, counters_, countersReadback_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;
     vk::Buffer filmSum_, filmSquares_;
     vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;
-    vk::Buffer guideSpatialNodes_, guideQuadNodes_;  // placeholders: the guide field runs on the CPU so far
+    vk::Buffer guideSpatialNodes_, guideQuadNodes_, fieldVertices_, pathFieldStates_;
     std::optional<AdaptiveGuide> adaptive_;
+    std::optional<GuideField> field_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
     vk::KernelTimer timer_;

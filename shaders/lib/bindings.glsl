@@ -31,10 +31,14 @@ layout(scalar, binding = BINDING_NODE_GUIDES) readonly buffer NodeGuides { NodeG
 layout(scalar, binding = BINDING_GUIDE_RECORDS) buffer GuideRecords { GuideRecord guideRecords[]; };
 layout(scalar, binding = BINDING_GUIDE_SPATIAL_NODES) readonly buffer GuideSpatialNodes { GuideSpatialNode guideSpatialNodes[]; };
 layout(scalar, binding = BINDING_GUIDE_QUAD_NODES) readonly buffer GuideQuadNodes { GuideQuadNode guideQuadNodes[]; };
+layout(scalar, binding = BINDING_FIELD_VERTICES) buffer FieldVertices { FieldVertex fieldVertices[]; };
+layout(scalar, binding = BINDING_PATH_FIELD_STATES) buffer PathFieldStates { PathFieldState pathFieldStates[]; };
 
 bool adaptiveGuide() { return (frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) != 0u; }
 // Adaptive guiding is still learning: paths write their GuideRecord.
 bool guideLearning() { return (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u; }
+// The render learns a guide field: paths keep their field vertices and guided roulette's estimate.
+bool fieldLearning() { return (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u; }
 
 layout(push_constant, scalar) uniform Push { PushConstants push; };
 

@@ -12,14 +12,6 @@
 
 HOLLOW_BEGIN
 
-struct FieldVertex {
-    GuideFieldRecord record;  // radiance still 0
-    vec3 radianceBefore;      // the path's radiance after the vertex's own emission and light sample
-    vec3 throughputAfter;     // the continuation's throughput
-    vec3 ownLight;            // what the vertex's light sample added
-    vec3 throughputIn;        // the throughput that reached the vertex
-};
-
 // Whether the vertex gives the field a record: it found its root and its path goes on.
 HOLLOW_FN bool fieldVertexRecorded(FrameUniforms frame, GuideWorkItem guide, VertexResult v) {
     return (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u && guide.node != HOLLOW_INVALID_INDEX && v.continues;

@@ -39,7 +39,9 @@ HOLLOW_BEGIN
 // The learned guide field (guide_field.h).
 #define BINDING_GUIDE_SPATIAL_NODES 22
 #define BINDING_GUIDE_QUAD_NODES 23
-#define HOLLOW_BINDING_COUNT 24
+#define BINDING_FIELD_VERTICES 24
+#define BINDING_PATH_FIELD_STATES 25
+#define HOLLOW_BINDING_COUNT 26
 
 // Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
 struct BvhNode {
@@ -185,7 +187,7 @@ struct QueueCounters {
     uint nonFiniteCount;
     uint totalRays;       // closest-hit rays traced in this pass
     uint totalShadowRays; // shadow rays traced in this pass
-    uint pad0;
+    uint rouletteEnded;   // paths guided roulette ended at a vertex in this pass
     DispatchArgs dispatch[3];
     uint pad1;
 };
@@ -300,6 +302,28 @@ struct GuideFieldRecord {
                         // of the throughput that reached it
 };
 HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 52);
+
+// A recorded vertex whose path is still being traced (field_record.h): its record, radiance still 0, and
+// what finishing it needs.
+struct FieldVertex {
+    GuideFieldRecord record;
+    vec3 radianceBefore;  // the path's radiance after the vertex's own emission and light sample
+    vec3 throughputAfter; // the continuation's throughput
+    vec3 ownLight;        // what the vertex's light sample added
+    vec3 throughputIn;    // the throughput that reached the vertex
+};
+HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 100);
+
+// The kernels keep the field vertices of the first HOLLOW_FIELD_RECORDED_DEPTHS bounces of each path, one
+// layer per bounce (vertex of bounce d of path i at d * pathCount + i); deeper vertices give no record.
+#define HOLLOW_FIELD_RECORDED_DEPTHS 12u
+
+// Per path of a pass, what the kernels keep of the guide field and guided roulette.
+struct PathFieldState {
+    uint recordedDepths;  // bit d: the vertex of bounce d holds a field vertex
+    float estimate;       // guided roulette's I (pathEstimate)
+};
+HOLLOW_STATIC_ASSERT_SIZE(PathFieldState, 8);
 
 HOLLOW_END
 #endif

@@ -1,7 +1,8 @@
-// The guide field end to end (--sampler guide, ppg; CPU backend so far): the furnace stays exact, with
-// guided roulette and splitting or roulette by throughput, acting from the first bounce too; corridor-1
-// converges to BSDF sampling's image; and the image does not depend on the thread count, though the
-// field learns from every thread's paths and paths split.
+// The guide field end to end (--sampler guide, ppg): on both backends the furnace stays exact, with
+// guided roulette (and on the CPU splitting) or roulette by throughput, acting from the first bounce too;
+// corridor-1 converges to BSDF sampling's image on the CPU, and the GPU's to the CPU's; and the image
+// depends neither on the thread count (CPU), though the field learns from every thread's paths and paths
+// split, nor on how the pixels are split into passes (GPU).
 #include <cstring>
 
 #include <tbb/task_arena.h>
@@ -44,23 +45,25 @@ void rouletteFromBounceOne(IntegratorSettings& settings) { settings.rouletteDept
 const std::vector<std::pair<Sampler, bool>> kFieldRenders = {
     {Sampler::Guide, true}, {Sampler::Guide, false}, {Sampler::Ppg, true}, {Sampler::Ppg, false}, {Sampler::Bsdf, true}};
 
-TEST_F(GuideFieldRender, FurnaceExactWithGuideAndPpg) {
+TEST_F(GuideFieldRender, FurnaceExactWithGuideAndPpgOnBothBackends) {
     const std::string scene = repoScene("furnace");
-    const std::size_t comparisons = kFieldRenders.size() * 2 * 2;  // x NEE x roulette depths
+    const std::size_t comparisons = kFieldRenders.size() * 2 * 2 * 2;  // x NEE x roulette depths x backends
     for (auto [which, guidedRoulette] : kFieldRenders) {
         auto s = fieldSampler(which, scene, 48, guidedRoulette);
-        for (bool nee : {true, false}) {
-            for (bool earlyRoulette : {false, true}) {
-                RenderResult r = renderForTest(ctx(), scene, 32, 32, 64, 64, nee, 31, Backend::Cpu, s->sampler, 0,
-                                               [&](IntegratorSettings& settings) {
-                                                   if (earlyRoulette) rouletteFromBounceOne(settings);
-                                               });
-                ASSERT_TRUE(r.guideField.has_value()) << "the render must have learned a field";
-                FilmStats f = blockStats(r.film, 0, 0, 32, 32, -1);
-                EXPECT_NEAR(f.mean, 2.0, sidakZThreshold(comparisons) * f.standardError)
-                    << name(which, guidedRoulette) << " NEE " << nee << " roulette from bounce 1 " << earlyRoulette
-                    << " se " << f.standardError;
-                EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+        for (Backend backend : {Backend::Cpu, Backend::Gpu}) {
+            for (bool nee : {true, false}) {
+                for (bool earlyRoulette : {false, true}) {
+                    RenderResult r = renderForTest(ctx(), scene, 32, 32, 64, 64, nee, 31, backend, s->sampler, 0,
+                                                   [&](IntegratorSettings& settings) {
+                                                       if (earlyRoulette) rouletteFromBounceOne(settings);
+                                                   });
+                    ASSERT_TRUE(r.guideField.has_value()) << "the render must have learned a field";
+                    FilmStats f = blockStats(r.film, 0, 0, 32, 32, -1);
+                    EXPECT_NEAR(f.mean, 2.0, sidakZThreshold(comparisons) * f.standardError)
+                        << name(which, guidedRoulette) << (backend == Backend::Gpu ? " GPU" : " CPU") << " NEE "
+                        << nee << " roulette from bounce 1 " << earlyRoulette << " se " << f.standardError;
+                    EXPECT_EQ(r.stats.nonFiniteSamples, 0u);
+                }
             }
         }
     }
@@ -87,6 +90,75 @@ TEST_F(GuideFieldRender, CorridorMatchesBsdf) {
         EXPECT_LT(z.largestZ, sidakZThreshold(renders * z.comparisons))
             << name(which, guidedRoulette) << ", " << z.comparisons << " comparisons";
     }
+}
+
+// The kernels learn their own field from their own records (no splitting): with roulette from the first
+// bounce, their image must agree with the CPU backend's per block (different seeds: independent).
+TEST_F(GuideFieldRender, GpuMatchesCpuOnTheCorridor) {
+    const std::string scene = repoScene("corridor-1");
+    const std::size_t renders = 2;
+    for (Sampler which : {Sampler::Guide, Sampler::Ppg}) {
+        auto s = fieldSampler(which, scene, 96);
+        RenderResult cpu = renderForTest(ctx(), scene, 48, 48, 64, 64, true, 35, Backend::Cpu, s->sampler, 0,
+                                         rouletteFromBounceOne);
+        RenderResult gpu = renderForTest(ctx(), scene, 48, 48, 64, 64, true, 36, Backend::Gpu, s->sampler, 0,
+                                         rouletteFromBounceOne);
+        ASSERT_TRUE(gpu.guideField.has_value());
+        EXPECT_EQ(gpu.guideField->passes, 6u) << "passes end after samples 0, 2, 6, 14, 30 and 62";
+        EXPECT_GT(gpu.guideField->leaves, gpu.guideField->passes) << "the GPU's records must have split leaves";
+        EXPECT_GT(gpu.stats.rouletteEnded, 0u) << "guided roulette must have acted on the GPU";
+        EXPECT_EQ(gpu.stats.nonFiniteSamples, 0u);
+        BlockComparison z = compareBlocks(cpu.film, gpu.film, 4);
+        std::printf("corridor-1: largest block z, %s CPU vs GPU: %.2f\n", samplerInfo(which).name, z.largestZ);
+        EXPECT_LT(z.largestZ, sidakZThreshold(renders * z.comparisons)) << samplerInfo(which).name;
+    }
+}
+
+// The field learns the pass's records path by path whatever the passes' sizes: the same field and the
+// same image, to the bit.
+TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
+    const std::string scene = repoScene("corridor-1");
+    auto s = fieldSampler(Sampler::Guide, scene, 96);
+    auto renderWith = [&](std::uint32_t maxPathsPerPass) {
+        return renderForTest(ctx(), scene, 40, 40, 16, 64, true, 37, Backend::Gpu, s->sampler, maxPathsPerPass);
+    };
+    RenderResult whole = renderWith(0), split = renderWith(384);
+    ASSERT_TRUE(whole.guideField && split.guideField);
+    EXPECT_EQ(whole.guideField->passes, 4u);
+    EXPECT_EQ(whole.guideField->leaves, split.guideField->leaves);
+    EXPECT_EQ(0, std::memcmp(whole.film.sum.data(), split.film.sum.data(), whole.film.sum.size() * sizeof(glm::dvec4)));
+}
+
+// Resumed mid-pass (after sample 4 of pass 2, samples 3 to 6) from the film, the GPU's field goes on as
+// it was: the uninterrupted image to the bit (the device's float film survives its round trip through
+// double exactly); relearning from nothing gives another.
+TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
+    Scene scene = loadSceneFile(repoScene("corridor-1"));
+    std::vector<std::string> warnings;
+    SceneTables tables = buildSceneTables(scene, warnings);
+    auto render = [&](std::uint32_t first, std::uint32_t count, const FilmSums* start) {
+        RenderJob job;
+        job.settings.width = job.settings.height = 32;
+        job.settings.seed = 9;
+        job.settings.sampler = SamplerSpec{Sampler::Ppg};
+        job.settings.sampler.guidedRoulette = true;
+        job.settings.camera = scene.camera.value_or(defaultCamera(scene));
+        job.quiet = true;
+        job.firstSample = first;
+        job.spp = count;
+        job.startFilm = start;
+        return renderScene(&ctx(), tables, job).film;
+    };
+    FilmSums whole = render(0, 12, nullptr);
+    FilmSums firstPart = render(0, 5, nullptr);
+    ASSERT_FALSE(firstPart.learned.empty()) << "the film must hold the field";
+    FilmSums resumed = render(5, 7, &firstPart);
+    EXPECT_EQ(0, std::memcmp(whole.sum.data(), resumed.sum.data(), whole.sum.size() * sizeof(glm::dvec4)));
+    FilmSums relearning = firstPart;
+    relearning.learned.clear();
+    FilmSums relearned = render(5, 7, &relearning);
+    EXPECT_NE(0, std::memcmp(whole.sum.data(), relearned.sum.data(), whole.sum.size() * sizeof(glm::dvec4)))
+        << "the comparison must be able to fail";
 }
 
 TEST_F(GuideFieldRender, SameImageWhateverTheThreadCount) {

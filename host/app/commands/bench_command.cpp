@@ -74,10 +74,9 @@ BenchSampler fieldRow(const std::string& name, Sampler sampler, bool nee, bool g
     return {name, spec};
 }
 
-// The learned guide fields run on the CPU backend only so far: their rows join CPU benchmarks. The
-// "/trr" rows take Russian roulette by throughput instead of guided roulette, "/grr" guided roulette
+// The "/trr" rows take Russian roulette by throughput instead of guided roulette, "/grr" guided roulette
 // instead of by throughput: what the roulette is worth.
-std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep, Backend backend) {
+std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep) {
     float c = scene.settings.skeletonProbability.value_or(0.5f);
     float s = scene.settings.skeletonExponent.value_or(8.0f);
     const SamplerSpec adaptive{Sampler::Mis, true, 0.0f, s, true};
@@ -85,16 +84,11 @@ std::vector<BenchSampler> samplersFor(const Scene& scene, bool sweep, Backend ba
         std::vector<BenchSampler> samplers = {
             {"pt", {Sampler::Bsdf, false, 0.0f, s}},          {"pt+nee", {Sampler::Bsdf, true, 0.0f, s}},
             {"skeleton", {Sampler::Skeleton, false, 1.0f, s}}, {"mis", {Sampler::Mis, false, c, s}},
-            {"mis+nee", {Sampler::Mis, true, c, s}},           {"auto+nee", adaptive}};
-        if (backend == Backend::Cpu) {
-            samplers.insert(samplers.end(), {fieldRow("pt+nee/grr", Sampler::Bsdf, true, true, s),
-                                             fieldRow("guide", Sampler::Guide, false, true, s),
-                                             fieldRow("guide+nee", Sampler::Guide, true, true, s),
-                                             fieldRow("guide+nee/trr", Sampler::Guide, true, false, s),
-                                             fieldRow("ppg", Sampler::Ppg, false, true, s),
-                                             fieldRow("ppg+nee", Sampler::Ppg, true, true, s),
-                                             fieldRow("ppg+nee/trr", Sampler::Ppg, true, false, s)});
-        }
+            {"mis+nee", {Sampler::Mis, true, c, s}},           {"auto+nee", adaptive},
+            fieldRow("pt+nee/grr", Sampler::Bsdf, true, true, s),   fieldRow("guide", Sampler::Guide, false, true, s),
+            fieldRow("guide+nee", Sampler::Guide, true, true, s),   fieldRow("guide+nee/trr", Sampler::Guide, true, false, s),
+            fieldRow("ppg", Sampler::Ppg, false, true, s),          fieldRow("ppg+nee", Sampler::Ppg, true, true, s),
+            fieldRow("ppg+nee/trr", Sampler::Ppg, true, false, s)};
         return samplers;
     }
     // Fixed (c, s) pairs against adaptive guiding, all with NEE (issue 8's sweep).
@@ -177,7 +171,7 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     warmup.quiet = true;
     renderScene(b.ctx, tables, warmup);
     // Rounds of every sampler, one seed each: a slow spell of a shared machine hits a round, not a sampler.
-    const std::vector<BenchSampler> samplers = selectedSamplers(samplersFor(scene, b.args->sweep, setup.backend), *b.args);
+    const std::vector<BenchSampler> samplers = selectedSamplers(samplersFor(scene, b.args->sweep), *b.args);
     for (std::uint32_t round = 0; round < b.args->repeat; ++round) {
         setup.settings.seed = round;
         for (std::size_t i = 0; i < samplers.size(); ++i) {

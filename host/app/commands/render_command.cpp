@@ -13,6 +13,8 @@
 #include "app/interrupt.h"
 #include "film/render_key.h"
 #include "cpu/guide_aov.h"
+#include "app/guide_picture.h"
+#include "guide/render_field.h"
 #include "gpu/kernels.h"
 #include "app/render_job.h"
 #include "scene/scene_descriptor.h"
@@ -57,6 +59,7 @@ struct RenderArgs {
     std::vector<std::string> outputs;
     std::vector<std::string> aovs;
     std::string guidePly;
+    std::string guideAt;  // X,Y,Z
     std::uint32_t device = 0;
     bool deviceGiven = false;
     bool validate = false;
@@ -176,11 +179,6 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     w.camera = scene.camera.value_or(defaultCamera(scene));
     job.quiet = a.quiet;
     job.backend = a.backend == "cpu" ? Backend::Cpu : Backend::Gpu;
-    if (w.sampler.learnsField() && job.backend == Backend::Gpu) {
-        throw std::invalid_argument((w.sampler.samplesField() ? "--sampler " + w.sampler.name() : "--roulette guided") +
-                                    " runs on --backend cpu only so far: the kernels can read the guide field but "
-                                    "do not write its records yet");
-    }
     return job;
 }
 
@@ -227,9 +225,10 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                      r.guideField->passes, double(r.guideField->bytes) / double(1 << 20));
     }
     if (job.settings.sampler.guidedRoulette) {
-        std::fprintf(stderr, "guided roulette: %.3f copies split off and %.3f paths ended per camera path\n",
+        std::fprintf(stderr, "guided roulette: %.3f copies split off and %.3f paths ended per camera path%s\n",
                      double(r.stats.splitCopies) / double(r.stats.cameraPaths),
-                     double(r.stats.rouletteEnded) / double(r.stats.cameraPaths));
+                     double(r.stats.rouletteEnded) / double(r.stats.cameraPaths),
+                     job.backend == Backend::Gpu ? " (the GPU backend does not split paths yet)" : "");
     }
     std::fprintf(stderr, "scene: %zu triangles, %u BVH nodes (built in %.3f s), %zu lights\n",
                  tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());
@@ -311,13 +310,15 @@ void writeGuideAovs(const RenderArgs& args, const SceneTables& tables, const Ren
     if (args.aovs.empty()) {
         return;
     }
-    if (!job.settings.guided()) {
+    if (!job.settings.guided() && !job.settings.sampler.samplesField()) {
         std::fprintf(stderr, "warning: no skeleton guide in this render; --aov images not written\n");
         return;
     }
     IntegratorSettings settings = job.settings;
     settings.guide.startNodeGuides = result.nodeGuides;  // adaptive: what the render ended with
-    std::vector<PrimaryGuide> guides = CpuIntegrator(tables, settings).primaryGuides(0);
+    CpuIntegrator integrator(tables, settings);
+    integrator.loadFilm(result.film);  // a guide field as the render left it
+    std::vector<PrimaryGuide> guides = integrator.primaryGuides(0);
     for (const std::string& name : args.aovs) {
         GuideAov aov = *parseGuideAov(name);
         Image image = guideAovImage(aov, guides, job.settings.width, job.settings.height);
@@ -326,6 +327,50 @@ void writeGuideAovs(const RenderArgs& args, const SceneTables& tables, const Ren
             std::fprintf(stderr, "wrote %s\n", guideAovPath(out, aov).c_str());
         }
     }
+}
+
+// render.png -> render.guide.png: --guide-at's picture beside the image.
+std::string besideOutput(const std::string& output, const std::string& what) {
+    std::filesystem::path p(output);
+    return (p.parent_path() / (p.stem().string() + "." + what + p.extension().string())).string();
+}
+
+// --guide-at: the field's distribution at the point, learned beside its prior, beside every output.
+void writeGuidePicture(const RenderArgs& args, const SceneTables& tables, const RenderJob& job,
+                       const RenderResult& result, const std::vector<std::string>& outputs) {
+    if (args.guideAt.empty()) {
+        return;
+    }
+    const glm::vec3 p = parsePoint("--guide-at", args.guideAt);
+    std::optional<std::uint32_t> entry = fieldEntryAt(job.settings.guided() ? job.settings.guide.skeleton : nullptr, p);
+    if (!entry) {
+        std::fprintf(stderr, "warning: --guide-at %s lies outside the skeleton's grid; no picture written\n",
+                     args.guideAt.c_str());
+        return;
+    }
+    std::optional<GuideField> prior = renderField(job.settings, tables), learned = renderField(job.settings, tables);
+    restoreField(*learned, result.film.learned);
+    GuidePicture g = guidePicture(*prior, *learned, *entry, p, 256);
+    std::fprintf(stderr, "guide field at %s: entry %u, leaf %u, c %.2f, L_o %.4g; left the prior, right learned\n",
+                 args.guideAt.c_str(), *entry, g.leaf, g.guideProbability, g.outgoingRadiance);
+    for (const std::string& out : outputs) {
+        writeImage(besideOutput(out, "guide"), g.image);
+        std::fprintf(stderr, "wrote %s\n", besideOutput(out, "guide").c_str());
+    }
+}
+
+// --aov and --guide-ply show the skeleton guide, --guide-at the field; the field samplers have `--aov c`
+// too (each first hit's learned c). Empty when the flags fit the sampler.
+std::string guideFlagsMisfit(const RenderArgs& args, const SamplerSpec& sampler) {
+    if (!args.guideAt.empty() && !sampler.samplesField()) {
+        return "--guide-at shows the learned guide field: it needs --sampler guide or ppg";
+    }
+    const bool onlyC = std::all_of(args.aovs.begin(), args.aovs.end(), [](const std::string& a) { return a == "c"; });
+    if (sampler.usesSkeleton() || (sampler.samplesField() && onlyC && args.guidePly.empty())) {
+        return "";
+    }
+    return "--aov and --guide-ply show the skeleton guide: they need --sampler " + skeletonSamplerNames() +
+           " (guide and ppg have --aov c)";
 }
 
 int runRender(const RenderArgs& args) {
@@ -338,10 +383,12 @@ int runRender(const RenderArgs& args) {
         std::fprintf(stderr, "warning: %s\n", w.c_str());
     }
     RenderJob job = makeJob(args, scene);
-    if ((!args.aovs.empty() || !args.guidePly.empty()) && !job.settings.sampler.usesSkeleton()) {
-        std::fprintf(stderr, "error: --aov and --guide-ply show the skeleton guide: they need --sampler %s\n",
-                     skeletonSamplerNames().c_str());
+    if (std::string misfit = guideFlagsMisfit(args, job.settings.sampler); !misfit.empty()) {
+        std::fprintf(stderr, "error: %s\n", misfit.c_str());
         return 2;
+    }
+    if (!args.guideAt.empty()) {
+        parsePoint("--guide-at", args.guideAt);  // fail before the render
     }
     if (std::optional<std::string> inside = cameraInsideGeometry(scene, job.settings.camera)) {
         std::fprintf(stderr, "warning: %s\n", inside->c_str());
@@ -396,6 +443,7 @@ int runRender(const RenderArgs& args) {
         return 128 + result.interruptedBy;
     }
     writeGuideAovs(args, tables, job, result, outputs);
+    writeGuidePicture(args, tables, job, result, outputs);
     writeGuidePly(args, job, result);
     printSummary(job, result, tables, device);
     if (std::uint32_t n = context ? context->get().validationMessages.load() : 0u) {
@@ -440,7 +488,8 @@ Action addRenderCommand(CLI::App& app) {
         ->check(CLI::IsMember({"on", "off"}));
     cmd->add_option("--roulette", args->sampler.roulette,
                     "Russian roulette: guided (by each path's expected contribution, from the guide field's estimate "
-                    "of the light a vertex sends back, with splitting where it is large; --sampler guide and ppg, "
+                    "of the light a vertex sends back, with splitting where it is large (CPU backend only; the GPU "
+                    "backend survives such paths unsplit); --sampler guide and ppg, "
                     "their default) or throughput (survive with max(throughput, 0.8) to bounce 16, then "
                     "throughput; every other sampler's)")
         ->check(CLI::IsMember({"guided", "throughput"}));
@@ -452,11 +501,18 @@ Action addRenderCommand(CLI::App& app) {
                     "--out image as NAME.AOV.EXT: importance (lobe axis toward the importance point, "
                     "0.5*(axis+1) as RGB), node (nearest skeleton node, hashed colour), c (selection "
                     "probability after the visibility test), s (lobe exponent as log2(s) / 5: 2 -> 0.2, 8 -> 0.6, 32 -> 1). "
-                    "Black: no hit or no node. With --c-skel auto they show what the render ended with. Repeatable")
+                    "Black: no hit or no node. With --c-skel auto they show what the render ended with; with "
+                    "--sampler guide or ppg, c is the learned field's selection probability at the first hit "
+                    "(the only AOV they have). Repeatable")
         ->check(CLI::IsMember({"importance", "node", "c", "s"}));
     cmd->add_option("--guide-ply", args->guidePly,
                     "Also write the skeleton graph as PLY with each node's c and s as vertex properties (with "
                     "--c-skel auto: what each node learned)");
+    cmd->add_option("--guide-at", args->guideAt,
+                    "With --sampler guide or ppg: also write the learned guide field's distribution of directions "
+                    "at world point X,Y,Z beside the prior it started from, beside every --out image as "
+                    "NAME.guide.EXT; two panels over the equal-area square (x: (cos theta + 1) / 2, y: phi / 2 pi, "
+                    "world axes), each as log(1 + density) scaled to its largest");
     cmd->add_option("--backend", args->backend,
                     "gpu: Vulkan compute wavefront kernels; cpu: the Embree + TBB reference, same estimator and "
                     "random numbers (default gpu)")

@@ -1,0 +1,45 @@
+// The guide field's records in the wavefront (shared/field_record.h): the shade stage begins a field
+// vertex per recorded bounce, the shadow stage adds the vertex's own light sample to it, and the film
+// update finishes every one of the path's vertices with the path's radiance. A path is one chain of
+// vertices here (the kernels do not split paths), so what a vertex's continuation gathers is what the
+// path gathers after it.
+#ifndef HOLLOW_FIELD_VERTICES_GLSL
+#define HOLLOW_FIELD_VERTICES_GLSL
+#include "lib/bindings.glsl"
+#include "shared/field_record.h"
+
+uint fieldVertexIndex(uint depth, uint path) { return depth * push.pixelCount + path; }
+
+bool holdsFieldVertex(uint depth, uint path) {
+    return depth < HOLLOW_FIELD_RECORDED_DEPTHS && ((pathFieldStates[path].recordedDepths >> depth) & 1u) != 0u;
+}
+
+void storeFieldVertex(uint depth, uint path, FieldVertex v) {
+    if (depth >= HOLLOW_FIELD_RECORDED_DEPTHS) {
+        return;
+    }
+    fieldVertices[fieldVertexIndex(depth, path)] = v;
+    pathFieldStates[path].recordedDepths |= 1u << depth;
+}
+
+// The vertex's light sample arrived: it is part of what the vertex sent back, not of what its
+// continuation gathered.
+void addOwnLight(uint depth, uint path, vec3 radiance) {
+    if (holdsFieldVertex(depth, path)) {
+        uint i = fieldVertexIndex(depth, path);
+        fieldVertices[i].radianceBefore += radiance;
+        fieldVertices[i].ownLight += radiance;
+    }
+}
+
+void finishFieldVertices(uint path, vec3 radiance) {
+    uint depths = pathFieldStates[path].recordedDepths;
+    for (uint d = 0u; d < HOLLOW_FIELD_RECORDED_DEPTHS; ++d) {
+        if (((depths >> d) & 1u) != 0u) {
+            uint i = fieldVertexIndex(d, path);
+            fieldVertices[i].record = finishFieldVertex(fieldVertices[i], radiance);
+        }
+    }
+}
+
+#endif

@@ -16,27 +16,19 @@ TEST_F(Determinism, SameSeedSameImage) {
     RenderResult b = renderForTest(ctx(), scene, 32, 32, 4, 8, true, 42);
     RenderResult c = renderForTest(ctx(), scene, 32, 32, 4, 8, true, 43);
     ASSERT_EQ(a.film.sum.size(), b.film.sum.size());
-    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::dvec4)));
-    EXPECT_NE(0, std::memcmp(a.film.sum.data(), c.film.sum.data(), a.film.sum.size() * sizeof(glm::dvec4)));
+    EXPECT_TRUE(sameSums(a.film, b.film));
+    EXPECT_FALSE(sameSums(a.film, c.film));
 }
 
 // On the GPU the film accumulates in float: a resumed render and merged shards agree with the
 // uninterrupted one to float rounding (bit-identical on the CPU backend: tests/app/film_resume_test).
 TEST_F(Determinism, GpuResumeAndShardsAgreeToFloatRounding) {
-    Scene scene = loadSceneFile(repoScene("cornell-box"));
-    std::vector<std::string> warnings;
-    SceneTables tables = buildSceneTables(scene, warnings);
+    const LoadedScene scene = loadTestScene(repoScene("cornell-box"));
     auto render = [&](std::uint32_t first, std::uint32_t count, const FilmSums* start) {
-        RenderJob job;
-        job.settings.width = job.settings.height = 32;
-        job.settings.maxDepth = 5;
-        job.settings.seed = 8;
-        job.settings.camera = scene.camera.value_or(defaultCamera(scene));
-        job.quiet = true;
-        job.firstSample = first;
-        job.spp = count;
-        job.startFilm = start;
-        return renderScene(&ctx(), tables, job).film;
+        return renderSampleRange(ctx(), scene, first, count, start, [](IntegratorSettings& s) {
+            s.maxDepth = 5;
+            s.seed = 8;
+        });
     };
     FilmSums whole = render(0, 8, nullptr);
     FilmSums half = render(0, 3, nullptr);

@@ -126,38 +126,30 @@ TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
     ASSERT_TRUE(whole.guideField && split.guideField);
     EXPECT_EQ(whole.guideField->passes, 4u);
     EXPECT_EQ(whole.guideField->leaves, split.guideField->leaves);
-    EXPECT_EQ(0, std::memcmp(whole.film.sum.data(), split.film.sum.data(), whole.film.sum.size() * sizeof(glm::dvec4)));
+    EXPECT_TRUE(sameSums(whole.film, split.film));
 }
 
 // Resumed mid-pass (after sample 4 of pass 2, samples 3 to 6) from the film, the GPU's field goes on as
 // it was: the uninterrupted image to the bit (the device's float film survives its round trip through
 // double exactly); relearning from nothing gives another.
 TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
-    Scene scene = loadSceneFile(repoScene("corridor-1"));
-    std::vector<std::string> warnings;
-    SceneTables tables = buildSceneTables(scene, warnings);
+    const LoadedScene scene = loadTestScene(repoScene("corridor-1"));
     auto render = [&](std::uint32_t first, std::uint32_t count, const FilmSums* start) {
-        RenderJob job;
-        job.settings.width = job.settings.height = 32;
-        job.settings.seed = 9;
-        job.settings.sampler = SamplerSpec{Sampler::Ppg};
-        job.settings.sampler.guidedRoulette = true;
-        job.settings.camera = scene.camera.value_or(defaultCamera(scene));
-        job.quiet = true;
-        job.firstSample = first;
-        job.spp = count;
-        job.startFilm = start;
-        return renderScene(&ctx(), tables, job).film;
+        return renderSampleRange(ctx(), scene, first, count, start, [](IntegratorSettings& s) {
+            s.seed = 9;
+            s.sampler = SamplerSpec{Sampler::Ppg};
+            s.sampler.guidedRoulette = true;
+        });
     };
     FilmSums whole = render(0, 12, nullptr);
     FilmSums firstPart = render(0, 5, nullptr);
     ASSERT_FALSE(firstPart.learned.empty()) << "the film must hold the field";
     FilmSums resumed = render(5, 7, &firstPart);
-    EXPECT_EQ(0, std::memcmp(whole.sum.data(), resumed.sum.data(), whole.sum.size() * sizeof(glm::dvec4)));
+    EXPECT_TRUE(sameSums(whole, resumed));
     FilmSums relearning = firstPart;
     relearning.learned.clear();
     FilmSums relearned = render(5, 7, &relearning);
-    EXPECT_NE(0, std::memcmp(whole.sum.data(), relearned.sum.data(), whole.sum.size() * sizeof(glm::dvec4)))
+    EXPECT_FALSE(sameSums(whole, relearned))
         << "the comparison must be able to fail";
 }
 
@@ -173,7 +165,7 @@ TEST_F(GuideFieldRender, SameImageWhateverTheThreadCount) {
     ASSERT_TRUE(one.guideField && two.guideField);
     EXPECT_EQ(one.guideField->passes, 4u);
     EXPECT_EQ(one.guideField->leaves, two.guideField->leaves);
-    EXPECT_EQ(0, std::memcmp(one.film.sum.data(), two.film.sum.data(), one.film.sum.size() * sizeof(glm::dvec4)));
+    EXPECT_TRUE(sameSums(one.film, two.film));
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ TEST_F(SkeletonSampling, AutoIsDeterministicAndLearnsValidValues) {
     RenderResult a = renderForTest(ctx(), scene, 48, 48, 24, 12, true, 21, Backend::Gpu, autoGuide(k));
     RenderResult b = renderForTest(ctx(), scene, 48, 48, 24, 12, true, 21, Backend::Gpu, autoGuide(k), 1024);
     ASSERT_EQ(a.nodeGuides.size(), k.graph.nodes.size());
-    EXPECT_EQ(0, std::memcmp(a.film.sum.data(), b.film.sum.data(), a.film.sum.size() * sizeof(glm::dvec4)));
+    EXPECT_TRUE(sameSums(a.film, b.film));
     std::vector<gpu::NodeGuide> prior = priorNodeGuides(k, true);
     std::size_t learned = 0;
     for (std::size_t i = 0; i < a.nodeGuides.size(); ++i) {

@@ -130,4 +130,24 @@ RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::
     return renderScene(&ctx, tables, job);
 }
 
+LoadedScene loadTestScene(const std::string& path) {
+    LoadedScene s{loadSceneFile(path), {}};
+    std::vector<std::string> warnings;
+    s.tables = buildSceneTables(s.scene, warnings);
+    return s;
+}
+
+FilmSums renderSampleRange(vk::Context& ctx, const LoadedScene& scene, std::uint32_t first, std::uint32_t count,
+                           const FilmSums* start, const std::function<void(IntegratorSettings&)>& adjust) {
+    RenderJob job;
+    job.settings.width = job.settings.height = 32;
+    job.settings.camera = scene.scene.camera.value_or(defaultCamera(scene.scene));
+    adjust(job.settings);
+    job.quiet = true;
+    job.firstSample = first;
+    job.spp = count;
+    job.startFilm = start;
+    return renderScene(&ctx, scene.tables, job).film;
+}
+
 }  // namespace hollow::test

@@ -64,4 +64,21 @@ RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::
                            std::uint32_t maxPathsPerPass = 0,  // 0: the default
                            const std::function<void(IntegratorSettings&)>& adjust = {});
 
+// The two films' sums (the images) are the same to the bit.
+inline bool sameSums(const FilmSums& a, const FilmSums& b) {
+    return a.sum.size() == b.sum.size() && std::memcmp(a.sum.data(), b.sum.data(), a.sum.size() * sizeof(glm::dvec4)) == 0;
+}
+
+// A scene and its tables, loaded once for several renders.
+struct LoadedScene {
+    Scene scene;
+    SceneTables tables;
+};
+LoadedScene loadTestScene(const std::string& path);
+
+// Samples first .. first + count - 1 of a 32x32 render of the scene on the GPU, continuing `start` when
+// given (resume and shard tests); adjust sets the rest (seed, depth, sampler).
+FilmSums renderSampleRange(vk::Context& ctx, const LoadedScene& scene, std::uint32_t first, std::uint32_t count,
+                           const FilmSums* start, const std::function<void(IntegratorSettings&)>& adjust);
+
 }  // namespace hollow::test

@@ -1,6 +1,8 @@
 #version 460
-// The shade stage: one path vertex (shared/path_vertex.h) per hit; its light sample goes to the shadow
-// queue and its continuation to the next ray queue.
+// The shade stage: one path vertex (shared/path_vertex.h) per hit. Guided roulette decides first what
+// becomes of the arriving copy (ended, on as it is, or split into copies, each taking its own slot of the
+// camera path's: guided_roulette.h); each copy's light sample goes to the shadow queue and its
+// continuation to the next ray queue.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/scene_access.glsl"
@@ -8,28 +10,52 @@
 #include "shared/guide_record.h"
 #include "shared/skeleton_guide.h"
 
-// The vertex's emission, then guided roulette's decision on the arriving path (its throughput scaled by
-// the survivor's weight in hit), then, if it goes on, its light sample and continuation. The kernels do
-// not split: a path the roulette would split goes on as one copy of weight 1 (unbiased, as any copy
-// count is; the CPU backend splits). The first vertex sets the path's estimate I.
-VertexResult shadeArrivingPath(inout PathHit hit, Surface surf, GuideWorkItem guide, uint path) {
-    vec3 emitted = emissionAtHit(frame, hit, surf);
-    if (fieldLearning() && hit.depth == 0u) {
-        pathFieldStates[path].estimate = pathEstimate(emitted, guide);
-    }
-    VertexResult result = emptyVertexResult();
-    if (hit.depth < frame.maxDepth) {
-        float estimate = fieldLearning() ? pathFieldStates[path].estimate : 0.0;
-        RouletteDecision d = vertexRoulette(frame, hit, guide, estimate, 1u);
-        if (d.copies > 0u) {
-            hit.throughput *= d.weight;
-            result = scatterAtVertex(frame, hit, surf, guide);
-        } else {
-            atomicAdd(counters.rouletteEnded, 1u);
-        }
-    }
+// The camera path of a copy slot, and the copy's slot within its camera path's.
+uint cameraPathOf(uint slot) { return slot / frame.copySlots; }
+uint copyIndexOf(uint slot) { return slot % frame.copySlots; }
+
+void pushShadow(VertexResult result, GuideWorkItem guide, uint slot) {
+    ShadowWorkItem shadow;
+    shadow.origin = result.shadowOrigin;
+    shadow.direction = result.shadowDirection;
+    shadow.tMax = result.shadowTMax;
+    shadow.pixel = slot;
+    shadow.radiance = result.shadowRadiance * shadowWeight(guide, result);
+    uint at = atomicAdd(counters.shadowCount, 1u);
+    shadowQueue[at] = shadow;
+}
+
+void pushContinuation(VertexResult result, uint slot, uint branch, uint spare) {
+    pathThroughput[slot] = result.nextThroughput;
+    pathCopies[slot].branch = branch;
+    pathCopies[slot].spare = spare;
+    RayWorkItem next;
+    next.origin = result.nextOrigin;
+    next.direction = result.nextDirection;
+    next.pixel = slot;
+    next.mixturePdf = result.nextMixturePdf;
+    pushRay((push.depth + 1u) & 1u, next);
+}
+
+// One copy's light sample and continuation at the vertex. The field learns from each camera path's first
+// copy (copy slot 0, never split off); what its continuation gathers lies in its slot and its spare ones.
+void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, uint slot, uint spare, vec3 emitted) {
+    VertexResult result = scatterAtVertex(frame, hit, surf, guide);
     result.emitted = emitted;
-    return result;
+    if (guideLearning()) {
+        recordVertex(guideRecords[slot], push.depth, guide, result);
+    }
+    if (fieldLearning() && copyIndexOf(slot) == 0u && fieldVertexRecorded(frame, guide, result)) {
+        FieldVertex v = beginFieldVertex(guide, surf, hit, result, pathRadiance[slot], vec3(0.0));
+        v.spare = spare;
+        storeFieldVertex(push.depth, cameraPathOf(slot), v);
+    }
+    if (result.shadowRay) {
+        pushShadow(result, guide, slot);
+    }
+    if (result.continues) {
+        pushContinuation(result, slot, hit.branch, spare);
+    }
 }
 
 void main() {
@@ -39,48 +65,46 @@ void main() {
     }
     HitWorkItem item = hitQueue[i];
     RayWorkItem ray = readRay(push.depth & 1u, item.ray);
+    const uint slot = ray.pixel;
+    const uint path = cameraPathOf(slot);
+    PathCopy copy = pathCopies[slot];
     PathHit hit;
     hit.triangle = item.triangle;
     hit.barycentrics = item.barycentrics;
     hit.t = item.t;
     hit.rayDirection = ray.direction;
     hit.mixturePdf = ray.mixturePdf;
-    hit.throughput = pathThroughput[ray.pixel];
+    hit.throughput = pathThroughput[slot];
     hit.depth = push.depth;
-    hit.pixel = push.pixelOffset + ray.pixel;
+    hit.pixel = push.pixelOffset + path;
     hit.sampleIndex = push.sampleIndex;
-    hit.branch = 0u;
+    hit.branch = copy.branch;
     GuideWorkItem guide = noGuide(frame, vec3(0.0, 0.0, 1.0));
     if ((frame.flags & (HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_GUIDE_FIELD)) != 0u) {
         guide = guides[i];  // trace_guide_rays' (the skeleton lobe's or the field's)
     }
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
-    VertexResult result = shadeArrivingPath(hit, surf, guide, ray.pixel);
-    pathRadiance[ray.pixel] += result.emitted;
-    if (guideLearning()) {
-        recordVertex(guideRecords[ray.pixel], push.depth, guide, result);
+    vec3 emitted = emissionAtHit(frame, hit, surf);
+    pathRadiance[slot] += emitted;
+    if (fieldLearning() && hit.depth == 0u) {
+        pathFieldStates[path].estimate = pathEstimate(emitted, guide);
     }
-    if (fieldLearning() && fieldVertexRecorded(frame, guide, result)) {
-        storeFieldVertex(push.depth, ray.pixel,
-                         beginFieldVertex(guide, surf, hit, result, pathRadiance[ray.pixel], vec3(0.0)));
+    if (hit.depth >= frame.maxDepth) {
+        return;  // the vertex only emits: nothing to decide or scatter
     }
-    if (result.shadowRay) {
-        ShadowWorkItem shadow;
-        shadow.origin = result.shadowOrigin;
-        shadow.direction = result.shadowDirection;
-        shadow.tMax = result.shadowTMax;
-        shadow.pixel = ray.pixel;
-        shadow.radiance = result.shadowRadiance * shadowWeight(guide, result);
-        uint slot = atomicAdd(counters.shadowCount, 1u);
-        shadowQueue[slot] = shadow;
+    float estimate = fieldLearning() ? pathFieldStates[path].estimate : 0.0;
+    RouletteDecision d = vertexRoulette(frame, hit, guide, estimate, copy.spare + 1u);
+    if (d.copies == 0u) {
+        atomicAdd(counters.rouletteEnded, 1u);
     }
-    if (result.continues) {
-        pathThroughput[ray.pixel] = result.nextThroughput;
-        RayWorkItem next;
-        next.origin = result.nextOrigin;
-        next.direction = result.nextDirection;
-        next.pixel = ray.pixel;
-        next.mixturePdf = result.nextMixturePdf;
-        pushRay((push.depth + 1u) & 1u, next);
+    if (d.copies > 1u) {
+        atomicAdd(counters.splitCopies, d.copies - 1u);
+    }
+    for (uint c = 0u; c < d.copies; ++c) {
+        PathHit h = hit;
+        h.throughput *= d.weight;
+        h.branch = splitBranch(hit.branch, hit.depth, c);
+        scatterCopy(h, surf, guide, slot + copyOffset(copy.spare, d.copies, c), copyShare(copy.spare, d.copies, c),
+                    c == 0u ? emitted : vec3(0.0));
     }
 }

@@ -14,11 +14,16 @@ void main() {
     RayWorkItem ray;
     ray.origin = frame.cameraPosition;
     ray.direction = cameraRayDirection(frame, pixel, push.sampleIndex);
-    ray.pixel = i;
+    uint slot = i * frame.copySlots;  // the camera path's first copy slot (shared/layout.h PathCopy)
+    ray.pixel = slot;
     ray.mixturePdf = 0.0;
     rayQueue0[i] = ray;
-    pathThroughput[i] = vec3(1.0);
-    pathRadiance[i] = vec3(0.0);
+    pathThroughput[slot] = vec3(1.0);
+    pathCopies[slot].branch = 0u;
+    pathCopies[slot].spare = frame.copySlots - 1u;
+    for (uint c = 0u; c < frame.copySlots; ++c) {
+        pathRadiance[slot + c] = vec3(0.0);  // the copies splitting may add start from nothing
+    }
     if (guideLearning()) {
         guideRecords[i] = noGuideRecord();  // until its first bounce writes one
     }

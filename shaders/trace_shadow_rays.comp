@@ -1,5 +1,5 @@
 #version 460
-// Any-hit test of every shadow ray; an unoccluded ray adds the light it carries to its pixel.
+// Any-hit test of every shadow ray; an unoccluded ray adds the light it carries to its copy's slot.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/bvh.glsl"
@@ -18,8 +18,8 @@ void main() {
         if (guideLearning()) {
             recordDirectLight(guideRecords[item.pixel], push.depth, item.radiance);
         }
-        if (fieldLearning()) {
-            addOwnLight(push.depth, item.pixel, item.radiance);
+        if (fieldLearning() && item.pixel % frame.copySlots == 0u) {  // the camera path's first copy
+            addOwnLight(push.depth, item.pixel / frame.copySlots, item.radiance);
         }
     }
 }

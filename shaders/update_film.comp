@@ -1,23 +1,31 @@
 #version 460
-// Adds each finished path to its pixel's running sums; non-finite samples are counted, never added.
+// Adds each finished camera path (its copies' slots, summed in slot order: the same bits whatever the
+// schedule) to its pixel's running sums; non-finite samples are counted, never added.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/field_vertices.glsl"
 #include "shared/guide_record.h"
+#include "shared/guided_roulette.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
     if (i >= push.pixelCount) {
         return;
     }
-    vec3 radiance = pathRadiance[i];
+    // through[k]: what copy slots 0 .. k gathered, what a field vertex of spare k finishes with.
+    vec3 through[HOLLOW_MAX_PATH_SPLITS + 1u];
+    vec3 radiance = vec3(0.0);
+    for (uint c = 0u; c < frame.copySlots; ++c) {
+        radiance += pathRadiance[i * frame.copySlots + c];
+        through[c] = radiance;
+    }
     uint pixel = push.pixelOffset + i;
     // Non-finite records are skipped by the learner, as non-finite samples are here.
     if (guideLearning()) {
         finishGuideRecord(guideRecords[i], radiance, pixelMeanLuminance(filmSum[pixel]));
     }
     if (fieldLearning()) {
-        finishFieldVertices(i, radiance);
+        finishFieldVertices(i, through);
     }
     if (any(isnan(radiance)) || any(isinf(radiance))) {
         atomicAdd(counters.nonFiniteCount, 1u);

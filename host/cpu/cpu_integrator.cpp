@@ -138,7 +138,6 @@ struct CpuIntegrator::PathState {
     std::vector<gpu::GuideFieldRecord>* fieldRecords;  // the guide field's records, or null
     float estimate = 0.0f;     // what the path is expected to bring, from its first vertex: guided roulette's I
     glm::vec3 radiance = glm::vec3(0.0f);
-    std::uint32_t splitsLeft = HOLLOW_MAX_PATH_SPLITS;
 };
 
 // The wavefront stages for one path, in the same order: extend, shade, shadow. record: where adaptive
@@ -150,12 +149,13 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
         *record = gpu::noGuideRecord();
     }
     PathState path{counts, record, fieldRecords};
-    traceRay(path, cameraHit(pixel, sampleIndex), frame_.cameraPosition);
+    traceRay(path, cameraHit(pixel, sampleIndex), frame_.cameraPosition, HOLLOW_MAX_PATH_SPLITS);
     return path.radiance;
 }
 
-// The ray of `hit` (direction, density, throughput, depth) from origin, and everything after it.
-void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin) const {
+// The ray of `hit` (direction, density, throughput, depth) from origin, and everything after it; spare:
+// the copies it may still split into beyond itself (guided_roulette.h's copyShare).
+void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin, std::uint32_t spare) const {
     path.counts.rays++;
     if (path.record) {
         gpu::recordRayTraced(*path.record, hit.depth);
@@ -177,23 +177,21 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     if (hit.depth >= settings_.maxDepth) {
         return;  // the vertex only emits: nothing to decide or scatter
     }
-    gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.estimate, path.splitsLeft + 1u);
-    const std::uint32_t added = d.copies > 1u ? d.copies - 1u : 0u;
-    path.splitsLeft -= added;
-    path.counts.splitCopies += added;
+    gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.estimate, spare + 1u);
+    path.counts.splitCopies += d.copies > 1u ? d.copies - 1u : 0u;
     path.counts.rouletteEnded += d.copies == 0u ? 1u : 0u;
     for (std::uint32_t c = 0; c < d.copies; ++c) {
         gpu::PathHit copy = hit;
         copy.throughput *= d.weight;
         copy.branch = gpu::splitBranch(hit.branch, hit.depth, c);
-        scatter(path, copy, surf, guide, c == 0 ? emitted : glm::vec3(0.0f));
+        scatter(path, copy, surf, guide, c == 0 ? emitted : glm::vec3(0.0f), gpu::copyShare(spare, d.copies, c));
     }
 }
 
 // One copy's light sample and continuation at the vertex of hit (emitted: the vertex's emission, for
-// adaptive guiding's record).
+// adaptive guiding's record; spare: the copy's share of the splitting budget).
 void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu::Surface& surf,
-                            const gpu::GuideWorkItem& guide, glm::vec3 emitted) const {
+                            const gpu::GuideWorkItem& guide, glm::vec3 emitted, std::uint32_t spare) const {
     gpu::VertexResult r = gpu::scatterAtVertex(frame_, hit, surf, guide);
     r.emitted = emitted;
     if (path.record) {
@@ -223,7 +221,7 @@ void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu:
     next.mixturePdf = r.nextMixturePdf;
     next.throughput = r.nextThroughput;
     next.depth = hit.depth + 1u;
-    traceRay(path, next, r.nextOrigin);
+    traceRay(path, next, r.nextOrigin, spare);
     if (recorded) {
         path.fieldRecords->push_back(gpu::finishFieldVertex(vertex, path.radiance));
     }

@@ -28,7 +28,7 @@ struct RenderStats {
     std::uint64_t rays = 0;  // closest-hit rays, camera rays included
     std::uint64_t shadowRays = 0;
     std::uint64_t nonFiniteSamples = 0;
-    std::uint64_t splitCopies = 0;     // paths guided roulette added by splitting (the CPU backend's: the kernels do not split)
+    std::uint64_t splitCopies = 0;     // paths guided roulette added by splitting
     std::uint64_t rouletteEnded = 0;   // ... and paths it ended at a vertex
     std::vector<double> kernelSeconds;  // GPU only, indexed by Kernel
 };

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "shared/guided_roulette.h"
+
 namespace hollow {
 namespace {
 
@@ -34,6 +36,10 @@ std::uint32_t frameFlags(const IntegratorSettings& s, GuideStage stage) {
 }
 
 }  // namespace
+
+std::uint32_t copySlots(const IntegratorSettings& settings) {
+    return settings.sampler.guidedRoulette ? HOLLOW_MAX_PATH_SPLITS + 1u : 1u;
+}
 
 SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton, int dilation) {
     SkeletonGuide g;
@@ -71,6 +77,7 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t 
     f.rouletteDepth = s.rouletteDepth;
     f.rouletteFloor = s.rouletteFloor;
     f.rouletteFloorDepth = s.rouletteFloorDepth;
+    f.copySlots = copySlots(s);
     // The skeleton's fields stay set when adaptive guiding retires: only the flags say it is off.
     if (s.guided()) {
         const SkeletonPrecompute& k = *s.guide.skeleton;

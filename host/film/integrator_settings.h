@@ -48,6 +48,10 @@ struct IntegratorSettings {
     bool guided() const { return guide.skeleton != nullptr && sampler.guided(); }
 };
 
+// Path state slots per camera path in the kernels: one per copy guided roulette's splitting may make
+// (shared/guided_roulette.h), else one.
+std::uint32_t copySlots(const IntegratorSettings& settings);
+
 // Where adaptive guiding is: learning writes records; fixed uses its node guides; retired is plain BSDF
 // sampling with NEE (no lookups, no records).
 enum class GuideStage { Learning, Fixed, Retired };

@@ -21,10 +21,16 @@ constexpr VkDeviceSize dispatchOffset(int stage) {
 // several times per sample.
 constexpr std::uint32_t kMinPassPaths = 65536;
 
-// Passes of a render that learns a guide field hold at most this many paths: each keeps up to
-// HOLLOW_FIELD_RECORDED_DEPTHS field vertices (100 bytes each, 79 MB in all), under lavapipe's 128 MiB
+// Passes of a render that learns a guide field hold at most this many camera paths: each keeps up to
+// HOLLOW_FIELD_RECORDED_DEPTHS field vertices (104 bytes each, 82 MB in all), under lavapipe's 128 MiB
 // storage buffer range.
 constexpr std::uint32_t kFieldPassPaths = 65536;
+
+// Camera paths per pass: the queues and path state hold maxPathsPerPass copy slots, copySlots per path.
+std::uint32_t passCapacity(const IntegratorSettings& s) {
+    std::uint32_t paths = std::max(1u, s.maxPathsPerPass / copySlots(s));
+    return std::min({s.width * s.height, paths, s.sampler.learnsField() ? kFieldPassPaths : paths});
+}
 
 // Bounces recorded per submission; between submissions the pass checks whether any path is left.
 constexpr std::uint32_t kDepthsPerSubmit = 8;
@@ -51,8 +57,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const SceneTables& ta
     : ctx_(ctx),
       scene_(scene),
       settings_(settings),
-      passCapacity_(std::min({settings.width * settings.height, settings.maxPathsPerPass,
-                              settings.sampler.learnsField() ? kFieldPassPaths : settings.maxPathsPerPass})),
+      passCapacity_(passCapacity(settings)),
       passPaths_(std::min(passCapacity_, kMinPassPaths)),  // grows to the device's speed
       learningFrame_(true),
       field_(renderField(settings, tables)),
@@ -94,7 +99,7 @@ void WavefrontIntegrator::release() {
 }
 
 void WavefrontIntegrator::createBuffers() {
-    const VkDeviceSize n = passCapacity_;
+    const VkDeviceSize n = VkDeviceSize(passCapacity_) * copySlots(settings_);  // copy slots
     const VkDeviceSize pixels = VkDeviceSize(settings_.width) * settings_.height;
     frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameUniforms));
     gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount);
@@ -108,6 +113,7 @@ void WavefrontIntegrator::createBuffers() {
     shadowQueue_ = vk::createBuffer(ctx_, "shadow queue", n * sizeof(gpu::ShadowWorkItem));
     throughput_ = vk::createBuffer(ctx_, "path throughput", n * sizeof(glm::vec3));
     radiance_ = vk::createBuffer(ctx_, "path radiance", n * sizeof(glm::vec3));
+    pathCopies_ = vk::createBuffer(ctx_, "path copies", n * sizeof(gpu::PathCopy));
     filmSum_ = vk::createBuffer(ctx_, "film sums", pixels * sizeof(glm::vec4));
     filmSquares_ = vk::createBuffer(ctx_, "film squares", pixels * sizeof(glm::vec4));
     createSkeletonBuffers();
@@ -122,8 +128,9 @@ void WavefrontIntegrator::createBuffers() {
 // per hit where the skeleton or the field guides; 16-byte placeholders otherwise.
 void WavefrontIntegrator::createSkeletonBuffers() {
     createAdaptiveGuideBuffers();
+    const VkDeviceSize hits = VkDeviceSize(passCapacity_) * copySlots(settings_);
     guides_ = settings_.guided() || field_
-                  ? vk::createBuffer(ctx_, "guides", VkDeviceSize(passCapacity_) * sizeof(gpu::GuideWorkItem))
+                  ? vk::createBuffer(ctx_, "guides", hits * sizeof(gpu::GuideWorkItem))
                   : vk::createBuffer(ctx_, "guides (unused)", 16);
     if (!settings_.guided()) {
         importancePoints_ = vk::createBuffer(ctx_, "importance points (unused)", 16);
@@ -217,7 +224,7 @@ void WavefrontIntegrator::destroyBuffers() {
     for (vk::Buffer* b : {&frame_, &counters_, &countersReadback_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
                           &throughput_, &radiance_, &filmSum_, &filmSquares_, &importancePoints_,
                           &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_, &guideSpatialNodes_,
-                          &guideQuadNodes_, &fieldVertices_, &pathFieldStates_}) {
+                          &guideQuadNodes_, &fieldVertices_, &pathFieldStates_, &pathCopies_}) {
         vk::destroyBuffer(ctx_, *b);
     }
 }
@@ -250,6 +257,7 @@ void WavefrontIntegrator::bindAll() {
     b[BINDING_GUIDE_QUAD_NODES] = &guideQuadNodes_;
     b[BINDING_FIELD_VERTICES] = &fieldVertices_;
     b[BINDING_PATH_FIELD_STATES] = &pathFieldStates_;
+    b[BINDING_PATH_COPIES] = &pathCopies_;
     vk::bindBuffers(ctx_, pipelines_, b);
 }
 
@@ -361,6 +369,7 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
         stats_.shadowRays += counters.totalShadowRays;
         stats_.nonFiniteSamples += counters.nonFiniteCount;
         stats_.rouletteEnded += counters.rouletteEnded;
+        stats_.splitCopies += counters.splitCopies;
         learnFromPass(count);
         if (field_) {
             learnFieldFromPass(count);

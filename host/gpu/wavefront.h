@@ -66,7 +66,7 @@ private:
     std::uint32_t passPaths_;  // paths in the next pass, adapted to the device's speed
     bool learningFrame_;       // the uploaded frame may still ask for records (until learning ends)
     vk::PipelineSet pipelines_;
-    vk::Buffer frame_, counters_, countersReadback_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_;
+    vk::Buffer frame_, counters_, countersReadback_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_, pathCopies_;
     vk::Buffer filmSum_, filmSquares_;
     vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;
     vk::Buffer guideSpatialNodes_, guideQuadNodes_, fieldVertices_, pathFieldStates_;

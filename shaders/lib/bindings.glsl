@@ -33,6 +33,7 @@ layout(scalar, binding = BINDING_GUIDE_SPATIAL_NODES) readonly buffer GuideSpati
 layout(scalar, binding = BINDING_GUIDE_QUAD_NODES) readonly buffer GuideQuadNodes { GuideQuadNode guideQuadNodes[]; };
 layout(scalar, binding = BINDING_FIELD_VERTICES) buffer FieldVertices { FieldVertex fieldVertices[]; };
 layout(scalar, binding = BINDING_PATH_FIELD_STATES) buffer PathFieldStates { PathFieldState pathFieldStates[]; };
+layout(scalar, binding = BINDING_PATH_COPIES) buffer PathCopies { PathCopy pathCopies[]; };
 
 bool adaptiveGuide() { return (frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) != 0u; }
 // Adaptive guiding is still learning: paths write their GuideRecord.

@@ -1,12 +1,12 @@
-// The guide field's records in the wavefront (shared/field_record.h): the shade stage begins a field
-// vertex per recorded bounce, the shadow stage adds the vertex's own light sample to it, and the film
-// update finishes every one of the path's vertices with the path's radiance. A path is one chain of
-// vertices here (the kernels do not split paths), so what a vertex's continuation gathers is what the
-// path gathers after it.
+// The guide field's records in the wavefront (shared/field_record.h), from each camera path's first copy:
+// the shade stage begins a field vertex per recorded bounce, the shadow stage adds the vertex's own light
+// sample to it, and the film update finishes every one with what the copy slots its continuation owned
+// (its own and its spare ones: every copy split off below it) gathered.
 #ifndef HOLLOW_FIELD_VERTICES_GLSL
 #define HOLLOW_FIELD_VERTICES_GLSL
 #include "lib/bindings.glsl"
 #include "shared/field_record.h"
+#include "shared/guided_roulette.h"
 
 uint fieldVertexIndex(uint depth, uint path) { return depth * push.pixelCount + path; }
 
@@ -32,12 +32,14 @@ void addOwnLight(uint depth, uint path, vec3 radiance) {
     }
 }
 
-void finishFieldVertices(uint path, vec3 radiance) {
+// through[k]: the radiance of the path's copy slots 0 .. k.
+void finishFieldVertices(uint path, vec3 through[HOLLOW_MAX_PATH_SPLITS + 1u]) {
     uint depths = pathFieldStates[path].recordedDepths;
     for (uint d = 0u; d < HOLLOW_FIELD_RECORDED_DEPTHS; ++d) {
         if (((depths >> d) & 1u) != 0u) {
             uint i = fieldVertexIndex(d, path);
-            fieldVertices[i].record = finishFieldVertex(fieldVertices[i], radiance);
+            FieldVertex v = fieldVertices[i];
+            fieldVertices[i].record = finishFieldVertex(v, through[v.spare]);
         }
     }
 }

@@ -34,6 +34,7 @@ HOLLOW_FN FieldVertex beginFieldVertex(GuideWorkItem guide, Surface surf, PathHi
     f.throughputAfter = v.nextThroughput;
     f.ownLight = ownLight;
     f.throughputIn = hit.throughput;
+    f.spare = 0u;
     return f;
 }
 

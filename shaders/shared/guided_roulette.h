@@ -80,6 +80,26 @@ HOLLOW_FN RouletteDecision arrivalRoulette(FrameUniforms frame, uint depth, vec3
     return d;
 }
 
+// A camera path's copies share its HOLLOW_MAX_PATH_SPLITS by ranges: a copy owns its own slot and
+// `spare` slots after it. Splitting into n copies (n <= spare + 1), the copies take consecutive blocks of
+// the range, copy c a block of 1 + copyShare slots, the first block the splitting copy's own: the new
+// copies use up n - 1 spare slots and the rest is shared out in order. Decided from the copy alone, so
+// the kernels give every copy its own path state slot, the same whatever the schedule, and the CPU
+// backend, tracing depth first, spends the budget in the same way.
+HOLLOW_FN uint copyShare(uint spare, uint copies, uint c) {
+    uint rest = spare + 1u - copies;
+    return rest / copies + (c < rest % copies ? 1u : 0u);
+}
+
+// The first slot of copy c's block, counted from the splitting copy's own.
+HOLLOW_FN uint copyOffset(uint spare, uint copies, uint c) {
+    uint offset = 0u;
+    for (uint k = 0u; k < c; ++k) {
+        offset += 1u + copyShare(spare, copies, k);
+    }
+    return offset;
+}
+
 // The random-number branch of copy `copy` of a path on branch `parent` split at `depth`: copy 0 keeps its
 // parent's, so a path that never splits draws what it would without splitting.
 HOLLOW_FN uint splitBranch(uint parent, uint depth, uint copy) {

@@ -41,7 +41,8 @@ HOLLOW_BEGIN
 #define BINDING_GUIDE_QUAD_NODES 23
 #define BINDING_FIELD_VERTICES 24
 #define BINDING_PATH_FIELD_STATES 25
-#define HOLLOW_BINDING_COUNT 26
+#define BINDING_PATH_COPIES 26
+#define HOLLOW_BINDING_COUNT 27
 
 // Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
 struct BvhNode {
@@ -156,8 +157,9 @@ struct FrameUniforms {
     float guideLookupOffset; // the grid is read at x + n * offset, on the side the ray came from
     float rouletteFloor;     // Russian roulette survives with at least this probability ...
     uint rouletteFloorDepth; // ... at bounces before this one
+    uint copySlots;          // kernels: path state slots per camera path, one per copy splitting may make
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 136);
+HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 140);
 
 // Per-dispatch values.
 struct PushConstants {
@@ -189,7 +191,7 @@ struct QueueCounters {
     uint totalShadowRays; // shadow rays traced in this pass
     uint rouletteEnded;   // paths guided roulette ended at a vertex in this pass
     DispatchArgs dispatch[3];
-    uint pad1;
+    uint splitCopies;     // copies guided roulette added by splitting in this pass
 };
 HOLLOW_STATIC_ASSERT_SIZE(QueueCounters, 72);
 
@@ -311,11 +313,14 @@ struct FieldVertex {
     vec3 throughputAfter; // the continuation's throughput
     vec3 ownLight;        // what the vertex's light sample added
     vec3 throughputIn;    // the throughput that reached the vertex
+    uint spare;           // kernels: the copy slots after the vertex's own that its continuation's copies
+                          // may take (guided_roulette.h): what it gathers is in all of them
 };
-HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 100);
+HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 104);
 
-// The kernels keep the field vertices of the first HOLLOW_FIELD_RECORDED_DEPTHS bounces of each path, one
-// layer per bounce (vertex of bounce d of path i at d * pathCount + i); deeper vertices give no record.
+// The kernels keep the field vertices of the first HOLLOW_FIELD_RECORDED_DEPTHS bounces of each camera
+// path's first copy (the one that is never split off), one layer per bounce (vertex of bounce d of path i
+// at d * pathCount + i); deeper vertices, and the copies splitting adds, give no record.
 #define HOLLOW_FIELD_RECORDED_DEPTHS 12u
 
 // Per path of a pass, what the kernels keep of the guide field and guided roulette.
@@ -324,6 +329,14 @@ struct PathFieldState {
     float estimate;       // guided roulette's I (pathEstimate)
 };
 HOLLOW_STATIC_ASSERT_SIZE(PathFieldState, 8);
+
+// Per copy slot of a pass (camera path i's copies in slots i * copySlots + 0 .. copySlots - 1): the copy's
+// random-number branch and the slots after its own that its own copies may take (guided_roulette.h).
+struct PathCopy {
+    uint branch;
+    uint spare;
+};
+HOLLOW_STATIC_ASSERT_SIZE(PathCopy, 8);
 
 HOLLOW_END
 #endif

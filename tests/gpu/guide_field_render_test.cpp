@@ -1,5 +1,5 @@
 // The guide field end to end (--sampler guide, ppg): on both backends the furnace stays exact, with
-// guided roulette (and on the CPU splitting) or roulette by throughput, acting from the first bounce too;
+// guided roulette and splitting or roulette by throughput, acting from the first bounce too;
 // corridor-1 converges to BSDF sampling's image on the CPU, and the GPU's to the CPU's; and the image
 // depends neither on the thread count (CPU), though the field learns from every thread's paths and paths
 // split, nor on how the pixels are split into passes (GPU).
@@ -92,8 +92,9 @@ TEST_F(GuideFieldRender, CorridorMatchesBsdf) {
     }
 }
 
-// The kernels learn their own field from their own records (no splitting): with roulette from the first
-// bounce, their image must agree with the CPU backend's per block (different seeds: independent).
+// The kernels learn their own field from their own records (each camera path's first copy): with guided
+// roulette and splitting from the first bounce, their image must agree with the CPU backend's per block
+// (different seeds: independent).
 TEST_F(GuideFieldRender, GpuMatchesCpuOnTheCorridor) {
     const std::string scene = repoScene("corridor-1");
     const std::size_t renders = 2;
@@ -107,6 +108,7 @@ TEST_F(GuideFieldRender, GpuMatchesCpuOnTheCorridor) {
         EXPECT_EQ(gpu.guideField->passes, 6u) << "passes end after samples 0, 2, 6, 14, 30 and 62";
         EXPECT_GT(gpu.guideField->leaves, gpu.guideField->passes) << "the GPU's records must have split leaves";
         EXPECT_GT(gpu.stats.rouletteEnded, 0u) << "guided roulette must have acted on the GPU";
+        EXPECT_GT(gpu.stats.splitCopies, 0u) << "and split paths";
         EXPECT_EQ(gpu.stats.nonFiniteSamples, 0u);
         BlockComparison z = compareBlocks(cpu.film, gpu.film, 4);
         std::printf("corridor-1: largest block z, %s CPU vs GPU: %.2f\n", samplerInfo(which).name, z.largestZ);
@@ -114,15 +116,16 @@ TEST_F(GuideFieldRender, GpuMatchesCpuOnTheCorridor) {
     }
 }
 
-// The field learns the pass's records path by path whatever the passes' sizes: the same field and the
-// same image, to the bit.
+// The field learns the pass's records path by path whatever the passes' sizes, and split copies' slots
+// are summed in slot order: the same field and the same image, to the bit.
 TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
     const std::string scene = repoScene("corridor-1");
     auto s = fieldSampler(Sampler::Guide, scene, 96);
     auto renderWith = [&](std::uint32_t maxPathsPerPass) {
         return renderForTest(ctx(), scene, 40, 40, 16, 64, true, 37, Backend::Gpu, s->sampler, maxPathsPerPass);
     };
-    RenderResult whole = renderWith(0), split = renderWith(384);
+    RenderResult whole = renderWith(0), split = renderWith(4096);  // 240 camera paths per pass
+    EXPECT_GT(whole.stats.splitCopies, 0u);
     ASSERT_TRUE(whole.guideField && split.guideField);
     EXPECT_EQ(whole.guideField->passes, 4u);
     EXPECT_EQ(whole.guideField->leaves, split.guideField->leaves);

@@ -1,6 +1,8 @@
 // Guided Russian roulette and splitting (shared/guided_roulette.h) keep every path's expected weight:
 // over u, copies x weight averages exactly 1 whatever the estimates and caps, and the copies stay within
 // their caps. And the guide field learns the L_o guided roulette reads: the mean of its records'.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "guide/trained_field.h"
@@ -77,6 +79,22 @@ TEST(GuidedRoulette, CopiesDrawTheirOwnNumbers) {
     std::sort(branches.begin(), branches.end());
     EXPECT_EQ(std::adjacent_find(branches.begin(), branches.end()), branches.end());
     EXPECT_EQ(std::count(branches.begin(), branches.end(), 0u), 0) << "branch 0 is the unsplit path's";
+}
+
+// The copies of a split take consecutive blocks that tile the splitting copy's range exactly (its own
+// slot and its spare ones): no two copies of a camera path ever share a slot, and none is lost.
+TEST(GuidedRoulette, CopiesTileTheirSlotRange) {
+    for (std::uint32_t spare = 0; spare <= HOLLOW_MAX_PATH_SPLITS; ++spare) {
+        for (std::uint32_t copies = 1; copies <= std::min(HOLLOW_MAX_SPLIT, spare + 1u); ++copies) {
+            std::uint32_t next = 0;
+            for (std::uint32_t c = 0; c < copies; ++c) {
+                EXPECT_EQ(gpu::copyOffset(spare, copies, c), next) << "spare " << spare << " copies " << copies;
+                next += 1u + gpu::copyShare(spare, copies, c);
+            }
+            EXPECT_EQ(next, spare + 1u) << "spare " << spare << " copies " << copies;
+            EXPECT_EQ(gpu::copyShare(spare, 1u, 0u), spare) << "a copy that does not split keeps its budget";
+        }
+    }
 }
 
 TEST(GuideField, LearnsEachLeafsOutgoingRadiance) {

@@ -225,10 +225,9 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                      r.guideField->passes, double(r.guideField->bytes) / double(1 << 20));
     }
     if (job.settings.sampler.guidedRoulette) {
-        std::fprintf(stderr, "guided roulette: %.3f copies split off and %.3f paths ended per camera path%s\n",
+        std::fprintf(stderr, "guided roulette: %.3f copies split off and %.3f paths ended per camera path\n",
                      double(r.stats.splitCopies) / double(r.stats.cameraPaths),
-                     double(r.stats.rouletteEnded) / double(r.stats.cameraPaths),
-                     job.backend == Backend::Gpu ? " (the GPU backend does not split paths yet)" : "");
+                     double(r.stats.rouletteEnded) / double(r.stats.cameraPaths));
     }
     std::fprintf(stderr, "scene: %zu triangles, %u BVH nodes (built in %.3f s), %zu lights\n",
                  tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());
@@ -488,8 +487,7 @@ Action addRenderCommand(CLI::App& app) {
         ->check(CLI::IsMember({"on", "off"}));
     cmd->add_option("--roulette", args->sampler.roulette,
                     "Russian roulette: guided (by each path's expected contribution, from the guide field's estimate "
-                    "of the light a vertex sends back, with splitting where it is large (CPU backend only; the GPU "
-                    "backend survives such paths unsplit); --sampler guide and ppg, "
+                    "of the light a vertex sends back, with splitting where it is large; --sampler guide and ppg, "
                     "their default) or throughput (survive with max(throughput, 0.8) to bounce 16, then "
                     "throughput; every other sampler's)")
         ->check(CLI::IsMember({"guided", "throughput"}));
@@ -532,7 +530,8 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--device", args->device, "Vulkan device index from `hollow devices` (default: best GPU)")
         ->each([args](const std::string&) { args->deviceGiven = true; });
     cmd->add_option("--max-paths-per-pass", args->maxPathsPerPass,
-                    "Paths in flight per pass; bounds the queue buffers (default 1048576)")
+                    "Paths in flight per pass, copies guided roulette may split off included (17 slots per "
+                    "camera path); bounds the queue buffers (default 1048576)")
         ->check(CLI::Range(1024u, 1u << 24));
     cmd->add_option("--samples", args->samples,
                     "Render only the sample indices A to B - 1 (A:B), e.g. one shard of a render split across "

@@ -364,6 +364,9 @@ std::string guideFlagsMisfit(const RenderArgs& args, const SamplerSpec& sampler)
     if (!args.guideAt.empty() && !sampler.samplesField()) {
         return "--guide-at shows the learned guide field: it needs --sampler guide or ppg";
     }
+    if (args.aovs.empty() && args.guidePly.empty()) {
+        return "";
+    }
     const bool onlyC = std::all_of(args.aovs.begin(), args.aovs.end(), [](const std::string& a) { return a == "c"; });
     if (sampler.usesSkeleton() || (sampler.samplesField() && onlyC && args.guidePly.empty())) {
         return "";

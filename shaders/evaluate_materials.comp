@@ -6,13 +6,10 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/scene_access.glsl"
+#include "lib/copy_slots.glsl"
 #include "lib/field_vertices.glsl"
 #include "shared/guide_record.h"
 #include "shared/skeleton_guide.h"
-
-// The camera path of a copy slot, and the copy's slot within its camera path's.
-uint cameraPathOf(uint slot) { return slot / frame.copySlots; }
-uint copyIndexOf(uint slot) { return slot % frame.copySlots; }
 
 void pushShadow(VertexResult result, GuideWorkItem guide, uint slot) {
     ShadowWorkItem shadow;
@@ -104,7 +101,12 @@ void main() {
         PathHit h = hit;
         h.throughput *= d.weight;
         h.branch = splitBranch(hit.branch, hit.depth, c);
-        scatterCopy(h, surf, guide, slot + copyOffset(copy.spare, d.copies, c), copyShare(copy.spare, d.copies, c),
-                    c == 0u ? emitted : vec3(0.0));
+        uint index = copyIndexOf(slot) + copyOffset(copy.spare, d.copies, c);
+        uint at = copySlot(path, index);
+        if (c > 0u) {  // a new copy: its slot starts from nothing, and the film update is to read it
+            pathRadiance[at] = vec3(0.0);
+            atomicOr(pathFieldStates[path].usedSlots, 1u << index);
+        }
+        scatterCopy(h, surf, guide, at, copyShare(copy.spare, d.copies, c), c == 0u ? emitted : vec3(0.0));
     }
 }

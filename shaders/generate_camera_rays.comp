@@ -2,6 +2,7 @@
 // One camera ray per pixel of the pass, jittered over the pixel (box filter); resets the path state.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
+#include "lib/copy_slots.glsl"
 #include "shared/camera.h"
 #include "shared/guide_record.h"
 
@@ -14,22 +15,21 @@ void main() {
     RayWorkItem ray;
     ray.origin = frame.cameraPosition;
     ray.direction = cameraRayDirection(frame, pixel, push.sampleIndex);
-    uint slot = i * frame.copySlots;  // the camera path's first copy slot (shared/layout.h PathCopy)
+    uint slot = copySlot(i, 0u);  // the camera path's first copy
     ray.pixel = slot;
     ray.mixturePdf = 0.0;
     rayQueue0[i] = ray;
     pathThroughput[slot] = vec3(1.0);
     pathCopies[slot].branch = 0u;
     pathCopies[slot].spare = frame.copySlots - 1u;
-    for (uint c = 0u; c < frame.copySlots; ++c) {
-        pathRadiance[slot + c] = vec3(0.0);  // the copies splitting may add start from nothing
-    }
+    pathRadiance[slot] = vec3(0.0);
     if (guideLearning()) {
         guideRecords[i] = noGuideRecord();  // until its first bounce writes one
     }
     if (fieldLearning()) {
         pathFieldStates[i].recordedDepths = 0u;
         pathFieldStates[i].estimate = 0.0;  // until the first vertex: what a miss brings
+        pathFieldStates[i].usedSlots = 1u;  // the copies splitting adds mark theirs
     }
     if (i == 0u) {
         counters.rayCount[0] = push.pixelCount;

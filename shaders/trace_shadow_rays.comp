@@ -2,6 +2,7 @@
 // Any-hit test of every shadow ray; an unoccluded ray adds the light it carries to its copy's slot.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
+#include "lib/copy_slots.glsl"
 #include "lib/bvh.glsl"
 #include "lib/field_vertices.glsl"
 #include "shared/guide_record.h"
@@ -18,8 +19,8 @@ void main() {
         if (guideLearning()) {
             recordDirectLight(guideRecords[item.pixel], push.depth, item.radiance);
         }
-        if (fieldLearning() && item.pixel % frame.copySlots == 0u) {  // the camera path's first copy
-            addOwnLight(push.depth, item.pixel / frame.copySlots, item.radiance);
+        if (fieldLearning() && copyIndexOf(item.pixel) == 0u) {  // the camera path's first copy
+            addOwnLight(push.depth, cameraPathOf(item.pixel), item.radiance);
         }
     }
 }

@@ -3,6 +3,7 @@
 // schedule) to its pixel's running sums; non-finite samples are counted, never added.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
+#include "lib/copy_slots.glsl"
 #include "lib/field_vertices.glsl"
 #include "shared/guide_record.h"
 #include "shared/guided_roulette.h"
@@ -12,11 +13,15 @@ void main() {
     if (i >= push.pixelCount) {
         return;
     }
-    // through[k]: what copy slots 0 .. k gathered, what a field vertex of spare k finishes with.
+    // through[k]: what copy slots 0 .. k gathered, what a field vertex of spare k finishes with. Slots
+    // no copy took are never read.
     vec3 through[HOLLOW_MAX_PATH_SPLITS + 1u];
+    uint used = fieldLearning() ? pathFieldStates[i].usedSlots : 1u;
     vec3 radiance = vec3(0.0);
     for (uint c = 0u; c < frame.copySlots; ++c) {
-        radiance += pathRadiance[i * frame.copySlots + c];
+        if (((used >> c) & 1u) != 0u) {
+            radiance += pathRadiance[copySlot(i, c)];
+        }
         through[c] = radiance;
     }
     uint pixel = push.pixelOffset + i;

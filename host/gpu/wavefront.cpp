@@ -185,9 +185,16 @@ void WavefrontIntegrator::learnFieldFromPass(std::uint32_t pathCount) {
     if (depths == 0) {
         return;
     }
-    std::vector<gpu::FieldVertex> vertices(std::size_t(depths) * pathCount);
-    vk::downloadBuffer(ctx_, fieldVertices_, vertices.data(), vertices.size() * sizeof(gpu::FieldVertex));
+    // Read in place where the device shares memory with the host: only the recorded vertices are touched.
+    std::vector<gpu::FieldVertex> copied;
+    const gpu::FieldVertex* vertices = static_cast<const gpu::FieldVertex*>(fieldVertices_.mapped);
+    if (!vertices) {
+        copied.resize(std::size_t(depths) * pathCount);
+        vk::downloadBuffer(ctx_, fieldVertices_, copied.data(), copied.size() * sizeof(gpu::FieldVertex));
+        vertices = copied.data();
+    }
     std::vector<gpu::GuideFieldRecord> records;
+    records.reserve(pathCount);
     for (std::uint32_t p = 0; p < pathCount; ++p) {
         for (std::uint32_t d = 0; d < depths; ++d) {
             if ((states[p].recordedDepths >> d) & 1u) {

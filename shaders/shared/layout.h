@@ -327,10 +327,11 @@ HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 104);
 struct PathFieldState {
     uint recordedDepths;  // bit d: the vertex of bounce d holds a field vertex
     float estimate;       // guided roulette's I (pathEstimate)
+    uint usedSlots;       // bit c: copy slot c of the camera path holds a copy's radiance
 };
-HOLLOW_STATIC_ASSERT_SIZE(PathFieldState, 8);
+HOLLOW_STATIC_ASSERT_SIZE(PathFieldState, 12);
 
-// Per copy slot of a pass (camera path i's copies in slots i * copySlots + 0 .. copySlots - 1): the copy's
+// Per copy slot of a pass (copy slot c of camera path i at c * pathCount + i: lib/copy_slots.glsl): the copy's
 // random-number branch and the slots after its own that its own copies may take (guided_roulette.h).
 struct PathCopy {
     uint branch;

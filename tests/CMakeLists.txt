@@ -144,6 +144,12 @@ add_test(NAME cli.bench_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_quic
   ${CMAKE_CURRENT_BINARY_DIR}/bench_quick)
 set_tests_properties(cli.bench_quick PROPERTIES LABELS "cli;gpu" TIMEOUT 600 ENVIRONMENT "${HOLLOW_TEST_ENV}")
 
+# `hollow throughput` prints paths/s and traversal rays/s of both backends, for the same ray count.
+add_test(NAME cli.throughput_columns COMMAND ${HOLLOW_BIN} throughput --validate --width 64 --height 64 --spp 1
+  ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json)
+set_tests_properties(cli.throughput_columns PROPERTIES LABELS "cli;gpu" TIMEOUT 120 ENVIRONMENT "${HOLLOW_TEST_ENV}"
+  PASS_REGULAR_EXPRESSION "gpu Mray/s +cpu Mray/s.*cornell-box +32 +1 +[0-9.]+ +[0-9.]+ +[0-9.]+ +0\\.0[1-9][0-9]+ +0\\.0[1-9][0-9]+ +(0\\.0[1-9]|0\\.[1-9][0-9]|[1-9][0-9]*\\.[0-9][0-9]) +(0\\.0[1-9]|0\\.[1-9][0-9]|[1-9][0-9]*\\.[0-9][0-9])")
+
 # --help documents every flag of `render`.
 add_test(NAME cli.render_help COMMAND ${HOLLOW_BIN} render --help)
 set_tests_properties(cli.render_help PROPERTIES LABELS cli

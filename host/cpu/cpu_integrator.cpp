@@ -1,6 +1,7 @@
 #include "cpu/cpu_integrator.h"
 
 #include <atomic>
+#include <chrono>
 
 #include <tbb/combinable.h>
 #include <tbb/parallel_for.h>
@@ -26,6 +27,7 @@ constexpr std::uint32_t kPixelBlock = 256;
 }  // namespace
 
 struct CpuIntegrator::PathCounts {
+    std::uint64_t traversalNs = 0;  // with timeTraversal
     std::uint64_t rays = 0;
     std::uint64_t shadowRays = 0;
     std::uint64_t nonFinite = 0;
@@ -153,6 +155,19 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
     return path.radiance;
 }
 
+// An Embree call, timed into counts where the render measures traversal (`hollow throughput`).
+template <typename Call>
+auto CpuIntegrator::timed(PathCounts& counts, Call call) const {
+    if (!settings_.timeTraversal) {
+        return call();
+    }
+    auto start = std::chrono::steady_clock::now();
+    auto result = call();
+    counts.traversalNs += std::uint64_t(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start).count());
+    return result;
+}
+
 // The ray of `hit` (direction, density, throughput, depth) from origin, and everything after it; spare:
 // the copies it may still split into beyond itself (guided_roulette.h's copyShare).
 void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin, std::uint32_t spare) const {
@@ -160,7 +175,7 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     if (path.record) {
         gpu::recordRayTraced(*path.record, hit.depth);
     }
-    std::optional<EmbreeHit> h = embree_->intersect(origin, hit.rayDirection, 3.0e38f);
+    std::optional<EmbreeHit> h = timed(path.counts, [&] { return embree_->intersect(origin, hit.rayDirection, 3.0e38f); });
     if (!h) {
         return;
     }
@@ -200,7 +215,7 @@ void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu:
     glm::vec3 ownLight(0.0f);
     if (r.shadowRay) {
         path.counts.shadowRays++;
-        if (!embree_->occluded(r.shadowOrigin, r.shadowDirection, r.shadowTMax)) {
+        if (!timed(path.counts, [&] { return embree_->occluded(r.shadowOrigin, r.shadowDirection, r.shadowTMax); })) {
             ownLight = r.shadowRadiance * gpu::shadowWeight(guide, r);
             path.radiance += ownLight;
             if (path.record) {
@@ -280,6 +295,7 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
         stats_.nonFiniteSamples += c.nonFinite;
         stats_.splitCopies += c.splitCopies;
         stats_.rouletteEnded += c.rouletteEnded;
+        stats_.traversalThreadSeconds += double(c.traversalNs) * 1e-9;
     });
     stats_.cameraPaths += pixels;
     learnFromSample(sampleIndex);

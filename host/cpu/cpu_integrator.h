@@ -51,6 +51,8 @@ private:
     struct PathState;
     glm::vec3 tracePath(std::uint32_t pixel, std::uint32_t sampleIndex, PathCounts& counts, gpu::GuideRecord* record,
                         std::vector<gpu::GuideFieldRecord>* fieldRecords) const;
+    template <typename Call>
+    auto timed(PathCounts& counts, Call call) const;
     void traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin, std::uint32_t spare) const;
     void scatter(PathState& path, const gpu::PathHit& hit, const gpu::Surface& surf, const gpu::GuideWorkItem& guide,
                  glm::vec3 emitted, std::uint32_t spare) const;

@@ -31,6 +31,9 @@ struct RenderStats {
     std::uint64_t splitCopies = 0;     // paths guided roulette added by splitting
     std::uint64_t rouletteEnded = 0;   // ... and paths it ended at a vertex
     std::vector<double> kernelSeconds;  // GPU only, indexed by Kernel
+    // CPU with IntegratorSettings::timeTraversal: seconds spent in Embree's closest-hit and occlusion
+    // calls, summed over the threads.
+    double traversalThreadSeconds = 0.0;
 };
 
 // Adds one path's radiance to pixel i, or counts it when it is not finite (it never reaches the film).

@@ -41,6 +41,7 @@ struct IntegratorSettings {
     float rouletteFloor = kDefaultRouletteFloor;  // ... surviving with at least this probability
     std::uint32_t rouletteFloorDepth = kDefaultRouletteFloorDepth;  // ... at bounces before this one
     std::uint32_t maxPathsPerPass = 1u << 20;  // GPU: bounds the queue buffers
+    bool timeTraversal = false;  // CPU: time every Embree call (RenderStats::traversalThreadSeconds)
     Camera camera;
     SamplerSpec sampler;
     SkeletonGuide guide;

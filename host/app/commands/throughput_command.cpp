@@ -1,11 +1,17 @@
 // `hollow throughput`: the same scenes, resolution and spp on both backends in one process, so the
-// GPU/CPU ratio is measured under the same conditions.
+// GPU/CPU ratio is measured under the same conditions. Paths/s are whole renders (traversal and
+// shading); rays/s are closest-hit and shadow rays per second of traversal alone: the intersect_closest
+// and trace_shadow_rays kernels' time on the GPU, the time in Embree's calls on the CPU (summed over its
+// threads, divided by their count). Both backends trace the same estimator's rays from the same random
+// numbers, so the ray sets are alike (their counts are printed).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <thread>
 
 #include "app/commands/commands.h"
 #include "app/render_job.h"
+#include "gpu/kernels.h"
 #include "scene/scene_descriptor.h"
 
 namespace hollow {
@@ -19,12 +25,27 @@ struct ThroughputArgs {
 
 double mpaths(const RenderResult& r) { return double(r.stats.cameraPaths) / r.seconds * 1e-6; }
 
+double traceRays(const RenderResult& r) { return double(r.stats.rays + r.stats.shadowRays); }
+
+// Closest-hit and shadow rays per second of traversal (see the file comment).
+double gpuTraversalMrays(const RenderResult& r) {
+    const std::vector<double>& k = r.stats.kernelSeconds;
+    double seconds = k.size() == kKernelCount ? k[kIntersectClosest] + k[kTraceShadowRays] : 0.0;
+    return seconds > 0.0 ? traceRays(r) / seconds * 1e-6 : 0.0;
+}
+
+double cpuTraversalMrays(const RenderResult& r, unsigned threads) {
+    double seconds = r.stats.traversalThreadSeconds / double(threads);
+    return seconds > 0.0 ? traceRays(r) / seconds * 1e-6 : 0.0;
+}
+
 int runThroughput(const ThroughputArgs& a) {
     vk::ContextOptions options;
     options.validation = a.validate;
     vk::ScopedContext context(options);
-    std::printf("%-28s %10s %10s %12s %12s %10s\n", "scene", "triangles", "spp", "gpu Mpath/s", "cpu Mpath/s",
-                "gpu/cpu");
+    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    std::printf("%-20s %9s %5s %11s %11s %7s %9s %9s %11s %11s %7s\n", "scene", "triangles", "spp", "gpu Mpath/s",
+                "cpu Mpath/s", "gpu/cpu", "gpu Mray", "cpu Mray", "gpu Mray/s", "cpu Mray/s", "gpu/cpu");
     for (const std::string& path : a.scenes) {
         Scene scene = loadSceneFile(path);
         std::vector<std::string> warnings;
@@ -43,13 +64,19 @@ int runThroughput(const ThroughputArgs& a) {
         RenderResult gpu = renderScene(&context.get(), tables, job);
         job.backend = Backend::Cpu;
         RenderResult cpu = renderScene(nullptr, tables, job);
-        std::printf("%-28s %10zu %10u %12.3f %12.3f %10.2f\n", std::filesystem::path(path).stem().c_str(),
-                    tables.triangles.size(), a.spp, mpaths(gpu), mpaths(cpu), mpaths(gpu) / mpaths(cpu));
+        job.settings.timeTraversal = true;  // apart: the clock calls would slow the render measured above
+        RenderResult cpuTimed = renderScene(nullptr, tables, job);
+        const double gpuRays = gpuTraversalMrays(gpu), cpuRays = cpuTraversalMrays(cpuTimed, threads);
+        std::printf("%-20s %9zu %5u %11.3f %11.3f %7.2f %9.4f %9.4f %11.2f %11.2f %7.2f\n",
+                    std::filesystem::path(path).stem().c_str(), tables.triangles.size(), a.spp, mpaths(gpu),
+                    mpaths(cpu), mpaths(gpu) / mpaths(cpu), traceRays(gpu) * 1e-6, traceRays(cpuTimed) * 1e-6,
+                    gpuRays, cpuRays, cpuRays > 0.0 ? gpuRays / cpuRays : 0.0);
         std::fflush(stdout);
     }
-    std::printf("GPU: %s; CPU: Embree + TBB on %u threads; %ux%u, max depth %u, NEE on\n",
-                context.get().info.name.c_str(), std::thread::hardware_concurrency(), a.width, a.height,
-                a.maxDepth);
+    std::printf("GPU: %s; CPU: Embree + TBB on %u threads; %ux%u, max depth %u, NEE on. Mpath/s: whole renders; "
+                "Mray: closest-hit + shadow rays traced; Mray/s: those rays per second of traversal alone "
+                "(GPU: intersect_closest + trace_shadow_rays kernel time; CPU: time in Embree calls / threads)\n",
+                context.get().info.name.c_str(), threads, a.width, a.height, a.maxDepth);
     return context.get().validationMessages.load() ? 3 : 0;
 }
 
@@ -58,7 +85,8 @@ int runThroughput(const ThroughputArgs& a) {
 Action addThroughputCommand(CLI::App& app) {
     auto args = std::make_shared<ThroughputArgs>();
     CLI::App* cmd = app.add_subcommand(
-        "throughput", "Benchmark: Mpaths/s of the GPU and CPU backends on the same scenes, and their ratio");
+        "throughput", "Benchmark: Mpaths/s of the GPU and CPU backends on the same scenes, and rays/s of their "
+                      "traversal alone (kernels vs Embree), with the GPU/CPU ratios");
     cmd->add_option("scenes", args->scenes, "Scene descriptors or glTF files")->required()->check(CLI::ExistingFile);
     cmd->add_option("--width", args->width, "Film width (default 512)")->check(CLI::Range(1u, 16384u));
     cmd->add_option("--height", args->height, "Film height (default 512)")->check(CLI::Range(1u, 16384u));

@@ -59,7 +59,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
 
 FilmSums CpuIntegrator::readFilm() const {
     FilmSums film = film_;
-    film.learned = field_ ? field_->learnedState() : std::string();
+    film.learned = field_ ? field_->learnedState() : adaptive_ ? adaptive_->learnedState() : std::string();
     return film;
 }
 
@@ -67,7 +67,12 @@ void CpuIntegrator::loadFilm(const FilmSums& film) {
     film_ = film;
     film_.learned.clear();
     if (field_) {
-        restoreField(*field_, film.learned);
+        restoreLearned(*field_, film.learned);
+    }
+    if (adaptive_ && !film.learned.empty()) {
+        restoreLearned(*adaptive_, film.learned);
+        if (!adaptive_->learning()) records_.clear();
+        frame_ = makeFrameUniforms(settings_, std::uint32_t(tables_.lights.size()), adaptive_->stage());
     }
 }
 

@@ -1,5 +1,7 @@
 #include "film/adaptive_guide.h"
 
+#include "scene/byte_archive.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -249,6 +251,50 @@ bool AdaptiveGuide::endSample() {
         settledAt_ = samples_;
     }
     return changed;
+}
+
+// The learned state's format: every member, after the node count (a guide of another skeleton is refused).
+template <typename Archive, typename Guide>
+void AdaptiveGuide::transfer(Archive& a, Guide& g) {
+    std::uint64_t nodes = g.guides_.size();
+    a.field(nodes);
+    if (nodes != g.guides_.size()) throw std::runtime_error("a guide of another skeleton");
+    a.field(g.guides_);
+    a.field(g.moments_);
+    a.field(g.gainSquares_);
+    a.field(g.counts_);
+    a.field(g.weights_);
+    a.field(g.sums_);
+    a.field(g.pathCosts_);
+    a.field(g.imageMean_);
+    a.field(g.samplePixelMeans_);
+    a.field(g.samplePixels_);
+    a.field(g.allRecords_);
+    a.field(g.allPathRays_);
+    a.field(g.samples_);
+    a.field(g.retired_);
+    a.field(g.frozen_);
+    a.field(g.settledAt_);
+}
+
+std::string AdaptiveGuide::learnedState() const {
+    ArchiveWriter w;
+    transfer(w, *this);
+    return w.data();
+}
+
+void AdaptiveGuide::restore(const std::string& state) {
+    AdaptiveGuide restored = *this;
+    ArchiveReader r(state);
+    transfer(r, restored);
+    if (!r.atEnd()) throw std::runtime_error("bytes left over");
+    if (restored.guides_.size() != guides_.size() || restored.moments_.size() != moments_.size() ||
+        restored.gainSquares_.size() != gainSquares_.size() || restored.counts_.size() != counts_.size() ||
+        restored.weights_.size() != weights_.size() || restored.sums_.size() != sums_.size() ||
+        restored.pathCosts_.size() != pathCosts_.size()) {
+        throw std::runtime_error("a guide of another size");
+    }
+    *this = std::move(restored);  // the vectors stay where they are: the integrators bind nodeGuides()
 }
 
 }  // namespace hollow

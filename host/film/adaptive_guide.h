@@ -32,6 +32,7 @@
 #pragma once
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "film/integrator_settings.h"
@@ -82,7 +83,15 @@ public:
     // The sample (counted from 1) after which it stopped learning, retired or not; 0 while learning.
     std::uint32_t settledAt() const { return settledAt_; }
 
+    // Everything learned so far as bytes (FilmSums::learned); restore() on a guide of the same skeleton
+    // makes it this guide again, bit for bit, so a resumed render goes on exactly as the uninterrupted one.
+    std::string learnedState() const;
+    // Throws std::runtime_error where the bytes are not a state of such a guide (and stays as it was).
+    void restore(const std::string& state);
+
 private:
+    template <typename Archive, typename Guide>
+    static void transfer(Archive& a, Guide& guide);
     void estimate(std::size_t node, double visitsPerRecord, double* variance, double* time) const;
 
     std::vector<gpu::NodeGuide> guides_;

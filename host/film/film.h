@@ -1,6 +1,7 @@
 // Per-pixel running sums both backends produce, and the statistics every renderer reports.
 #pragma once
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,20 @@ struct RenderStats {
     // calls, summed over the threads.
     double traversalThreadSeconds = 0.0;
 };
+
+// Continues a learner (the guide field, adaptive guiding) from a film's learned state (empty: it learns
+// again). Throws std::runtime_error saying the film cannot be continued where the state is not its own.
+template <typename Learner>
+void restoreLearned(Learner& learner, const std::string& learned) {
+    if (learned.empty()) {
+        return;
+    }
+    try {
+        learner.restore(learned);
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(std::string("the film's learned state cannot be continued: ") + e.what());
+    }
+}
 
 // Adds one path's radiance to pixel i, or counts it when it is not finite (it never reaches the film).
 inline void addSample(FilmSums& film, std::size_t i, glm::vec3 radiance, std::uint64_t& nonFinite) {

@@ -69,7 +69,10 @@ SamplerSpec resolveSamplerSpec(const SamplerArgs& a, const RenderSettings& descr
     SamplerSpec spec;
     spec.sampler = *sampler;
     spec.nee = a.nee.empty() ? descriptor.nee.value_or(true) : a.nee == "on";
-    spec.adaptive = a.cSkel == "auto";
+    // mis learns its c and s per node unless a c is given (flag or descriptor): what it learned is in the
+    // film, so resumed renders and shards stay exact, and it retires where the lobe does not pay.
+    const bool defaultAuto = a.cSkel.empty() && spec.sampler == Sampler::Mis && !descriptor.skeletonProbability;
+    spec.adaptive = a.cSkel == "auto" || defaultAuto;
     if (spec.adaptive && spec.sampler != Sampler::Mis) {
         throw std::invalid_argument("--c-skel auto needs --sampler mis");
     }

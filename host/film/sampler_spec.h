@@ -71,7 +71,8 @@ struct SamplerArgs {
     std::string roulette;    // "guided", "throughput" or empty (guided where the sampler samples a field)
 };
 
-// Command line over the descriptor's render block over the defaults (nee on, c 0.5, s 8). Throws
+// Command line over the descriptor's render block over the defaults (nee on; mis: c and s learned per
+// node, --c-skel auto, unless a c is given; s 8). Throws
 // std::invalid_argument naming the flag for combinations that mean nothing (--c-skel auto without mis).
 SamplerSpec resolveSamplerSpec(const SamplerArgs& args, const RenderSettings& descriptor);
 

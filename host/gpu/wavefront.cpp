@@ -416,7 +416,7 @@ FilmSums WavefrontIntegrator::readFilm() {
         film.sum[i] = glm::dvec4(sum[i]);
         film.squares[i] = glm::dvec4(squares[i]);
     }
-    film.learned = field_ ? field_->learnedState() : std::string();
+    film.learned = field_ ? field_->learnedState() : adaptive_ ? adaptive_->learnedState() : std::string();
     return film;
 }
 
@@ -429,8 +429,16 @@ void WavefrontIntegrator::loadFilm(const FilmSums& film) {
     vk::uploadBuffer(ctx_, filmSum_, sum.data(), sum.size() * sizeof(glm::vec4));
     vk::uploadBuffer(ctx_, filmSquares_, squares.data(), squares.size() * sizeof(glm::vec4));
     if (field_) {
-        restoreField(*field_, film.learned);
+        restoreLearned(*field_, film.learned);
         uploadField();
+    }
+    if (adaptive_ && !film.learned.empty()) {
+        restoreLearned(*adaptive_, film.learned);
+        const std::vector<gpu::NodeGuide>& g = adaptive_->nodeGuides();
+        vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
+        gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount, adaptive_->stage());
+        vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
+        learningFrame_ = adaptive_->learning();
     }
 }
 

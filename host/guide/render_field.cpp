@@ -1,7 +1,5 @@
 #include "guide/render_field.h"
 
-#include <stdexcept>
-
 #include "guide/field_roots.h"
 
 namespace hollow {
@@ -17,16 +15,5 @@ std::optional<GuideField> renderField(const IntegratorSettings& settings, const 
 }
 
 bool endsFieldPass(std::uint32_t sampleIndex) { return ((sampleIndex + 2u) & (sampleIndex + 1u)) == 0u; }
-
-void restoreField(GuideField& field, const std::string& learned) {
-    if (learned.empty()) {
-        return;
-    }
-    try {
-        field.restore(learned);
-    } catch (const std::runtime_error& e) {
-        throw std::runtime_error(std::string("the film's guide field cannot be continued: ") + e.what());
-    }
-}
 
 }  // namespace hollow

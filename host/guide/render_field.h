@@ -19,8 +19,4 @@ std::optional<GuideField> renderField(const IntegratorSettings& settings, const 
 // Whether sample sampleIndex ends a field pass: pass k holds samples 2^k - 1 .. 2^(k+1) - 2.
 bool endsFieldPass(std::uint32_t sampleIndex);
 
-// Continues the field from a film's learned state (FilmSums::learned; empty: it learns again). Throws
-// std::runtime_error saying the film cannot be continued where the state is not this field's.
-void restoreField(GuideField& field, const std::string& learned);
-
 }  // namespace hollow

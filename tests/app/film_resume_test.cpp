@@ -13,6 +13,7 @@
 #include "film/film_file.h"
 #include "app/render_job.h"
 #include "scene/scene_descriptor.h"
+#include "skeleton/skeleton_precompute.h"
 
 namespace hollow {
 namespace {
@@ -27,9 +28,10 @@ protected:
     }
 
     FilmSums render(std::uint32_t first, std::uint32_t count, const FilmSums* start = nullptr,
-                    SamplerSpec sampler = SamplerSpec{Sampler::Bsdf}) {
+                    SamplerSpec sampler = SamplerSpec{Sampler::Bsdf}, const SkeletonGuide& guide = {}) {
         RenderJob job;
         job.settings.sampler = sampler;
+        job.settings.guide = guide;
         job.settings.width = 24;
         job.settings.height = 24;
         job.settings.maxDepth = 5;
@@ -86,6 +88,29 @@ TEST_F(FilmResume, ResumedGuidedRenderEqualsUninterrupted) {
     FilmSums relearned = firstPart;
     relearned.learned.clear();
     EXPECT_FALSE(identical(whole, render(5, 7, &relearned, ppg))) << "the comparison must be able to fail";
+}
+
+// Adaptive guiding (--c-skel auto) goes on from what the film holds too: resumed after sample 5 (its
+// updates come after samples 1, 2, 4 and 8), the image is the uninterrupted one; relearning differs.
+TEST_F(FilmResume, ResumedAdaptiveRenderEqualsUninterrupted) {
+    SkeletonOptions options;
+    options.voxelize.gridMax = 48;
+    const SkeletonPrecompute skeleton =
+        precomputeSkeleton(loadSceneFile(std::string(HOLLOW_SOURCE_DIR) + "/scenes/cornell-box/cornell-box.json"), options);
+    const SkeletonGuide guide = skeletonGuide(skeleton, options.voxelize.dilation);
+    // Without NEE the prior is c = 0.5 at every node, which the updates change: a guide that learned
+    // differs from one starting again.
+    SamplerSpec adaptive{Sampler::Mis, false, 0.0f, 8.0f, true};
+    FilmSums whole = render(0, 12, nullptr, adaptive, guide);
+    FilmSums firstPart = render(0, 5, nullptr, adaptive, guide);
+    ASSERT_FALSE(firstPart.learned.empty()) << "the film must hold what adaptive guiding learned";
+    EXPECT_TRUE(identical(whole, render(5, 7, &firstPart, adaptive, guide)));
+    FilmSums relearned = firstPart;
+    relearned.learned.clear();
+    EXPECT_FALSE(identical(whole, render(5, 7, &relearned, adaptive, guide))) << "the comparison must be able to fail";
+    FilmSums foreign = firstPart;
+    foreign.learned = "not a state";
+    EXPECT_THROW(render(5, 7, &foreign, adaptive, guide), std::runtime_error);
 }
 
 TEST_F(FilmResume, ThreeShardsMergeToTheUninterruptedRender) {

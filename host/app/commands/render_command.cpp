@@ -105,14 +105,13 @@ void planSamples(const RenderArgs& a, std::uint64_t key, RenderJob& job, std::op
             throw InputError(a.resume, "film", "already holds samples up to " + std::to_string(resumed->endSample) +
                                                    "; ask for more with --spp or --samples");
         }
-        // A guide field goes on from the film's learned state; adaptive guiding keeps none yet.
-        const bool relearns = job.settings.sampler.adaptive ||
-                              (job.settings.sampler.learnsField() && resumed->film.learned.empty());
-        if (relearns) {
-            std::fprintf(stderr, "warning: --sampler %s learns again from its prior when resumed%s: unbiased, but "
-                                 "not the image an uninterrupted render would give\n",
-                         job.settings.sampler.adaptive ? "mis --c-skel auto" : job.settings.sampler.name().c_str(),
-                         job.settings.sampler.adaptive ? "" : " (the film holds no learned field: merged, or older)");
+        // A guide field and adaptive guiding go on from the film's learned state.
+        const bool learns = job.settings.sampler.adaptive || job.settings.sampler.learnsField();
+        if (learns && resumed->film.learned.empty()) {
+            std::fprintf(stderr, "warning: --sampler %s learns again from its prior when resumed (the film holds "
+                                 "nothing it learned: merged, or older): unbiased, but not the image an "
+                                 "uninterrupted render would give\n",
+                         job.settings.sampler.adaptive ? "mis --c-skel auto" : job.settings.sampler.name().c_str());
         }
         first = resumed->endSample;
         job.startFilm = &resumed->film;
@@ -316,7 +315,9 @@ void writeGuideAovs(const RenderArgs& args, const SceneTables& tables, const Ren
     IntegratorSettings settings = job.settings;
     settings.guide.startNodeGuides = result.nodeGuides;  // adaptive: what the render ended with
     CpuIntegrator integrator(tables, settings);
-    integrator.loadFilm(result.film);  // a guide field as the render left it
+    if (settings.sampler.samplesField()) {
+        integrator.loadFilm(result.film);  // the guide field as the render left it
+    }
     std::vector<PrimaryGuide> guides = integrator.primaryGuides(0);
     for (const std::string& name : args.aovs) {
         GuideAov aov = *parseGuideAov(name);
@@ -348,7 +349,7 @@ void writeGuidePicture(const RenderArgs& args, const SceneTables& tables, const 
         return;
     }
     std::optional<GuideField> prior = renderField(job.settings, tables), learned = renderField(job.settings, tables);
-    restoreField(*learned, result.film.learned);
+    restoreLearned(*learned, result.film.learned);
     GuidePicture g = guidePicture(*prior, *learned, *entry, p, 256);
     std::fprintf(stderr, "guide field at %s: entry %u, leaf %u, c %.2f, L_o %.4g; left the prior, right learned\n",
                  args.guideAt.c_str(), *entry, g.leaf, g.guideProbability, g.outgoingRadiance);
@@ -522,7 +523,7 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--c-skel", args->sampler.cSkel,
                     "Probability c of sampling the skeleton lobe with --sampler mis, in [0, 1], or auto: c and s "
                     "per skeleton node, learned from the render's own paths between samples (unbiased; see "
-                    "README) (default: descriptor's render.c_skel, else 0.5)")
+                    "README) (default: descriptor's render.c_skel, else auto)")
         ->check(CLI::Validator([](std::string& v) { return checkSkeletonProbability(v); }, "C|auto"));
     cmd->add_option("--s", args->sampler.exponent,
                     "Exponent s of the cos^s skeleton lobe (default: descriptor's render.skeleton_exponent, else 8)")

@@ -98,15 +98,13 @@ void main() {
         atomicAdd(counters.splitCopies, d.copies - 1u);
     }
     for (uint c = 0u; c < d.copies; ++c) {
-        PathHit h = hit;
-        h.throughput *= d.weight;
-        h.branch = splitBranch(hit.branch, hit.depth, c);
         uint index = copyIndexOf(slot) + copyOffset(copy.spare, d.copies, c);
         uint at = copySlot(path, index);
         if (c > 0u) {  // a new copy: its slot starts from nothing, and the film update is to read it
             pathRadiance[at] = vec3(0.0);
             atomicOr(pathFieldStates[path].usedSlots, 1u << index);
         }
-        scatterCopy(h, surf, guide, at, copyShare(copy.spare, d.copies, c), c == 0u ? emitted : vec3(0.0));
+        scatterCopy(copyOfHit(hit, d, c), surf, guide, at, copyShare(copy.spare, d.copies, c),
+                    c == 0u ? emitted : vec3(0.0));
     }
 }

@@ -201,10 +201,8 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     path.counts.splitCopies += d.copies > 1u ? d.copies - 1u : 0u;
     path.counts.rouletteEnded += d.copies == 0u ? 1u : 0u;
     for (std::uint32_t c = 0; c < d.copies; ++c) {
-        gpu::PathHit copy = hit;
-        copy.throughput *= d.weight;
-        copy.branch = gpu::splitBranch(hit.branch, hit.depth, c);
-        scatter(path, copy, surf, guide, c == 0 ? emitted : glm::vec3(0.0f), gpu::copyShare(spare, d.copies, c));
+        scatter(path, gpu::copyOfHit(hit, d, c), surf, guide, c == 0 ? emitted : glm::vec3(0.0f),
+                gpu::copyShare(spare, d.copies, c));
     }
 }
 

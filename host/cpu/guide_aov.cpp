@@ -1,7 +1,6 @@
 #include "cpu/guide_aov.h"
 
 #include <cmath>
-#include <filesystem>
 
 #include "shared/rng.h"
 
@@ -63,12 +62,6 @@ Image guideAovImage(GuideAov aov, const std::vector<PrimaryGuide>& guides, std::
     return image;
 }
 
-std::string guideAovPath(const std::string& output, GuideAov aov) {
-    std::filesystem::path p(output);
-    std::filesystem::path name = p.stem();
-    name += std::string(".") + guideAovName(aov);
-    name += p.extension();
-    return (p.parent_path() / name).string();
-}
+std::string guideAovPath(const std::string& output, GuideAov aov) { return besideImage(output, guideAovName(aov)); }
 
 }  // namespace hollow

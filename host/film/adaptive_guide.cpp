@@ -278,16 +278,11 @@ void AdaptiveGuide::transfer(Archive& a, Guide& g) {
 }
 
 std::string AdaptiveGuide::learnedState() const {
-    ArchiveWriter w;
-    transfer(w, *this);
-    return w.data();
+    return archived(*this, [](ArchiveWriter& w, const AdaptiveGuide& g) { transfer(w, g); });
 }
 
 void AdaptiveGuide::restore(const std::string& state) {
-    AdaptiveGuide restored = *this;
-    ArchiveReader r(state);
-    transfer(r, restored);
-    if (!r.atEnd()) throw std::runtime_error("bytes left over");
+    AdaptiveGuide restored = unarchived(*this, state, [](ArchiveReader& r, AdaptiveGuide& g) { transfer(r, g); });
     if (restored.guides_.size() != guides_.size() || restored.moments_.size() != moments_.size() ||
         restored.gainSquares_.size() != gainSquares_.size() || restored.counts_.size() != counts_.size() ||
         restored.weights_.size() != weights_.size() || restored.sums_.size() != sums_.size() ||

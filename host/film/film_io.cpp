@@ -52,6 +52,11 @@ std::uint8_t toSrgb8(float linear) {
     return std::uint8_t(std::lround(s * 255.0f));
 }
 
+std::string besideImage(const std::string& output, const std::string& what) {
+    std::filesystem::path p(output);
+    return (p.parent_path() / (p.stem().string() + "." + what + p.extension().string())).string();
+}
+
 void checkImagePath(const std::string& path) {
     std::filesystem::path target(path);
     if (target.extension() != ".exr" && target.extension() != ".png") {

@@ -18,6 +18,9 @@ struct Image {
 // Throws std::runtime_error naming the file unless it ends in .exr or .png in an existing folder.
 void checkImagePath(const std::string& path);
 
+// An image beside `output`, in its format: render.png + "c" -> render.c.png (AOVs, the guide picture).
+std::string besideImage(const std::string& output, const std::string& what);
+
 // The format follows the extension (.exr or .png); throws std::runtime_error naming the file.
 void writeImage(const std::string& path, const Image& image);
 Image readExr(const std::string& path);

@@ -98,8 +98,13 @@ void WavefrontIntegrator::release() {
     vk::destroyPipelineSet(ctx_, pipelines_);
 }
 
+// Path copies a pass can hold (every queue's length): copySlots per camera path.
+VkDeviceSize WavefrontIntegrator::copySlotCapacity() const {
+    return VkDeviceSize(passCapacity_) * copySlots(settings_);
+}
+
 void WavefrontIntegrator::createBuffers() {
-    const VkDeviceSize n = VkDeviceSize(passCapacity_) * copySlots(settings_);  // copy slots
+    const VkDeviceSize n = copySlotCapacity();
     const VkDeviceSize pixels = VkDeviceSize(settings_.width) * settings_.height;
     frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameUniforms));
     gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount);
@@ -128,9 +133,8 @@ void WavefrontIntegrator::createBuffers() {
 // per hit where the skeleton or the field guides; 16-byte placeholders otherwise.
 void WavefrontIntegrator::createSkeletonBuffers() {
     createAdaptiveGuideBuffers();
-    const VkDeviceSize hits = VkDeviceSize(passCapacity_) * copySlots(settings_);
     guides_ = settings_.guided() || field_
-                  ? vk::createBuffer(ctx_, "guides", hits * sizeof(gpu::GuideWorkItem))
+                  ? vk::createBuffer(ctx_, "guides", copySlotCapacity() * sizeof(gpu::GuideWorkItem))
                   : vk::createBuffer(ctx_, "guides (unused)", 16);
     if (!settings_.guided()) {
         importancePoints_ = vk::createBuffer(ctx_, "importance points (unused)", 16);
@@ -225,6 +229,19 @@ void WavefrontIntegrator::learnFromPass(std::uint32_t pathCount) {
     std::vector<gpu::GuideRecord> records(pathCount);
     vk::downloadBuffer(ctx_, guideRecords_, records.data(), records.size() * sizeof(gpu::GuideRecord));
     adaptive_->add(records.data(), records.size());  // in path order: deterministic
+}
+
+// Adaptive guiding's node guides as the next sample reads them (between samples).
+void WavefrontIntegrator::uploadNodeGuides() {
+    const std::vector<gpu::NodeGuide>& g = adaptive_->nodeGuides();
+    vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
+}
+
+// The frame's flags for adaptive guiding's stage (records while learning, no lookups once retired).
+void WavefrontIntegrator::uploadAdaptiveFrame() {
+    gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount, adaptive_->stage());
+    vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
+    learningFrame_ = adaptive_->learning();
 }
 
 void WavefrontIntegrator::destroyBuffers() {
@@ -390,17 +407,14 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     }
     // Between samples, never during one: each sample's estimator has fixed parameters.
     if (adaptive_ && adaptive_->endSample()) {
-        const std::vector<gpu::NodeGuide>& g = adaptive_->nodeGuides();
-        vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
+        uploadNodeGuides();
     }
     if (field_ && endsFieldPass(sampleIndex)) {
         field_->endPass();
         uploadField();
     }
     if (adaptive_ && !adaptive_->learning() && learningFrame_) {
-        learningFrame_ = false;
-        gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount, adaptive_->stage());
-        vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
+        uploadAdaptiveFrame();
     }
     for (const auto& [kernel, seconds] : timer_.secondsPerKernel()) {
         stats_.kernelSeconds[kernel] = seconds;
@@ -434,11 +448,8 @@ void WavefrontIntegrator::loadFilm(const FilmSums& film) {
     }
     if (adaptive_ && !film.learned.empty()) {
         restoreLearned(*adaptive_, film.learned);
-        const std::vector<gpu::NodeGuide>& g = adaptive_->nodeGuides();
-        vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
-        gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount, adaptive_->stage());
-        vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
-        learningFrame_ = adaptive_->learning();
+        uploadNodeGuides();
+        uploadAdaptiveFrame();
     }
 }
 

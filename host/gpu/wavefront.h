@@ -48,6 +48,9 @@ private:
     void createSkeletonBuffers();
     void createAdaptiveGuideBuffers();
     void createFieldBuffers();
+    VkDeviceSize copySlotCapacity() const;
+    void uploadNodeGuides();
+    void uploadAdaptiveFrame();
     void uploadField();
     void learnFieldFromPass(std::uint32_t pathCount);
     void destroyBuffers();

@@ -219,16 +219,11 @@ void GuideField::transfer(Archive& a, Field& f) {
 }
 
 std::string GuideField::learnedState() const {
-    ArchiveWriter w;
-    transfer(w, *this);
-    return w.data();
+    return archived(*this, [](ArchiveWriter& w, const GuideField& f) { transfer(w, f); });
 }
 
 void GuideField::restore(const std::string& state) {
-    GuideField restored = *this;
-    ArchiveReader r(state);
-    transfer(r, restored);
-    if (!r.atEnd()) throw std::runtime_error("bytes left over");
+    GuideField restored = unarchived(*this, state, [](ArchiveReader& r, GuideField& f) { transfer(r, f); });
     if (restored.leafOfNode_.size() != restored.spatial_.size()) throw std::runtime_error("inconsistent spatial tree");
     for (const Leaf& l : restored.leaves_) {
         if (l.node >= restored.spatial_.size() || l.root >= roots_.size()) throw std::runtime_error("a leaf out of range");

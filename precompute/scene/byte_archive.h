@@ -91,4 +91,22 @@ private:
     std::size_t pos_ = 0;
 };
 
+// The bytes of `value` under its field list: transfer(archive, value) makes the field() calls.
+template <typename T, typename Transfer>
+std::string archived(const T& value, Transfer transfer) {
+    ArchiveWriter w;
+    transfer(w, value);
+    return w.data();
+}
+
+// `start` with `bytes` read into it by the same field list, which must read them to their end (else
+// std::runtime_error): for restores that leave their object as it was unless the bytes are whole.
+template <typename T, typename Transfer>
+T unarchived(T start, const std::string& bytes, Transfer transfer) {
+    ArchiveReader r(bytes);
+    transfer(r, start);
+    if (!r.atEnd()) throw std::runtime_error("bytes left over");
+    return start;
+}
+
 }  // namespace hollow

@@ -61,9 +61,7 @@ void transfer(Archive& a, Result& r) {
 }
 
 std::string serialize(const SkeletonPrecompute& r) {
-    ArchiveWriter w;
-    transfer(w, r);
-    return w.data();
+    return archived(r, [](ArchiveWriter& w, const SkeletonPrecompute& v) { transfer(w, v); });
 }
 
 SkeletonPrecompute deserialize(const std::string& data) {

@@ -244,11 +244,13 @@ HOLLOW_FN VertexResult scatterAtVertex(FrameUniforms frame, PathHit hit, Surface
     return result;
 }
 
-// surf: makeSurface of the hit (the CPU path has it already from the guide lookup).
-HOLLOW_FN VertexResult shadePathVertex(FrameUniforms frame, PathHit hit, Surface surf, GuideWorkItem guide) {
-    VertexResult result = scatterAtVertex(frame, hit, surf, guide);
-    result.emitted = emissionAtHit(frame, hit, surf);
-    return result;
+// Copy c of the path arriving at hit's vertex, as roulette decision d made it: its share of the weight and
+// its own random numbers (copy 0 keeps the path's).
+HOLLOW_FN PathHit copyOfHit(PathHit hit, RouletteDecision d, uint c) {
+    PathHit copy = hit;
+    copy.throughput *= d.weight;
+    copy.branch = splitBranch(hit.branch, hit.depth, c);
+    return copy;
 }
 
 HOLLOW_END

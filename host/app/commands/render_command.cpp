@@ -329,12 +329,6 @@ void writeGuideAovs(const RenderArgs& args, const SceneTables& tables, const Ren
     }
 }
 
-// render.png -> render.guide.png: --guide-at's picture beside the image.
-std::string besideOutput(const std::string& output, const std::string& what) {
-    std::filesystem::path p(output);
-    return (p.parent_path() / (p.stem().string() + "." + what + p.extension().string())).string();
-}
-
 // --guide-at: the field's distribution at the point, learned beside its prior, beside every output.
 void writeGuidePicture(const RenderArgs& args, const SceneTables& tables, const RenderJob& job,
                        const RenderResult& result, const std::vector<std::string>& outputs) {
@@ -354,8 +348,8 @@ void writeGuidePicture(const RenderArgs& args, const SceneTables& tables, const 
     std::fprintf(stderr, "guide field at %s: entry %u, leaf %u, c %.2f, L_o %.4g; left the prior, right learned\n",
                  args.guideAt.c_str(), *entry, g.leaf, g.guideProbability, g.outgoingRadiance);
     for (const std::string& out : outputs) {
-        writeImage(besideOutput(out, "guide"), g.image);
-        std::fprintf(stderr, "wrote %s\n", besideOutput(out, "guide").c_str());
+        writeImage(besideImage(out, "guide"), g.image);
+        std::fprintf(stderr, "wrote %s\n", besideImage(out, "guide").c_str());
     }
 }
 

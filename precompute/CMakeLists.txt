@@ -10,6 +10,9 @@ add_library(hollow_scene STATIC
   scene/gltf_prevalidate.cpp
   scene/camera_check.cpp
   scene/scene_descriptor.cpp
+  scene/exr_image.cpp
+  scene/environment_distribution.cpp
+  scene/preetham_sky.cpp
   scene/bvh_build.cpp
   scene/scene_tables.cpp
   scene/embree_scene.cpp)
@@ -17,7 +20,7 @@ target_include_directories(hollow_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hollow_scene PRIVATE /usr/include/stb)
 target_link_libraries(hollow_scene
   PUBLIC hollow_shared_headers
-  PRIVATE hollow_warnings TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json embree TBB::tbb)
+  PRIVATE hollow_warnings TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json embree TBB::tbb OpenEXR::OpenEXR)
 
 add_library(hollow_skeleton STATIC
   skeleton/voxelize.cpp

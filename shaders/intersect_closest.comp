@@ -1,10 +1,12 @@
 #version 460
-// Closest hit for every ray of the current queue; hits go to the hit queue, misses end their path
-// (scenes have no environment light).
+// Closest hit for every ray of the current queue; hits go to the hit queue, misses end their path with
+// what the lights at infinity send along them (environment.h).
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/bvh.glsl"
+#include "lib/scene_access.glsl"
 #include "shared/guide_record.h"
+#include "shared/path_vertex.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -18,6 +20,10 @@ void main() {
     }
     Hit hit = traceRay(ray.origin, ray.direction, 3.0e38, false);
     if (hit.triangle == HOLLOW_INVALID_INDEX) {
+        if (frame.lights.environment != HOLLOW_INVALID_INDEX || frame.lights.sun != HOLLOW_INVALID_INDEX) {
+            pathRadiance[ray.pixel] +=
+                pathThroughput[ray.pixel] * escapedAtMiss(frame, ray.direction, ray.mixturePdf, push.depth);
+        }
         return;
     }
     HitWorkItem item;

@@ -21,7 +21,9 @@ add_executable(hollow_gpu_tests
   gpu/determinism_test.cpp
   gpu/backend_agreement_test.cpp
   gpu/skeleton_sampling_test.cpp
-  gpu/guide_field_render_test.cpp)
+  gpu/guide_field_render_test.cpp
+  gpu/environment_light_test.cpp
+  support/gltf_fixtures.cpp)
 target_include_directories(hollow_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hollow_gpu_tests PRIVATE hollow_app hollow_test_shaders hollow_warnings GTest::gtest_main)
 target_compile_definitions(hollow_gpu_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -34,7 +36,7 @@ add_executable(hollow_host_tests app/bench/image_metrics_test.cpp film/adaptive_
   film/sampler_spec_test.cpp cpu/cpu_integrator_test.cpp
   app/film_resume_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp
   guide/directional_quadtree_test.cpp guide/guide_field_test.cpp guide/guide_field_sampling_test.cpp
-  guide/guided_roulette_test.cpp
+  guide/guided_roulette_test.cpp scene/environment_sampling_test.cpp
   support/chi_square.cpp)
 target_link_libraries(hollow_host_tests PRIVATE hollow_app hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(hollow_host_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -71,7 +73,8 @@ add_executable(hollow_tests
   skeleton/skeleton_cache_test.cpp
   skeleton/nearest_node_bricks_test.cpp)
 target_include_directories(hollow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(hollow_tests PRIVATE hollow_skeleton hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb)
+target_link_libraries(hollow_tests PRIVATE hollow_skeleton hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb
+  OpenEXR::OpenEXR)
 target_compile_definitions(hollow_tests PRIVATE HOLLOW_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hollow_tests PROPERTIES LABELS cpu TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 

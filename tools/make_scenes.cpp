@@ -1,4 +1,4 @@
-// Generates the scenes in scenes/: cornell-box, corridor-1, corridor-2, door-ajar and furnace, each as glTF + bin +
+// Generates the scenes in scenes/: cornell-box, corridor-1, corridor-2, door-ajar, furnace and white-sky, each as glTF + bin +
 // a descriptor. The outputs are committed; rerun after editing: `build/tools/make_scenes scenes`.
 #include <cstdio>
 #include <filesystem>
@@ -15,9 +15,11 @@ namespace {
 
 using nlohmann::json;
 
+// extra: keys beside the glTF's (lights at infinity).
 void writeDescriptor(const std::string& dir, const std::string& name, const std::string& comment,
-                     const json& render) {
+                     const json& render, const json& extra = json::object()) {
     json d = {{"comment", comment}, {"gltf", name + ".gltf"}, {"render", render}};
+    d.update(extra);
     std::ofstream out(dir + "/" + name + ".json");
     out << d.dump(2) << "\n";
 }
@@ -176,6 +178,22 @@ void furnace(const std::string& root) {
     std::printf("furnace: %zu triangles\n", w.triangleCount());
 }
 
+// A 20 m Lambert square of albedo 0.5 under a uniform white sky: the plane's radiance is 0.5 exactly
+// (it never occludes its own upper hemisphere), the sky's 1. The upper quarter of the image sees the sky,
+// the lower quarter the plane.
+void whiteSky(const std::string& root) {
+    GltfWriter w;
+    std::uint32_t m = w.addMaterial({"plane", {0.5f, 0.5f, 0.5f}, {}});
+    w.addQuad({-10.0f, 0.0f, 10.0f}, {20.0f, 0.0f, 0.0f}, {0.0f, 0.0f, -20.0f}, m);
+    w.setCamera({0.0f, 1.0f, 4.0f}, {0.0f, 0.6f, 0.0f}, {0, 1, 0}, 45.0f, 1.0f);
+    std::string dir = root + "/white-sky";
+    std::filesystem::create_directories(dir);
+    w.write(dir, "white-sky");
+    writeDescriptor(dir, "white-sky", "Lambert plane of albedo 0.5 under a uniform sky of radiance 1: 0.5 on the plane",
+                    {{"width", 64}, {"height", 64}, {"spp", 64}}, {{"environment", {{"radiance", {1.0, 1.0, 1.0}}}}});
+    std::printf("white-sky: %zu triangles\n", w.triangleCount());
+}
+
 }  // namespace
 }  // namespace hollow::tools
 
@@ -190,6 +208,7 @@ int main(int argc, char** argv) {
         hollow::tools::corridor2(argv[1]);
         hollow::tools::doorAjar(argv[1]);
         hollow::tools::furnace(argv[1]);
+        hollow::tools::whiteSky(argv[1]);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

@@ -1,5 +1,7 @@
 #include "app/skeleton_overlay.h"
 
+#include "scene/scene_tables.h"
+
 #include <cmath>
 #include <optional>
 
@@ -9,7 +11,7 @@ namespace {
 class Projector {
 public:
     Projector(const IntegratorSettings& s, const Image& image)
-        : frame_(makeFrameUniforms(s, 0)), width_(float(image.width)), height_(float(image.height)) {}
+        : frame_(makeFrameUniforms(s, finiteLights(0))), width_(float(image.width)), height_(float(image.height)) {}
 
     std::optional<glm::vec2> project(glm::vec3 p) const {
         glm::vec3 d = p - frame_.cameraPosition;

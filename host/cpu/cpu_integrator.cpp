@@ -40,7 +40,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
       settings_(settings),
       embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
       adaptive_(adaptiveGuideFor(settings)),
-      frame_(makeFrameUniforms(settings, std::uint32_t(tables.lights.size()))),
+      frame_(makeFrameUniforms(settings, tables.lightSummary)),
       field_(renderField(settings, tables)) {
     scene_.tables = &tables_;
     scene_.embree = embree_.get();
@@ -72,7 +72,7 @@ void CpuIntegrator::loadFilm(const FilmSums& film) {
     if (adaptive_ && !film.learned.empty()) {
         restoreLearned(*adaptive_, film.learned);
         if (!adaptive_->learning()) records_.clear();
-        frame_ = makeFrameUniforms(settings_, std::uint32_t(tables_.lights.size()), adaptive_->stage());
+        frame_ = makeFrameUniforms(settings_, tables_.lightSummary, adaptive_->stage());
     }
 }
 
@@ -182,6 +182,7 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     }
     std::optional<EmbreeHit> h = timed(path.counts, [&] { return embree_->intersect(origin, hit.rayDirection, 3.0e38f); });
     if (!h) {
+        path.radiance += hit.throughput * gpu::escapedAtMiss(frame_, hit.rayDirection, hit.mixturePdf, hit.depth);
         return;
     }
     hit.triangle = h->triangle;
@@ -263,7 +264,7 @@ void CpuIntegrator::learnFromSample(std::uint32_t sampleIndex) {
         adaptive_->add(records_.data(), records_.size());
         adaptive_->endSample();  // the bound guides are the learner's own: updated in place
         if (!adaptive_->learning() && !records_.empty()) {
-            frame_ = makeFrameUniforms(settings_, std::uint32_t(tables_.lights.size()), adaptive_->stage());
+            frame_ = makeFrameUniforms(settings_, tables_.lightSummary, adaptive_->stage());
             records_.clear();
         }
     }

@@ -52,6 +52,8 @@ inline Light sceneLight(uint i) { return boundTables().lights[i]; }
 inline uint sceneLightCount() { return uint(boundTables().lights.size()); }
 inline TextureInfo sceneTexture(uint i) { return boundTables().textures[i]; }
 inline uint sceneTexel(uint i) { return boundTables().texels[i]; }
+inline vec3 sceneEnvironmentRadiance(uint i) { return boundTables().environmentRadiance[i]; }
+inline float sceneEnvironmentCdf(uint i) { return boundTables().environmentCdf[i]; }
 inline bool sceneOccluded(vec3 origin, vec3 direction, float tMax) {
     return threadBoundScene()->embree->occluded(origin, direction, tMax);
 }

@@ -8,7 +8,6 @@
 #include <ImfHeader.h>
 #include <ImfChannelList.h>
 #include <ImfFrameBuffer.h>
-#include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <stb_image_write.h>
 
@@ -84,30 +83,6 @@ void writeImage(const std::string& path, const Image& image) {
         std::error_code ignored;
         std::filesystem::remove(temp, ignored);
         throw std::runtime_error(path + ": cannot write image: " + e.what());
-    }
-}
-
-Image readExr(const std::string& path) {
-    try {
-        Imf::InputFile file(path.c_str());
-        Imath::Box2i dw = file.header().dataWindow();
-        Image image;
-        image.width = std::uint32_t(dw.max.x - dw.min.x + 1);
-        image.height = std::uint32_t(dw.max.y - dw.min.y + 1);
-        image.pixels.resize(std::size_t(image.width) * image.height);
-        char* base = reinterpret_cast<char*>(image.pixels.data()) -
-                     (std::ptrdiff_t(dw.min.x) + std::ptrdiff_t(dw.min.y) * image.width) * sizeof(glm::vec3);
-        const std::size_t xStride = sizeof(glm::vec3);
-        const std::size_t yStride = xStride * image.width;
-        Imf::FrameBuffer fb;
-        fb.insert("R", Imf::Slice(Imf::FLOAT, base, xStride, yStride));
-        fb.insert("G", Imf::Slice(Imf::FLOAT, base + sizeof(float), xStride, yStride));
-        fb.insert("B", Imf::Slice(Imf::FLOAT, base + 2 * sizeof(float), xStride, yStride));
-        file.setFrameBuffer(fb);
-        file.readPixels(dw.min.y, dw.max.y);
-        return image;
-    } catch (const std::exception& e) {
-        throw std::runtime_error(path + ": cannot read EXR: " + e.what());
     }
 }
 

@@ -7,13 +7,9 @@
 
 #include <glm/glm.hpp>
 
-namespace hollow {
+#include "scene/exr_image.h"
 
-struct Image {
-    std::uint32_t width = 0;
-    std::uint32_t height = 0;
-    std::vector<glm::vec3> pixels;  // linear radiance, row-major from the top
-};
+namespace hollow {
 
 // Throws std::runtime_error naming the file unless it ends in .exr or .png in an existing folder.
 void checkImagePath(const std::string& path);
@@ -23,7 +19,6 @@ std::string besideImage(const std::string& output, const std::string& what);
 
 // The format follows the extension (.exr or .png); throws std::runtime_error naming the file.
 void writeImage(const std::string& path, const Image& image);
-Image readExr(const std::string& path);
 
 // sRGB-encoded 8-bit value of a linear value (clamped to [0, 1] after exposure; documented in --help).
 std::uint8_t toSrgb8(float linear);

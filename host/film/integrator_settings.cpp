@@ -53,11 +53,11 @@ GuideStage initialGuideStage(const IntegratorSettings& settings) {
                                                                                : GuideStage::Fixed;
 }
 
-gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, std::uint32_t lightCount) {
-    return makeFrameUniforms(settings, lightCount, initialGuideStage(settings));
+gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, const gpu::SceneLights& lights) {
+    return makeFrameUniforms(settings, lights, initialGuideStage(settings));
 }
 
-gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t lightCount, GuideStage stage) {
+gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, const gpu::SceneLights& lights, GuideStage stage) {
     gpu::FrameUniforms f{};
     const Camera& c = s.camera;
     glm::vec3 forward = glm::normalize(c.forward);
@@ -70,7 +70,7 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, std::uint32_t 
     f.aspect = float(s.width) / float(s.height);
     f.width = s.width;
     f.height = s.height;
-    f.lightCount = lightCount;
+    f.lights = lights;
     f.maxDepth = s.maxDepth;
     f.seed = s.seed;
     f.flags = frameFlags(s, stage);

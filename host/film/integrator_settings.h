@@ -6,6 +6,7 @@
 
 #include "film/sampler_spec.h"
 #include "scene/scene.h"
+#include "scene/scene_tables.h"
 #include "shared/layout.h"
 #include "skeleton/skeleton_precompute.h"
 
@@ -60,9 +61,9 @@ enum class GuideStage { Learning, Fixed, Retired };
 // Where a render starts: learning from the prior, unless it was given its node guides.
 GuideStage initialGuideStage(const IntegratorSettings& settings);
 
-gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, std::uint32_t lightCount,
+gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, const gpu::SceneLights& lights,
                                      GuideStage stage);
 // At the render's start (initialGuideStage).
-gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, std::uint32_t lightCount);
+gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, const gpu::SceneLights& lights);
 
 }  // namespace hollow

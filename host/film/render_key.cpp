@@ -21,7 +21,8 @@ std::uint64_t renderKey(const SceneTables& t, const IntegratorSettings& settings
     hashVector(h, t.lights);
     hashVector(h, t.textures);
     hashVector(h, t.texels);
-    h.value(makeFrameUniforms(settings, std::uint32_t(t.lights.size())));
+    hashVector(h, t.environmentRadiance);
+    h.value(makeFrameUniforms(settings, t.lightSummary));
     h.value(settings.rouletteDepth);
     if (settings.guided()) {
         hashVector(h, settings.guide.skeleton->importance.points);

@@ -12,16 +12,19 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t) {
         g.lights = vk::createBufferWith(ctx, "lights", t.lights);
         g.textures = vk::createBufferWith(ctx, "texture table", t.textures);
         g.texels = vk::createBufferWith(ctx, "texels", t.texels);
+        g.environmentRadiance = vk::createBufferWith(ctx, "environment map", t.environmentRadiance);
+        g.environmentCdf = vk::createBufferWith(ctx, "environment sampling tables", t.environmentCdf);
     } catch (...) {
         destroyScene(ctx, g);
         throw;
     }
-    g.lightCount = std::uint32_t(t.lights.size());
+    g.lightSummary = t.lightSummary;
     return g;
 }
 
 void destroyScene(vk::Context& ctx, GpuScene& g) {
-    for (vk::Buffer* b : {&g.bvhNodes, &g.triangles, &g.shading, &g.materials, &g.lights, &g.textures, &g.texels}) {
+    for (vk::Buffer* b : {&g.bvhNodes, &g.triangles, &g.shading, &g.materials, &g.lights, &g.textures, &g.texels,
+                           &g.environmentRadiance, &g.environmentCdf}) {
         vk::destroyBuffer(ctx, *b);
     }
 }

@@ -7,7 +7,8 @@ namespace hollow {
 
 struct GpuScene {
     vk::Buffer bvhNodes, triangles, shading, materials, lights, textures, texels;
-    std::uint32_t lightCount = 0;
+    vk::Buffer environmentRadiance, environmentCdf;
+    gpu::SceneLights lightSummary{};
 };
 
 GpuScene uploadScene(vk::Context& ctx, const SceneTables& tables);

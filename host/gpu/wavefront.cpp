@@ -107,7 +107,7 @@ void WavefrontIntegrator::createBuffers() {
     const VkDeviceSize n = copySlotCapacity();
     const VkDeviceSize pixels = VkDeviceSize(settings_.width) * settings_.height;
     frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameUniforms));
-    gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount);
+    gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightSummary);
     vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     counters_ = vk::createBuffer(ctx_, "queue counters", sizeof(gpu::QueueCounters),
                                  VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
@@ -239,7 +239,7 @@ void WavefrontIntegrator::uploadNodeGuides() {
 
 // The frame's flags for adaptive guiding's stage (records while learning, no lookups once retired).
 void WavefrontIntegrator::uploadAdaptiveFrame() {
-    gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightCount, adaptive_->stage());
+    gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightSummary, adaptive_->stage());
     vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     learningFrame_ = adaptive_->learning();
 }
@@ -262,6 +262,8 @@ void WavefrontIntegrator::bindAll() {
     b[BINDING_LIGHTS] = &scene_.lights;
     b[BINDING_TEXTURES] = &scene_.textures;
     b[BINDING_TEXELS] = &scene_.texels;
+    b[BINDING_ENVIRONMENT_RADIANCE] = &scene_.environmentRadiance;
+    b[BINDING_ENVIRONMENT_CDF] = &scene_.environmentCdf;
     b[BINDING_FRAME] = &frame_;
     b[BINDING_COUNTERS] = &counters_;
     b[BINDING_RAY_QUEUE_0] = &rayQueue_[0];

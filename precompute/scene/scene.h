@@ -47,6 +47,22 @@ struct PunctualLight {
     float outerConeAngle = 0.7853982f;
 };
 
+// Radiance arriving from infinitely far: an equirectangular image (layout in shaders/shared/environment.h).
+struct EnvironmentMap {
+    std::string source;  // the file or the descriptor element it came from, for messages
+    std::uint32_t width = 0;
+    std::uint32_t height = 0;
+    std::vector<glm::vec3> radiance;  // width x height, row 0 at +y; strength applied
+    float rotation = 0.0f;            // radians about +y
+};
+
+// A disk of uniform radiance at infinity, seen under a cone of the given angular radius.
+struct SunLight {
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // the light travels
+    float angularRadius = 0.00463f;          // radians (0.53 degrees across)
+    glm::vec3 irradiance{1.0f};              // on a surface facing it
+};
+
 struct Camera {
     glm::vec3 position{0.0f};
     glm::vec3 forward{0.0f, 0.0f, -1.0f};
@@ -72,6 +88,9 @@ struct Scene {
     std::vector<Material> materials;
     std::vector<Texture> textures;
     std::vector<PunctualLight> punctualLights;
+    std::optional<EnvironmentMap> environment;
+    std::optional<SunLight> sun;
+    bool backgroundVisible = true;  // camera rays see the environment and the sun
     std::optional<Camera> camera;
     RenderSettings settings;
     std::vector<std::string> warnings;

@@ -7,7 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/error.h"
+#include "scene/exr_image.h"
 #include "scene/gltf_load.h"
+#include "scene/preetham_sky.h"
+#include "shared/sampling.h"
 
 namespace hollow {
 namespace {
@@ -85,6 +88,13 @@ public:
         return glm::normalize(d);
     }
 
+    bool boolean(const json& v, const std::string& element) const {
+        if (!v.is_boolean()) {
+            throw InputError(file_, element, "expected true or false");
+        }
+        return v.get<bool>();
+    }
+
     const std::string& file() const { return file_; }
 
 private:
@@ -133,10 +143,7 @@ void addRectLight(const Reader& r, const json& j, const std::string& element, Sc
         throw InputError(r.file(), element + ".radiance", "a light with zero radiance emits nothing");
     }
     if (j.contains("two_sided")) {
-        if (!j["two_sided"].is_boolean()) {
-            throw InputError(r.file(), element + ".two_sided", "expected true or false");
-        }
-        m.doubleSided = j["two_sided"].get<bool>();
+        m.doubleSided = r.boolean(j["two_sided"], element + ".two_sided");
     }
     std::uint32_t mat = static_cast<std::uint32_t>(scene.materials.size());
     scene.materials.push_back(m);
@@ -208,6 +215,121 @@ void readLights(const Reader& r, const json& j, Scene& scene) {
     }
 }
 
+// Applies the keys an environment map and a sky share: strength, rotation, background.
+void readMapPlacement(const Reader& r, const json& j, const std::string& element, EnvironmentMap& map, Scene& scene) {
+    float strength = j.contains("strength") ? r.number(j["strength"], element + ".strength") : 1.0f;
+    if (strength < 0.0f) {
+        throw InputError(r.file(), element + ".strength", "expected a number >= 0");
+    }
+    for (glm::vec3& l : map.radiance) l *= strength;
+    if (j.contains("rotation_degrees")) {
+        map.rotation = glm::radians(r.number(j["rotation_degrees"], element + ".rotation_degrees"));
+    }
+    if (j.contains("background")) {
+        scene.backgroundVisible = r.boolean(j["background"], element + ".background");
+    }
+    map.source = element;
+}
+
+// An EXR beside the descriptor, checked texel by texel: radiance is finite and never negative.
+EnvironmentMap readEnvironmentExr(const Reader& r, const json& v, const std::string& element) {
+    if (!v.is_string()) {
+        throw InputError(r.file(), element, "expected a file name");
+    }
+    std::filesystem::path path = std::filesystem::path(r.file()).parent_path() / v.get<std::string>();
+    Image image;
+    try {
+        image = readExr(path.string());
+    } catch (const std::runtime_error& e) {
+        throw InputError(r.file(), element, e.what());
+    }
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) {
+        glm::vec3 p = image.pixels[i];
+        if (!(p.x >= 0.0f && p.y >= 0.0f && p.z >= 0.0f) || !std::isfinite(p.x + p.y + p.z)) {
+            throw InputError(r.file(), element,
+                             path.string() + ": pixel (" + std::to_string(i % image.width) + ", " +
+                                 std::to_string(i / image.width) + ") is negative or not finite");
+        }
+    }
+    EnvironmentMap map;
+    map.width = image.width;
+    map.height = image.height;
+    map.radiance = std::move(image.pixels);
+    return map;
+}
+
+// "environment": an equirectangular EXR, or one radiance from every direction.
+void readEnvironment(const Reader& r, const json& j, Scene& scene) {
+    r.allowOnly(j, "environment", {"exr", "radiance", "strength", "rotation_degrees", "background"});
+    if (j.contains("exr") == j.contains("radiance")) {
+        throw InputError(r.file(), "environment", "expected either \"exr\" (a file) or \"radiance\" (a colour)");
+    }
+    EnvironmentMap map;
+    if (j.contains("exr")) {
+        map = readEnvironmentExr(r, j["exr"], "environment.exr");
+    } else {
+        map.width = map.height = 1;
+        map.radiance = {r.nonNegativeVec3(j["radiance"], "environment.radiance")};
+    }
+    readMapPlacement(r, j, "environment", map, scene);
+    scene.environment = std::move(map);
+}
+
+// "sky": Preetham's clear sky for the sun's position (the sun's own, or sun_direction), baked to a map.
+void readSky(const Reader& r, const json& j, const json& sun, Scene& scene) {
+    r.allowOnly(j, "sky", {"model", "turbidity", "sun_direction", "strength", "rotation_degrees", "background",
+                           "resolution"});
+    const json& model = r.required(j, "sky", "model");
+    if (!model.is_string() || model.get<std::string>() != "preetham") {
+        throw InputError(r.file(), "sky.model", "expected \"preetham\"");
+    }
+    PreethamSky sky;
+    if (j.contains("turbidity")) {
+        sky.turbidity = r.number(j["turbidity"], "sky.turbidity");
+        if (sky.turbidity < kPreethamMinTurbidity || sky.turbidity > kPreethamMaxTurbidity) {
+            throw InputError(r.file(), "sky.turbidity", "expected a number in [2, 10], the model's fitted range");
+        }
+    }
+    if (j.contains("sun_direction")) {
+        sky.toSun = -r.direction(j["sun_direction"], "sky.sun_direction");
+    } else if (sun.is_object() && sun.contains("direction")) {
+        sky.toSun = -r.direction(sun["direction"], "sun.direction");
+    } else {
+        throw InputError(r.file(), "sky.sun_direction", "missing: give the sky a sun_direction or the scene a sun");
+    }
+    if (!(sky.toSun.y > 0.0f)) {
+        throw InputError(r.file(), j.contains("sun_direction") ? "sky.sun_direction" : "sun.direction",
+                         "the sun is at or below the horizon (the light must travel downward, y < 0)");
+    }
+    if (j.contains("resolution")) {
+        const json& res = j["resolution"];
+        if (!res.is_array() || res.size() != 2) {
+            throw InputError(r.file(), "sky.resolution", "expected [width, height]");
+        }
+        sky.width = r.count(res[0], "sky.resolution[0]", 4);
+        sky.height = r.count(res[1], "sky.resolution[1]", 2);
+    }
+    EnvironmentMap map = bakePreethamSky(sky);
+    readMapPlacement(r, j, "sky", map, scene);
+    scene.environment = std::move(map);
+}
+
+void readSun(const Reader& r, const json& j, Scene& scene) {
+    r.allowOnly(j, "sun", {"direction", "angular_diameter_degrees", "irradiance"});
+    SunLight sun;
+    sun.direction = r.direction(r.required(j, "sun", "direction"), "sun.direction");
+    sun.irradiance = r.nonNegativeVec3(r.required(j, "sun", "irradiance"), "sun.irradiance");
+    if (!(gpu::luminance(sun.irradiance) > 0.0f)) {
+        throw InputError(r.file(), "sun.irradiance", "a sun of zero irradiance emits nothing");
+    }
+    if (j.contains("angular_diameter_degrees")) {
+        float d = r.positive(j["angular_diameter_degrees"], "sun.angular_diameter_degrees");
+        if (d >= 180.0f) throw InputError(r.file(), "sun.angular_diameter_degrees", "must be below 180");
+        sun.angularRadius = glm::radians(0.5f * d);
+    }
+    scene.sun = sun;
+}
+
 // Replaces every material of the glTF (Sponza ships none; the paper's scenes are diffuse).
 void readMaterialOverride(const Reader& r, const json& j, Scene& scene, std::size_t gltfMaterials) {
     r.allowOnly(j, "material_override", {"base_color", "metallic", "roughness", "specular"});
@@ -249,10 +371,7 @@ void readRenderSettings(const Reader& r, const json& j, Scene& scene) {
         if (*s.skeletonExponent < 0.0f) throw InputError(r.file(), "render.skeleton_exponent", "expected s >= 0");
     }
     if (j.contains("nee")) {
-        if (!j["nee"].is_boolean()) {
-            throw InputError(r.file(), "render.nee", "expected true or false");
-        }
-        s.nee = j["nee"].get<bool>();
+        s.nee = r.boolean(j["nee"], "render.nee");
     }
 }
 
@@ -271,7 +390,8 @@ json parseJson(const std::string& path) {
 Scene loadDescriptor(const std::string& path) {
     json j = parseJson(path);
     Reader r(path);
-    r.allowOnly(j, "descriptor", {"gltf", "camera", "lights", "material_override", "render", "comment"});
+    r.allowOnly(j, "descriptor",
+                {"gltf", "camera", "lights", "environment", "sky", "sun", "material_override", "render", "comment"});
     const json& gltf = r.required(j, "descriptor", "gltf");
     if (!gltf.is_string()) {
         throw InputError(path, "gltf", "expected a file name");
@@ -290,6 +410,18 @@ Scene loadDescriptor(const std::string& path) {
     }
     if (j.contains("lights")) {
         readLights(r, j["lights"], scene);
+    }
+    if (j.contains("environment") && j.contains("sky")) {
+        throw InputError(path, "sky", "a scene has one map at infinity: give \"environment\" or \"sky\", not both");
+    }
+    if (j.contains("environment")) {
+        readEnvironment(r, j["environment"], scene);
+    }
+    if (j.contains("sky")) {
+        readSky(r, j["sky"], j.contains("sun") ? j["sun"] : json(), scene);
+    }
+    if (j.contains("sun")) {
+        readSun(r, j["sun"], scene);
     }
     if (j.contains("render")) {
         readRenderSettings(r, j["render"], scene);

@@ -1,5 +1,6 @@
 #include "scene/scene_tables.h"
 
+#include "scene/environment_distribution.h"
 #include "scene/error.h"
 #include "shared/lights.h"
 #include "shared/sampling.h"
@@ -54,6 +55,51 @@ gpu::Light punctualToGpu(const PunctualLight& l) {
     return g;
 }
 
+gpu::Light infiniteLight(std::uint32_t type) {
+    gpu::Light g{};
+    g.type = type;
+    g.triangle = HOLLOW_INVALID_INDEX;
+    return g;
+}
+
+// The environment map and the sun: entries of the light list, and what the summary says of them. Their
+// power is what they send through a disk the size of the scene, as for directional lights.
+void addInfiniteLights(const Scene& scene, SceneTables& t, std::vector<float>& power) {
+    float disk = HOLLOW_PI * sceneRadius(scene) * sceneRadius(scene);
+    t.lightSummary.cameraSeesInfinite = scene.backgroundVisible ? 1u : 0u;
+    if (scene.environment) {
+        const EnvironmentMap& map = *scene.environment;
+        double integral = environmentLuminanceIntegral(map);
+        if (!(integral > 0.0)) {
+            throw InputError(scene.sourceFile, map.source, "the environment is black everywhere: it emits nothing");
+        }
+        t.lightSummary.environment = std::uint32_t(t.lights.size());
+        t.lightSummary.environmentSize = glm::uvec2(map.width, map.height);
+        t.lightSummary.environmentRotation = map.rotation;
+        t.environmentRadiance = map.radiance;
+        t.environmentCdf = environmentCdfTables(map);
+        t.lights.push_back(infiniteLight(HOLLOW_LIGHT_ENVIRONMENT));
+        power.push_back(float(disk * integral));
+    }
+    if (scene.sun) {
+        const SunLight& sun = *scene.sun;
+        gpu::Light g = infiniteLight(HOLLOW_LIGHT_SUN);
+        g.direction = sun.direction;
+        g.cosOuter = std::cos(sun.angularRadius);
+        // Uniform radiance L over the disk gives irradiance L x (its solid angle's projected area,
+        // pi sin^2 of the angular radius) on a surface facing it.
+        float s = std::sin(sun.angularRadius);
+        g.intensity = sun.irradiance / (HOLLOW_PI * s * s);
+        t.lightSummary.sun = std::uint32_t(t.lights.size());
+        t.lights.push_back(g);
+        power.push_back(disk * gpu::luminance(sun.irradiance));
+    }
+    if (t.environmentRadiance.empty()) {  // Vulkan buffers cannot be empty
+        t.environmentRadiance.push_back(glm::vec3(0.0f));
+        t.environmentCdf.push_back(0.0f);
+    }
+}
+
 void buildLights(const Scene& scene, SceneTables& t, std::vector<std::string>& warnings) {
     std::vector<float> power;
     for (std::uint32_t i = 0; i < t.triangles.size(); ++i) {
@@ -82,14 +128,15 @@ void buildLights(const Scene& scene, SceneTables& t, std::vector<std::string>& w
         t.lights.push_back(punctualToGpu(l));
         power.push_back(p);
     }
+    addInfiniteLights(scene, t, power);
     double total = 0.0;
     for (float p : power) {
         total += p;
     }
     if (t.lights.empty() || !(total > 0.0)) {
         throw InputError(scene.sourceFile, "lights",
-                         "the scene has no light (no emissive material and no punctual light); add one in a "
-                         "scene descriptor");
+                         "the scene has no light (no emissive material, punctual light, environment or sun); "
+                         "add one in a scene descriptor");
     }
     double acc = 0.0;
     for (std::size_t i = 0; i < t.lights.size(); ++i) {
@@ -97,6 +144,7 @@ void buildLights(const Scene& scene, SceneTables& t, std::vector<std::string>& w
         acc += power[i];
         t.lights[i].cdf = i + 1 == t.lights.size() ? 1.0f : float(acc / total);
     }
+    t.lightSummary.count = std::uint32_t(t.lights.size());
 }
 
 void packTextures(const Scene& scene, SceneTables& t) {
@@ -117,9 +165,19 @@ void packTextures(const Scene& scene, SceneTables& t) {
 
 }  // namespace
 
+gpu::SceneLights finiteLights(std::uint32_t count) {
+    gpu::SceneLights l{};
+    l.count = count;
+    l.environment = HOLLOW_INVALID_INDEX;
+    l.sun = HOLLOW_INVALID_INDEX;
+    l.cameraSeesInfinite = 1u;
+    return l;
+}
+
 SceneTables buildSceneTables(const Scene& scene, std::vector<std::string>& warnings) {
     Bvh bvh = buildBvh(scene);
     SceneTables t;
+    t.lightSummary = finiteLights(0);
     t.bvhNodes = std::move(bvh.nodes);
     t.triangleOrder = std::move(bvh.triangleOrder);
     t.bvhStats = bvh.stats;

@@ -18,10 +18,16 @@ struct SceneTables {
     std::vector<gpu::Light> lights;
     std::vector<gpu::TextureInfo> textures;
     std::vector<std::uint32_t> texels;
+    gpu::SceneLights lightSummary{};          // the list's length and its lights at infinity
+    std::vector<glm::vec3> environmentRadiance;  // the map's texels (one black texel without one)
+    std::vector<float> environmentCdf;        // its sampling tables (environment.h)
     std::vector<std::uint32_t> triangleOrder;  // table index -> scene triangle
     BvhBuildStats bvhStats;
     std::uint32_t emissiveTriangles = 0;
 };
+
+// A summary of `count` lights, none at infinity.
+gpu::SceneLights finiteLights(std::uint32_t count);
 
 // Throws InputError when the scene has no light with positive power.
 SceneTables buildSceneTables(const Scene& scene, std::vector<std::string>& warnings);

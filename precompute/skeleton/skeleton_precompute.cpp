@@ -4,6 +4,7 @@
 #include <chrono>
 #include <map>
 
+#include "scene/environment_distribution.h"
 #include "skeleton/distance_transform.h"
 #include "scene/embree_scene.h"
 #include "scene/error.h"
@@ -70,6 +71,48 @@ struct EmitterGroup {
     double area = 0.0;
 };
 
+// Where the lights at infinity come from: toward the sun, else the environment's luminance-weighted
+// mean direction, else straight up.
+glm::vec3 towardInfiniteLights(const Scene& scene) {
+    if (scene.sun) {
+        return -scene.sun->direction;
+    }
+    glm::dvec3 mean(0.0);
+    const EnvironmentMap& map = *scene.environment;
+    for (std::uint32_t y = 0; y < map.height; ++y) {
+        double theta = HOLLOW_PI * (y + 0.5) / map.height;
+        for (std::uint32_t x = 0; x < map.width; ++x) {
+            double phi = 2.0 * HOLLOW_PI * ((x + 0.5) / map.width - 0.5) + map.rotation;
+            double w = gpu::luminance(map.radiance[std::size_t(y) * map.width + x]) * std::sin(theta);
+            mean += w * glm::dvec3(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
+        }
+    }
+    return glm::length(mean) > 1e-9 * (1.0 + glm::length(mean)) ? glm::vec3(glm::normalize(mean)) : glm::vec3(0, 1, 0);
+}
+
+// The outside, as the skeleton's light: a point `offset` beyond the scene's bounds toward the lights at
+// infinity. The void is flooded from it, so it holds the space around the scene and, through the
+// openings, the rooms the sky lights; importance points and guide priors then lead to the windows.
+glm::vec3 outsidePoint(const Scene& scene, float offset) {
+    Bounds b = sceneBounds(scene);
+    glm::vec3 toward = towardInfiniteLights(scene);
+    glm::vec3 half = 0.5f * b.extent() + glm::vec3(offset);
+    float t = 3.4e38f;
+    for (int i = 0; i < 3; ++i) {
+        if (std::abs(toward[i]) > 1e-6f) t = std::min(t, half[i] / std::abs(toward[i]));
+    }
+    return b.center() + toward * t;
+}
+
+// What the lights at infinity send through a disk the size of the scene, in the emitter groups' units
+// (area x luminance): the environment's integral and the sun's irradiance times the disk's area / pi.
+double infinitePower(const Scene& scene) {
+    double radiance = scene.environment ? environmentLuminanceIntegral(*scene.environment) / HOLLOW_PI : 0.0;
+    radiance += scene.sun ? gpu::luminance(scene.sun->irradiance) / HOLLOW_PI : 0.0;
+    float r = 0.5f * glm::length(sceneBounds(scene).extent());
+    return HOLLOW_PI * r * r * radiance;
+}
+
 }  // namespace
 
 PrimaryLight primaryLight(const Scene& scene, float offset) {
@@ -107,9 +150,16 @@ PrimaryLight primaryLight(const Scene& scene, float offset) {
         }
     }
     best.lightCount = groups.size() + scene.punctualLights.size();
+    if ((scene.environment || scene.sun) && infinitePower(scene) > bestPower) {
+        best.lightCount += (scene.environment ? 1 : 0) + (scene.sun ? 1 : 0);
+        best.position = outsidePoint(scene, offset);
+        best.description = "the outside (the sky: environment or sun)";
+        return best;
+    }
     if (bestPower < 0.0) {
         throw InputError(scene.sourceFile, "lights",
-                         "the skeleton needs a light with a position (an emissive surface, a point or a spot light)");
+                         "the skeleton needs a light with a position (an emissive surface, a point or a spot light) "
+                         "or lights at infinity (an environment or a sun)");
     }
     return best;
 }

@@ -11,6 +11,8 @@ layout(scalar, binding = BINDING_MATERIALS) readonly buffer Materials { Material
 layout(scalar, binding = BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
 layout(scalar, binding = BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
 layout(scalar, binding = BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
+layout(scalar, binding = BINDING_ENVIRONMENT_RADIANCE) readonly buffer EnvironmentRadiance { vec3 environmentTexels[]; };
+layout(scalar, binding = BINDING_ENVIRONMENT_CDF) readonly buffer EnvironmentCdf { float environmentCdfTables[]; };
 layout(scalar, binding = BINDING_FRAME) readonly buffer Frame { FrameUniforms frame; };
 
 layout(scalar, binding = BINDING_COUNTERS) coherent buffer Counters { QueueCounters counters; };

@@ -42,7 +42,10 @@ HOLLOW_BEGIN
 #define BINDING_FIELD_VERTICES 24
 #define BINDING_PATH_FIELD_STATES 25
 #define BINDING_PATH_COPIES 26
-#define HOLLOW_BINDING_COUNT 27
+// The environment map (environment.h).
+#define BINDING_ENVIRONMENT_RADIANCE 27
+#define BINDING_ENVIRONMENT_CDF 28
+#define HOLLOW_BINDING_COUNT 29
 
 // Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
 struct BvhNode {
@@ -93,6 +96,8 @@ HOLLOW_STATIC_ASSERT_SIZE(Material, 64);
 #define HOLLOW_LIGHT_POINT 1u
 #define HOLLOW_LIGHT_SPOT 2u
 #define HOLLOW_LIGHT_DIRECTIONAL 3u
+#define HOLLOW_LIGHT_ENVIRONMENT 4u // the equirectangular map of environment.h
+#define HOLLOW_LIGHT_SUN 5u         // a disk of uniform radiance at infinity, seen under a cone
 
 // One entry of the light list. cdf is the inclusive cumulative selection probability (by power), so the
 // list doubles as the sampling table; pmf = cdf[i] - cdf[i-1] is stored to avoid a second read.
@@ -102,10 +107,10 @@ struct Light {
     float cdf;
     float pmf;
     vec3 position;  // point, spot
-    float cosOuter; // spot cone
-    vec3 direction; // spot, directional: direction the light travels
+    float cosOuter; // spot cone; sun: cosine of its angular radius
+    vec3 direction; // spot, directional, sun: direction the light travels
     float cosInner;
-    vec3 intensity; // point, spot: W/sr (color * intensity); directional: irradiance
+    vec3 intensity; // point, spot: W/sr (color * intensity); directional: irradiance; sun: radiance
     float pad;
 };
 HOLLOW_STATIC_ASSERT_SIZE(Light, 64);
@@ -133,6 +138,18 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 #define HOLLOW_NODE_BRICK_SIZE 4u
 #define HOLLOW_UNIFORM_BRICK 0x80000000u
 
+// The lights of a scene as the kernels see them: the list's length, and which of its entries lie at
+// infinity, where rays that leave the scene find them (environment.h).
+struct SceneLights {
+    uint count;
+    uint environment;        // index of the HOLLOW_LIGHT_ENVIRONMENT entry, HOLLOW_INVALID_INDEX if none
+    uint sun;                // index of the HOLLOW_LIGHT_SUN entry, HOLLOW_INVALID_INDEX if none
+    uvec2 environmentSize;   // texels of the map: width (longitude), height (latitude)
+    float environmentRotation; // radians about +y
+    uint cameraSeesInfinite;   // 1: camera rays see the environment and the sun (the descriptor's background)
+};
+HOLLOW_STATIC_ASSERT_SIZE(SceneLights, 28);
+
 // Constants of one render, uploaded once.
 struct FrameUniforms {
     vec3 cameraPosition;
@@ -143,7 +160,7 @@ struct FrameUniforms {
     uint width;
     vec3 cameraUp;
     uint height;
-    uint lightCount;
+    SceneLights lights;
     uint maxDepth;
     uint seed;
     uint flags;
@@ -159,7 +176,7 @@ struct FrameUniforms {
     uint rouletteFloorDepth; // ... at bounces before this one
     uint copySlots;          // kernels: path state slots per camera path, one per copy splitting may make
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 140);
+HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 164);
 
 // Per-dispatch values.
 struct PushConstants {

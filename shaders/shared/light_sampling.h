@@ -2,6 +2,7 @@
 // Reads the lights through sceneLight(i) and sceneLightCount() (scene_access.h).
 #ifndef HOLLOW_LIGHT_SAMPLING_H
 #define HOLLOW_LIGHT_SAMPLING_H
+#include "shared/environment.h"
 #include "shared/lights.h"
 #include "shared/sampling.h"
 #include "shared/surface.h"
@@ -74,10 +75,30 @@ HOLLOW_FN LightSample samplePunctualLight(Light light, vec3 from) {
     return ls;
 }
 
-HOLLOW_FN LightSample sampleLight(vec3 from, vec3 u) {
+// The lights at infinity (environment.h): a direction, no distance.
+HOLLOW_FN LightSample sampleInfiniteLight(SceneLights lights, Light light, vec2 u) {
+    LightSample ls;
+    ls.isDelta = false;
+    ls.distance = HOLLOW_INFINITE_DISTANCE;
+    if (light.type == HOLLOW_LIGHT_SUN) {
+        ls.direction = sampleSun(light, u);
+        ls.radiance = light.intensity;
+        ls.pdf = light.pmf * uniformConePdf(light.cosOuter);
+        return ls;
+    }
+    float pdf;
+    ls.direction = sampleEnvironment(lights, u, pdf, ls.radiance);
+    ls.pdf = light.pmf * pdf;
+    return ls;
+}
+
+HOLLOW_FN LightSample sampleLight(SceneLights lights, vec3 from, vec3 u) {
     Light light = sceneLight(pickLight(u.x));
     if (light.type == HOLLOW_LIGHT_TRIANGLE) {
         return sampleTriangleLight(light, from, vec2(u.y, u.z));
+    }
+    if (light.type == HOLLOW_LIGHT_ENVIRONMENT || light.type == HOLLOW_LIGHT_SUN) {
+        return sampleInfiniteLight(lights, light, vec2(u.y, u.z));
     }
     return samplePunctualLight(light, from);
 }

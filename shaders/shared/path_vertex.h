@@ -69,6 +69,15 @@ HOLLOW_FN vec3 emissionAtHit(FrameUniforms frame, PathHit hit, Surface surf) {
     return hit.throughput * le * weight;
 }
 
+// What a ray that left the scene brings back: the lights at infinity, weighted against light sampling
+// as emitter hits are; camera rays see them only where the scene shows its background.
+HOLLOW_FN vec3 escapedAtMiss(FrameUniforms frame, vec3 direction, float mixturePdf, uint depth) {
+    if (depth == 0u && frame.lights.cameraSeesInfinite == 0u) {
+        return vec3(0.0f);
+    }
+    return escapedRadiance(frame.lights, direction, neeEnabled(frame) && mixturePdf > 0.0f, mixturePdf);
+}
+
 // Density of direction wi under the guide alone: the field's leaf, or the skeleton lobe.
 HOLLOW_FN float guidePdf(GuideWorkItem guide, vec3 wi) {
     if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
@@ -99,7 +108,7 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
                                  HOLLOW_INOUT(VertexResult) result) {
     vec3 u = vec3(random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit),
                           rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)));
-    LightSample ls = sampleLight(surf.position, u);
+    LightSample ls = sampleLight(frame.lights, surf.position, u);
     if (ls.pdf <= 0.0f || maxComponent(ls.radiance) <= 0.0f || dot(ls.direction, surf.geometricNormal) <= 0.0f) {
         return;
     }
@@ -237,7 +246,7 @@ HOLLOW_FN VertexResult scatterAtVertex(FrameUniforms frame, PathHit hit, Surface
     vec3 t;
     vec3 b;
     orthonormalBasis(surf.shadingNormal, t, b);
-    if (neeEnabled(frame) && frame.lightCount > 0u) {
+    if (neeEnabled(frame) && frame.lights.count > 0u) {
         sampleDirectLight(frame, hit, surf, bsdf, t, b, result);
     }
     continuePath(frame, hit, surf, bsdf, t, b, guide, result);

@@ -55,6 +55,16 @@ HOLLOW_FN vec3 sampleCosineHemisphere(vec2 u) {
 
 HOLLOW_FN float cosineHemispherePdf(float cosTheta) { return max(cosTheta, 0.0f) * HOLLOW_INV_PI; }
 
+// Uniform direction in the cone of directions within acos(cosMax) of +z.
+HOLLOW_FN vec3 sampleUniformCone(vec2 u, float cosMax) {
+    float cosTheta = 1.0f - u.x * (1.0f - cosMax);
+    float sinTheta = sqrt(max(0.0f, 1.0f - cosTheta * cosTheta));
+    float phi = 2.0f * HOLLOW_PI * u.y;
+    return vec3(sinTheta * cos(phi), sinTheta * sin(phi), cosTheta);
+}
+
+HOLLOW_FN float uniformConePdf(float cosMax) { return 1.0f / (2.0f * HOLLOW_PI * (1.0f - cosMax)); }
+
 // Uniform point on a triangle as barycentrics (b1, b2): Heitz, "A Low-Distortion Map Between Triangle and
 // Square", 2019.
 HOLLOW_FN vec2 sampleUniformTriangle(vec2 u) {

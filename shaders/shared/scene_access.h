@@ -15,6 +15,9 @@ HOLLOW_FN Light sceneLight(uint i);
 HOLLOW_FN uint sceneLightCount();
 HOLLOW_FN TextureInfo sceneTexture(uint i);
 HOLLOW_FN uint sceneTexel(uint i);  // packed RGBA8 texel i of all textures (texture.h)
+// The environment map (environment.h): texel i's radiance, and entry i of its sampling tables.
+HOLLOW_FN vec3 sceneEnvironmentRadiance(uint i);
+HOLLOW_FN float sceneEnvironmentCdf(uint i);
 // Whether anything lies on the ray from origin along direction before tMax (an any-hit ray).
 HOLLOW_FN bool sceneOccluded(vec3 origin, vec3 direction, float tMax);
 

@@ -252,10 +252,10 @@ TEST(AdaptiveGuide, StopsLearningOnceEnoughRecordsAreIn) {
     IntegratorSettings settings;
     settings.sampler.adaptive = true;
     settings.guide.skeleton = &k;
-    EXPECT_EQ(makeFrameUniforms(settings, 1).flags & HOLLOW_FLAG_GUIDE_LEARNING, HOLLOW_FLAG_GUIDE_LEARNING);
+    EXPECT_EQ(makeFrameUniforms(settings, finiteLights(1)).flags & HOLLOW_FLAG_GUIDE_LEARNING, HOLLOW_FLAG_GUIDE_LEARNING);
     EXPECT_EQ(g.stage(), GuideStage::Fixed);
     const std::uint32_t guiding = HOLLOW_FLAG_NEE | HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_ADAPTIVE_GUIDE;
-    EXPECT_EQ(makeFrameUniforms(settings, 1, g.stage()).flags & ~HOLLOW_FLAG_WIDE_NODE_IDS, guiding);
+    EXPECT_EQ(makeFrameUniforms(settings, finiteLights(1), g.stage()).flags & ~HOLLOW_FLAG_WIDE_NODE_IDS, guiding);
 }
 
 }  // namespace

@@ -60,9 +60,9 @@ TEST(SamplerSpec, RefusesWhatMeansNothing) {
 TEST(SamplerSpec, FrameFlagsFollowTheSpec) {
     IntegratorSettings settings;
     settings.sampler = resolveSamplerSpec({"mis", "0.5", -1.0f, "off"}, RenderSettings{});
-    EXPECT_EQ(makeFrameUniforms(settings, 1).flags, 0u) << "no skeleton: no guide";
+    EXPECT_EQ(makeFrameUniforms(settings, finiteLights(1)).flags, 0u) << "no skeleton: no guide";
     settings.sampler.nee = true;
-    EXPECT_EQ(makeFrameUniforms(settings, 1).flags, HOLLOW_FLAG_NEE);
+    EXPECT_EQ(makeFrameUniforms(settings, finiteLights(1)).flags, HOLLOW_FLAG_NEE);
 }
 
 TEST(SamplerSpec, GuidedRouletteWhereAFieldIsLearned) {
@@ -73,12 +73,12 @@ TEST(SamplerSpec, GuidedRouletteWhereAFieldIsLearned) {
     EXPECT_FALSE(resolveSamplerSpec({"bsdf"}, descriptor).guidedRoulette) << "bsdf asks for it";
     IntegratorSettings settings;
     settings.sampler = resolveSamplerSpec({"ppg", "", -1.0f, "off"}, descriptor);
-    EXPECT_EQ(makeFrameUniforms(settings, 1).flags,
+    EXPECT_EQ(makeFrameUniforms(settings, finiteLights(1)).flags,
               HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_FIELD_SAMPLING | HOLLOW_FLAG_GUIDED_ROULETTE);
     // bsdf learns a field for its L_o alone: looked up and learned, never sampled.
     settings.sampler = resolveSamplerSpec({"bsdf", "", -1.0f, "off", "guided"}, descriptor);
     EXPECT_TRUE(settings.sampler.learnsField());
-    EXPECT_EQ(makeFrameUniforms(settings, 1).flags, HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_GUIDED_ROULETTE);
+    EXPECT_EQ(makeFrameUniforms(settings, finiteLights(1)).flags, HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_GUIDED_ROULETTE);
 }
 
 }  // namespace

@@ -1,0 +1,136 @@
+// The lights at infinity: an equirectangular environment map and a sun, sampled for next-event
+// estimation and seen by the rays that leave the scene.
+//
+// The map's texel (column x, row y) of a width x height image covers longitude u = (x + [0, 1)) / width
+// and latitude v = (y + [0, 1)) / height; v = 0 is +y (up), u = 0.5 looks down -z (glTF's default view)
+// and u grows toward +x; the descriptor's rotation turns the map about +y. Its radiance is constant over
+// a texel, and so is its sampling density in (u, v): a piecewise-constant 2-D distribution proportional
+// to luminance x sin(theta) (pbrt-v4's PiecewiseConstant2D), stored as cumulative tables: the marginal
+// over rows (height + 1 entries from 0 to 1) and, after it, each row's conditional over columns
+// (width + 1 entries each).
+#ifndef HOLLOW_ENVIRONMENT_H
+#define HOLLOW_ENVIRONMENT_H
+#include "shared/layout.h"
+#include "shared/sampling.h"
+#include "shared/scene_access.h"
+
+HOLLOW_BEGIN
+
+// (u, v) of world direction d.
+HOLLOW_FN vec2 environmentUv(SceneLights lights, vec3 d) {
+    float phi = atan(d.x, -d.z) - lights.environmentRotation;
+    float u = phi * (0.5f * HOLLOW_INV_PI) + 0.5f;
+    u -= floor(u);
+    float v = acos(clamp(d.y, -1.0f, 1.0f)) * HOLLOW_INV_PI;
+    return vec2(u, v);
+}
+
+HOLLOW_FN vec3 environmentDirection(SceneLights lights, vec2 uv) {
+    float phi = (uv.x - 0.5f) * (2.0f * HOLLOW_PI) + lights.environmentRotation;
+    float theta = uv.y * HOLLOW_PI;
+    float sinTheta = sin(theta);
+    return vec3(sinTheta * sin(phi), cos(theta), -sinTheta * cos(phi));
+}
+
+HOLLOW_FN uvec2 environmentTexel(SceneLights lights, vec2 uv) {
+    uvec2 size = lights.environmentSize;
+    return uvec2(min(uint(uv.x * float(size.x)), size.x - 1u), min(uint(uv.y * float(size.y)), size.y - 1u));
+}
+
+HOLLOW_FN uint environmentRowTable(SceneLights lights, uint row) {
+    return lights.environmentSize.y + 1u + row * (lights.environmentSize.x + 1u);
+}
+
+// The interval i in [0, count) of the cumulative table at `first` (count + 1 increasing entries) that u
+// falls in: the last with cdf[i] <= u, so intervals of zero probability are never chosen.
+HOLLOW_FN uint findCdfInterval(uint first, uint count, float u) {
+    uint lo = 0u;
+    uint hi = count - 1u;
+    while (lo < hi) {
+        uint mid = (lo + hi + 1u) / 2u;
+        if (sceneEnvironmentCdf(first + mid) <= u) {
+            lo = mid;
+        } else {
+            hi = mid - 1u;
+        }
+    }
+    return lo;
+}
+
+// Density in (u, v) of the texel's cell: count x its probability, for the marginal and the conditional.
+HOLLOW_FN float environmentUvPdf(SceneLights lights, uvec2 texel) {
+    uint row = environmentRowTable(lights, texel.y);
+    float pRow = sceneEnvironmentCdf(texel.y + 1u) - sceneEnvironmentCdf(texel.y);
+    float pColumn = sceneEnvironmentCdf(row + texel.x + 1u) - sceneEnvironmentCdf(row + texel.x);
+    return pRow * float(lights.environmentSize.y) * pColumn * float(lights.environmentSize.x);
+}
+
+// (u, v) -> direction stretches area by 2 pi^2 sin(theta).
+HOLLOW_FN float environmentSolidAnglePdf(float uvPdf, float v) {
+    float sinTheta = sin(v * HOLLOW_PI);
+    return sinTheta > 0.0f ? uvPdf / (2.0f * HOLLOW_PI * HOLLOW_PI * sinTheta) : 0.0f;
+}
+
+HOLLOW_FN vec3 environmentRadiance(SceneLights lights, vec3 d) {
+    uvec2 t = environmentTexel(lights, environmentUv(lights, d));
+    return sceneEnvironmentRadiance(t.y * lights.environmentSize.x + t.x);
+}
+
+// Solid-angle density with which sampleEnvironment draws d (the light's selection left out).
+HOLLOW_FN float environmentPdf(SceneLights lights, vec3 d) {
+    vec2 uv = environmentUv(lights, d);
+    return environmentSolidAnglePdf(environmentUvPdf(lights, environmentTexel(lights, uv)), uv.y);
+}
+
+// A direction toward the environment, with its solid-angle density (0: none drawn) and radiance.
+HOLLOW_FN vec3 sampleEnvironment(SceneLights lights, vec2 u, HOLLOW_OUT(float) pdf, HOLLOW_OUT(vec3) radiance) {
+    uint row = findCdfInterval(0u, lights.environmentSize.y, u.x);
+    float rowLo = sceneEnvironmentCdf(row);
+    float dv = (u.x - rowLo) / (sceneEnvironmentCdf(row + 1u) - rowLo);
+    uint table = environmentRowTable(lights, row);
+    uint column = findCdfInterval(table, lights.environmentSize.x, u.y);
+    float columnLo = sceneEnvironmentCdf(table + column);
+    float du = (u.y - columnLo) / (sceneEnvironmentCdf(table + column + 1u) - columnLo);
+    vec2 uv = vec2((float(column) + clamp(du, 0.0f, 1.0f)) / float(lights.environmentSize.x),
+                   (float(row) + clamp(dv, 0.0f, 1.0f)) / float(lights.environmentSize.y));
+    pdf = environmentSolidAnglePdf(environmentUvPdf(lights, uvec2(column, row)), uv.y);
+    radiance = sceneEnvironmentRadiance(row * lights.environmentSize.x + column);
+    return environmentDirection(lights, uv);
+}
+
+// The sun's radiance along d (0 outside its cone), and the density of sampling d uniformly in the cone.
+HOLLOW_FN bool inSunCone(Light sun, vec3 d) { return dot(d, -sun.direction) >= sun.cosOuter; }
+
+HOLLOW_FN vec3 sampleSun(Light sun, vec2 u) {
+    vec3 axis = -sun.direction;
+    vec3 t;
+    vec3 b;
+    orthonormalBasis(axis, t, b);
+    return toWorld(sampleUniformCone(u, sun.cosOuter), t, b, axis);
+}
+
+// What a ray along d that leaves the scene brings back per unit throughput: the environment and the sun,
+// each MIS-weighted against its light sampling (power heuristic) where next-event estimation could have
+// drawn it, i.e. when neeWeighted (the ray was drawn by a bounce of density mixturePdf).
+HOLLOW_FN vec3 escapedRadiance(SceneLights lights, vec3 d, bool neeWeighted, float mixturePdf) {
+    vec3 l = vec3(0.0f);
+    if (lights.environment != HOLLOW_INVALID_INDEX) {
+        vec3 le = environmentRadiance(lights, d);
+        float w = 1.0f;
+        if (neeWeighted) {
+            w = powerHeuristic(mixturePdf, sceneLight(lights.environment).pmf * environmentPdf(lights, d));
+        }
+        l += le * w;
+    }
+    if (lights.sun != HOLLOW_INVALID_INDEX) {
+        Light sun = sceneLight(lights.sun);
+        if (inSunCone(sun, d)) {
+            float w = neeWeighted ? powerHeuristic(mixturePdf, sun.pmf * uniformConePdf(sun.cosOuter)) : 1.0f;
+            l += sun.intensity * w;
+        }
+    }
+    return l;
+}
+
+HOLLOW_END
+#endif

@@ -59,6 +59,7 @@ add_executable(hollow_tests
   support/gltf_fixtures.cpp
   scene/gltf_load_test.cpp
   scene/scene_descriptor_test.cpp
+  scene/preetham_sky_test.cpp
   tools/generated_scenes_test.cpp
   shared/bsdf_test.cpp
   shared/layout_test.cpp

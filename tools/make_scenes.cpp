@@ -1,5 +1,6 @@
-// Generates the scenes in scenes/: cornell-box, corridor-1, corridor-2, door-ajar, furnace and white-sky, each as glTF + bin +
+// Generates the scenes in scenes/: cornell-box, corridor-1, corridor-2, door-ajar, furnace, white-sky and sky-room, each as glTF + bin +
 // a descriptor. The outputs are committed; rerun after editing: `build/tools/make_scenes scenes`.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -194,6 +195,40 @@ void whiteSky(const std::string& root) {
     std::printf("white-sky: %zu triangles\n", w.triangleCount());
 }
 
+// A closed 6 m x 3 m x 5 m room whose only opening is a 2 m x 1.2 m window in its +x wall, lit by a sun
+// 35 degrees high shining in through it and Preetham's sky (both at 1/10 of daylight, so the image is
+// near 1). The camera stands in the far corner: most of what it sees is lit by light that bounced.
+void skyRoom(const std::string& root) {
+    GltfWriter w;
+    std::uint32_t wall = w.addMaterial({"wall", {0.7f, 0.7f, 0.7f}, {}});
+    std::uint32_t floor = w.addMaterial({"floor", {0.45f, 0.35f, 0.25f}, {}});
+    const float W = 6.0f, H = 3.0f, D = 5.0f;
+    const float z0 = 1.5f, z1 = 3.5f, y0 = 1.0f, y1 = 2.2f;  // the window
+    w.addQuad({0, 0, 0}, {0, 0, D}, {W, 0, 0}, floor);          // faces +y
+    w.addQuad({0, H, 0}, {W, 0, 0}, {0, 0, D}, wall);           // ceiling, faces -y
+    w.addQuad({0, 0, 0}, {0, H, 0}, {0, 0, D}, wall);           // x = 0, faces +x
+    w.addQuad({0, 0, 0}, {W, 0, 0}, {0, H, 0}, wall);           // z = 0, faces +z
+    w.addQuad({0, 0, D}, {0, H, 0}, {W, 0, 0}, wall);           // z = D, faces -z
+    // x = W, facing -x, around the window.
+    w.addQuad({W, 0, 0}, {0, 0, D}, {0, y0, 0}, wall);
+    w.addQuad({W, y1, 0}, {0, 0, D}, {0, H - y1, 0}, wall);
+    w.addQuad({W, y0, 0}, {0, 0, z0}, {0, y1 - y0, 0}, wall);
+    w.addQuad({W, y0, z1}, {0, 0, D - z1}, {0, y1 - y0, 0}, wall);
+    w.setCamera({0.7f, 1.5f, 4.3f}, {5.0f, 0.9f, 1.8f}, {0, 1, 0}, 60.0f, 1.0f);
+    std::string dir = root + "/sky-room";
+    std::filesystem::create_directories(dir);
+    w.write(dir, "sky-room");
+    const float elevation = glm::radians(35.0f), azimuth = glm::radians(20.0f);
+    glm::vec3 travels(-std::cos(elevation) * std::cos(azimuth), -std::sin(elevation),
+                      -std::cos(elevation) * std::sin(azimuth));
+    json lights = {{"sun", {{"direction", {travels.x, travels.y, travels.z}}, {"irradiance", {9.0, 8.5, 7.5}},
+                            {"angular_diameter_degrees", 0.53}}},
+                   {"sky", {{"model", "preetham"}, {"turbidity", 3}, {"strength", 0.1}}}};
+    writeDescriptor(dir, "sky-room", "Closed room lit through one window by a sun and Preetham's sky (1/10 daylight)",
+                    {{"width", 512}, {"height", 512}, {"spp", 64}}, lights);
+    std::printf("sky-room: %zu triangles\n", w.triangleCount());
+}
+
 }  // namespace
 }  // namespace hollow::tools
 
@@ -209,6 +244,7 @@ int main(int argc, char** argv) {
         hollow::tools::doorAjar(argv[1]);
         hollow::tools::furnace(argv[1]);
         hollow::tools::whiteSky(argv[1]);
+        hollow::tools::skyRoom(argv[1]);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "error: %s\n", e.what());
         return 1;

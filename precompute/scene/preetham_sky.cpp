@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "shared/environment.h"
+#include "shared/equirect.h"
 
 namespace hollow {
 namespace {

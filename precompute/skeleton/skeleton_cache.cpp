@@ -40,6 +40,7 @@ void transfer(Archive& a, Result& r) {
     a.field(r.light.position);
     a.field(r.light.description);
     a.field(r.light.lightCount);
+    a.field(r.light.outside);
     a.field(r.voidCells);
     a.field(r.droppedComponents);
     a.field(r.skeletonVoxels);
@@ -97,10 +98,21 @@ std::uint64_t skeletonCacheKey(const Scene& scene, const SkeletonOptions& o) {
         h.value(l.position);
         h.value(l.intensity);
     }
+    // The lights at infinity decide whether the light is the outside, and where.
+    if (scene.environment) {
+        h.bytes(scene.environment->radiance.data(), scene.environment->radiance.size() * sizeof(glm::vec3));
+        h.value(scene.environment->width);
+        h.value(scene.environment->rotation);
+    }
+    if (scene.sun) {
+        h.value(scene.sun->direction);
+        h.value(scene.sun->irradiance);
+    }
     h.value(o.voxelize.gridMax);
     h.value(o.voxelize.voxelSize);
     h.value(o.voxelize.dilation);
     h.value(o.voxelize.cellBudget);
+    h.value(o.voxelize.padding);
     h.value(o.thinning);
     h.value(o.nodeSpacing);
     h.value(o.skeletonScale);

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "scene/environment_distribution.h"
+#include "shared/equirect.h"
 #include "skeleton/distance_transform.h"
 #include "scene/embree_scene.h"
 #include "scene/error.h"
@@ -48,12 +49,10 @@ ByteGrid coarsenVoid(const ByteGrid& fine, int scale) {
 }
 
 // Coarsening can pinch narrow passages shut; keep the coarse component of the light, as for the fine void.
-ByteGrid keepLightComponent(const ByteGrid& coarseVoid, glm::vec3 light, const std::string& file, std::size_t& dropped) {
+VoidInfo keepLightComponent(const ByteGrid& coarseVoid, glm::vec3 light, const std::string& file) {
     ByteGrid solid = coarseVoid;
     for (std::uint8_t& c : solid.cells) c = c ? 0 : 1;
-    VoidInfo v = reachableVoid(solid, light, 4, file);
-    dropped = v.droppedComponents;
-    return std::move(v.voidCells);
+    return reachableVoid(solid, light, 4, file);
 }
 
 // Graph nodes found on the coarse grid point at a fine void cell of their block (all of them are void).
@@ -79,12 +78,13 @@ glm::vec3 towardInfiniteLights(const Scene& scene) {
     }
     glm::dvec3 mean(0.0);
     const EnvironmentMap& map = *scene.environment;
+    gpu::SceneLights placement{};
+    placement.environmentRotation = map.rotation;
     for (std::uint32_t y = 0; y < map.height; ++y) {
-        double theta = HOLLOW_PI * (y + 0.5) / map.height;
         for (std::uint32_t x = 0; x < map.width; ++x) {
-            double phi = 2.0 * HOLLOW_PI * ((x + 0.5) / map.width - 0.5) + map.rotation;
-            double w = gpu::luminance(map.radiance[std::size_t(y) * map.width + x]) * std::sin(theta);
-            mean += w * glm::dvec3(std::sin(theta) * std::sin(phi), std::cos(theta), -std::sin(theta) * std::cos(phi));
+            glm::vec2 uv((x + 0.5f) / float(map.width), (y + 0.5f) / float(map.height));
+            double w = gpu::luminance(map.radiance[std::size_t(y) * map.width + x]) * std::sin(HOLLOW_PI * uv.y);
+            mean += w * glm::dvec3(gpu::environmentDirection(placement, uv));
         }
     }
     return glm::length(mean) > 1e-9 * (1.0 + glm::length(mean)) ? glm::vec3(glm::normalize(mean)) : glm::vec3(0, 1, 0);
@@ -154,6 +154,7 @@ PrimaryLight primaryLight(const Scene& scene, float offset) {
         best.lightCount += (scene.environment ? 1 : 0) + (scene.sun ? 1 : 0);
         best.position = outsidePoint(scene, offset);
         best.description = "the outside (the sky: environment or sun)";
+        best.outside = true;
         return best;
     }
     if (bestPower < 0.0) {
@@ -167,8 +168,12 @@ PrimaryLight primaryLight(const Scene& scene, float offset) {
 SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions& options) {
     SkeletonPrecompute r;
     Stopwatch clock;
-    r.grid = makeGridShape(scene, options.voxelize);
-    r.light = primaryLight(scene, 1.5f * r.grid.cellSize);
+    // A scene lit from outside gets room around it for the outside, whose middle is the light.
+    VoxelizeOptions voxelize = options.voxelize;
+    const bool outside = primaryLight(scene, 0.0f).outside;
+    if (outside) voxelize.padding = std::max(voxelize.padding, kOutsidePadding);
+    r.grid = makeGridShape(scene, voxelize);
+    r.light = primaryLight(scene, (outside ? 0.5f * float(voxelize.padding) : 1.5f) * r.grid.cellSize);
     ByteGrid solid = voxelizeSurfaces(scene, r.grid, options.voxelize.dilation);
     r.stages.push_back({"voxelize", clock.lap(), solid.cells.size()});
 
@@ -181,15 +186,23 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     r.skeletonScale = options.skeletonScale > 0 ? options.skeletonScale
                                                 : (std::max({r.grid.size.x, r.grid.size.y, r.grid.size.z}) > 300 ? 2 : 1);
     ByteGrid skeletonVoid = v.voidCells;
+    glm::ivec3 skeletonSeed = v.seed;
     if (r.skeletonScale > 1) {
-        skeletonVoid = keepLightComponent(coarsenVoid(v.voidCells, r.skeletonScale), r.light.position,
-                                          scene.sourceFile, r.coarseDroppedComponents);
+        VoidInfo coarse = keepLightComponent(coarsenVoid(v.voidCells, r.skeletonScale), r.light.position, scene.sourceFile);
+        r.coarseDroppedComponents = coarse.droppedComponents;
+        skeletonVoid = std::move(coarse.voidCells);
+        skeletonSeed = coarse.seed;
+    }
+    // The outside's cell stays, so the skeleton runs from the rooms out through their openings.
+    std::vector<std::size_t> anchors;
+    if (r.light.outside) {
+        anchors.push_back(skeletonVoid.shape.index(skeletonSeed.x, skeletonSeed.y, skeletonSeed.z));
     }
     std::vector<float> d2 = squaredDistanceToSolid(skeletonVoid);
     r.stages.push_back({"distance transform", clock.lap(), d2.size() * sizeof(float)});
 
     SimplePointTable table;
-    ThinningResult k = thinToCurves(skeletonVoid, d2, table, options.thinning);
+    ThinningResult k = thinToCurves(skeletonVoid, d2, table, options.thinning, anchors);
     r.skeletonVoxels = k.voxels;
     r.thinningRounds = k.rounds;
     r.punctures = k.punctures;

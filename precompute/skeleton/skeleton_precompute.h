@@ -35,6 +35,7 @@ struct PrimaryLight {
     glm::vec3 position{0.0f};  // just off the emitting surface, on its emitting side
     std::string description;
     std::size_t lightCount = 0;
+    bool outside = false;  // the lights at infinity outshine the others: the light is the outside
 };
 
 struct SkeletonPrecompute {

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <array>
 #include <atomic>
 #include <cmath>
 
@@ -24,7 +23,7 @@ int parityOf(const GridShape& s, std::size_t i) {
 class Thinning {
 public:
     Thinning(const ByteGrid& voidCells, const std::vector<float>& d2, const SimplePointTable& table,
-             const ThinningOptions& o)
+             const ThinningOptions& o, const std::vector<std::size_t>& anchors)
         : shape_(voidCells.shape), nb_(voidCells.shape), table_(table), options_(o) {
         state_.shape = shape_;
         state_.cells = voidCells.cells;  // kObject where void
@@ -34,6 +33,9 @@ public:
         for (std::size_t i = 0; i < d2.size(); ++i) {
             radius_[i] = std::sqrt(d2[i]);
             gate_[i] = std::uint16_t(std::min(65000.0f, std::ceil(o.kappa * radius_[i])));
+        }
+        for (std::size_t a : anchors) {
+            if (state_.cells[a] & kObject) state_.cells[a] |= kLocked;
         }
     }
 
@@ -299,8 +301,9 @@ std::uint32_t neighbourhoodMask(const ByteGrid& grid, std::size_t i, std::uint8_
 }
 
 ThinningResult thinToCurves(const ByteGrid& voidCells, const std::vector<float>& distance2,
-                            const SimplePointTable& table, const ThinningOptions& options) {
-    return Thinning(voidCells, distance2, table, options).run();
+                            const SimplePointTable& table, const ThinningOptions& options,
+                            const std::vector<std::size_t>& anchors) {
+    return Thinning(voidCells, distance2, table, options, anchors).run();
 }
 
 }  // namespace hollow

@@ -32,9 +32,11 @@ struct ThinningResult {
 };
 
 // voidCells: 1 = void; distance2: squaredDistanceToSolid(voidCells). The void must not touch the grid's
-// border (voxelizeSurfaces keeps a solid border).
+// border (voxelizeSurfaces keeps a solid border). Anchors (cell indices) are never removed: the skeleton
+// of a scene lit from outside keeps a curve from its rooms out to the outside's cell.
 ThinningResult thinToCurves(const ByteGrid& voidCells, const std::vector<float>& distance2,
-                            const SimplePointTable& table, const ThinningOptions& options);
+                            const SimplePointTable& table, const ThinningOptions& options,
+                            const std::vector<std::size_t>& anchors = {});
 
 // 26-bit neighbourhood mask of cell i in a grid whose value-1 bytes are the object.
 std::uint32_t neighbourhoodMask(const ByteGrid& grid, std::size_t i, std::uint8_t objectBit = 1);

@@ -12,7 +12,6 @@
 namespace hollow {
 namespace {
 
-constexpr int kPadding = 2;
 
 bool separatedOnAxis(glm::vec3 axis, glm::vec3 v0, glm::vec3 v1, glm::vec3 v2, glm::vec3 halfSize) {
     float p0 = glm::dot(axis, v0), p1 = glm::dot(axis, v1), p2 = glm::dot(axis, v2);
@@ -177,13 +176,13 @@ GridShape makeGridShape(const Scene& scene, const VoxelizeOptions& options) {
     float longest = std::max({extent.x, extent.y, extent.z});
     GridShape shape;
     shape.cellSize = options.voxelSize > 0.0f ? options.voxelSize : longest / float(options.gridMax);
-    glm::dvec3 cells = glm::ceil(glm::dvec3(extent) / double(shape.cellSize)) + 2.0 * kPadding;
+    glm::dvec3 cells = glm::ceil(glm::dvec3(extent) / double(shape.cellSize)) + 2.0 * options.padding;
     double total = cells.x * cells.y * cells.z;
     if (options.cellBudget && total > double(options.cellBudget) && options.voxelSize <= 0.0f) {
         glm::ivec3 wanted(cells);
         while (total > double(options.cellBudget)) {
             shape.cellSize *= 1.02f;
-            cells = glm::ceil(glm::dvec3(extent) / double(shape.cellSize)) + 2.0 * kPadding;
+            cells = glm::ceil(glm::dvec3(extent) / double(shape.cellSize)) + 2.0 * options.padding;
             total = cells.x * cells.y * cells.z;
         }
         shape.note = "grid coarsened from " + std::to_string(wanted.x) + "x" + std::to_string(wanted.y) + "x" +
@@ -198,7 +197,7 @@ GridShape makeGridShape(const Scene& scene, const VoxelizeOptions& options) {
                              std::to_string(options.maxCells) + "; lower --grid-max or raise --voxel-size");
     }
     shape.size = glm::ivec3(cells);
-    shape.origin = b.min - float(kPadding) * shape.cellSize;
+    shape.origin = b.min - float(options.padding) * shape.cellSize;
     return shape;
 }
 

@@ -15,10 +15,15 @@ struct VoxelizeOptions {
     // near 1 GB (thinning keeps 9 bytes a cell; Sponza at 500 cells: 39 M; a cube at 500 would be
     // 128 M). The renderers' nearest-node grid is sparse and far smaller. 0 = no budget.
     std::size_t cellBudget = std::size_t(64) << 20;
+    // Cells of padding around the scene's bounds; the outermost is solid. Scenes lit from outside get
+    // more (kOutsidePadding), so the void holds the space around them that the sky lights.
+    int padding = 2;
 };
 
-// A grid over the scene bounds padded by two cells (the padding is solid, so the bounds act as a closed
-// box around scenes that leak to the outside). Throws InputError when it would exceed maxCells.
+inline constexpr int kOutsidePadding = 16;
+
+// A grid over the scene bounds padded by options.padding cells (the outermost solid, so by default, with
+// two, the bounds act as a closed box around scenes that leak to the outside). Throws InputError when it would exceed maxCells.
 GridShape makeGridShape(const Scene& scene, const VoxelizeOptions& options);
 
 // 1 = solid (touched by a triangle), 0 = empty. Parallel over triangles; the result does not depend on

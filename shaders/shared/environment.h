@@ -1,41 +1,17 @@
-// The lights at infinity: an equirectangular environment map and a sun, sampled for next-event
-// estimation and seen by the rays that leave the scene.
+// The lights at infinity: an equirectangular environment map (equirect.h) and a sun, sampled for
+// next-event estimation and seen by the rays that leave the scene.
 //
-// The map's texel (column x, row y) of a width x height image covers longitude u = (x + [0, 1)) / width
-// and latitude v = (y + [0, 1)) / height; v = 0 is +y (up), u = 0.5 looks down -z (glTF's default view)
-// and u grows toward +x; the descriptor's rotation turns the map about +y. Its radiance is constant over
-// a texel, and so is its sampling density in (u, v): a piecewise-constant 2-D distribution proportional
-// to luminance x sin(theta) (pbrt-v4's PiecewiseConstant2D), stored as cumulative tables: the marginal
-// over rows (height + 1 entries from 0 to 1) and, after it, each row's conditional over columns
-// (width + 1 entries each).
+// The map's radiance is constant over a texel, and so is its sampling density in (u, v): a
+// piecewise-constant 2-D distribution proportional to luminance x sin(theta) (pbrt-v4's
+// PiecewiseConstant2D), stored as cumulative tables: the marginal over rows (height + 1 entries from 0
+// to 1) and, after it, each row's conditional over columns (width + 1 entries each).
 #ifndef HOLLOW_ENVIRONMENT_H
 #define HOLLOW_ENVIRONMENT_H
-#include "shared/layout.h"
+#include "shared/equirect.h"
 #include "shared/sampling.h"
 #include "shared/scene_access.h"
 
 HOLLOW_BEGIN
-
-// (u, v) of world direction d.
-HOLLOW_FN vec2 environmentUv(SceneLights lights, vec3 d) {
-    float phi = atan(d.x, -d.z) - lights.environmentRotation;
-    float u = phi * (0.5f * HOLLOW_INV_PI) + 0.5f;
-    u -= floor(u);
-    float v = acos(clamp(d.y, -1.0f, 1.0f)) * HOLLOW_INV_PI;
-    return vec2(u, v);
-}
-
-HOLLOW_FN vec3 environmentDirection(SceneLights lights, vec2 uv) {
-    float phi = (uv.x - 0.5f) * (2.0f * HOLLOW_PI) + lights.environmentRotation;
-    float theta = uv.y * HOLLOW_PI;
-    float sinTheta = sin(theta);
-    return vec3(sinTheta * sin(phi), cos(theta), -sinTheta * cos(phi));
-}
-
-HOLLOW_FN uvec2 environmentTexel(SceneLights lights, vec2 uv) {
-    uvec2 size = lights.environmentSize;
-    return uvec2(min(uint(uv.x * float(size.x)), size.x - 1u), min(uint(uv.y * float(size.y)), size.y - 1u));
-}
 
 HOLLOW_FN uint environmentRowTable(SceneLights lights, uint row) {
     return lights.environmentSize.y + 1u + row * (lights.environmentSize.x + 1u);

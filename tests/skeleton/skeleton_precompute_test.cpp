@@ -119,5 +119,34 @@ TEST(SkeletonPipeline, NoVoidIsReported) {
     EXPECT_THROW(reachableVoid(solid, glm::vec3(6.0f), 3, "test"), InputError);
 }
 
+// Sky-room is lit only from outside, through one window in its +x wall (x = 6, y in [1, 2.2], z in
+// [1.5, 3.5]): the light is the outside, the skeleton runs from the room out through the window, and the
+// importance points of the nodes in the room lie toward the window.
+TEST(SkeletonPipeline, SkyLitRoomSkeletonLeadsOutThroughTheWindow) {
+    Scene scene = loadSceneFile(std::string(HOLLOW_SOURCE_DIR) + "/scenes/sky-room/sky-room.json");
+    SkeletonOptions o;
+    o.voxelize.gridMax = 200;
+    SkeletonPrecompute k = precomputeSkeleton(scene, o);
+    EXPECT_TRUE(k.light.outside) << k.light.description;
+    auto inRoom = [](glm::vec3 p) { return p.x > 0.2f && p.x < 5.8f && p.y > 0.2f && p.y < 2.8f && p.z > 0.2f && p.z < 4.8f; };
+    auto inWindow = [](glm::vec3 p) {
+        return std::abs(p.x - 6.0f) < 0.3f && p.y > 1.0f && p.y < 2.2f && p.z > 1.5f && p.z < 3.5f;
+    };
+    bool throughWindow = false;
+    std::size_t roomNodes = 0, towardWindow = 0;
+    for (std::size_t n = 0; n < k.graph.nodes.size(); ++n) {
+        glm::vec3 p = k.graph.nodes[n].position;
+        throughWindow |= inWindow(p);
+        if (!inRoom(p)) continue;
+        ++roomNodes;
+        towardWindow += k.importance.points[n].x > p.x ? 1 : 0;
+        EXPECT_LT(k.importance.pathCost[n], 3.0e38f) << "node " << n << " reaches the outside";
+    }
+    EXPECT_TRUE(throughWindow) << "no skeleton node in the window";
+    EXPECT_GT(roomNodes, 0u);
+    EXPECT_EQ(towardWindow, roomNodes) << "every room node's importance point lies toward the window wall";
+    EXPECT_FALSE(inRoom(k.graph.nodes[k.importance.lightNode].position)) << "the light node is outside";
+}
+
 }  // namespace
 }  // namespace hollow::test

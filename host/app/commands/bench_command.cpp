@@ -56,13 +56,18 @@ std::string resolveScene(const std::string& s) {
 
 std::vector<std::string> defaultScenes(const BenchArgs& a) {
     std::vector<std::string> scenes = {repoScene("corridor-1"), repoScene("corridor-2"), repoScene("door-ajar"),
-                                       repoScene("cornell-box")};
+                                       repoScene("cornell-box"), repoScene("sky-room")};
     std::string sponza = a.sponza.empty() ? repoScene("sponza") : a.sponza;
     std::filesystem::path shared = std::filesystem::path(HOLLOW_SOURCE_DIR) / ".." / "shared" / "scenes";
     if (!a.sponza.empty() || std::filesystem::exists(shared / "sponza_lod4_decimated")) {
         scenes.push_back(sponza);
     } else {
         std::fprintf(stderr, "note: %s is absent; Sponza skipped (give --sponza DESCRIPTOR)\n", shared.string().c_str());
+    }
+    if (std::filesystem::exists(shared / "hotel_room")) {
+        scenes.push_back(repoScene("hotel-room"));
+    } else {
+        std::fprintf(stderr, "note: %s is absent; hotel-room skipped\n", shared.string().c_str());
     }
     return scenes;
 }
@@ -243,8 +248,8 @@ Action addBenchCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "bench", "The paper's per-scene benchmark: time to reach an MSE for each sampler, Tables 1 and 2, plots");
     cmd->add_option("scenes", args->scenes,
-                    "Scene names from scenes/ or descriptor paths (default: corridor-1 corridor-2 door-ajar cornell-box, and "
-                    "sponza when ../shared/scenes is present)");
+                    "Scene names from scenes/ or descriptor paths (default: corridor-1 corridor-2 door-ajar cornell-box "
+                    "sky-room, and sponza and hotel-room when ../shared/scenes is present)");
     cmd->add_option("--sponza", args->sponza, "Sponza descriptor to add to the default scenes")->check(CLI::ExistingFile);
     cmd->add_flag("--quick", args->quick,
                   "Small run for checks: 64x64, 3 s per sampler, 256-spp references, skeleton grid 96 (full: 128x128, "

@@ -17,7 +17,7 @@ declare -A allowed=(
   [host/cpu]="shared scene skeleton film guide cpu"
   [host/gpu]="shared scene skeleton vk film guide gpu spirv"
   [host/app]="shared scene skeleton vk film guide cpu gpu app spirv"
-  [tools]="tools"
+  [tools]="tools shared scene film"
 )
 # The layer of a file: the longest folder of `allowed` that holds it; tests may include any layer.
 layer_of() {

@@ -117,5 +117,23 @@ TEST(GeneratedScenes, CameraInsideGeometryIsNoticed) {
     EXPECT_NE(message->find("back of surfaces"), std::string::npos) << *message;
 }
 
+// Sky-room's window lets the sky in; the furnace, its walls' emission taken away and a sky added, is
+// closed, and the check says nothing lights it.
+TEST(GeneratedScenes, ClosedSceneLitOnlyFromInfinityIsNoticed) {
+    Scene room = loadSceneFile(scenePath("sky-room"));
+    EXPECT_FALSE(closedToLightsAtInfinity(room, *room.camera).has_value());
+    Scene furnace = loadSceneFile(scenePath("furnace"));
+    Camera inside = *furnace.camera;
+    EXPECT_FALSE(closedToLightsAtInfinity(furnace, inside).has_value()) << "its walls emit";
+    for (Material& m : furnace.materials) m.emission = glm::vec3(0.0f);
+    EnvironmentMap sky;
+    sky.width = sky.height = 1;
+    sky.radiance = {glm::vec3(1.0f)};
+    furnace.environment = sky;
+    std::optional<std::string> message = closedToLightsAtInfinity(furnace, inside);
+    ASSERT_TRUE(message.has_value());
+    EXPECT_NE(message->find("nothing lights what the camera sees"), std::string::npos) << *message;
+}
+
 }  // namespace
 }  // namespace hollow

@@ -387,8 +387,10 @@ int runRender(const RenderArgs& args) {
     if (!args.guideAt.empty()) {
         parsePoint("--guide-at", args.guideAt);  // fail before the render
     }
-    if (std::optional<std::string> inside = cameraInsideGeometry(scene, job.settings.camera)) {
-        std::fprintf(stderr, "warning: %s\n", inside->c_str());
+    for (auto check : {cameraInsideGeometry, closedToLightsAtInfinity}) {
+        if (std::optional<std::string> problem = check(scene, job.settings.camera)) {
+            std::fprintf(stderr, "warning: %s\n", problem->c_str());
+        }
     }
     std::optional<SkeletonPrecompute> skeleton;
     attachSkeleton(args, scene, job, skeleton);

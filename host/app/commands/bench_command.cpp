@@ -64,10 +64,17 @@ std::vector<std::string> defaultScenes(const BenchArgs& a) {
     } else {
         std::fprintf(stderr, "note: %s is absent; Sponza skipped (give --sponza DESCRIPTOR)\n", shared.string().c_str());
     }
-    if (std::filesystem::exists(shared / "hotel_room")) {
-        scenes.push_back(repoScene("hotel-room"));
-    } else {
-        std::fprintf(stderr, "note: %s is absent; hotel-room skipped\n", shared.string().c_str());
+    // The sky-lit interiors of ../shared/scenes (issue 17), and Sponza under sun and sky.
+    const std::pair<const char*, std::string> skyLit[] = {
+        {"hotel_room", repoScene("hotel-room")},
+        {"dream_apartment", repoScene("dream-apartment")},
+        {"sponza_lod4_decimated", (std::filesystem::path(HOLLOW_SOURCE_DIR) / "scenes" / "sponza" / "sponza-sky.json").string()}};
+    for (const auto& [folder, descriptor] : skyLit) {
+        if (std::filesystem::exists(shared / folder)) {
+            scenes.push_back(descriptor);
+        } else {
+            std::fprintf(stderr, "note: %s is absent; %s skipped\n", (shared / folder).string().c_str(), descriptor.c_str());
+        }
     }
     return scenes;
 }
@@ -249,7 +256,7 @@ Action addBenchCommand(CLI::App& app) {
         "bench", "The paper's per-scene benchmark: time to reach an MSE for each sampler, Tables 1 and 2, plots");
     cmd->add_option("scenes", args->scenes,
                     "Scene names from scenes/ or descriptor paths (default: corridor-1 corridor-2 door-ajar cornell-box "
-                    "sky-room, and sponza and hotel-room when ../shared/scenes is present)");
+                    "sky-room, and sponza, hotel-room, dream-apartment and sponza-sky when ../shared/scenes is present)");
     cmd->add_option("--sponza", args->sponza, "Sponza descriptor to add to the default scenes")->check(CLI::ExistingFile);
     cmd->add_flag("--quick", args->quick,
                   "Small run for checks: 64x64, 3 s per sampler, 256-spp references, skeleton grid 96 (full: 128x128, "

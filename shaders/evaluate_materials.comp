@@ -9,7 +9,7 @@
 #include "lib/copy_slots.glsl"
 #include "lib/field_vertices.glsl"
 #include "shared/guide_record.h"
-#include "shared/skeleton_guide.h"
+#include "shared/vertex_guide.h"
 
 void pushShadow(VertexResult result, GuideWorkItem guide, uint slot) {
     ShadowWorkItem shadow;
@@ -76,11 +76,13 @@ void main() {
     hit.pixel = push.pixelOffset + path;
     hit.sampleIndex = push.sampleIndex;
     hit.branch = copy.branch;
-    GuideWorkItem guide = noGuide(frame, vec3(0.0, 0.0, 1.0));
-    if ((frame.flags & (HOLLOW_FLAG_GUIDE | HOLLOW_FLAG_GUIDE_FIELD)) != 0u) {
-        guide = guides[i];  // trace_guide_rays' (the skeleton lobe's or the field's)
-    }
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
+    GuideWorkItem guide = noGuide(frame, vec3(0.0, 0.0, 1.0));
+    if (fieldLearning()) {
+        guide = fieldGuideAtVertex(frame, surf);  // no ray to trace: looked up here, not in its own stage
+    } else if ((frame.flags & HOLLOW_FLAG_GUIDE) != 0u) {
+        guide = guides[i];  // trace_guide_rays' skeleton lobe
+    }
     vec3 emitted = emissionAtHit(frame, hit, surf);
     pathRadiance[slot] += emitted;
     if (fieldLearning() && hit.depth == 0u) {

@@ -318,7 +318,9 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 8, 0);
     vk::computeBarrier(cmd);
     dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
-    if (field_ || (settings_.guided() && !(adaptive_ && adaptive_->retired()))) {  // off once guiding retires
+    // The skeleton lobe's occlusion rays, off once adaptive guiding retires; the field traces none, and
+    // the shade stage looks it up itself.
+    if (!field_ && settings_.guided() && !(adaptive_ && adaptive_->retired())) {
         dispatchIndirect(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
     }
     dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);

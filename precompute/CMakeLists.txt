@@ -14,6 +14,7 @@ add_library(hollow_scene STATIC
   scene/environment_distribution.cpp
   scene/preetham_sky.cpp
   scene/bvh_build.cpp
+  scene/wide_bvh.cpp
   scene/scene_tables.cpp
   scene/embree_scene.cpp)
 target_include_directories(hollow_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

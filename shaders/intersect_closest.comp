@@ -20,7 +20,7 @@ void main() {
     }
     Hit hit = traceRay(ray.origin, ray.direction, 3.0e38, false);
     if (hit.triangle == HOLLOW_INVALID_INDEX) {
-        if (frame.lights.environment != HOLLOW_INVALID_INDEX || frame.lights.sun != HOLLOW_INVALID_INDEX) {
+        if (kLightsAtInfinity) {
             pathRadiance[ray.pixel] +=
                 pathThroughput[ray.pixel] * escapedAtMiss(frame, ray.direction, ray.mixturePdf, push.depth);
         }

@@ -43,6 +43,7 @@ struct IntegratorSettings {
     std::uint32_t rouletteFloorDepth = kDefaultRouletteFloorDepth;  // ... at bounces before this one
     std::uint32_t maxPathsPerPass = 1u << 20;  // GPU: bounds the queue buffers
     bool timeTraversal = false;  // CPU: time every Embree call (RenderStats::traversalThreadSeconds)
+    bool wideBvh = false;        // GPU: traverse the four-wide BVH (--bvh 4), else the two-wide one
     Camera camera;
     SamplerSpec sampler;
     SkeletonGuide guide;

@@ -6,6 +6,7 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t) {
     GpuScene g;
     try {
         g.bvhNodes = vk::createBufferWith(ctx, "BVH nodes", t.bvhNodes);
+        g.wideBvhNodes = vk::createBufferWith(ctx, "four-wide BVH nodes", t.wideBvhNodes);
         g.triangles = vk::createBufferWith(ctx, "triangles", t.triangles);
         g.shading = vk::createBufferWith(ctx, "triangle shading", t.shading);
         g.materials = vk::createBufferWith(ctx, "materials", t.materials);
@@ -23,7 +24,7 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t) {
 }
 
 void destroyScene(vk::Context& ctx, GpuScene& g) {
-    for (vk::Buffer* b : {&g.bvhNodes, &g.triangles, &g.shading, &g.materials, &g.lights, &g.textures, &g.texels,
+    for (vk::Buffer* b : {&g.bvhNodes, &g.wideBvhNodes, &g.triangles, &g.shading, &g.materials, &g.lights, &g.textures, &g.texels,
                            &g.environmentRadiance, &g.environmentCdf}) {
         vk::destroyBuffer(ctx, *b);
     }

@@ -6,7 +6,7 @@
 namespace hollow {
 
 struct GpuScene {
-    vk::Buffer bvhNodes, triangles, shading, materials, lights, textures, texels;
+    vk::Buffer bvhNodes, wideBvhNodes, triangles, shading, materials, lights, textures, texels;
     vk::Buffer environmentRadiance, environmentCdf;
     gpu::SceneLights lightSummary{};
 };

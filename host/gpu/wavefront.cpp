@@ -64,7 +64,12 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const SceneTables& ta
       timer_(ctx, kTimestampCapacity) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
-        pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders());
+        std::vector<std::uint32_t> specialization(HOLLOW_SPEC_COUNT);
+        specialization[HOLLOW_SPEC_WIDE_BVH] = settings.wideBvh ? 1u : 0u;
+        specialization[HOLLOW_SPEC_LIGHTS_AT_INFINITY] =
+            scene.lightSummary.environment != HOLLOW_INVALID_INDEX || scene.lightSummary.sun != HOLLOW_INVALID_INDEX;
+        pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders(),
+                                           specialization);
         createBuffers();
         bindAll();
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -256,6 +261,7 @@ void WavefrontIntegrator::destroyBuffers() {
 void WavefrontIntegrator::bindAll() {
     std::vector<const vk::Buffer*> b(HOLLOW_BINDING_COUNT, nullptr);
     b[BINDING_BVH_NODES] = &scene_.bvhNodes;
+    b[BINDING_WIDE_BVH_NODES] = &scene_.wideBvhNodes;
     b[BINDING_TRIANGLES] = &scene_.triangles;
     b[BINDING_TRIANGLE_SHADING] = &scene_.shading;
     b[BINDING_MATERIALS] = &scene_.materials;

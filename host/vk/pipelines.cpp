@@ -5,7 +5,14 @@
 namespace hollow::vk {
 namespace {
 
-VkPipeline createPipeline(Context& ctx, VkPipelineLayout layout, const ShaderCode& code) {
+VkPipeline createPipeline(Context& ctx, VkPipelineLayout layout, const ShaderCode& code,
+                          const std::vector<std::uint32_t>& specialization) {
+    std::vector<VkSpecializationMapEntry> entries(specialization.size());
+    for (std::uint32_t i = 0; i < entries.size(); ++i) {
+        entries[i] = {i, i * std::uint32_t(sizeof(std::uint32_t)), sizeof(std::uint32_t)};
+    }
+    VkSpecializationInfo spec{std::uint32_t(entries.size()), entries.data(),
+                              specialization.size() * sizeof(std::uint32_t), specialization.data()};
     VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
     moduleInfo.codeSize = code.bytes;
     moduleInfo.pCode = code.words;
@@ -16,6 +23,7 @@ VkPipeline createPipeline(Context& ctx, VkPipelineLayout layout, const ShaderCod
     info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
     info.stage.module = module;
     info.stage.pName = "main";
+    info.stage.pSpecializationInfo = specialization.empty() ? nullptr : &spec;
     info.layout = layout;
     VkPipeline pipeline;
     VkResult r = vkCreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline);
@@ -27,7 +35,7 @@ VkPipeline createPipeline(Context& ctx, VkPipelineLayout layout, const ShaderCod
 }  // namespace
 
 PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uint32_t pushConstantBytes,
-                              const std::vector<ShaderCode>& shaders) {
+                              const std::vector<ShaderCode>& shaders, const std::vector<std::uint32_t>& specialization) {
     PipelineSet set;
     std::vector<VkDescriptorSetLayoutBinding> bindings(bindingCount);
     for (std::uint32_t i = 0; i < bindingCount; ++i) {
@@ -56,7 +64,7 @@ PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uin
     alloc.pSetLayouts = &set.setLayout;
     HOLLOW_VK_CHECK(vkAllocateDescriptorSets(ctx.device, &alloc, &set.set));
     for (const ShaderCode& code : shaders) {
-        set.pipelines.push_back(createPipeline(ctx, set.layout, code));
+        set.pipelines.push_back(createPipeline(ctx, set.layout, code, specialization));
         set.names.push_back(code.name);
     }
     return set;

@@ -24,8 +24,10 @@ struct PipelineSet {
     std::vector<std::string> names;
 };
 
+// specialization[i] is the value of every shader's constant_id i (32-bit: uint, or 0/1 for bool).
 PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uint32_t pushConstantBytes,
-                              const std::vector<ShaderCode>& shaders);
+                              const std::vector<ShaderCode>& shaders,
+                              const std::vector<std::uint32_t>& specialization = {});
 void destroyPipelineSet(Context& ctx, PipelineSet& set);
 
 // bindings[i] is bound at binding i; every binding must have a buffer.

@@ -2,6 +2,7 @@
 
 #include "scene/environment_distribution.h"
 #include "scene/error.h"
+#include "scene/wide_bvh.h"
 #include "shared/lights.h"
 #include "shared/sampling.h"
 
@@ -179,6 +180,7 @@ SceneTables buildSceneTables(const Scene& scene, std::vector<std::string>& warni
     SceneTables t;
     t.lightSummary = finiteLights(0);
     t.bvhNodes = std::move(bvh.nodes);
+    t.wideBvhNodes = collapseToWide(t.bvhNodes).nodes;
     t.triangleOrder = std::move(bvh.triangleOrder);
     t.bvhStats = bvh.stats;
     t.triangles.resize(t.triangleOrder.size());

@@ -12,6 +12,7 @@ namespace hollow {
 
 struct SceneTables {
     std::vector<gpu::BvhNode> bvhNodes;
+    std::vector<gpu::WideBvhNode> wideBvhNodes;  // the same tree collapsed four-wide (wide_bvh.h)
     std::vector<gpu::Triangle> triangles;
     std::vector<gpu::TriangleShading> shading;
     std::vector<gpu::Material> materials;

@@ -5,6 +5,7 @@
 #include "shared/layout.h"
 
 layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };
+layout(scalar, binding = BINDING_WIDE_BVH_NODES) readonly buffer WideBvhNodes { WideBvhNode wideBvhNodes[]; };
 layout(scalar, binding = BINDING_TRIANGLES) readonly buffer Triangles { Triangle triangles[]; };
 layout(scalar, binding = BINDING_TRIANGLE_SHADING) readonly buffer Shading { TriangleShading shading[]; };
 layout(scalar, binding = BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
@@ -44,6 +45,9 @@ bool guideLearning() { return (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u; 
 bool fieldLearning() { return (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u; }
 
 layout(push_constant, scalar) uniform Push { PushConstants push; };
+
+layout(constant_id = HOLLOW_SPEC_WIDE_BVH) const bool kWideBvh = false;
+layout(constant_id = HOLLOW_SPEC_LIGHTS_AT_INFINITY) const bool kLightsAtInfinity = false;
 
 layout(local_size_x = HOLLOW_WORKGROUP_SIZE) in;
 

@@ -1,4 +1,6 @@
-// Stack-based BVH traversal for closest and any hit, nearer child first.
+// Stack-based BVH traversal for closest and any hit, nearer children first: the four-wide tree where
+// HOLLOW_WIDE_BVH holds (by default the pipeline constant kWideBvh, so each pipeline holds one traversal),
+// else the two-wide one.
 #ifndef HOLLOW_BVH_GLSL
 #define HOLLOW_BVH_GLSL
 #include "shared/intersect.h"
@@ -17,8 +19,127 @@ vec3 safeInverse(vec3 d) {
                             abs(d.z) > tiny ? d.z : (d.z >= 0.0 ? tiny : -tiny));
 }
 
+#ifndef HOLLOW_WIDE_BVH
+#define HOLLOW_WIDE_BVH kWideBvh
+#endif
+
+// The leaf's triangles [first, first + count) against the ray, closer than hit.t; true on any hit.
+bool intersectLeaf(WatertightRay wray, uint first, uint count, bool anyHit, inout Hit hit) {
+    bool any = false;
+    for (uint i = 0u; i < count; ++i) {
+        uint tri = first + i;
+        float t;
+        vec2 b;
+        if (intersectTriangle(wray, triangles[tri].p0, triangles[tri].p1, triangles[tri].p2, 0.0, hit.t, t, b)) {
+            hit.triangle = tri;
+            hit.t = t;
+            hit.barycentrics = b;
+            any = true;
+            if (anyHit) {
+                return true;
+            }
+        }
+    }
+    return any;
+}
+
+// Orders two (entry distance, node) pairs, nearer first.
+void orderPair(inout float ta, inout float tb, inout uint na, inout uint nb) {
+    if (tb < ta) {
+        float t = ta;
+        ta = tb;
+        tb = t;
+        uint n = na;
+        na = nb;
+        nb = n;
+    }
+}
+
+const float kNoEntry = 3.0e38;
+
+// A stack entry of the wide traversal: an inner node's index, or a leaf (bit 31) with its triangle
+// count - 1 in bits 27-30 and its first triangle below (collapseToWide checks both fit).
+uint wideEntry(uint child, uint count) { return count > 0u ? (0x80000000u | ((count - 1u) << 27) | child) : child; }
+
+// The distance at which the ray enters slot s's box; kNoEntry where it misses it or the slot is empty.
+float wideSlotEntry(WideBvhNode n, uint s, vec3 origin, vec3 invDir, float tMax) {
+    if (n.count[s] == HOLLOW_WIDE_BVH_EMPTY) {
+        return kNoEntry;
+    }
+    float t = intersectBox(origin, invDir, n.childMin[s], n.childMax[s], tMax);
+    return t < 0.0 ? kNoEntry : t;
+}
+
+// The four-wide tree: a node (one 128-byte read) has its four boxes tested and the children they hold,
+// leaves and inner nodes alike, sorted by a fixed network (no dynamically indexed arrays, which
+// lavapipe keeps in memory) onto the stack so the nearest is taken next; leaves are intersected when
+// taken, at one place of the loop.
+Hit traceRayWide(vec3 origin, vec3 direction, float tMax, bool anyHit) {
+    Hit hit;
+    hit.triangle = HOLLOW_INVALID_INDEX;
+    hit.t = tMax;
+    hit.barycentrics = vec2(0.0);
+    WatertightRay wray = makeWatertightRay(origin, direction);
+    vec3 invDir = safeInverse(direction);
+    uint stack[HOLLOW_WIDE_BVH_STACK_SIZE];
+    float stackEntry[HOLLOW_WIDE_BVH_STACK_SIZE];
+    uint stackSize = 0u;
+    uint entry = 0u;
+    while (true) {
+        if ((entry & 0x80000000u) != 0u) {
+            if (intersectLeaf(wray, entry & 0x07ffffffu, ((entry >> 27) & 15u) + 1u, anyHit, hit) && anyHit) {
+                return hit;
+            }
+        } else {
+            WideBvhNode n = wideBvhNodes[entry];
+            float t0 = wideSlotEntry(n, 0u, origin, invDir, hit.t);
+            float t1 = wideSlotEntry(n, 1u, origin, invDir, hit.t);
+            float t2 = wideSlotEntry(n, 2u, origin, invDir, hit.t);
+            float t3 = wideSlotEntry(n, 3u, origin, invDir, hit.t);
+            uint e0 = wideEntry(n.child[0], n.count[0]);
+            uint e1 = wideEntry(n.child[1], n.count[1]);
+            uint e2 = wideEntry(n.child[2], n.count[2]);
+            uint e3 = wideEntry(n.child[3], n.count[3]);
+            orderPair(t0, t1, e0, e1);
+            orderPair(t2, t3, e2, e3);
+            orderPair(t0, t2, e0, e2);
+            orderPair(t1, t3, e1, e3);
+            orderPair(t1, t2, e1, e2);
+            if (t3 < kNoEntry) {
+                stack[stackSize] = e3;
+                stackEntry[stackSize] = t3;
+                ++stackSize;
+            }
+            if (t2 < kNoEntry) {
+                stack[stackSize] = e2;
+                stackEntry[stackSize] = t2;
+                ++stackSize;
+            }
+            if (t1 < kNoEntry) {
+                stack[stackSize] = e1;
+                stackEntry[stackSize] = t1;
+                ++stackSize;
+            }
+            if (t0 < kNoEntry) {
+                entry = e0;
+                continue;
+            }
+        }
+        bool found = false;
+        while (stackSize > 0u && !found) {
+            --stackSize;
+            found = stackEntry[stackSize] <= hit.t;
+            entry = stack[stackSize];
+        }
+        if (!found) {
+            break;
+        }
+    }
+    return hit;
+}
+
 // anyHit: stop at the first intersection in (0, tMax).
-Hit traceRay(vec3 origin, vec3 direction, float tMax, bool anyHit) {
+Hit traceRayBinary(vec3 origin, vec3 direction, float tMax, bool anyHit) {
     Hit hit;
     hit.triangle = HOLLOW_INVALID_INDEX;
     hit.t = tMax;
@@ -36,19 +157,8 @@ Hit traceRay(vec3 origin, vec3 direction, float tMax, bool anyHit) {
     while (true) {
         BvhNode n = bvhNodes[node];
         if (n.triangleCount > 0u) {
-            for (uint i = 0u; i < n.triangleCount; ++i) {
-                uint tri = n.firstChildOrTriangle + i;
-                float t;
-                vec2 b;
-                if (intersectTriangle(wray, triangles[tri].p0, triangles[tri].p1, triangles[tri].p2, 0.0,
-                                      hit.t, t, b)) {
-                    hit.triangle = tri;
-                    hit.t = t;
-                    hit.barycentrics = b;
-                    if (anyHit) {
-                        return hit;
-                    }
-                }
+            if (intersectLeaf(wray, n.firstChildOrTriangle, n.triangleCount, anyHit, hit) && anyHit) {
+                return hit;
             }
         } else {
             uint left = n.firstChildOrTriangle;
@@ -84,6 +194,13 @@ Hit traceRay(vec3 origin, vec3 direction, float tMax, bool anyHit) {
         }
     }
     return hit;
+}
+
+Hit traceRay(vec3 origin, vec3 direction, float tMax, bool anyHit) {
+    if (HOLLOW_WIDE_BVH) {
+        return traceRayWide(origin, direction, tMax, anyHit);
+    }
+    return traceRayBinary(origin, direction, tMax, anyHit);
 }
 
 // shared/scene_access.h's any-hit query.

@@ -45,7 +45,8 @@ HOLLOW_BEGIN
 // The environment map (environment.h).
 #define BINDING_ENVIRONMENT_RADIANCE 27
 #define BINDING_ENVIRONMENT_CDF 28
-#define HOLLOW_BINDING_COUNT 29
+#define BINDING_WIDE_BVH_NODES 29
+#define HOLLOW_BINDING_COUNT 30
 
 // Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
 struct BvhNode {
@@ -55,6 +56,24 @@ struct BvhNode {
     uint triangleCount;        // 0 for interior nodes
 };
 HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
+
+// Pipeline (specialization) constants: what a render does not use is not compiled into its kernels.
+#define HOLLOW_SPEC_WIDE_BVH 0           // rays traverse the four-wide BVH (else the two-wide one)
+#define HOLLOW_SPEC_LIGHTS_AT_INFINITY 1 // the scene has an environment or a sun: misses look them up
+#define HOLLOW_SPEC_COUNT 2
+
+// Four-wide BVH node, collapsed from the two-wide tree (wide_bvh.h): each slot holds a child's box and
+// either an inner node's index (count 0) or a leaf's triangle range (count > 0); unused slots have
+// count HOLLOW_WIDE_BVH_EMPTY. A node's children's boxes are read with it, one load per step.
+#define HOLLOW_WIDE_BVH_EMPTY 0xffffffffu
+#define HOLLOW_WIDE_BVH_STACK_SIZE 96
+struct WideBvhNode {
+    vec3 childMin[4];
+    vec3 childMax[4];
+    uint child[4];
+    uint count[4];
+};
+HOLLOW_STATIC_ASSERT_SIZE(WideBvhNode, 128);
 
 // World-space vertices, in BVH leaf order.
 struct Triangle {

@@ -1,4 +1,5 @@
-// The GPU BVH traversal (watertight triangle test, SAH BVH) must find the same hits as Embree.
+// The GPU BVH traversals (watertight triangle test, SAH BVH, two- and four-wide) must find the same hits
+// as Embree.
 #include <random>
 
 #include "scene/embree_scene.h"
@@ -39,7 +40,8 @@ struct Comparison {
 
 // Rays from random points of the (slightly enlarged) bounds in uniform random directions; every fourth
 // ray is an any-hit query with a random tMax.
-Comparison compareWithEmbree(vk::Context& ctx, const Scene& scene, std::size_t rayCount, std::uint32_t seed) {
+Comparison compareWithEmbree(vk::Context& ctx, const Scene& scene, std::size_t rayCount, std::uint32_t seed,
+                             bool wide) {
     std::vector<std::string> warnings;
     SceneTables tables = buildSceneTables(scene, warnings);
     EmbreeScene embree(scene);
@@ -56,7 +58,7 @@ Comparison compareWithEmbree(vk::Context& ctx, const Scene& scene, std::size_t r
         rays[i].tMax = rays[i].anyHit ? glm::length(hi - lo) * unit(rng) : 3.0e38f;
     }
     GpuScene gpuScene = uploadScene(ctx, tables);
-    std::vector<gpu::TestHit> hits = traceRaysOnGpu(ctx, gpuScene, rays);
+    std::vector<gpu::TestHit> hits = traceRaysOnGpu(ctx, gpuScene, rays, wide);
     destroyScene(ctx, gpuScene);
     Comparison c;
     c.rays = rayCount;
@@ -91,24 +93,35 @@ class BvhVsEmbree : public GpuTest {};
 // anything beyond one in ten thousand is a traversal bug.
 constexpr double kMaxMismatchFraction = 1e-4;
 
+const char* layoutName(bool wide) { return wide ? "four-wide" : "two-wide"; }
+
 TEST_F(BvhVsEmbree, RandomTriangleSoup) {
-    Comparison c = compareWithEmbree(ctx(), randomTriangleScene(5000, 11), 40000, 12);
-    EXPECT_GT(c.hits, c.rays / 10) << "too few hits for the comparison to mean anything";
-    EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays)) << c.mismatches << " mismatches";
+    for (bool wide : {false, true}) {
+        Comparison c = compareWithEmbree(ctx(), randomTriangleScene(5000, 11), 40000, 12, wide);
+        EXPECT_GT(c.hits, c.rays / 10) << "too few hits for the comparison to mean anything";
+        EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays))
+            << layoutName(wide) << ": " << c.mismatches << " mismatches";
+    }
 }
 
-// Three triangles fit one leaf: the root is a leaf and gets an empty sibling.
+// Three triangles fit one leaf: the binary root is a leaf and gets an empty sibling; the wide root holds
+// that leaf in its first slot.
 TEST_F(BvhVsEmbree, SingleLeafScene) {
-    Comparison c = compareWithEmbree(ctx(), randomTriangleScene(3, 15), 4000, 16);
-    EXPECT_GT(c.hits, 0u);
-    EXPECT_EQ(c.mismatches, 0u);
+    for (bool wide : {false, true}) {
+        Comparison c = compareWithEmbree(ctx(), randomTriangleScene(3, 15), 4000, 16, wide);
+        EXPECT_GT(c.hits, 0u);
+        EXPECT_EQ(c.mismatches, 0u) << layoutName(wide);
+    }
 }
 
 TEST_F(BvhVsEmbree, CornellBox) {
     Scene scene = loadSceneFile(repoScene("cornell-box"));
-    Comparison c = compareWithEmbree(ctx(), scene, 20000, 13);
-    EXPECT_GT(c.hits, c.rays * 3 / 8) << "under half of the closest-hit rays hit";
-    EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays)) << c.mismatches << " mismatches";
+    for (bool wide : {false, true}) {
+        Comparison c = compareWithEmbree(ctx(), scene, 20000, 13, wide);
+        EXPECT_GT(c.hits, c.rays * 3 / 8) << "under half of the closest-hit rays hit";
+        EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays))
+            << layoutName(wide) << ": " << c.mismatches << " mismatches";
+    }
 }
 
 TEST_F(BvhVsEmbree, Sponza) {
@@ -118,9 +131,12 @@ TEST_F(BvhVsEmbree, Sponza) {
     }
     Scene scene = loadSceneFile(path);
     scene.punctualLights.push_back(PunctualLight{});  // the tables need a light; rays ignore it
-    Comparison c = compareWithEmbree(ctx(), scene, 40000, 14);
-    EXPECT_GT(c.hits, c.rays * 3 / 8) << "under half of the closest-hit rays hit";
-    EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays)) << c.mismatches << " mismatches";
+    for (bool wide : {false, true}) {
+        Comparison c = compareWithEmbree(ctx(), scene, 40000, 14, wide);
+        EXPECT_GT(c.hits, c.rays * 3 / 8) << "under half of the closest-hit rays hit";
+        EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays))
+            << layoutName(wide) << ": " << c.mismatches << " mismatches";
+    }
 }
 
 }  // namespace

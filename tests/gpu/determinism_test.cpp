@@ -58,5 +58,18 @@ TEST_F(Determinism, TexturedHelmetRendersFinite) {
     EXPECT_GT(s.mean, 0.0) << "the emissive texture should light the frame";
 }
 
+// The four-wide BVH finds the same closest hits as the two-wide one, so a render through either is the
+// same to the bit (corridor-1: 1414 triangles, many leaves, long paths).
+TEST_F(Determinism, SameImageThroughEitherBvh) {
+    auto render = [&](bool wide) {
+        return renderForTest(ctx(), repoScene("corridor-1"), 32, 32, 4, 16, true, 3, Backend::Gpu, {}, 0,
+                             [wide](IntegratorSettings& s) { s.wideBvh = wide; });
+    };
+    RenderResult binary = render(false), wide = render(true);
+    EXPECT_TRUE(sameSums(binary.film, wide.film));
+    EXPECT_EQ(binary.stats.rays, wide.stats.rays);
+    EXPECT_GT(blockStats(wide.film, 0, 0, 32, 32, -1).mean, 0.0);
+}
+
 }  // namespace
 }  // namespace hollow::test

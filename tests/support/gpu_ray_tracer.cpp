@@ -7,10 +7,12 @@
 
 namespace hollow::test {
 
-std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene, const std::vector<gpu::TestRay>& rays) {
-    const std::uint32_t count = std::uint32_t(rays.size());
+std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene, const std::vector<gpu::TestRay>& rays,
+                                         bool wide) {
+    const std::uint32_t push[2] = {std::uint32_t(rays.size()), wide ? 1u : 0u};
+    const std::uint32_t count = push[0];
     vk::PipelineSet pipelines = vk::createPipelineSet(
-        ctx, TEST_BINDING_COUNT, sizeof(count), {{"trace_test_rays", trace_test_rays_spv, sizeof(trace_test_rays_spv)}});
+        ctx, TEST_BINDING_COUNT, sizeof(push), {{"trace_test_rays", trace_test_rays_spv, sizeof(trace_test_rays_spv)}});
     vk::Buffer rayBuffer = vk::createBufferWith(ctx, "test rays", rays);
     vk::Buffer hitBuffer = vk::createBuffer(ctx, "test hits", sizeof(gpu::TestHit) * std::max<std::size_t>(1, rays.size()));
     std::vector<gpu::TestHit> hits(rays.size());
@@ -20,10 +22,10 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
         vk::destroyPipelineSet(ctx, pipelines);
     };
     try {
-        vk::bindBuffers(ctx, pipelines, {&scene.bvhNodes, &scene.triangles, &rayBuffer, &hitBuffer});
+        vk::bindBuffers(ctx, pipelines, {&scene.bvhNodes, &scene.triangles, &rayBuffer, &hitBuffer, &scene.wideBvhNodes});
         vk::submitAndWait(ctx, [&](VkCommandBuffer cmd) {
             vk::bindPipeline(cmd, pipelines, 0);
-            vk::pushConstants(cmd, pipelines, &count, sizeof(count));
+            vk::pushConstants(cmd, pipelines, push, sizeof(push));
             vkCmdDispatch(cmd, vk::groupCount(count, HOLLOW_WORKGROUP_SIZE), 1, 1);
         });
         vk::downloadBuffer(ctx, hitBuffer, hits.data(), sizeof(gpu::TestHit) * rays.size());

@@ -9,6 +9,8 @@
 
 namespace hollow::test {
 
-std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene, const std::vector<gpu::TestRay>& rays);
+// wide: through the four-wide BVH, else the two-wide one.
+std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene, const std::vector<gpu::TestRay>& rays,
+                                         bool wide);
 
 }  // namespace hollow::test

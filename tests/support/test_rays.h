@@ -7,7 +7,8 @@
 // The kernel's own bindings: the BVH and triangles at their renderer numbers, then rays and hits.
 #define TEST_BINDING_RAYS 2
 #define TEST_BINDING_HITS 3
-#define TEST_BINDING_COUNT 4
+#define TEST_BINDING_WIDE_BVH_NODES 4
+#define TEST_BINDING_COUNT 5
 
 HOLLOW_BEGIN
 

@@ -54,6 +54,7 @@ struct RenderArgs {
     bool seedGiven = false;
     std::uint32_t maxDepth = 0;
     std::string backend = "gpu";
+    unsigned bvhWidth = 2;
     SamplerArgs sampler;
     int skeletonGrid = 250;
     std::vector<std::string> outputs;
@@ -178,6 +179,7 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     w.camera = scene.camera.value_or(defaultCamera(scene));
     job.quiet = a.quiet;
     job.backend = a.backend == "cpu" ? Backend::Cpu : Backend::Gpu;
+    job.settings.wideBvh = a.bvhWidth == 4;
     return job;
 }
 
@@ -515,6 +517,10 @@ Action addRenderCommand(CLI::App& app) {
                     "gpu: Vulkan compute wavefront kernels; cpu: the Embree + TBB reference, same estimator and "
                     "random numbers (default gpu)")
         ->check(CLI::IsMember({"gpu", "cpu"}));
+    cmd->add_option("--bvh", args->bvhWidth,
+                    "GPU backend: traverse the two-wide BVH (default) or the four-wide one collapsed from it; the "
+                    "same hits, and `hollow throughput` compares their speed (on lavapipe the four-wide is 0.8-1.0x)")
+        ->check(CLI::IsMember({2u, 4u}));
     cmd->add_option("--sampler", args->sampler.sampler, samplerHelp())->check(CLI::IsMember(samplerNames()));
     cmd->add_option("--c-skel", args->sampler.cSkel,
                     "Probability c of sampling the skeleton lobe with --sampler mis, in [0, 1], or auto: c and s "

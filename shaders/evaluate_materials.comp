@@ -80,7 +80,7 @@ void main() {
     GuideWorkItem guide = noGuide(frame, vec3(0.0, 0.0, 1.0));
     if (fieldLearning()) {
         guide = fieldGuideAtVertex(frame, surf);  // no ray to trace: looked up here, not in its own stage
-    } else if ((frame.flags & HOLLOW_FLAG_GUIDE) != 0u) {
+    } else if (skeletonGuide()) {
         guide = guides[i];  // trace_guide_rays' skeleton lobe
     }
     vec3 emitted = emissionAtHit(frame, hit, surf);
@@ -91,8 +91,12 @@ void main() {
     if (hit.depth >= frame.maxDepth) {
         return;  // the vertex only emits: nothing to decide or scatter
     }
-    float estimate = fieldLearning() ? pathFieldStates[path].estimate : 0.0;
-    RouletteDecision d = vertexRoulette(frame, hit, guide, estimate, copy.spare + 1u);
+    RouletteDecision d;  // one copy of weight 1 unless guided roulette, which only field renders use
+    d.copies = 1u;
+    d.weight = 1.0;
+    if (fieldLearning()) {
+        d = vertexRoulette(frame, hit, guide, pathFieldStates[path].estimate, copy.spare + 1u);
+    }
     if (d.copies == 0u) {
         atomicAdd(counters.rouletteEnded, 1u);
     }

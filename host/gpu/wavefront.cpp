@@ -64,13 +64,9 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const SceneTables& ta
       timer_(ctx, kTimestampCapacity) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
-        std::vector<std::uint32_t> specialization(HOLLOW_SPEC_COUNT);
-        specialization[HOLLOW_SPEC_WIDE_BVH] = settings.wideBvh ? 1u : 0u;
-        specialization[HOLLOW_SPEC_LIGHTS_AT_INFINITY] =
-            scene.lightSummary.environment != HOLLOW_INVALID_INDEX || scene.lightSummary.sun != HOLLOW_INVALID_INDEX;
-        pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders(),
-                                           specialization);
         createBuffers();
+        pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders(),
+                                           specialization());
         bindAll();
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         alloc.commandPool = ctx.commandPool;
@@ -256,6 +252,18 @@ void WavefrontIntegrator::destroyBuffers() {
                           &guideQuadNodes_, &fieldVertices_, &pathFieldStates_, &pathCopies_}) {
         vk::destroyBuffer(ctx_, *b);
     }
+}
+
+// What the render may use (lib/bindings.glsl's pipeline constants): its kernels hold nothing else.
+std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
+    std::vector<std::uint32_t> s(HOLLOW_SPEC_COUNT);
+    s[HOLLOW_SPEC_WIDE_BVH] = settings_.wideBvh;
+    s[HOLLOW_SPEC_LIGHTS_AT_INFINITY] =
+        scene_.lightSummary.environment != HOLLOW_INVALID_INDEX || scene_.lightSummary.sun != HOLLOW_INVALID_INDEX;
+    s[HOLLOW_SPEC_GUIDE_FIELD] = field_ != std::nullopt;
+    s[HOLLOW_SPEC_SKELETON_GUIDE] = !field_ && settings_.guided();
+    s[HOLLOW_SPEC_GUIDE_RECORDS] = adaptive_ && adaptive_->learning();
+    return s;
 }
 
 void WavefrontIntegrator::bindAll() {

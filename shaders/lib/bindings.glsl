@@ -38,16 +38,23 @@ layout(scalar, binding = BINDING_FIELD_VERTICES) buffer FieldVertices { FieldVer
 layout(scalar, binding = BINDING_PATH_FIELD_STATES) buffer PathFieldStates { PathFieldState pathFieldStates[]; };
 layout(scalar, binding = BINDING_PATH_COPIES) buffer PathCopies { PathCopy pathCopies[]; };
 
-bool adaptiveGuide() { return (frame.flags & HOLLOW_FLAG_ADAPTIVE_GUIDE) != 0u; }
-// Adaptive guiding is still learning: paths write their GuideRecord.
-bool guideLearning() { return (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u; }
-// The render learns a guide field: paths keep their field vertices and guided roulette's estimate.
-bool fieldLearning() { return (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u; }
-
 layout(push_constant, scalar) uniform Push { PushConstants push; };
 
+// What the render may use, fixed when its pipelines are made (vk::createPipelineSet's specialization): the
+// rest is not compiled into its kernels. The frame's flags then say what is on now (adaptive guiding
+// retires mid-render).
 layout(constant_id = HOLLOW_SPEC_WIDE_BVH) const bool kWideBvh = false;
 layout(constant_id = HOLLOW_SPEC_LIGHTS_AT_INFINITY) const bool kLightsAtInfinity = false;
+layout(constant_id = HOLLOW_SPEC_GUIDE_FIELD) const bool kGuideField = false;
+layout(constant_id = HOLLOW_SPEC_SKELETON_GUIDE) const bool kSkeletonGuide = false;
+layout(constant_id = HOLLOW_SPEC_GUIDE_RECORDS) const bool kGuideRecords = false;
+
+// Adaptive guiding is still learning: paths write their GuideRecord.
+bool guideLearning() { return kGuideRecords && (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u; }
+// The render learns a guide field: paths keep their field vertices and guided roulette's estimate.
+bool fieldLearning() { return kGuideField && (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u; }
+// The skeleton lobe is sampled now.
+bool skeletonGuide() { return kSkeletonGuide && (frame.flags & HOLLOW_FLAG_GUIDE) != 0u; }
 
 layout(local_size_x = HOLLOW_WORKGROUP_SIZE) in;
 

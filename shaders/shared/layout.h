@@ -60,7 +60,10 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 // Pipeline (specialization) constants: what a render does not use is not compiled into its kernels.
 #define HOLLOW_SPEC_WIDE_BVH 0           // rays traverse the four-wide BVH (else the two-wide one)
 #define HOLLOW_SPEC_LIGHTS_AT_INFINITY 1 // the scene has an environment or a sun: misses look them up
-#define HOLLOW_SPEC_COUNT 2
+#define HOLLOW_SPEC_GUIDE_FIELD 2        // the render learns a guide field (HOLLOW_FLAG_GUIDE_FIELD may be set)
+#define HOLLOW_SPEC_SKELETON_GUIDE 3     // the render may sample the skeleton lobe (HOLLOW_FLAG_GUIDE may be set)
+#define HOLLOW_SPEC_GUIDE_RECORDS 4      // adaptive guiding may record (HOLLOW_FLAG_GUIDE_LEARNING may be set)
+#define HOLLOW_SPEC_COUNT 5
 
 // Four-wide BVH node, collapsed from the two-wide tree (wide_bvh.h): each slot holds a child's box and
 // either an inner node's index (count 0) or a leaf's triangle range (count > 0); unused slots have

@@ -10,8 +10,18 @@ std::optional<GuideField> renderField(const IntegratorSettings& settings, const 
     }
     GuideFieldOptions options;
     options.directional = settings.sampler.samplesField();
-    return GuideField(settings.guided() ? skeletonFieldRoots(*settings.guide.skeleton) : sceneFieldRoot(tables),
-                      options);
+    if (!settings.guided()) {
+        return GuideField(sceneFieldRoot(tables), options);
+    }
+    FieldRoots roots = skeletonFieldRoots(*settings.guide.skeleton);
+    // Where the skeleton's light is the outside, its cones lead through the openings to the sky, which
+    // next-event estimation samples itself: with NEE they only duplicate it (sky-room: 0.52x of pt+nee
+    // at 1 spp with them, ppg's uniform prior 0.90x; hotel-room 0.43x and 1.00x), so those cells start
+    // uniform and learn where the bounced light is. The skeleton still shapes the cells.
+    if (settings.guide.skeleton->light.outside && settings.sampler.nee) {
+        for (FieldRoot& root : roots.roots) root.prior = FieldPrior{};
+    }
+    return GuideField(std::move(roots), options);
 }
 
 bool endsFieldPass(std::uint32_t sampleIndex) { return ((sampleIndex + 2u) & (sampleIndex + 1u)) == 0u; }

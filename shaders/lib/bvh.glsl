@@ -11,6 +11,25 @@ struct Hit {
     vec2 barycentrics;
 };
 
+Hit noHit(float tMax) {
+    Hit hit;
+    hit.triangle = HOLLOW_INVALID_INDEX;
+    hit.t = tMax;
+    hit.barycentrics = vec2(0.0);
+    return hit;
+}
+
+// Pops the stack (arrays `stack` and `stackEntry`, `stackSize` entries) down to the first entry the ray
+// enters before hit.t, into `next`; `found` false when none is left. A macro, as GLSL would copy arrays
+// passed to a function.
+#define HOLLOW_POP_STACK(next, found)                \
+    found = false;                                   \
+    while (stackSize > 0u && !found) {               \
+        --stackSize;                                 \
+        found = stackEntry[stackSize] <= hit.t;      \
+        next = stack[stackSize];                     \
+    }
+
 vec3 safeInverse(vec3 d) {
     // A zero component would make 0 * inf = NaN in the slab test.
     const float tiny = 1e-30;
@@ -75,10 +94,7 @@ float wideSlotEntry(WideBvhNode n, uint s, vec3 origin, vec3 invDir, float tMax)
 // lavapipe keeps in memory) onto the stack so the nearest is taken next; leaves are intersected when
 // taken, at one place of the loop.
 Hit traceRayWide(vec3 origin, vec3 direction, float tMax, bool anyHit) {
-    Hit hit;
-    hit.triangle = HOLLOW_INVALID_INDEX;
-    hit.t = tMax;
-    hit.barycentrics = vec2(0.0);
+    Hit hit = noHit(tMax);
     WatertightRay wray = makeWatertightRay(origin, direction);
     vec3 invDir = safeInverse(direction);
     uint stack[HOLLOW_WIDE_BVH_STACK_SIZE];
@@ -125,12 +141,8 @@ Hit traceRayWide(vec3 origin, vec3 direction, float tMax, bool anyHit) {
                 continue;
             }
         }
-        bool found = false;
-        while (stackSize > 0u && !found) {
-            --stackSize;
-            found = stackEntry[stackSize] <= hit.t;
-            entry = stack[stackSize];
-        }
+        bool found;
+        HOLLOW_POP_STACK(entry, found)
         if (!found) {
             break;
         }
@@ -140,10 +152,7 @@ Hit traceRayWide(vec3 origin, vec3 direction, float tMax, bool anyHit) {
 
 // anyHit: stop at the first intersection in (0, tMax).
 Hit traceRayBinary(vec3 origin, vec3 direction, float tMax, bool anyHit) {
-    Hit hit;
-    hit.triangle = HOLLOW_INVALID_INDEX;
-    hit.t = tMax;
-    hit.barycentrics = vec2(0.0);
+    Hit hit = noHit(tMax);
     WatertightRay wray = makeWatertightRay(origin, direction);
     vec3 invDir = safeInverse(direction);
 
@@ -183,12 +192,8 @@ Hit traceRayBinary(vec3 origin, vec3 direction, float tMax, bool anyHit) {
             }
         }
         // Pop the next far child that can still hold a closer hit.
-        bool found = false;
-        while (stackSize > 0u && !found) {
-            --stackSize;
-            found = stackEntry[stackSize] <= hit.t;
-            node = stack[stackSize];
-        }
+        bool found;
+        HOLLOW_POP_STACK(node, found)
         if (!found) {
             break;
         }

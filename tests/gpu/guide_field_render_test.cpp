@@ -116,6 +116,24 @@ TEST_F(GuideFieldRender, GpuMatchesCpuOnTheCorridor) {
     }
 }
 
+// Sky-room, lit only from outside through its window by a sun and Preetham's sky: the guide field on the
+// outside's skeleton (its uniform-prior cells, environment MIS, the kernels specialized for lights at
+// infinity) gives the CPU's image on the GPU, per block.
+TEST_F(GuideFieldRender, GpuMatchesCpuInTheSkyLitRoom) {
+    const std::string scene = repoScene("sky-room");
+    auto s = fieldSampler(Sampler::Guide, scene, 96);
+    ASSERT_TRUE(s->skeleton.light.outside) << s->skeleton.light.description;
+    RenderResult cpu = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 38, Backend::Cpu, s->sampler);
+    RenderResult gpu = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 39, Backend::Gpu, s->sampler);
+    ASSERT_TRUE(gpu.guideField.has_value());
+    EXPECT_EQ(gpu.guideField->passes, 6u);
+    EXPECT_EQ(gpu.stats.nonFiniteSamples, 0u);
+    EXPECT_GT(blockStats(gpu.film, 0, 0, 32, 32, -1).mean, 0.01) << "the sky lights the room";
+    BlockComparison z = compareBlocks(cpu.film, gpu.film, 4);
+    std::printf("sky-room: largest block z, guide CPU vs GPU: %.2f\n", z.largestZ);
+    EXPECT_LT(z.largestZ, z.threshold());
+}
+
 // The field learns the pass's records path by path whatever the passes' sizes, and split copies' slots
 // are summed in slot order: the same field and the same image, to the bit.
 TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {

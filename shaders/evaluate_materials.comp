@@ -91,9 +91,7 @@ void main() {
     if (hit.depth >= frame.maxDepth) {
         return;  // the vertex only emits: nothing to decide or scatter
     }
-    RouletteDecision d;  // one copy of weight 1 unless guided roulette, which only field renders use
-    d.copies = 1u;
-    d.weight = 1.0;
+    RouletteDecision d = oneCopy();  // unless guided roulette, which only field renders use
     if (fieldLearning()) {
         d = vertexRoulette(frame, hit, guide, pathFieldStates[path].estimate, copy.spare + 1u);
     }

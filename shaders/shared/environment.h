@@ -47,15 +47,23 @@ HOLLOW_FN float environmentSolidAnglePdf(float uvPdf, float v) {
     return sinTheta > 0.0f ? uvPdf / (2.0f * HOLLOW_PI * HOLLOW_PI * sinTheta) : 0.0f;
 }
 
-HOLLOW_FN vec3 environmentRadiance(SceneLights lights, vec3 d) {
-    uvec2 t = environmentTexel(lights, environmentUv(lights, d));
+HOLLOW_FN vec3 texelRadiance(SceneLights lights, uvec2 t) {
     return sceneEnvironmentRadiance(t.y * lights.environmentSize.x + t.x);
 }
 
-// Solid-angle density with which sampleEnvironment draws d (the light's selection left out).
+HOLLOW_FN vec3 environmentRadiance(SceneLights lights, vec3 d) {
+    return texelRadiance(lights, environmentTexel(lights, environmentUv(lights, d)));
+}
+
+// Solid-angle density with which sampleEnvironment draws d at (u, v) in texel t (the light's selection
+// left out).
+HOLLOW_FN float environmentPdfAt(SceneLights lights, vec2 uv, uvec2 t) {
+    return environmentSolidAnglePdf(environmentUvPdf(lights, t), uv.y);
+}
+
 HOLLOW_FN float environmentPdf(SceneLights lights, vec3 d) {
     vec2 uv = environmentUv(lights, d);
-    return environmentSolidAnglePdf(environmentUvPdf(lights, environmentTexel(lights, uv)), uv.y);
+    return environmentPdfAt(lights, uv, environmentTexel(lights, uv));
 }
 
 // A direction toward the environment, with its solid-angle density (0: none drawn) and radiance.
@@ -69,8 +77,8 @@ HOLLOW_FN vec3 sampleEnvironment(SceneLights lights, vec2 u, HOLLOW_OUT(float) p
     float du = (u.y - columnLo) / (sceneEnvironmentCdf(table + column + 1u) - columnLo);
     vec2 uv = vec2((float(column) + clamp(du, 0.0f, 1.0f)) / float(lights.environmentSize.x),
                    (float(row) + clamp(dv, 0.0f, 1.0f)) / float(lights.environmentSize.y));
-    pdf = environmentSolidAnglePdf(environmentUvPdf(lights, uvec2(column, row)), uv.y);
-    radiance = sceneEnvironmentRadiance(row * lights.environmentSize.x + column);
+    pdf = environmentPdfAt(lights, uv, uvec2(column, row));
+    radiance = texelRadiance(lights, uvec2(column, row));
     return environmentDirection(lights, uv);
 }
 
@@ -91,10 +99,12 @@ HOLLOW_FN vec3 sampleSun(Light sun, vec2 u) {
 HOLLOW_FN vec3 escapedRadiance(SceneLights lights, vec3 d, bool neeWeighted, float mixturePdf) {
     vec3 l = vec3(0.0f);
     if (lights.environment != HOLLOW_INVALID_INDEX) {
-        vec3 le = environmentRadiance(lights, d);
+        vec2 uv = environmentUv(lights, d);  // once, for the radiance and the density
+        uvec2 t = environmentTexel(lights, uv);
+        vec3 le = texelRadiance(lights, t);
         float w = 1.0f;
         if (neeWeighted) {
-            w = powerHeuristic(mixturePdf, sceneLight(lights.environment).pmf * environmentPdf(lights, d));
+            w = powerHeuristic(mixturePdf, sceneLight(lights.environment).pmf * environmentPdfAt(lights, uv, t));
         }
         l += le * w;
     }

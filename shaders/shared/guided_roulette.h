@@ -44,14 +44,20 @@ struct RouletteDecision {
     float weight;
 };
 
+// The path goes on as it is: one copy of weight 1.
+HOLLOW_FN RouletteDecision oneCopy() {
+    RouletteDecision d;
+    d.copies = 1u;
+    d.weight = 1.0f;
+    return d;
+}
+
 // The guided decision at a vertex `depth` bounces in. outgoing: the field's L_o there (0: unknown, then
 // roulette by throughput); pathEstimate: I (0: unknown); maxCopies: what the path may still spend; u
 // uniform in [0, 1).
 HOLLOW_FN RouletteDecision arrivalRoulette(FrameUniforms frame, uint depth, vec3 throughput, float outgoing,
                                            float pathEstimate, uint maxCopies, float u) {
-    RouletteDecision d;
-    d.copies = 1u;
-    d.weight = 1.0f;
+    RouletteDecision d = oneCopy();
     if (depth < frame.rouletteDepth) {
         return d;
     }

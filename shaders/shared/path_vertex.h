@@ -205,10 +205,7 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
 HOLLOW_FN RouletteDecision vertexRoulette(FrameUniforms frame, PathHit hit, GuideWorkItem guide, float pathEstimate,
                                           uint maxCopies) {
     if (!guidedRoulette(frame)) {
-        RouletteDecision d;
-        d.copies = 1u;
-        d.weight = 1.0f;
-        return d;
+        return oneCopy();
     }
     float u = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)).w;
     return arrivalRoulette(frame, hit.depth, hit.throughput, guide.outgoingRadiance, pathEstimate, maxCopies, u);

@@ -136,11 +136,12 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
 }
 
 RenderResult renderGpu(vk::Context& ctx, const SceneTables& tables, const RenderJob& job) {
-    GpuScene scene = uploadScene(ctx, tables);
+    GpuScene scene = uploadScene(ctx, tables, job.settings.sceneByAddress ? SceneReach::ByAddress : SceneReach::Fitting);
     RenderResult result;
     try {
         WavefrontIntegrator integrator(ctx, tables, scene, job.settings);
         result = runSamples(integrator, job);
+        result.deviceScene = RenderResult::DeviceScene{scene.bytes, scene.byAddress};
     } catch (...) {
         destroyScene(ctx, scene);
         throw;

@@ -48,6 +48,11 @@ struct RenderResult {
         std::uint32_t passes = 0;
     };
     std::optional<FieldSummary> guideField;  // --sampler guide, ppg: the learned field at the end
+    struct DeviceScene {
+        std::uint64_t bytes = 0;  // the scene's buffers on the device
+        bool byAddress = false;   // its large arrays read through device addresses (gpu_scene.h)
+    };
+    std::optional<DeviceScene> deviceScene;  // GPU only
     std::uint32_t samples = 0;  // rendered by this job (startFilm's not included)
     double seconds = 0.0;
     int interruptedBy = 0;      // the signal that stopped it early (interrupt.h), else 0

@@ -44,6 +44,9 @@ struct IntegratorSettings {
     std::uint32_t maxPathsPerPass = 1u << 20;  // GPU: bounds the queue buffers
     bool timeTraversal = false;  // CPU: time every Embree call (RenderStats::traversalThreadSeconds)
     bool wideBvh = false;        // GPU: traverse the four-wide BVH (--bvh 4), else the two-wide one
+    // GPU: read the scene's large arrays through device addresses even where they fit a binding (tests of
+    // the path a scene past maxStorageBufferRange takes).
+    bool sceneByAddress = false;
     Camera camera;
     SamplerSpec sampler;
     SkeletonGuide guide;

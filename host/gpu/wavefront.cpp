@@ -263,21 +263,13 @@ std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
     s[HOLLOW_SPEC_GUIDE_FIELD] = field_ != std::nullopt;
     s[HOLLOW_SPEC_SKELETON_GUIDE] = !field_ && settings_.guided();
     s[HOLLOW_SPEC_GUIDE_RECORDS] = adaptive_ && adaptive_->learning();
+    s[HOLLOW_SPEC_SCENE_BY_ADDRESS] = scene_.byAddress;
     return s;
 }
 
 void WavefrontIntegrator::bindAll() {
     std::vector<const vk::Buffer*> b(HOLLOW_BINDING_COUNT, nullptr);
-    b[BINDING_BVH_NODES] = &scene_.bvhNodes;
-    b[BINDING_WIDE_BVH_NODES] = &scene_.wideBvhNodes;
-    b[BINDING_TRIANGLES] = &scene_.triangles;
-    b[BINDING_TRIANGLE_SHADING] = &scene_.shading;
-    b[BINDING_MATERIALS] = &scene_.materials;
-    b[BINDING_LIGHTS] = &scene_.lights;
-    b[BINDING_TEXTURES] = &scene_.textures;
-    b[BINDING_TEXELS] = &scene_.texels;
-    b[BINDING_ENVIRONMENT_RADIANCE] = &scene_.environmentRadiance;
-    b[BINDING_ENVIRONMENT_CDF] = &scene_.environmentCdf;
+    bindSceneBuffers(scene_, b);
     b[BINDING_FRAME] = &frame_;
     b[BINDING_COUNTERS] = &counters_;
     b[BINDING_RAY_QUEUE_0] = &rayQueue_[0];

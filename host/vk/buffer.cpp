@@ -22,6 +22,7 @@ std::uint32_t findMemoryType(const Context& ctx, std::uint32_t typeBits, VkMemor
 
 Buffer allocate(Context& ctx, const std::string& name, VkDeviceSize size, VkBufferUsageFlags usage,
                 bool hostOnly) {
+    const bool addressed = (usage & VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT) != 0;
     Buffer b;
     b.name = name;
     b.size = size;
@@ -45,6 +46,11 @@ Buffer allocate(Context& ctx, const std::string& name, VkDeviceSize size, VkBuff
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = type;
+    VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+    flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
+    if (addressed) {
+        alloc.pNext = &flags;
+    }
     VkResult r = vkAllocateMemory(ctx.device, &alloc, nullptr, &b.memory);
     if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY) {
         vkDestroyBuffer(ctx.device, b.buffer, nullptr);
@@ -54,6 +60,11 @@ Buffer allocate(Context& ctx, const std::string& name, VkDeviceSize size, VkBuff
     HOLLOW_VK_CHECK(vkBindBufferMemory(ctx.device, b.buffer, b.memory, 0));
     if ((ctx.memoryProperties.memoryTypes[type].propertyFlags & hostFlags) == hostFlags) {
         HOLLOW_VK_CHECK(vkMapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped));
+    }
+    if (addressed) {
+        VkBufferDeviceAddressInfo where{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+        where.buffer = b.buffer;
+        b.address = vkGetBufferDeviceAddress(ctx.device, &where);
     }
     return b;
 }
@@ -78,18 +89,28 @@ void copyBuffer(Context& ctx, VkBuffer from, VkBuffer to, VkDeviceSize size) {
     });
 }
 
+void checkLimit(const Context& ctx, const std::string& name, VkDeviceSize size, VkDeviceSize limit,
+                const char* what) {
+    if (size > limit) {
+        throw DeviceLimitError("buffer '" + name + "' needs " + mib(size) + " but " + ctx.info.name +
+                               " allows at most " + mib(limit) + " " + what);
+    }
+}
+
+constexpr VkBufferUsageFlags kStorageUsage =
+    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+
 }  // namespace
 
 Buffer createBuffer(Context& ctx, const std::string& name, VkDeviceSize size, VkBufferUsageFlags extraUsage) {
-    const VkPhysicalDeviceLimits& limits = ctx.properties.limits;
-    if (size > limits.maxStorageBufferRange) {
-        throw DeviceLimitError("buffer '" + name + "' needs " + mib(size) + " but " + ctx.info.name +
-                               " allows at most " + mib(limits.maxStorageBufferRange) +
-                               " per storage buffer (maxStorageBufferRange)");
-    }
-    VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
-                               VK_BUFFER_USAGE_TRANSFER_DST_BIT | extraUsage;
-    return allocate(ctx, name, size, usage, false);
+    checkLimit(ctx, name, size, ctx.properties.limits.maxStorageBufferRange, "per storage buffer (maxStorageBufferRange)");
+    checkLimit(ctx, name, size, ctx.maxMemoryAllocationSize, "per allocation (maxMemoryAllocationSize)");
+    return allocate(ctx, name, size, kStorageUsage | extraUsage, false);
+}
+
+Buffer createAddressedBuffer(Context& ctx, const std::string& name, VkDeviceSize size) {
+    checkLimit(ctx, name, size, ctx.maxMemoryAllocationSize, "per allocation (maxMemoryAllocationSize)");
+    return allocate(ctx, name, size, kStorageUsage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, false);
 }
 
 Buffer createReadbackBuffer(Context& ctx, const std::string& name, VkDeviceSize size) {

@@ -14,11 +14,15 @@ struct Buffer {
     void* mapped = nullptr;  // non-null when host-visible and coherent
     VkDeviceSize size = 0;
     std::string name;
+    VkDeviceAddress address = 0;  // where the kernels reach it; createAddressedBuffer's only
 };
 
 // Throws DeviceLimitError when size exceeds maxStorageBufferRange or maxMemoryAllocationSize (names the
 // buffer and both numbers). Extra usage bits (indirect, transfer) can be added.
 Buffer createBuffer(Context& ctx, const std::string& name, VkDeviceSize size, VkBufferUsageFlags extraUsage = 0);
+// A buffer the kernels read through its device address (shared/layout.h SceneArrays), not a binding: its
+// size is bounded by maxMemoryAllocationSize (DeviceLimitError names both) and device memory alone.
+Buffer createAddressedBuffer(Context& ctx, const std::string& name, VkDeviceSize size);
 // Host-visible memory that copies land in (vk/pipelines.h recordReadback), read through `mapped` once the
 // commands have completed: no staging buffer or extra submission per read.
 Buffer createReadbackBuffer(Context& ctx, const std::string& name, VkDeviceSize size);
@@ -27,13 +31,31 @@ void destroyBuffer(Context& ctx, Buffer& buffer);
 void uploadBuffer(Context& ctx, Buffer& buffer, const void* data, VkDeviceSize size);
 void downloadBuffer(Context& ctx, const Buffer& buffer, void* data, VkDeviceSize size);
 
-template <typename T>
-Buffer createBufferWith(Context& ctx, const std::string& name, const std::vector<T>& data) {
-    Buffer b = createBuffer(ctx, name, sizeof(T) * (data.empty() ? 1 : data.size()));
+// A buffer made by `create` (createBuffer's signature) holding `data`; one element when it is empty.
+template <typename T, typename Create>
+Buffer createFilled(Context& ctx, const std::string& name, const std::vector<T>& data, Create&& create) {
+    Buffer b = create(ctx, name, sizeof(T) * (data.empty() ? 1 : data.size()));
     if (!data.empty()) {
-        uploadBuffer(ctx, b, data.data(), sizeof(T) * data.size());
+        try {
+            uploadBuffer(ctx, b, data.data(), sizeof(T) * data.size());
+        } catch (...) {
+            destroyBuffer(ctx, b);
+            throw;
+        }
     }
     return b;
+}
+
+template <typename T>
+Buffer createBufferWith(Context& ctx, const std::string& name, const std::vector<T>& data) {
+    return createFilled(ctx, name, data, [](Context& c, const std::string& n, VkDeviceSize size) {
+        return createBuffer(c, n, size);
+    });
+}
+
+template <typename T>
+Buffer createAddressedBufferWith(Context& ctx, const std::string& name, const std::vector<T>& data) {
+    return createFilled(ctx, name, data, createAddressedBuffer);
 }
 
 }  // namespace hollow::vk

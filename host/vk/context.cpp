@@ -114,6 +114,8 @@ DeviceInfo describe(VkPhysicalDevice pd, std::uint32_t index) {
     vkGetPhysicalDeviceFeatures2(pd, &f2);
     if (!f12.scalarBlockLayout) {
         d.rejection = "no scalarBlockLayout feature";
+    } else if (!f12.bufferDeviceAddress) {
+        d.rejection = "no bufferDeviceAddress feature";
     } else if (!computeQueueFamily(pd)) {
         d.rejection = "no compute queue";
     } else {
@@ -186,6 +188,7 @@ void createDevice(Context& ctx) {
     queueInfo.pQueuePriorities = &priority;
     VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     f12.scalarBlockLayout = VK_TRUE;
+    f12.bufferDeviceAddress = VK_TRUE;  // the scene's large arrays (shared/layout.h SceneArrays)
     VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     info.pNext = &f12;
     info.queueCreateInfoCount = 1;
@@ -212,7 +215,12 @@ void initContext(Context& ctx, const ContextOptions& options) {
     ctx.physicalDevice = devices[chosen];
     ctx.info = infos[chosen];
     ctx.queueFamily = *computeQueueFamily(ctx.physicalDevice);
-    vkGetPhysicalDeviceProperties(ctx.physicalDevice, &ctx.properties);
+    VkPhysicalDeviceMaintenance3Properties maintenance3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+    properties.pNext = &maintenance3;
+    vkGetPhysicalDeviceProperties2(ctx.physicalDevice, &properties);
+    ctx.properties = properties.properties;
+    ctx.maxMemoryAllocationSize = maintenance3.maxMemoryAllocationSize;
     vkGetPhysicalDeviceMemoryProperties(ctx.physicalDevice, &ctx.memoryProperties);
     std::uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &count, nullptr);

@@ -36,6 +36,7 @@ struct Context {
     VkCommandPool commandPool = VK_NULL_HANDLE;
     VkPhysicalDeviceProperties properties{};
     VkPhysicalDeviceMemoryProperties memoryProperties{};
+    VkDeviceSize maxMemoryAllocationSize = 0;  // VkPhysicalDeviceMaintenance3Properties: one buffer's bound
     bool timestampsSupported = false;
     DeviceInfo info;
     // Validation-layer warnings and errors seen so far; any is a failure in tests and with --validate.

@@ -87,7 +87,13 @@ void bindBuffers(Context& ctx, PipelineSet& set, const std::vector<const Buffer*
         if (!bindings[i] || !bindings[i]->buffer) {
             throw std::logic_error("binding " + std::to_string(i) + " has no buffer");
         }
-        infos[i] = {bindings[i]->buffer, 0, bindings[i]->size};
+        // A buffer past maxStorageBufferRange is one the kernels read through its device address
+        // (createAddressedBuffer) and never through this binding, which only has to be valid.
+        VkDeviceSize range = bindings[i]->size;
+        if (range > ctx.properties.limits.maxStorageBufferRange && bindings[i]->address != 0) {
+            range = ctx.properties.limits.maxStorageBufferRange;
+        }
+        infos[i] = {bindings[i]->buffer, 0, range};
         writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[i].dstSet = set.set;
         writes[i].dstBinding = std::uint32_t(i);

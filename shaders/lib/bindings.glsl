@@ -3,17 +3,11 @@
 #define HOLLOW_BINDINGS_GLSL
 #extension GL_EXT_scalar_block_layout : require
 #include "shared/layout.h"
+#include "lib/scene_arrays.glsl"
 
-layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };
-layout(scalar, binding = BINDING_WIDE_BVH_NODES) readonly buffer WideBvhNodes { WideBvhNode wideBvhNodes[]; };
-layout(scalar, binding = BINDING_TRIANGLES) readonly buffer Triangles { Triangle triangles[]; };
-layout(scalar, binding = BINDING_TRIANGLE_SHADING) readonly buffer Shading { TriangleShading shading[]; };
 layout(scalar, binding = BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
 layout(scalar, binding = BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
 layout(scalar, binding = BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
-layout(scalar, binding = BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
-layout(scalar, binding = BINDING_ENVIRONMENT_RADIANCE) readonly buffer EnvironmentRadiance { vec3 environmentTexels[]; };
-layout(scalar, binding = BINDING_ENVIRONMENT_CDF) readonly buffer EnvironmentCdf { float environmentCdfTables[]; };
 layout(scalar, binding = BINDING_FRAME) readonly buffer Frame { FrameUniforms frame; };
 
 layout(scalar, binding = BINDING_COUNTERS) coherent buffer Counters { QueueCounters counters; };

@@ -4,6 +4,7 @@
 #ifndef HOLLOW_BVH_GLSL
 #define HOLLOW_BVH_GLSL
 #include "shared/intersect.h"
+#include "lib/scene_arrays.glsl"
 
 struct Hit {
     uint triangle;
@@ -49,7 +50,8 @@ bool intersectLeaf(WatertightRay wray, uint first, uint count, bool anyHit, inou
         uint tri = first + i;
         float t;
         vec2 b;
-        if (intersectTriangle(wray, triangles[tri].p0, triangles[tri].p1, triangles[tri].p2, 0.0, hit.t, t, b)) {
+        Triangle v = sceneTriangle(tri);
+        if (intersectTriangle(wray, v.p0, v.p1, v.p2, 0.0, hit.t, t, b)) {
             hit.triangle = tri;
             hit.t = t;
             hit.barycentrics = b;
@@ -107,7 +109,7 @@ Hit traceRayWide(vec3 origin, vec3 direction, float tMax, bool anyHit) {
                 return hit;
             }
         } else {
-            WideBvhNode n = wideBvhNodes[entry];
+            WideBvhNode n = sceneWideBvhNode(entry);
             float t0 = wideSlotEntry(n, 0u, origin, invDir, hit.t);
             float t1 = wideSlotEntry(n, 1u, origin, invDir, hit.t);
             float t2 = wideSlotEntry(n, 2u, origin, invDir, hit.t);
@@ -160,11 +162,12 @@ Hit traceRayBinary(vec3 origin, vec3 direction, float tMax, bool anyHit) {
     float stackEntry[HOLLOW_BVH_STACK_SIZE];
     uint stackSize = 0u;
     uint node = 0u;
-    if (intersectBox(origin, invDir, bvhNodes[0].boundsMin, bvhNodes[0].boundsMax, tMax) < 0.0) {
+    BvhNode root = sceneBvhNode(0u);
+    if (intersectBox(origin, invDir, root.boundsMin, root.boundsMax, tMax) < 0.0) {
         return hit;
     }
     while (true) {
-        BvhNode n = bvhNodes[node];
+        BvhNode n = sceneBvhNode(node);
         if (n.triangleCount > 0u) {
             if (intersectLeaf(wray, n.firstChildOrTriangle, n.triangleCount, anyHit, hit) && anyHit) {
                 return hit;
@@ -172,9 +175,10 @@ Hit traceRayBinary(vec3 origin, vec3 direction, float tMax, bool anyHit) {
         } else {
             uint left = n.firstChildOrTriangle;
             uint right = left + 1u;
-            float tLeft = intersectBox(origin, invDir, bvhNodes[left].boundsMin, bvhNodes[left].boundsMax, hit.t);
-            float tRight =
-                intersectBox(origin, invDir, bvhNodes[right].boundsMin, bvhNodes[right].boundsMax, hit.t);
+            BvhNode l = sceneBvhNode(left);
+            BvhNode r = sceneBvhNode(right);
+            float tLeft = intersectBox(origin, invDir, l.boundsMin, l.boundsMax, hit.t);
+            float tRight = intersectBox(origin, invDir, r.boundsMin, r.boundsMax, hit.t);
             bool hitLeft = tLeft >= 0.0;
             bool hitRight = tRight >= 0.0;
             if (hitLeft && hitRight) {

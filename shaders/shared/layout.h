@@ -10,43 +10,59 @@ HOLLOW_BEGIN
 #define HOLLOW_BVH_STACK_SIZE 64
 #define HOLLOW_INVALID_INDEX 0xffffffffu
 
-// Scene buffers.
-#define BINDING_BVH_NODES 0
-#define BINDING_TRIANGLES 1
-#define BINDING_TRIANGLE_SHADING 2
-#define BINDING_MATERIALS 3
-#define BINDING_LIGHTS 4
-#define BINDING_TEXTURES 5
-#define BINDING_TEXELS 6
-#define BINDING_FRAME 7
+// Scene buffers. The large arrays (BVH to environment sampling tables) are bound where each fits
+// maxStorageBufferRange, else read through the device addresses in SceneArrays (HOLLOW_SPEC_SCENE_BY_ADDRESS).
+#define BINDING_SCENE_ARRAYS 0
+#define BINDING_BVH_NODES 1
+#define BINDING_WIDE_BVH_NODES 2
+#define BINDING_TRIANGLES 3
+#define BINDING_TRIANGLE_SHADING 4
+#define BINDING_TEXELS 5
+#define BINDING_ENVIRONMENT_RADIANCE 6
+#define BINDING_ENVIRONMENT_CDF 7
+#define BINDING_MATERIALS 8
+#define BINDING_LIGHTS 9
+#define BINDING_TEXTURES 10
+#define BINDING_FRAME 11
 // Wavefront queues and path state.
-#define BINDING_COUNTERS 8
-#define BINDING_RAY_QUEUE_0 9
-#define BINDING_RAY_QUEUE_1 10
-#define BINDING_HIT_QUEUE 11
-#define BINDING_SHADOW_QUEUE 12
-#define BINDING_PATH_THROUGHPUT 13
-#define BINDING_PATH_RADIANCE 14
+#define BINDING_COUNTERS 12
+#define BINDING_RAY_QUEUE_0 13
+#define BINDING_RAY_QUEUE_1 14
+#define BINDING_HIT_QUEUE 15
+#define BINDING_SHADOW_QUEUE 16
+#define BINDING_PATH_THROUGHPUT 17
+#define BINDING_PATH_RADIANCE 18
 // Film.
-#define BINDING_FILM_SUM 15
-#define BINDING_FILM_SQUARES 16
+#define BINDING_FILM_SUM 19
+#define BINDING_FILM_SQUARES 20
 // Skeleton guiding.
-#define BINDING_IMPORTANCE_POINTS 17
-#define BINDING_NEAREST_NODE_GRID 18
-#define BINDING_GUIDES 19
-#define BINDING_NODE_GUIDES 20
-#define BINDING_GUIDE_RECORDS 21
+#define BINDING_IMPORTANCE_POINTS 21
+#define BINDING_NEAREST_NODE_GRID 22
+#define BINDING_GUIDES 23
+#define BINDING_NODE_GUIDES 24
+#define BINDING_GUIDE_RECORDS 25
 // The learned guide field (guide_field.h).
-#define BINDING_GUIDE_SPATIAL_NODES 22
-#define BINDING_GUIDE_QUAD_NODES 23
-#define BINDING_FIELD_VERTICES 24
-#define BINDING_PATH_FIELD_STATES 25
-#define BINDING_PATH_COPIES 26
-// The environment map (environment.h).
-#define BINDING_ENVIRONMENT_RADIANCE 27
-#define BINDING_ENVIRONMENT_CDF 28
-#define BINDING_WIDE_BVH_NODES 29
-#define HOLLOW_BINDING_COUNT 30
+#define BINDING_GUIDE_SPATIAL_NODES 26
+#define BINDING_GUIDE_QUAD_NODES 27
+#define BINDING_FIELD_VERTICES 28
+#define BINDING_PATH_FIELD_STATES 29
+#define BINDING_PATH_COPIES 30
+#define HOLLOW_BINDING_COUNT 31
+
+// Device addresses (low word, high word) of the scene's arrays that grow with its input, for scenes where
+// one of them is larger than maxStorageBufferRange (128 MiB on lavapipe: about 2M triangles' shading):
+// read through buffer references (lib/scene_arrays.glsl), no array is bounded by it. Bound buffers are
+// the default because lavapipe traverses a third slower through addresses.
+struct SceneArrays {
+    uvec2 bvhNodes;            // BvhNode[]
+    uvec2 wideBvhNodes;        // WideBvhNode[]
+    uvec2 triangles;           // Triangle[]
+    uvec2 shading;             // TriangleShading[]
+    uvec2 texels;              // uint[]: RGBA8 texels of every texture
+    uvec2 environmentRadiance; // vec3[]: the environment map (environment.h)
+    uvec2 environmentCdf;      // float[]: its sampling tables
+};
+HOLLOW_STATIC_ASSERT_SIZE(SceneArrays, 56);
 
 // Two-wide BVH node: an interior node stores its children's indices, a leaf a triangle range.
 struct BvhNode {
@@ -63,7 +79,8 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 #define HOLLOW_SPEC_GUIDE_FIELD 2        // the render learns a guide field (HOLLOW_FLAG_GUIDE_FIELD may be set)
 #define HOLLOW_SPEC_SKELETON_GUIDE 3     // the render may sample the skeleton lobe (HOLLOW_FLAG_GUIDE may be set)
 #define HOLLOW_SPEC_GUIDE_RECORDS 4      // adaptive guiding may record (HOLLOW_FLAG_GUIDE_LEARNING may be set)
-#define HOLLOW_SPEC_COUNT 5
+#define HOLLOW_SPEC_SCENE_BY_ADDRESS 5   // the scene's large arrays are read through SceneArrays' addresses
+#define HOLLOW_SPEC_COUNT 6
 
 // Four-wide BVH node, collapsed from the two-wide tree (wide_bvh.h): each slot holds a child's box and
 // either an inner node's index (count 0) or a leaf's triangle range (count > 0); unused slots have

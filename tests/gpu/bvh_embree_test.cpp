@@ -41,7 +41,7 @@ struct Comparison {
 // Rays from random points of the (slightly enlarged) bounds in uniform random directions; every fourth
 // ray is an any-hit query with a random tMax.
 Comparison compareWithEmbree(vk::Context& ctx, const Scene& scene, std::size_t rayCount, std::uint32_t seed,
-                             bool wide) {
+                             bool wide, SceneReach reach = SceneReach::Fitting) {
     std::vector<std::string> warnings;
     SceneTables tables = buildSceneTables(scene, warnings);
     EmbreeScene embree(scene);
@@ -57,7 +57,7 @@ Comparison compareWithEmbree(vk::Context& ctx, const Scene& scene, std::size_t r
         rays[i].anyHit = i % 4 == 3 ? 1u : 0u;
         rays[i].tMax = rays[i].anyHit ? glm::length(hi - lo) * unit(rng) : 3.0e38f;
     }
-    GpuScene gpuScene = uploadScene(ctx, tables);
+    GpuScene gpuScene = uploadScene(ctx, tables, reach);
     std::vector<gpu::TestHit> hits = traceRaysOnGpu(ctx, gpuScene, rays, wide);
     destroyScene(ctx, gpuScene);
     Comparison c;
@@ -95,12 +95,16 @@ constexpr double kMaxMismatchFraction = 1e-4;
 
 const char* layoutName(bool wide) { return wide ? "four-wide" : "two-wide"; }
 
+const char* reachName(SceneReach reach) { return reach == SceneReach::ByAddress ? "by address" : "bound"; }
+
 TEST_F(BvhVsEmbree, RandomTriangleSoup) {
     for (bool wide : {false, true}) {
-        Comparison c = compareWithEmbree(ctx(), randomTriangleScene(5000, 11), 40000, 12, wide);
-        EXPECT_GT(c.hits, c.rays / 10) << "too few hits for the comparison to mean anything";
-        EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays))
-            << layoutName(wide) << ": " << c.mismatches << " mismatches";
+        for (SceneReach reach : {SceneReach::Fitting, SceneReach::ByAddress}) {
+            Comparison c = compareWithEmbree(ctx(), randomTriangleScene(5000, 11), 40000, 12, wide, reach);
+            EXPECT_GT(c.hits, c.rays / 10) << "too few hits for the comparison to mean anything";
+            EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays))
+                << layoutName(wide) << ", " << reachName(reach) << ": " << c.mismatches << " mismatches";
+        }
     }
 }
 

@@ -71,5 +71,30 @@ TEST_F(Determinism, SameImageThroughEitherBvh) {
     EXPECT_GT(blockStats(wide.film, 0, 0, 32, 32, -1).mean, 0.0);
 }
 
+// Scenes past maxStorageBufferRange read their large arrays through device addresses: the same data, so
+// the same image to the bit as through bindings (geometry and both BVHs: Cornell; the environment's
+// texels and tables: sky-room; textures: the helmet, when ../shared/scenes is present).
+void expectSameImageBoundOrByAddress(vk::Context& ctx, const std::string& scene, bool wide) {
+    auto render = [&](bool byAddress) {
+        return renderForTest(ctx, scene, 32, 32, 4, 16, true, 9, Backend::Gpu, {}, 0, [&](IntegratorSettings& s) {
+            s.wideBvh = wide;
+            s.sceneByAddress = byAddress;
+        });
+    };
+    RenderResult bound = render(false), byAddress = render(true);
+    EXPECT_TRUE(sameSums(bound.film, byAddress.film)) << scene << (wide ? ", four-wide BVH" : "");
+    EXPECT_GT(blockStats(byAddress.film, 0, 0, 32, 32, -1).mean, 0.0) << scene;
+}
+
+TEST_F(Determinism, SameImageWithTheSceneBoundOrByAddress) {
+    expectSameImageBoundOrByAddress(ctx(), repoScene("cornell-box"), false);
+    expectSameImageBoundOrByAddress(ctx(), repoScene("cornell-box"), true);
+    expectSameImageBoundOrByAddress(ctx(), repoScene("sky-room"), false);
+    std::string helmet = sharedScene("damaged_helmet/DamagedHelmet.gltf");
+    if (!helmet.empty()) {
+        expectSameImageBoundOrByAddress(ctx(), helmet, false);
+    }
+}
+
 }  // namespace
 }  // namespace hollow::test

@@ -11,8 +11,11 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
                                          bool wide) {
     const std::uint32_t push[2] = {std::uint32_t(rays.size()), wide ? 1u : 0u};
     const std::uint32_t count = push[0];
-    vk::PipelineSet pipelines = vk::createPipelineSet(
-        ctx, TEST_BINDING_COUNT, sizeof(push), {{"trace_test_rays", trace_test_rays_spv, sizeof(trace_test_rays_spv)}});
+    std::vector<std::uint32_t> specialization(HOLLOW_SPEC_COUNT, 0u);
+    specialization[HOLLOW_SPEC_SCENE_BY_ADDRESS] = scene.byAddress;
+    vk::PipelineSet pipelines =
+        vk::createPipelineSet(ctx, TEST_BINDING_COUNT, sizeof(push),
+                              {{"trace_test_rays", trace_test_rays_spv, sizeof(trace_test_rays_spv)}}, specialization);
     vk::Buffer rayBuffer = vk::createBufferWith(ctx, "test rays", rays);
     vk::Buffer hitBuffer = vk::createBuffer(ctx, "test hits", sizeof(gpu::TestHit) * std::max<std::size_t>(1, rays.size()));
     std::vector<gpu::TestHit> hits(rays.size());
@@ -22,7 +25,14 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
         vk::destroyPipelineSet(ctx, pipelines);
     };
     try {
-        vk::bindBuffers(ctx, pipelines, {&scene.bvhNodes, &scene.triangles, &rayBuffer, &hitBuffer, &scene.wideBvhNodes});
+        std::vector<const vk::Buffer*> bindings(TEST_BINDING_COUNT, nullptr);
+        bindings[BINDING_SCENE_ARRAYS] = &scene.arrays;
+        bindings[BINDING_BVH_NODES] = &scene.bvhNodes;
+        bindings[BINDING_WIDE_BVH_NODES] = &scene.wideBvhNodes;
+        bindings[BINDING_TRIANGLES] = &scene.triangles;
+        bindings[TEST_BINDING_RAYS] = &rayBuffer;
+        bindings[TEST_BINDING_HITS] = &hitBuffer;
+        vk::bindBuffers(ctx, pipelines, bindings);
         vk::submitAndWait(ctx, [&](VkCommandBuffer cmd) {
             vk::bindPipeline(cmd, pipelines, 0);
             vk::pushConstants(cmd, pipelines, push, sizeof(push));

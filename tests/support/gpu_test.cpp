@@ -106,6 +106,21 @@ BlockComparison compareBlocks(const FilmSums& a, const FilmSums& b, std::uint32_
     return result;
 }
 
+RenderJob testJob(const Scene& scene, std::uint32_t width, std::uint32_t height, std::uint32_t spp,
+                  std::uint32_t maxDepth, bool nee, std::uint32_t seed, Backend backend) {
+    RenderJob job;
+    job.settings.width = width;
+    job.settings.height = height;
+    job.settings.maxDepth = maxDepth;
+    job.settings.sampler.nee = nee;
+    job.settings.seed = seed;
+    job.settings.camera = scene.camera.value_or(defaultCamera(scene));
+    job.spp = spp;
+    job.backend = backend;
+    job.quiet = true;
+    return job;
+}
+
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,
                            std::uint32_t seed, Backend backend, TestSampler sampler, std::uint32_t maxPathsPerPass,
@@ -113,20 +128,12 @@ RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::
     Scene scene = loadSceneFile(scenePath);
     std::vector<std::string> warnings;
     SceneTables tables = buildSceneTables(scene, warnings);
-    RenderJob job;
-    job.settings.width = width;
-    job.settings.height = height;
-    job.settings.maxDepth = maxDepth;
+    RenderJob job = testJob(scene, width, height, spp, maxDepth, nee, seed, backend);
     job.settings.sampler = sampler.spec;
     job.settings.sampler.nee = nee;
-    job.settings.seed = seed;
-    job.settings.camera = scene.camera.value_or(defaultCamera(scene));
-    job.spp = spp;
-    job.backend = backend;
     job.settings.guide = sampler.guide;
     if (maxPathsPerPass) job.settings.maxPathsPerPass = maxPathsPerPass;
     if (adjust) adjust(job.settings);
-    job.quiet = true;
     return renderScene(&ctx, tables, job);
 }
 

@@ -57,6 +57,10 @@ struct TestSampler {
     SkeletonGuide guide;
 };
 
+// A quiet BSDF-sampling job for the scene's camera; renderForTest's starting point.
+RenderJob testJob(const Scene& scene, std::uint32_t width, std::uint32_t height, std::uint32_t spp,
+                  std::uint32_t maxDepth, bool nee, std::uint32_t seed, Backend backend);
+
 // `nee` overrides the sampler's.
 RenderResult renderForTest(vk::Context& ctx, const std::string& scenePath, std::uint32_t width,
                            std::uint32_t height, std::uint32_t spp, std::uint32_t maxDepth, bool nee,

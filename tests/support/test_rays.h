@@ -4,11 +4,11 @@
 #define HOLLOW_TEST_RAYS_H
 #include "shared/layout.h"
 
-// The kernel's own bindings: the BVH and triangles at their renderer numbers, then rays and hits.
-#define TEST_BINDING_RAYS 2
-#define TEST_BINDING_HITS 3
-#define TEST_BINDING_WIDE_BVH_NODES 4
-#define TEST_BINDING_COUNT 5
+// The kernel's own bindings: the scene's arrays at the renderer's numbers (BINDING_SCENE_ARRAYS to
+// BINDING_TRIANGLES, 0-3), then rays and hits.
+#define TEST_BINDING_RAYS 4
+#define TEST_BINDING_HITS 5
+#define TEST_BINDING_COUNT 6
 
 HOLLOW_BEGIN
 

@@ -4,9 +4,6 @@
 #extension GL_EXT_scalar_block_layout : require
 #include "support/test_rays.h"
 
-layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };
-layout(scalar, binding = TEST_BINDING_WIDE_BVH_NODES) readonly buffer WideBvhNodes { WideBvhNode wideBvhNodes[]; };
-layout(scalar, binding = BINDING_TRIANGLES) readonly buffer Triangles { Triangle triangles[]; };
 layout(scalar, binding = TEST_BINDING_RAYS) readonly buffer TestRays { TestRay testRays[]; };
 layout(scalar, binding = TEST_BINDING_HITS) writeonly buffer TestHits { TestHit testHits[]; };
 layout(push_constant, scalar) uniform Push { uint rayCount; uint wide; };

@@ -232,6 +232,11 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
     }
     std::fprintf(stderr, "scene: %zu triangles, %u BVH nodes (built in %.3f s), %zu lights\n",
                  tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());
+    if (r.deviceScene) {
+        std::fprintf(stderr, "scene on the device: %.1f MiB, %s\n", double(r.deviceScene->bytes) / double(1 << 20),
+                     r.deviceScene->byAddress ? "large arrays read by address (one is past maxStorageBufferRange)"
+                                              : "bound as storage buffers");
+    }
     if (kernelTotal > 0.0) {
         std::fprintf(stderr, "kernel time:");
         std::vector<vk::ShaderCode> shaders = wavefrontShaders();

@@ -1,0 +1,49 @@
+// The scene's large arrays: bound storage buffers, or, where the pipeline constant kSceneByAddress says
+// so (a scene with an array past maxStorageBufferRange), buffer references to the device addresses in
+// SceneArrays (shared/layout.h), whose size only device memory limits. Used by the kernels and by the
+// test-only traversal kernel, at the same binding numbers.
+#ifndef HOLLOW_SCENE_ARRAYS_GLSL
+#define HOLLOW_SCENE_ARRAYS_GLSL
+#extension GL_EXT_scalar_block_layout : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+#include "shared/layout.h"
+
+layout(constant_id = HOLLOW_SPEC_SCENE_BY_ADDRESS) const bool kSceneByAddress = false;
+
+layout(scalar, binding = BINDING_SCENE_ARRAYS) readonly buffer SceneArrayAddresses { SceneArrays sceneArrays; };
+layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };
+layout(scalar, binding = BINDING_WIDE_BVH_NODES) readonly buffer WideBvhNodes { WideBvhNode wideBvhNodes[]; };
+layout(scalar, binding = BINDING_TRIANGLES) readonly buffer Triangles { Triangle triangles[]; };
+layout(scalar, binding = BINDING_TRIANGLE_SHADING) readonly buffer Shading { TriangleShading shading[]; };
+layout(scalar, binding = BINDING_TEXELS) readonly buffer Texels { uint texels[]; };
+layout(scalar, binding = BINDING_ENVIRONMENT_RADIANCE) readonly buffer EnvironmentRadiance { vec3 environmentTexels[]; };
+layout(scalar, binding = BINDING_ENVIRONMENT_CDF) readonly buffer EnvironmentCdf { float environmentCdfTables[]; };
+
+// Scalar layout: every member is 4-byte aligned, so that is all a reference promises.
+layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer BvhNodeArray { BvhNode v[]; };
+layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer WideBvhNodeArray { WideBvhNode v[]; };
+layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer TriangleArray { Triangle v[]; };
+layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer ShadingArray { TriangleShading v[]; };
+layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer UintArray { uint v[]; };
+layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer Vec3Array { vec3 v[]; };
+layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer FloatArray { float v[]; };
+
+// if/else, not ?:, which glslang 12 miscompiles for buffer structs.
+#define HOLLOW_SCENE_ARRAY_READ(Type, name, Reference, address, bound) \
+    Type name(uint i) {                                               \
+        if (kSceneByAddress) {                                        \
+            return Reference(sceneArrays.address).v[i];               \
+        }                                                             \
+        return bound[i];                                              \
+    }
+
+HOLLOW_SCENE_ARRAY_READ(BvhNode, sceneBvhNode, BvhNodeArray, bvhNodes, bvhNodes)
+HOLLOW_SCENE_ARRAY_READ(WideBvhNode, sceneWideBvhNode, WideBvhNodeArray, wideBvhNodes, wideBvhNodes)
+HOLLOW_SCENE_ARRAY_READ(Triangle, sceneTriangle, TriangleArray, triangles, triangles)
+HOLLOW_SCENE_ARRAY_READ(TriangleShading, sceneShading, ShadingArray, shading, shading)
+HOLLOW_SCENE_ARRAY_READ(uint, sceneTexel, UintArray, texels, texels)
+HOLLOW_SCENE_ARRAY_READ(vec3, sceneEnvironmentRadiance, Vec3Array, environmentRadiance, environmentTexels)
+HOLLOW_SCENE_ARRAY_READ(float, sceneEnvironmentCdf, FloatArray, environmentCdf, environmentCdfTables)
+
+#endif

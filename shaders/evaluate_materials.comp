@@ -86,14 +86,19 @@ void main() {
     vec3 emitted = emissionAtHit(frame, hit, surf);
     pathRadiance[slot] += emitted;
     if (fieldLearning() && hit.depth == 0u) {
-        pathFieldStates[path].estimate = pathEstimate(emitted, guide);
+        PathExpectation e = pathExpectation(emitted, guide);
+        pathFieldStates[path].estimate = e.estimate;
+        pathFieldStates[path].deviation = e.deviation;
     }
     if (hit.depth >= frame.maxDepth) {
         return;  // the vertex only emits: nothing to decide or scatter
     }
     RouletteDecision d = oneCopy();  // unless guided roulette, which only field renders use
     if (fieldLearning()) {
-        d = vertexRoulette(frame, hit, guide, pathFieldStates[path].estimate, copy.spare + 1u);
+        PathExpectation e;
+        e.estimate = pathFieldStates[path].estimate;
+        e.deviation = pathFieldStates[path].deviation;
+        d = vertexRoulette(frame, hit, guide, e, copy.spare + 1u);
     }
     if (d.copies == 0u) {
         atomicAdd(counters.rouletteEnded, 1u);

@@ -11,6 +11,7 @@ add_library(hollow_scene STATIC
   scene/camera_check.cpp
   scene/scene_descriptor.cpp
   scene/exr_image.cpp
+  scene/file_bytes.cpp
   scene/environment_distribution.cpp
   scene/preetham_sky.cpp
   scene/bvh_build.cpp

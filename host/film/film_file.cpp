@@ -3,10 +3,10 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "scene/content_hash.h"
 #include "scene/error.h"
+#include "scene/file_bytes.h"
 
 namespace hollow {
 namespace {
@@ -63,13 +63,11 @@ void writeFilmFile(const std::string& path, const FilmFile& file) {
 }
 
 FilmFile readFilmFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    const std::optional<std::string> file = readFileBytes(path);
+    if (!file) {
         throw InputError(path, "film file", "cannot be opened");
     }
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    const std::string data = bytes.str();
+    const std::string& data = *file;
     Header h{};
     if (data.size() < sizeof h || std::memcmp(data.data(), kMagic, sizeof kMagic) != 0) {
         throw InputError(path, "header", "not a Hollow film file");

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <type_traits>
 #include <vector>
 
@@ -48,7 +49,7 @@ private:
 class ArchiveReader {
 public:
     static constexpr bool reading = true;
-    explicit ArchiveReader(const std::string& data) : data_(data) {}
+    explicit ArchiveReader(std::string_view data) : data_(data) {}
     template <typename T>
     void field(T& v) {
         static_assert(std::is_trivially_copyable_v<T>);
@@ -87,7 +88,7 @@ private:
         std::memcpy(p, data_.data() + pos_, n);
         pos_ += n;
     }
-    const std::string& data_;
+    std::string_view data_;
     std::size_t pos_ = 0;
 };
 

@@ -2,12 +2,11 @@
 
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "scene/error.h"
+#include "scene/file_bytes.h"
 
 namespace hollow {
 namespace {
@@ -21,10 +20,7 @@ struct GltfText {
 // The JSON of a .gltf, or the JSON and BIN chunk size of a .glb; nullopt-like empty JSON when the
 // container itself is malformed (tinygltf reports that).
 GltfText readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    std::string bytes = s.str();
+    std::string bytes = readFileBytes(path).value_or(std::string());
     GltfText t;
     if (bytes.size() < 4 || bytes.compare(0, 4, "glTF") != 0) {
         t.json = std::move(bytes);

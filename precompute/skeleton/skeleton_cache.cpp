@@ -4,11 +4,11 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <unistd.h>
 
 #include "scene/byte_archive.h"
 #include "scene/content_hash.h"
+#include "scene/file_bytes.h"
 
 namespace hollow {
 namespace {
@@ -65,7 +65,7 @@ std::string serialize(const SkeletonPrecompute& r) {
     return archived(r, [](ArchiveWriter& w, const SkeletonPrecompute& v) { transfer(w, v); });
 }
 
-SkeletonPrecompute deserialize(const std::string& data) {
+SkeletonPrecompute deserialize(std::string_view data) {
     ArchiveReader rd(data);
     SkeletonPrecompute r;
     transfer(rd, r);
@@ -148,14 +148,12 @@ void writeSkeletonCache(const std::string& path, std::uint64_t key, const Skelet
 }
 
 std::optional<SkeletonPrecompute> readSkeletonCache(const std::string& path, std::uint64_t key, std::string& why) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    std::optional<std::string> file = readFileBytes(path);
+    if (!file) {
         why = "no cache file";
         return std::nullopt;
     }
-    std::stringstream buffer;
-    buffer << in.rdbuf();
-    std::string data = buffer.str();
+    const std::string_view data = *file;
     const std::size_t headerBytes = sizeof(kMagic) + 4 * sizeof(std::uint64_t);
     if (data.size() < headerBytes || std::memcmp(data.data(), kMagic, sizeof(kMagic)) != 0) {
         why = "not a skeleton cache file (or truncated)";
@@ -171,7 +169,7 @@ std::optional<SkeletonPrecompute> readSkeletonCache(const std::string& path, std
         why = "stale: made for other geometry, lights or parameters";
         return std::nullopt;
     }
-    std::string payload = data.substr(headerBytes);
+    const std::string_view payload = data.substr(headerBytes);
     Hash checksum;
     checksum.bytes(payload.data(), payload.size());
     if (payload.size() != header[2] || checksum.result() != header[3]) {

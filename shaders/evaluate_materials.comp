@@ -86,19 +86,14 @@ void main() {
     vec3 emitted = emissionAtHit(frame, hit, surf);
     pathRadiance[slot] += emitted;
     if (fieldLearning() && hit.depth == 0u) {
-        PathExpectation e = pathExpectation(emitted, guide);
-        pathFieldStates[path].estimate = e.estimate;
-        pathFieldStates[path].deviation = e.deviation;
+        pathFieldStates[path].estimate = pathEstimate(emitted, guide);
     }
     if (hit.depth >= frame.maxDepth) {
         return;  // the vertex only emits: nothing to decide or scatter
     }
     RouletteDecision d = oneCopy();  // unless guided roulette, which only field renders use
     if (fieldLearning()) {
-        PathExpectation e;
-        e.estimate = pathFieldStates[path].estimate;
-        e.deviation = pathFieldStates[path].deviation;
-        d = vertexRoulette(frame, hit, guide, e, copy.spare + 1u);
+        d = vertexRoulette(frame, hit, guide, pathFieldStates[path].estimate, copy.spare + 1u);
     }
     if (d.copies == 0u) {
         atomicAdd(counters.rouletteEnded, 1u);

@@ -143,7 +143,7 @@ struct CpuIntegrator::PathState {
     PathCounts& counts;
     gpu::GuideRecord* record;  // adaptive guiding's record of the path (never split), or null
     std::vector<gpu::GuideFieldRecord>* fieldRecords;  // the guide field's records, or null
-    gpu::PathExpectation expectation{};  // from its first vertex: guided roulette's I and its deviation
+    float estimate = 0.0f;     // what the path is expected to bring, from its first vertex: guided roulette's I
     glm::vec3 radiance = glm::vec3(0.0f);
 };
 
@@ -193,12 +193,12 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     glm::vec3 emitted = gpu::emissionAtHit(frame_, hit, surf);
     path.radiance += emitted;
     if (hit.depth == 0) {
-        path.expectation = gpu::pathExpectation(emitted, guide);
+        path.estimate = gpu::pathEstimate(emitted, guide);
     }
     if (hit.depth >= settings_.maxDepth) {
         return;  // the vertex only emits: nothing to decide or scatter
     }
-    gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.expectation, spare + 1u);
+    gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.estimate, spare + 1u);
     path.counts.splitCopies += d.copies > 1u ? d.copies - 1u : 0u;
     path.counts.rouletteEnded += d.copies == 0u ? 1u : 0u;
     for (std::uint32_t c = 0; c < d.copies; ++c) {

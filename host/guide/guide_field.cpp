@@ -16,11 +16,11 @@ GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
     if (roots_.empty()) throw std::invalid_argument("a guide field needs at least one spatial root");
     for (std::uint32_t root : roots.rootOfEntry) {
         if (root >= roots_.size()) throw std::invalid_argument("a guide field entry leads to no root");
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_REDIRECT, 0.0f, rootBase_ + root, 0.0f, 0.0f, 0.0f});
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_REDIRECT, 0.0f, rootBase_ + root, 0.0f, 0.0f});
         leafOfNode_.push_back(HOLLOW_INVALID_INDEX);
     }
     for (std::uint32_t r = 0; r < roots_.size(); ++r) {
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f, 0.0f});
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f});
         leafOfNode_.push_back(r);
         Leaf leaf{rootBase_ + r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability};
         leaf.sampling = priorTree(roots_[r].prior, options_.quadSplitFraction, options_.maxQuadDepth,
@@ -66,9 +66,7 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
         for (std::size_t j = start[l]; j < start[l + 1]; ++j) {
             const gpu::GuideFieldRecord& r = records[order[j]];
             leaf.records += 1.0;
-            const double outgoing = std::isfinite(r.outgoing) ? double(r.outgoing) : 0.0;
-            leaf.outgoingSum += outgoing;
-            leaf.outgoingSquares += outgoing * outgoing;
+            leaf.outgoingSum += std::isfinite(r.outgoing) ? double(r.outgoing) : 0.0;
             if (!options_.directional) continue;
             leaf.collecting.splat(gpu::directionToSquare(r.direction), r.radiance / r.mixturePdf);
             // E[(f L)^2 / (p_drawn p_c)] over the drawn directions is the second moment under c.
@@ -99,7 +97,7 @@ void GuideField::splitLeaf(std::size_t index) {
     std::uint32_t axis = extent.x >= extent.y && extent.x >= extent.z ? 0u : (extent.y >= extent.z ? 1u : 2u);
     float split = 0.5f * (first.lo[int(axis)] + first.hi[int(axis)]);
     std::uint32_t child = std::uint32_t(spatial_.size());
-    spatial_[first.node] = {axis, split, child, 0.0f, 0.0f, 0.0f};
+    spatial_[first.node] = {axis, split, child, 0.0f, 0.0f};
     first.secondMoment = {};
     leafOfNode_[first.node] = HOLLOW_INVALID_INDEX;
     first.depth += 1;
@@ -110,8 +108,7 @@ void GuideField::splitLeaf(std::size_t index) {
     second.lo[int(axis)] = split;
     second.secondMoment = {};
     for (int i = 0; i < 2; ++i) {
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, first.guideProbability, first.outgoingRadiance,
-                            first.outgoingDeviation});
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, first.guideProbability, first.outgoingRadiance});
     }
     leafOfNode_.push_back(std::uint32_t(index));
     leafOfNode_.push_back(std::uint32_t(leaves_.size()));
@@ -150,12 +147,9 @@ void GuideField::endPass() {
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
         learnProbability(leaf);
         if (leaf.records >= options_.minRecordsForOutgoing) {
-            const double mean = leaf.outgoingSum / leaf.records;
-            leaf.outgoingRadiance = float(mean);
-            leaf.outgoingDeviation = float(std::sqrt(std::max(0.0, leaf.outgoingSquares / leaf.records - mean * mean)));
+            leaf.outgoingRadiance = float(leaf.outgoingSum / leaf.records);
         }
         leaf.outgoingSum = 0.0;
-        leaf.outgoingSquares = 0.0;
         leaf.secondMoment = {};
         const double records = leaf.records;
         leaf.records = 0.0;
@@ -171,7 +165,6 @@ void GuideField::flatten() {
         spatial_[leaf.node].child = leaf.sampling.appendTo(quads_);
         spatial_[leaf.node].guideProbability = leaf.guideProbability;
         spatial_[leaf.node].outgoingRadiance = leaf.outgoingRadiance;
-        spatial_[leaf.node].outgoingDeviation = leaf.outgoingDeviation;
     }
 }
 
@@ -196,19 +189,10 @@ void transferTree(Archive& a, Tree& tree) {
 
 }  // namespace
 
-// The learned state's format: its version, the pass count, the spatial nodes, and every leaf's fields
-// and two quadtrees (the kernels' quadtree nodes follow from them). Field is GuideField or const
-// GuideField. Version 2: leaves learn L_o's deviation (guided roulette's efficiency rule).
-constexpr std::uint32_t kLearnedStateVersion = 2;
-
+// The learned state's format: the pass count, the spatial nodes, and every leaf's fields and two
+// quadtrees (the kernels' quadtree nodes follow from them). Field is GuideField or const GuideField.
 template <typename Archive, typename Field>
 void GuideField::transfer(Archive& a, Field& f) {
-    std::uint32_t version = kLearnedStateVersion;
-    a.field(version);
-    if (version != kLearnedStateVersion) {
-        throw std::runtime_error("a field learned by another version of hollow (state version " + std::to_string(version) +
-                                 ", expected " + std::to_string(kLearnedStateVersion) + ")");
-    }
     std::uint32_t roots = std::uint32_t(f.roots_.size()), base = f.rootBase_;
     a.field(roots);
     a.field(base);
@@ -228,9 +212,7 @@ void GuideField::transfer(Archive& a, Field& f) {
         a.field(l.secondMoment);
         a.field(l.depth);
         a.field(l.outgoingSum);
-        a.field(l.outgoingSquares);
         a.field(l.outgoingRadiance);
-        a.field(l.outgoingDeviation);
         transferTree(a, l.sampling);
         transferTree(a, l.collecting);
     }

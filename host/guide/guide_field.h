@@ -93,8 +93,6 @@ private:
         std::array<double, kGuideProbabilityCandidates.size()> secondMoment{};  // per candidate c, this pass
         std::uint32_t depth = 0;      // splits between it and its root
         double outgoingSum = 0.0;     // of the records' L_o, this pass
-        double outgoingSquares = 0.0; // ... and of its squares
-        float outgoingDeviation = 0.0f; // its standard deviation over the same records as outgoingRadiance
         float outgoingRadiance = 0.0f;  // L_o as the kernels read it: the mean of the last pass with enough
     };
     template <typename Archive, typename Field>

@@ -1,17 +1,17 @@
 // Russian roulette and splitting, shared by the kernels and the CPU backend.
 //
 // By throughput (every sampler): a path survives a bounce with probability min(1, max(beta, floor)).
-// Guided (HOLLOW_FLAG_GUIDED_ROULETTE, samplers that learn a field): roulette and splitting by what the
-// path's continuation is worth, decided at each vertex before its light sample and continuation from the
-// field leaf's statistics there (L_o, the mean of what a vertex there sends back, and its deviation) and
-// the camera path's (I, what the whole path is expected to bring: its first vertex's emission plus L_o,
-// and that vertex's deviation). efficiencyRoulette is the rule; Vorba & Krivanek 2016's adjoint-driven
-// one (r = beta * L_o / I inside a weight window) stays where the pixel's deviation is unknown. (The
-// pixel's running mean as I, as Vorba & Krivanek have it, measured 3.2-3.8x worse in relative MSE on
-// corridor-1: its noise in dim pixels makes fireflies. The first vertex's estimates depend on the field
-// alone, so resumed and sharded renders decide alike.) Any survival probability and any copy count
-// chosen from what is known before the vertex keep the estimator unbiased, whatever the estimates; they
-// only decide where the paths go.
+// Guided (HOLLOW_FLAG_GUIDED_ROULETTE, samplers that learn a field): Vorba & Krivanek 2016's adjoint-
+// driven roulette and splitting. At each vertex, before its light sample and continuation, the path's
+// expected contribution relative to its pixel is r = beta * L_o / I, with L_o the field leaf's estimate of
+// what a vertex there sends back and I what the whole path is expected to bring: the emission at its
+// first vertex plus that vertex's L_o. (The pixel's running mean as I, as Vorba & Krivanek have it,
+// measured 3.2-3.8x worse in relative MSE on corridor-1: its noise in dim pixels makes fireflies. The
+// first vertex's estimate depends on the field alone, so resumed and sharded renders decide alike.) Inside the weight window around 1 the
+// path goes on as it is; below it, it survives with probability r (weight 1 / r); above it, it splits
+// into about r copies of weight 1 / copies, each drawing its own light sample and continuation. Any
+// survival probability and any copy count chosen from what is known before the vertex keep the
+// estimator unbiased, whatever the estimates; they only decide where the paths go.
 #ifndef HOLLOW_GUIDED_ROULETTE_H
 #define HOLLOW_GUIDED_ROULETTE_H
 #include "shared/layout.h"
@@ -52,69 +52,24 @@ HOLLOW_FN RouletteDecision oneCopy() {
     return d;
 }
 
-// The field's estimate at a vertex: the mean luminance L_o a vertex there sends back per unit throughput
-// (0: unknown) and its standard deviation over the leaf's vertices.
-struct RouletteEstimate {
-    float outgoing;
-    float deviation;
-};
-
-// What a camera path is expected to bring, from its first vertex: I (0: unknown) and the standard
-// deviation of one sample of it.
-struct PathExpectation {
-    float estimate;
-    float deviation;
-};
-
-// Rounded at random, so that the copies' count averages n where the caps allow.
-HOLLOW_FN RouletteDecision splitInto(float n, uint maxCopies, float u) {
-    RouletteDecision d;
-    d.copies = max(1u, min(min(HOLLOW_MAX_SPLIT, maxCopies), uint(min(n + u, 64.0f))));
-    d.weight = 1.0f / float(d.copies);
-    return d;
-}
-
-// Efficiency-aware roulette and splitting (Rath et al. 2022, EARS) with the field's statistics: of all
-// survival probabilities and copy counts, n = beta sigma_x / sigma_I copies (sigma_x the deviation of what
-// the vertex sends back, sigma_I the pixel's) minimise variance x work where the continuation's variance
-// dominates, and a path survives with q = beta sqrt(L_x^2 + sigma_x^2) / sigma_I where it is small
-// against the pixel's noise. Where the pixel is nearly noiseless so is the decision: nothing is split or
-// thinned that does not change its variance (ADRRS's ratio to I alone split and thinned alike in a
-// Cornell box, 1.3x its variance at equal samples). Returns copies = 1 inside [q, n] = [1, 1].
-HOLLOW_FN RouletteDecision efficiencyRoulette(float beta, RouletteEstimate here, PathExpectation path, uint maxCopies,
-                                              float u) {
-    float survive = beta * sqrt(here.outgoing * here.outgoing + here.deviation * here.deviation) / path.deviation;
-    if (survive < 1.0f) {
-        survive = max(survive, HOLLOW_MIN_SURVIVAL);
-        RouletteDecision d = oneCopy();
-        if (u >= survive) {
-            d.copies = 0u;
-        } else {
-            d.weight = 1.0f / survive;
-        }
-        return d;
-    }
-    float copies = beta * here.deviation / path.deviation;
-    return copies > 1.0f ? splitInto(copies, maxCopies, u) : oneCopy();
-}
-
-// The guided decision at a vertex `depth` bounces in. here: the field's estimate there (unknown: roulette
-// by throughput); path: the camera path's expectation; maxCopies: what the path may still spend; u
+// The guided decision at a vertex `depth` bounces in. outgoing: the field's L_o there (0: unknown, then
+// roulette by throughput); pathEstimate: I (0: unknown); maxCopies: what the path may still spend; u
 // uniform in [0, 1).
-HOLLOW_FN RouletteDecision arrivalRoulette(FrameUniforms frame, uint depth, vec3 throughput, RouletteEstimate here,
-                                           PathExpectation path, uint maxCopies, float u) {
+HOLLOW_FN RouletteDecision arrivalRoulette(FrameUniforms frame, uint depth, vec3 throughput, float outgoing,
+                                           float pathEstimate, uint maxCopies, float u) {
     RouletteDecision d = oneCopy();
     if (depth < frame.rouletteDepth) {
         return d;
     }
-    if (here.outgoing > 0.0f && path.estimate > 0.0f && path.deviation > 0.0f) {
-        return efficiencyRoulette(luminance(throughput), here, path, maxCopies, u);
-    }
     float survive;
-    if (here.outgoing > 0.0f && path.estimate > 0.0f) {
-        float ratio = luminance(throughput) * here.outgoing / path.estimate;
+    if (outgoing > 0.0f && pathEstimate > 0.0f) {
+        float ratio = luminance(throughput) * outgoing / pathEstimate;
         if (ratio > 2.0f * HOLLOW_ROULETTE_WINDOW / (1.0f + HOLLOW_ROULETTE_WINDOW)) {
-            return splitInto(ratio, maxCopies, u);
+            // Rounded at random, so that the copies' count averages r where the caps allow.
+            uint copies = min(min(HOLLOW_MAX_SPLIT, maxCopies), uint(min(ratio + u, 64.0f)));
+            d.copies = max(1u, copies);
+            d.weight = 1.0f / float(d.copies);
+            return d;
         }
         if (ratio >= 2.0f / (1.0f + HOLLOW_ROULETTE_WINDOW)) {
             return d;

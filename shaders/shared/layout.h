@@ -291,9 +291,8 @@ struct GuideWorkItem {
     uint fieldLeaf;
     // The field leaf's estimate of the radiance a vertex there sends back (luminance); 0 where unknown.
     float outgoingRadiance;
-    float outgoingDeviation;  // ... and its standard deviation over the leaf's vertices
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideWorkItem, 36);
+HOLLOW_STATIC_ASSERT_SIZE(GuideWorkItem, 32);
 
 // Adaptive guiding (--c-skel auto): the c and s of every skeleton node, fixed during a sample.
 struct NodeGuide {
@@ -335,9 +334,8 @@ struct GuideSpatialNode {
     float guideProbability; // leaf: c, the probability of sampling the field rather than the BSDF
     float outgoingRadiance; // leaf: mean luminance its vertices sent back toward their paths (light
                             // sample and continuation, per unit throughput); 0 until it has learned it
-    float outgoingDeviation; // leaf: the standard deviation of that luminance over its vertices
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideSpatialNode, 24);
+HOLLOW_STATIC_ASSERT_SIZE(GuideSpatialNode, 20);
 
 // One quadtree node: its four quadrants' flux (child i covers x half i & 1, y half i >> 1) and their
 // nodes, 0 for a quadrant that is a leaf (a root is never a child).
@@ -385,10 +383,9 @@ HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 104);
 struct PathFieldState {
     uint recordedDepths;  // bit d: the vertex of bounce d holds a field vertex
     float estimate;       // guided roulette's I (pathEstimate)
-    float deviation;      // ... and the standard deviation of one sample of it (pathDeviation)
     uint usedSlots;       // bit c: copy slot c of the camera path holds a copy's radiance
 };
-HOLLOW_STATIC_ASSERT_SIZE(PathFieldState, 16);
+HOLLOW_STATIC_ASSERT_SIZE(PathFieldState, 12);
 
 // Per copy slot of a pass (copy slot c of camera path i at c * pathCount + i: lib/copy_slots.glsl): the copy's
 // random-number branch and the slots after its own that its own copies may take (guided_roulette.h).

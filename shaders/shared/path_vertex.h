@@ -202,26 +202,19 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
 
 // What becomes of a path arriving at the vertex of hit (guided_roulette.h): one copy of weight 1 unless
 // guided roulette is on. Its random number is the light stream's fourth, which light sampling leaves.
-HOLLOW_FN RouletteDecision vertexRoulette(FrameUniforms frame, PathHit hit, GuideWorkItem guide, PathExpectation path,
+HOLLOW_FN RouletteDecision vertexRoulette(FrameUniforms frame, PathHit hit, GuideWorkItem guide, float pathEstimate,
                                           uint maxCopies) {
     if (!guidedRoulette(frame)) {
         return oneCopy();
     }
     float u = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)).w;
-    RouletteEstimate here;
-    here.outgoing = guide.outgoingRadiance;
-    here.deviation = guide.outgoingDeviation;
-    return arrivalRoulette(frame, hit.depth, hit.throughput, here, path, maxCopies, u);
+    return arrivalRoulette(frame, hit.depth, hit.throughput, guide.outgoingRadiance, pathEstimate, maxCopies, u);
 }
 
-// Guided roulette's I and sigma_I for a path whose first vertex emitted `emitted` and has guide `guide`:
-// what the path is expected to bring and the deviation of one sample of it (0 where the field does not
-// know).
-HOLLOW_FN PathExpectation pathExpectation(vec3 emitted, GuideWorkItem guide) {
-    PathExpectation e;
-    e.estimate = guide.outgoingRadiance > 0.0f ? luminance(emitted) + guide.outgoingRadiance : 0.0f;
-    e.deviation = guide.outgoingRadiance > 0.0f ? guide.outgoingDeviation : 0.0f;
-    return e;
+// Guided roulette's I for a path whose first vertex emitted `emitted` and has guide `guide`: what the
+// path is expected to bring (0 where the field does not know).
+HOLLOW_FN float pathEstimate(vec3 emitted, GuideWorkItem guide) {
+    return guide.outgoingRadiance > 0.0f ? luminance(emitted) + guide.outgoingRadiance : 0.0f;
 }
 
 HOLLOW_FN VertexResult emptyVertexResult() {

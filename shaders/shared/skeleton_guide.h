@@ -94,7 +94,6 @@ HOLLOW_FN GuideWorkItem noGuide(FrameUniforms frame, vec3 axis) {
     guide.node = HOLLOW_INVALID_INDEX;
     guide.fieldLeaf = HOLLOW_INVALID_INDEX;
     guide.outgoingRadiance = 0.0f;
-    guide.outgoingDeviation = 0.0f;
     return guide;
 }
 

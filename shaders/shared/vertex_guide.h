@@ -32,7 +32,6 @@ HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
     }
     GuideSpatialNode s = guideSpatialNode(leaf);
     g.outgoingRadiance = s.outgoingRadiance;
-    g.outgoingDeviation = s.outgoingDeviation;
     if ((frame.flags & HOLLOW_FLAG_FIELD_SAMPLING) != 0u && guideQuadtreeUsable(s.child, surf.geometricNormal)) {
         g.fieldLeaf = leaf;
         g.probability = s.guideProbability;

@@ -1,9 +1,7 @@
 // Guided Russian roulette and splitting (shared/guided_roulette.h) keep every path's expected weight:
 // over u, copies x weight averages exactly 1 whatever the estimates and caps, and the copies stay within
-// their caps. And the guide field learns the L_o guided roulette reads: the mean of its records', and
-// their deviation.
+// their caps. And the guide field learns the L_o guided roulette reads: the mean of its records'.
 #include <algorithm>
-#include <cmath>
 
 #include <gtest/gtest.h>
 
@@ -29,12 +27,12 @@ constexpr int kPoints = 1 << 16;
 // survival probability q.
 double tolerance(float survival) { return 1.0 / (kPoints * double(survival)); }
 
-double expectedWeight(const gpu::FrameUniforms& f, uint32_t depth, glm::vec3 beta, gpu::RouletteEstimate here,
-                      gpu::PathExpectation path, uint32_t maxCopies, uint32_t* mostCopies) {
+double expectedWeight(const gpu::FrameUniforms& f, uint32_t depth, glm::vec3 beta, float outgoing, float estimate,
+                      uint32_t maxCopies, uint32_t* mostCopies) {
     const int n = kPoints;
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
-        gpu::RouletteDecision d = gpu::arrivalRoulette(f, depth, beta, here, path, maxCopies, (float(i) + 0.5f) / n);
+        gpu::RouletteDecision d = gpu::arrivalRoulette(f, depth, beta, outgoing, estimate, maxCopies, (float(i) + 0.5f) / n);
         sum += double(d.copies) * double(d.weight);
         *mostCopies = std::max(*mostCopies, d.copies);
     }
@@ -47,16 +45,10 @@ TEST(GuidedRoulette, KeepsEveryPathsExpectedWeight) {
         for (uint32_t maxCopies : {1u, 2u, 16u}) {
             uint32_t most = 0;
             // beta of luminance 1 against L_o / I = ratio; and with the field not knowing (roulette by throughput).
-            const double known = expectedWeight(f, 5, glm::vec3(1.0f), {ratio, 0.0f}, {1.0f, 0.0f}, maxCopies, &most);
+            const double known = expectedWeight(f, 5, glm::vec3(1.0f), ratio, 1.0f, maxCopies, &most);
             EXPECT_NEAR(known, 1.0, tolerance(std::clamp(ratio, HOLLOW_MIN_SURVIVAL, 1.0f))) << "ratio " << ratio << " max copies " << maxCopies;
             EXPECT_LE(most, std::min(maxCopies, HOLLOW_MAX_SPLIT));
-            // The efficiency rule: the same L_o with a deviation as large, against a pixel of deviation 1.
-            const double efficient =
-                expectedWeight(f, 5, glm::vec3(1.0f), {ratio, ratio}, {1.0f, 1.0f}, maxCopies, &most);
-            const float survival = std::clamp(std::sqrt(2.0f) * ratio, HOLLOW_MIN_SURVIVAL, 1.0f);
-            EXPECT_NEAR(efficient, 1.0, tolerance(survival)) << "ratio " << ratio << " max copies " << maxCopies;
-            EXPECT_LE(most, std::min(maxCopies, HOLLOW_MAX_SPLIT));
-            const double unknown = expectedWeight(f, 20, glm::vec3(ratio), {0.0f, 0.0f}, {1.0f, 1.0f}, maxCopies, &most);
+            const double unknown = expectedWeight(f, 20, glm::vec3(ratio), 0.0f, 1.0f, maxCopies, &most);
             EXPECT_NEAR(unknown, 1.0, tolerance(std::min(ratio, 1.0f))) << "beta " << ratio << " without an estimate";
         }
     }
@@ -67,7 +59,7 @@ TEST(GuidedRoulette, SplitsLargeContributionsAndThinsSmallOnes) {
     auto mean = [&](float ratio, uint32_t depth) {
         double copies = 0.0;
         for (int i = 0; i < 1000; ++i) {
-            copies += gpu::arrivalRoulette(f, depth, glm::vec3(1.0f), {ratio, 0.0f}, {1.0f, 0.0f}, 16, (float(i) + 0.5f) / 1000.0f).copies;
+            copies += gpu::arrivalRoulette(f, depth, glm::vec3(1.0f), ratio, 1.0f, 16, (float(i) + 0.5f) / 1000.0f).copies;
         }
         return copies / 1000.0;
     };
@@ -76,25 +68,6 @@ TEST(GuidedRoulette, SplitsLargeContributionsAndThinsSmallOnes) {
     EXPECT_NEAR(mean(0.25f, 5), 0.25, 1e-3) << "below it, it survives with probability r";
     EXPECT_NEAR(mean(0.01f, 5), HOLLOW_MIN_SURVIVAL, 1e-3) << "but not less than the floor";
     EXPECT_NEAR(mean(0.01f, 0), 1.0, 0.0) << "no roulette before rouletteDepth";
-}
-
-// Efficiency-aware (EARS): copies about beta sigma / sigma_I where the continuation's deviation outweighs
-// the pixel's, survival beta sqrt(L^2 + sigma^2) / sigma_I where its second moment is small against it,
-// and nothing done between; ADRRS's window would have split or thinned each of these.
-TEST(GuidedRoulette, EfficiencyRuleWeighsTheContinuationsNoiseAgainstThePixels) {
-    const gpu::FrameUniforms f = guidedFrame();
-    auto mean = [&](float beta, gpu::RouletteEstimate here, gpu::PathExpectation path) {
-        double copies = 0.0;
-        for (int i = 0; i < 1000; ++i) {
-            copies += gpu::arrivalRoulette(f, 5, glm::vec3(beta), here, path, 16, (float(i) + 0.5f) / 1000.0f).copies;
-        }
-        return copies / 1000.0;
-    };
-    EXPECT_NEAR(mean(1.0f, {1.0f, 2.5f}, {1.0f, 1.0f}), 2.5, 1e-3) << "a noisy continuation splits";
-    EXPECT_NEAR(mean(1.0f, {4.0f, 0.1f}, {1.0f, 1.0f}), 1.0, 0.0) << "a bright but steady one does not (r = 4)";
-    EXPECT_NEAR(mean(0.25f, {1.0f, 0.0f}, {1.0f, 1.0f}), 0.25, 1e-3) << "a faint steady one thins";
-    EXPECT_NEAR(mean(0.25f, {1.0f, 0.0f}, {1.0f, 0.05f}), 1.0, 0.0) << "unless the pixel is steadier still";
-    EXPECT_NEAR(mean(0.01f, {1.0f, 0.0f}, {1.0f, 1.0f}), HOLLOW_MIN_SURVIVAL, 1e-3) << "not below the floor";
 }
 
 TEST(GuidedRoulette, CopiesDrawTheirOwnNumbers) {
@@ -138,15 +111,9 @@ TEST(GuideField, LearnsEachLeafsOutgoingRadiance) {
     field.add(records.data(), records.size());
     field.endPass();
     EXPECT_NEAR(field.spatialNodes()[0].outgoingRadiance, sum / double(records.size()), 1e-5);
-    const double mean = sum / double(records.size());
-    double squares = 0.0;
-    for (const gpu::GuideFieldRecord& r : records) squares += (r.outgoing - mean) * (r.outgoing - mean);
-    const double deviation = std::sqrt(squares / double(records.size()));
-    EXPECT_NEAR(field.spatialNodes()[0].outgoingDeviation, deviation, 1e-4) << "and its deviation";
     field.add(records.data(), 8);  // too few to learn from: the last estimate stays
     field.endPass();
     EXPECT_NEAR(field.spatialNodes()[0].outgoingRadiance, sum / double(records.size()), 1e-5);
-    EXPECT_NEAR(field.spatialNodes()[0].outgoingDeviation, deviation, 1e-4);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "gpu/gpu_scene.h"
 
 #include <array>
+#include <vector>
 
 namespace hollow {
 namespace {
@@ -24,9 +25,12 @@ std::array<vk::Buffer*, 7> largeArraysOf(GpuScene& g) {
             &g.environmentCdf};
 }
 
-std::array<vk::Buffer*, 11> buffersOf(GpuScene& g) {
-    return {&g.bvhNodes, &g.wideBvhNodes, &g.triangles, &g.shading, &g.texels, &g.environmentRadiance,
-            &g.environmentCdf, &g.arrays, &g.materials, &g.lights, &g.textures};
+// Every buffer of the scene: the large arrays, then the rest.
+std::vector<vk::Buffer*> buffersOf(GpuScene& g) {
+    const std::array<vk::Buffer*, 7> large = largeArraysOf(g);
+    std::vector<vk::Buffer*> all(large.begin(), large.end());
+    all.insert(all.end(), {&g.arrays, &g.materials, &g.lights, &g.textures});
+    return all;
 }
 
 bool needsAddresses(const vk::Context& ctx, GpuScene& g) {

@@ -41,7 +41,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
       embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
       adaptive_(adaptiveGuideFor(settings)),
       frame_(makeFrameUniforms(settings, tables.lightSummary)),
-      field_(renderField(settings, tables)) {
+      field_(renderField(settings, tables, kCpuGuidedVertexCost)) {
     scene_.tables = &tables_;
     scene_.embree = embree_.get();
     scene_.skeleton = settings.guided() ? settings.guide.skeleton : nullptr;

@@ -60,7 +60,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const SceneTables& ta
       passCapacity_(passCapacity(settings)),
       passPaths_(std::min(passCapacity_, kMinPassPaths)),  // grows to the device's speed
       learningFrame_(true),
-      field_(renderField(settings, tables)),
+      field_(renderField(settings, tables, kGpuGuidedVertexCost)),
       timer_(ctx, kTimestampCapacity) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {

@@ -80,12 +80,15 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
     });
 }
 
-// The candidate c of least second moment, once the leaf has records enough to tell.
+// The candidate c of least second moment times cost, once the leaf has records enough to tell.
 void GuideField::learnProbability(Leaf& leaf) const {
     if (leaf.records < options_.minRecordsForProbability) return;
+    auto costed = [&](std::size_t c) {
+        return leaf.secondMoment[c] * (kGuideProbabilityCandidates[c] > 0.0f ? double(options_.guidedVertexCost) : 1.0);
+    };
     std::size_t best = 0;
     for (std::size_t c = 1; c < kGuideProbabilityCandidates.size(); ++c) {
-        if (leaf.secondMoment[c] < leaf.secondMoment[best]) best = c;
+        if (costed(c) < costed(best)) best = c;
     }
     leaf.guideProbability = kGuideProbabilityCandidates[best];
 }

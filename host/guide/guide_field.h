@@ -34,11 +34,17 @@ struct GuideFieldOptions {
     float guideProbability = 0.5f;     // c of every leaf until it has learned its own
     double minRecordsForProbability = 256.0;  // a leaf learns c from a pass with at least this many records
     double minRecordsForOutgoing = 32.0;      // ... and its L_o (guided roulette) from at least this many
+    // What a vertex whose leaf samples the field (c > 0) costs, relative to one whose leaf is off: its
+    // quadtree walks and its record (an off leaf takes records from HOLLOW_GUIDE_OFF_RECORD_SHARE of its
+    // vertices). A leaf turns guiding on only where that buys a larger cut of the second moment. Each
+    // backend sets its own (render_field.h).
+    float guidedVertexCost = 1.0f;
     bool directional = true;  // false: leaves learn only L_o, for guided roulette where nothing samples them
 };
 
 // The c a leaf chooses from: the one of least estimated second moment of the vertex's estimate
-// (f cos L_i / mixture density) over its pass's records. 0 turns the field off there.
+// (f cos L_i / mixture density) over its pass's records, times its cost (guidedVertexCost). 0 turns the
+// field off there.
 inline constexpr std::array<float, 6> kGuideProbabilityCandidates = {0.0f, 0.1f, 0.3f, 0.5f, 0.7f, 0.9f};
 
 // One spatial root: its box and its prior.

@@ -4,12 +4,14 @@
 
 namespace hollow {
 
-std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables) {
+std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables,
+                                      float guidedVertexCost) {
     if (!settings.sampler.learnsField()) {
         return std::nullopt;
     }
     GuideFieldOptions options;
     options.directional = settings.sampler.samplesField();
+    options.guidedVertexCost = guidedVertexCost;
     if (!settings.guided()) {
         return GuideField(sceneFieldRoot(tables), options);
     }

@@ -13,8 +13,18 @@
 
 namespace hollow {
 
-// The render's field, or none where its sampler learns none.
-std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables);
+// What a guided vertex costs relative to one whose field leaf is off, per backend
+// (GuideFieldOptions::guidedVertexCost). Measured on the Cornell box at 64x64, guide+nee: on the CPU
+// backend the field's walks and records are a third of the render (0.70 Mpaths/s with every leaf on,
+// 1.03 with every leaf off); in lavapipe's wavefront they hide behind the kernels' fixed costs
+// (guide+nee's samples per second hardly change when leaves turn off), so there a leaf turns off only
+// where guiding does not cut the second moment at all.
+inline constexpr float kCpuGuidedVertexCost = 1.25f;
+inline constexpr float kGpuGuidedVertexCost = 1.0f;
+
+// The render's field, or none where its sampler learns none; guidedVertexCost: the backend's.
+std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables,
+                                      float guidedVertexCost);
 
 // Whether sample sampleIndex ends a field pass: pass k holds samples 2^k - 1 .. 2^(k+1) - 2.
 bool endsFieldPass(std::uint32_t sampleIndex);

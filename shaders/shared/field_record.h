@@ -12,9 +12,11 @@
 
 HOLLOW_BEGIN
 
-// Whether the vertex gives the field a record: it found its root and its path goes on.
+// Whether the vertex gives the field a record: it found its root, its path goes on, and its leaf is on
+// or it is among the share of an off leaf's vertices that give records (VertexResult.fieldRecord).
 HOLLOW_FN bool fieldVertexRecorded(FrameUniforms frame, GuideWorkItem guide, VertexResult v) {
-    return (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u && guide.node != HOLLOW_INVALID_INDEX && v.continues;
+    return (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u && guide.node != HOLLOW_INVALID_INDEX && v.continues &&
+           v.fieldRecord;
 }
 
 // pathRadiance: the path's radiance so far, the vertex's light sample (ownLight) included.

@@ -37,14 +37,14 @@ struct VertexResult {
     vec3 shadowDirection;
     float shadowTMax;
     vec3 shadowRadiance;  // added if the shadow ray is unoccluded, times shadowWeight (MIS)
-    // The light sample's densities, for its MIS weight (shadowWeight): taken only once the shadow ray
-    // is known to be unoccluded, as the weight walks the guide's quadtree.
+    // The light sample's densities, for its MIS weight (shadowWeight), taken once the shadow ray is
+    // known to be unoccluded.
     float shadowLightPdf;  // 0: a delta light, weight 1
     float shadowBsdfPdf;
     bool continues;       // a continuation ray
     vec3 nextOrigin;
     vec3 nextDirection;
-    float nextMixturePdf;
+    float nextMixturePdf;  // what MIS weighs the continuation by (continuationMisPdf), not always its density
     vec3 nextThroughput;
     // The continuation as drawn, kept even when it is then cut (Russian roulette): what adaptive
     // guiding learns from at the first bounce. sampledPdf is 0 when no direction was drawn.
@@ -53,6 +53,7 @@ struct VertexResult {
     float sampledBsdfPdf;  // under BSDF sampling alone
     float sampledGuidePdf; // under the guide alone (0 where the vertex samples the BSDF alone)
     float sampledBsdfCosine; // luminance of f * |cos| toward it
+    bool fieldRecord;      // whether the vertex gives the guide field a record (field_record.h)
 };
 
 HOLLOW_FN bool neeEnabled(FrameUniforms frame) { return (frame.flags & HOLLOW_FLAG_NEE) != 0u; }
@@ -129,13 +130,56 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
     result.shadowBsdfPdf = bsdfPdf(bsdf, wo, wi);
 }
 
-// The light sample's MIS weight: emitter hits are weighted against the density that actually drew the
-// direction, the mixture.
+// The density MIS weighs the continuation by, toward a direction of BSDF density pBsdf: the mixture's
+// where the guide is the skeleton lobe (a closed form), the BSDF's alone where it is the learned field,
+// so that a light sample does not walk the quadtree a second time (it cost 8% of a guided render on the
+// Cornell box). The light sample (shadowWeight) and the emitter the continuation reaches (emissionAtHit,
+// escapedAtMiss) weigh by the same density, so their weights still sum to 1 and the estimator stays
+// unbiased: it only changes which strategy is trusted where. Never 0, which marks a camera ray: where
+// pBsdf is 0 the continuation's weight is 0 and the light sample's 1.
+HOLLOW_FN float continuationMisPdf(GuideWorkItem guide, float pBsdf, vec3 wi) {
+    if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
+        return max(pBsdf, 1e-30f);
+    }
+    return mixturePdf(guide, pBsdf, wi);
+}
+
+// The light sample's MIS weight against the continuation.
 HOLLOW_FN float shadowWeight(GuideWorkItem guide, VertexResult v) {
     if (v.shadowLightPdf <= 0.0f) {
         return 1.0f;
     }
-    return powerHeuristic(v.shadowLightPdf, mixturePdf(guide, v.shadowBsdfPdf, v.shadowDirection));
+    return powerHeuristic(v.shadowLightPdf, continuationMisPdf(guide, v.shadowBsdfPdf, v.shadowDirection));
+}
+
+// How a vertex draws its continuation: the probability c of sampling the guide, the uniform number that
+// picks the strategy, and whether the vertex gives the guide field a record.
+struct VertexStrategy {
+    float probability;
+    float u;
+    bool recorded;
+};
+
+// The strategy of a vertex with guide `guide`, from a uniform number u. A field leaf that is off (c = 0)
+// samples the BSDF alone, unrecorded, but a share of its vertices explore: they sample the leaf as a
+// leaf that is on would and give it records, so that what it learns of guiding's worth comes from
+// directions guiding draws, as an on leaf's does (from BSDF samples alone the rare bright directions an
+// off leaf would need to see to turn on are rarely seen). Which vertices explore is drawn before the
+// direction, so each one's estimate divides by the density it was drawn with and stays unbiased.
+HOLLOW_FN VertexStrategy vertexStrategy(GuideWorkItem guide, float u) {
+    VertexStrategy s;
+    s.probability = guide.probability;
+    s.u = u;
+    s.recorded = true;
+    if (guide.fieldLeaf == HOLLOW_INVALID_INDEX || guide.probability > 0.0f) {
+        return s;
+    }
+    s.recorded = u < HOLLOW_GUIDE_OFF_RECORD_SHARE;
+    if (s.recorded && guideQuadtreeUsable(guideSpatialNode(guide.fieldLeaf).child, guide.axis)) {
+        s.probability = HOLLOW_GUIDE_EXPLORE_PROBABILITY;
+        s.u = u / HOLLOW_GUIDE_OFF_RECORD_SHARE;
+    }
+    return s;
 }
 
 HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
@@ -148,7 +192,9 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     float pdf;
     vec4 g = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
     float pGuide = -1.0f;  // not known yet
-    if (guide.probability > 0.0f && g.x < guide.probability) {
+    VertexStrategy strategy = vertexStrategy(guide, g.x);
+    result.fieldRecord = strategy.recorded;
+    if (strategy.probability > 0.0f && strategy.u < strategy.probability) {
         if (!sampleGuide(guide, vec3(g.y, g.z, g.w), wi, pGuide)) {
             return;
         }
@@ -162,10 +208,12 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     // Both strategies' densities for whichever drew the direction (balance heuristic, one sample).
     float pBsdf = bsdfPdf(bsdf, wo, wiLocal);
     if (pGuide < 0.0f) {
-        // The field's density also where c = 0: what the field learns c from.
-        pGuide = guide.probability > 0.0f || guide.fieldLeaf != HOLLOW_INVALID_INDEX ? guidePdf(guide, wi) : 0.0f;
+        // The field's density also where c = 0 for a vertex that gives a record: what the field learns
+        // c from.
+        bool recordsField = guide.fieldLeaf != HOLLOW_INVALID_INDEX && strategy.recorded;
+        pGuide = strategy.probability > 0.0f || recordsField ? guidePdf(guide, wi) : 0.0f;
     }
-    pdf = guide.probability > 0.0f ? skeletonMixturePdf(guide.probability, pGuide, pBsdf) : pBsdf;
+    pdf = strategy.probability > 0.0f ? skeletonMixturePdf(strategy.probability, pGuide, pBsdf) : pBsdf;
     result.sampledDirection = wi;
     result.sampledPdf = pdf;
     result.sampledBsdfPdf = pBsdf;
@@ -196,7 +244,8 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     result.continues = true;
     result.nextOrigin = offsetRayOrigin(surf.position, surf.geometricNormal);
     result.nextDirection = wi;
-    result.nextMixturePdf = pdf;
+    // (Where the guide is the lobe, that is the mixture's density, known here.)
+    result.nextMixturePdf = guide.fieldLeaf != HOLLOW_INVALID_INDEX ? continuationMisPdf(guide, pBsdf, wi) : pdf;
     result.nextThroughput = beta;
 }
 
@@ -226,6 +275,7 @@ HOLLOW_FN VertexResult emptyVertexResult() {
     result.sampledBsdfPdf = 0.0f;
     result.sampledGuidePdf = 0.0f;
     result.sampledBsdfCosine = 0.0f;
+    result.fieldRecord = false;
     result.sampledDirection = vec3(0.0f);
     result.shadowLightPdf = 0.0f;
     result.shadowBsdfPdf = 0.0f;

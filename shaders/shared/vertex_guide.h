@@ -16,9 +16,9 @@ HOLLOW_FN uint guideFieldRoot(FrameUniforms frame, Surface surf) {
 }
 
 // The vertex's root (node: for its record, even where the field cannot sample), its leaf's L_o, and
-// where bounces sample the field and the leaf's quadtree has weight above the surface, the leaf and its c (which may be 0: the BSDF alone, with the
-// field's density still taken for the record). No occlusion ray: the field learned where light comes
-// from.
+// where bounces sample the field, the leaf and its c: where c is 0 (the BSDF alone; the field's density
+// is still taken for the vertices that give records), else where the leaf's quadtree has weight above
+// the surface. No occlusion ray: the field learned where light comes from.
 HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
     GuideWorkItem g = noGuide(frame, surf.geometricNormal);
     uint root = guideFieldRoot(frame, surf);
@@ -32,7 +32,12 @@ HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
     }
     GuideSpatialNode s = guideSpatialNode(leaf);
     g.outgoingRadiance = s.outgoingRadiance;
-    if ((frame.flags & HOLLOW_FLAG_FIELD_SAMPLING) != 0u && guideQuadtreeUsable(s.child, surf.geometricNormal)) {
+    if ((frame.flags & HOLLOW_FLAG_FIELD_SAMPLING) == 0u) {
+        return g;
+    }
+    if (!(s.guideProbability > 0.0f)) {
+        g.fieldLeaf = leaf;  // its density where there is no weight above the surface is 0
+    } else if (guideQuadtreeUsable(s.child, surf.geometricNormal)) {
         g.fieldLeaf = leaf;
         g.probability = s.guideProbability;
     }

@@ -5,6 +5,7 @@
 
 #include "cpu/scene_binding.h"
 #include "guide/trained_field.h"
+#include "shared/path_vertex.h"
 #include "support/chi_square.h"
 
 namespace hollow::test {
@@ -147,6 +148,44 @@ TEST(GuideFieldSampling, ChiSquareOfThePrior) {
 TEST(GuideFieldSampling, ChiSquareAfterTraining) {
     GuideField trained = trainedField(3, 20000);
     for (int i = 0; i < 3; ++i) expectChiSquare(trained, kNormals[i], 12 + unsigned(i));
+}
+
+// A vertex of a leaf that is on keeps its c, its number and its record; of a leaf that is off, a share
+// explore (path_vertex.h's vertexStrategy): they sample the field with the exploring c, by a number
+// rescaled to stay uniform, and alone give records. Stratified numbers make the counts exact.
+TEST(GuideFieldSampling, AnOffLeafExploresAShareOfItsVertices) {
+    GuideField prior(unitCubeRoot(), {});
+    BoundField bound(prior);
+    gpu::GuideWorkItem guide{};
+    guide.axis = kNormals[0];
+    guide.node = 0;
+    guide.fieldLeaf = prior.leafAt(0, glm::vec3(0.5f));
+    guide.probability = 0.3f;
+    gpu::VertexStrategy on = gpu::vertexStrategy(guide, 0.7f);
+    EXPECT_TRUE(on.recorded);
+    EXPECT_EQ(on.probability, 0.3f);
+    EXPECT_EQ(on.u, 0.7f);
+
+    guide.probability = 0.0f;
+    const int n = 10000;
+    int recorded = 0, guided = 0;
+    double uSum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        gpu::VertexStrategy s = gpu::vertexStrategy(guide, (i + 0.5f) / n);
+        if (!s.recorded) {
+            EXPECT_EQ(s.probability, 0.0f) << "an off leaf's unrecorded vertex samples the BSDF alone";
+            continue;
+        }
+        ++recorded;
+        EXPECT_EQ(s.probability, HOLLOW_GUIDE_EXPLORE_PROBABILITY);
+        ASSERT_GE(s.u, 0.0f);
+        ASSERT_LT(s.u, 1.0f);
+        uSum += s.u;
+        guided += s.u < s.probability ? 1 : 0;
+    }
+    EXPECT_EQ(recorded, int(HOLLOW_GUIDE_OFF_RECORD_SHARE * n));
+    EXPECT_NEAR(double(guided) / recorded, HOLLOW_GUIDE_EXPLORE_PROBABILITY, 1.0 / recorded + 1e-6);
+    EXPECT_NEAR(uSum / recorded, 0.5, 1e-3);
 }
 
 }  // namespace

@@ -70,10 +70,10 @@ TEST(GuideField, SameFieldWhateverTheThreadCount) {
                           one.spatialNodes().size() * sizeof(gpu::GuideSpatialNode)), 0);
 }
 
-// Records of an integrand that is 1 inside a cone around `light` and 0 elsewhere, drawn with c = 0.5
-// from a guide uniform over a cone around `guided` and a uniform "BSDF". The leaf should choose the
-// largest c when the guide covers the light, and c = 0 when it misses it.
-float learnedProbability(glm::vec3 light, glm::vec3 guided) {
+// Records of an integrand that is 1 + background inside a cone around `light` and background elsewhere,
+// drawn with c = 0.5 from a guide uniform over a cone around `guided` and a uniform "BSDF"; the c the
+// leaf learns with `options`.
+float learnedProbability(glm::vec3 light, glm::vec3 guided, float background = 0.0f, GuideFieldOptions options = {}) {
     const float cosHalf = std::cos(glm::radians(15.0f));
     const float coneSolidAngle = 2.0f * HOLLOW_PI * (1.0f - cosHalf), uniform = 0.25f * HOLLOW_INV_PI;
     std::mt19937 rng(9);
@@ -89,20 +89,33 @@ float learnedProbability(glm::vec3 light, glm::vec3 guided) {
         r.guidePdf = glm::dot(w, guided) >= cosHalf ? 1.0f / coneSolidAngle : 0.0f;
         r.bsdfPdf = uniform;
         r.mixturePdf = 0.5f * r.guidePdf + 0.5f * r.bsdfPdf;
-        r.radiance = glm::dot(w, light) >= cosHalf ? 1.0f : 0.0f;
+        r.radiance = background + (glm::dot(w, light) >= cosHalf ? 1.0f : 0.0f);
         r.bsdfCosine = 1.0f;
         records.push_back(r);
     }
-    GuideField field(unitCubeRoot(), {});
+    GuideField field(unitCubeRoot(), options);
     field.add(records.data(), records.size());
     field.endPass();
     return field.spatialNodes()[field.leafAt(0, glm::vec3(0.5f))].guideProbability;
 }
 
+// The largest c when the guide covers the light, and c = 0 when it misses it.
 TEST(GuideField, EachLeafLearnsWhetherGuidingPays) {
     const glm::vec3 up(0.0f, 0.0f, 1.0f), side(1.0f, 0.0f, 0.0f);
     EXPECT_EQ(learnedProbability(up, up), kGuideProbabilityCandidates.back());
     EXPECT_EQ(learnedProbability(up, side), 0.0f);
+}
+
+// Over a background of 0.2, guiding the cone cuts the second moment to 0.74 of the BSDF's at best (c =
+// 0.1, computed in closed form): worth it when a guided vertex costs no more than an unguided one, not
+// when it costs twice as much.
+TEST(GuideField, GuidingStaysOffWhereItDoesNotPayForItsCost) {
+    const glm::vec3 up(0.0f, 0.0f, 1.0f);
+    GuideFieldOptions free, dear;
+    free.guidedVertexCost = 1.0f;
+    dear.guidedVertexCost = 2.0f;
+    EXPECT_GT(learnedProbability(up, up, 0.2f, free), 0.0f);
+    EXPECT_EQ(learnedProbability(up, up, 0.2f, dear), 0.0f);
 }
 
 // A skeleton of more nodes than roots: every node leads to one root, roots hold whole runs of nodes and

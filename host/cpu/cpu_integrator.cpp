@@ -40,7 +40,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
       settings_(settings),
       embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
       adaptive_(adaptiveGuideFor(settings)),
-      frame_(makeFrameUniforms(settings, tables.lightSummary)),
+      frame_(withFieldCost(makeFrameUniforms(settings, tables.lightSummary), kCpuGuidedVertexCost)),
       field_(renderField(settings, tables, kCpuGuidedVertexCost)) {
     scene_.tables = &tables_;
     scene_.embree = embree_.get();
@@ -72,7 +72,7 @@ void CpuIntegrator::loadFilm(const FilmSums& film) {
     if (adaptive_ && !film.learned.empty()) {
         restoreLearned(*adaptive_, film.learned);
         if (!adaptive_->learning()) records_.clear();
-        frame_ = makeFrameUniforms(settings_, tables_.lightSummary, adaptive_->stage());
+        frame_ = withFieldCost(makeFrameUniforms(settings_, tables_.lightSummary, adaptive_->stage()), kCpuGuidedVertexCost);
     }
 }
 

@@ -108,7 +108,7 @@ void WavefrontIntegrator::createBuffers() {
     const VkDeviceSize n = copySlotCapacity();
     const VkDeviceSize pixels = VkDeviceSize(settings_.width) * settings_.height;
     frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameUniforms));
-    gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightSummary);
+    gpu::FrameUniforms f = withFieldCost(makeFrameUniforms(settings_, scene_.lightSummary), kGpuGuidedVertexCost);
     vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     counters_ = vk::createBuffer(ctx_, "queue counters", sizeof(gpu::QueueCounters),
                                  VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
@@ -240,7 +240,8 @@ void WavefrontIntegrator::uploadNodeGuides() {
 
 // The frame's flags for adaptive guiding's stage (records while learning, no lookups once retired).
 void WavefrontIntegrator::uploadAdaptiveFrame() {
-    gpu::FrameUniforms f = makeFrameUniforms(settings_, scene_.lightSummary, adaptive_->stage());
+    gpu::FrameUniforms f =
+        withFieldCost(makeFrameUniforms(settings_, scene_.lightSummary, adaptive_->stage()), kGpuGuidedVertexCost);
     vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     learningFrame_ = adaptive_->learning();
 }

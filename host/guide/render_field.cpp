@@ -26,6 +26,13 @@ std::optional<GuideField> renderField(const IntegratorSettings& settings, const 
     return GuideField(std::move(roots), options);
 }
 
+gpu::FrameUniforms withFieldCost(gpu::FrameUniforms f, float guidedVertexCost) {
+    if ((f.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u && guidedVertexCost > 1.0f) {
+        f.flags |= HOLLOW_FLAG_FIELD_EXPLORE;
+    }
+    return f;
+}
+
 bool endsFieldPass(std::uint32_t sampleIndex) { return ((sampleIndex + 2u) & (sampleIndex + 1u)) == 0u; }
 
 }  // namespace hollow

@@ -172,6 +172,8 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 #define HOLLOW_FLAG_FIELD_SAMPLING 256u // ... and bounces mix it with the BSDF (else it serves guided roulette)
 #define HOLLOW_FLAG_FIELD_ON_SKELETON 64u // the field's spatial roots are the skeleton's node regions
 #define HOLLOW_FLAG_GUIDED_ROULETTE 128u  // roulette and splitting by expected contribution (guided_roulette.h)
+#define HOLLOW_FLAG_FIELD_EXPLORE 512u // field leaves that are off skip the field but for the vertices that
+                                       // explore (path_vertex.h's vertexStrategy)
 
 // The nearest-node grid's bricks (see nearest_node_lookup.h).
 #define HOLLOW_NODE_BRICK_SIZE 4u

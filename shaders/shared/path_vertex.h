@@ -160,18 +160,20 @@ struct VertexStrategy {
     bool recorded;
 };
 
-// The strategy of a vertex with guide `guide`, from a uniform number u. A field leaf that is off (c = 0)
-// samples the BSDF alone, unrecorded, but a share of its vertices explore: they sample the leaf as a
+// The strategy of a vertex with guide `guide`, from a uniform number u. Under HOLLOW_FLAG_FIELD_EXPLORE a
+// field leaf that is off (c = 0) samples the BSDF alone, unrecorded, but a share of its vertices explore: they sample the leaf as a
 // leaf that is on would and give it records, so that what it learns of guiding's worth comes from
 // directions guiding draws, as an on leaf's does (from BSDF samples alone the rare bright directions an
 // off leaf would need to see to turn on are rarely seen). Which vertices explore is drawn before the
 // direction, so each one's estimate divides by the density it was drawn with and stays unbiased.
-HOLLOW_FN VertexStrategy vertexStrategy(GuideWorkItem guide, float u) {
+// Without the flag an off leaf's vertices sample the BSDF and all give records.
+HOLLOW_FN VertexStrategy vertexStrategy(FrameUniforms frame, GuideWorkItem guide, float u) {
     VertexStrategy s;
     s.probability = guide.probability;
     s.u = u;
     s.recorded = true;
-    if (guide.fieldLeaf == HOLLOW_INVALID_INDEX || guide.probability > 0.0f) {
+    if (guide.fieldLeaf == HOLLOW_INVALID_INDEX || guide.probability > 0.0f ||
+        (frame.flags & HOLLOW_FLAG_FIELD_EXPLORE) == 0u) {
         return s;
     }
     s.recorded = u < HOLLOW_GUIDE_OFF_RECORD_SHARE;
@@ -192,7 +194,7 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     float pdf;
     vec4 g = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
     float pGuide = -1.0f;  // not known yet
-    VertexStrategy strategy = vertexStrategy(guide, g.x);
+    VertexStrategy strategy = vertexStrategy(frame, guide, g.x);
     result.fieldRecord = strategy.recorded;
     if (strategy.probability > 0.0f && strategy.u < strategy.probability) {
         if (!sampleGuide(guide, vec3(g.y, g.z, g.w), wi, pGuide)) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "cpu/scene_binding.h"
+#include "guide/render_field.h"
 #include "guide/trained_field.h"
 #include "shared/path_vertex.h"
 #include "support/chi_square.h"
@@ -150,18 +151,23 @@ TEST(GuideFieldSampling, ChiSquareAfterTraining) {
     for (int i = 0; i < 3; ++i) expectChiSquare(trained, kNormals[i], 12 + unsigned(i));
 }
 
-// A vertex of a leaf that is on keeps its c, its number and its record; of a leaf that is off, a share
-// explore (path_vertex.h's vertexStrategy): they sample the field with the exploring c, by a number
-// rescaled to stay uniform, and alone give records. Stratified numbers make the counts exact.
+// A vertex of a leaf that is on keeps its c, its number and its record; of a leaf that is off, where the
+// backend's cost makes leaves explore, a share explore (path_vertex.h's vertexStrategy): they sample the
+// field with the exploring c, by a number rescaled to stay uniform, and alone give records. Stratified
+// numbers make the counts exact.
 TEST(GuideFieldSampling, AnOffLeafExploresAShareOfItsVertices) {
     GuideField prior(unitCubeRoot(), {});
     BoundField bound(prior);
+    gpu::FrameUniforms frame{};
+    frame.flags = HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_FIELD_SAMPLING;
+    frame = withFieldCost(frame, 1.25f);
+    ASSERT_NE(frame.flags & HOLLOW_FLAG_FIELD_EXPLORE, 0u);
     gpu::GuideWorkItem guide{};
     guide.axis = kNormals[0];
     guide.node = 0;
     guide.fieldLeaf = prior.leafAt(0, glm::vec3(0.5f));
     guide.probability = 0.3f;
-    gpu::VertexStrategy on = gpu::vertexStrategy(guide, 0.7f);
+    gpu::VertexStrategy on = gpu::vertexStrategy(frame, guide, 0.7f);
     EXPECT_TRUE(on.recorded);
     EXPECT_EQ(on.probability, 0.3f);
     EXPECT_EQ(on.u, 0.7f);
@@ -171,7 +177,7 @@ TEST(GuideFieldSampling, AnOffLeafExploresAShareOfItsVertices) {
     int recorded = 0, guided = 0;
     double uSum = 0.0;
     for (int i = 0; i < n; ++i) {
-        gpu::VertexStrategy s = gpu::vertexStrategy(guide, (i + 0.5f) / n);
+        gpu::VertexStrategy s = gpu::vertexStrategy(frame, guide, (i + 0.5f) / n);
         if (!s.recorded) {
             EXPECT_EQ(s.probability, 0.0f) << "an off leaf's unrecorded vertex samples the BSDF alone";
             continue;
@@ -186,6 +192,18 @@ TEST(GuideFieldSampling, AnOffLeafExploresAShareOfItsVertices) {
     EXPECT_EQ(recorded, int(HOLLOW_GUIDE_OFF_RECORD_SHARE * n));
     EXPECT_NEAR(double(guided) / recorded, HOLLOW_GUIDE_EXPLORE_PROBABILITY, 1.0 / recorded + 1e-6);
     EXPECT_NEAR(uSum / recorded, 0.5, 1e-3);
+
+    // At cost 1 an off leaf's vertices sample the BSDF and all give records.
+    gpu::FrameUniforms plain{};
+    plain.flags = HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_FIELD_SAMPLING;
+    plain = withFieldCost(plain, 1.0f);
+    EXPECT_EQ(plain.flags & HOLLOW_FLAG_FIELD_EXPLORE, 0u);
+    for (float u : {0.1f, 0.6f}) {
+        gpu::VertexStrategy s = gpu::vertexStrategy(plain, guide, u);
+        EXPECT_TRUE(s.recorded);
+        EXPECT_EQ(s.probability, 0.0f);
+        EXPECT_EQ(s.u, u);
+    }
 }
 
 }  // namespace

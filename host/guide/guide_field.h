@@ -35,9 +35,9 @@ struct GuideFieldOptions {
     double minRecordsForProbability = 256.0;  // a leaf learns c from a pass with at least this many records
     double minRecordsForOutgoing = 32.0;      // ... and its L_o (guided roulette) from at least this many
     // What a vertex whose leaf samples the field (c > 0) costs, relative to one whose leaf is off: its
-    // quadtree walks and its record (an off leaf takes records from HOLLOW_GUIDE_OFF_RECORD_SHARE of its
-    // vertices). A leaf turns guiding on only where that buys a larger cut of the second moment. Each
-    // backend sets its own (render_field.h).
+    // quadtree walks and its record (where off leaves explore, HOLLOW_FLAG_FIELD_EXPLORE, an off leaf
+    // takes records from HOLLOW_GUIDE_OFF_RECORD_SHARE of its vertices). A leaf turns guiding on only
+    // where that buys a larger cut of the second moment. Each backend sets its own (render_field.h).
     float guidedVertexCost = 1.0f;
     bool directional = true;  // false: leaves learn only L_o, for guided roulette where nothing samples them
 };

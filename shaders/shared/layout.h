@@ -327,9 +327,10 @@ HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 40);
 // Quadtree levels whose quadrants are weighted by the cosine bound (quadrants are 1/64 of the sphere
 // after them, and the bound hardly differs between siblings deeper down).
 #define HOLLOW_GUIDE_COSINE_LEVELS 3u
-// Where a leaf samples the BSDF alone (c = 0), the share of its vertices that explore: they sample the
-// field with HOLLOW_GUIDE_EXPLORE_PROBABILITY and give it records (path_vertex.h's vertexStrategy). Only
-// they pay for the field's walks, and the leaf keeps learning, so that it can turn itself on again.
+// Under HOLLOW_FLAG_FIELD_EXPLORE, where a leaf samples the BSDF alone (c = 0), the share of its vertices
+// that explore: they sample the field with HOLLOW_GUIDE_EXPLORE_PROBABILITY and give it records
+// (path_vertex.h's vertexStrategy). Only they pay for the field's walks, and the leaf keeps learning, so
+// that it can turn itself on again.
 #define HOLLOW_GUIDE_OFF_RECORD_SHARE 0.25f
 #define HOLLOW_GUIDE_EXPLORE_PROBABILITY 0.5f
 

@@ -160,13 +160,13 @@ struct VertexStrategy {
     bool recorded;
 };
 
-// The strategy of a vertex with guide `guide`, from a uniform number u. Under HOLLOW_FLAG_FIELD_EXPLORE a
-// field leaf that is off (c = 0) samples the BSDF alone, unrecorded, but a share of its vertices explore: they sample the leaf as a
-// leaf that is on would and give it records, so that what it learns of guiding's worth comes from
-// directions guiding draws, as an on leaf's does (from BSDF samples alone the rare bright directions an
-// off leaf would need to see to turn on are rarely seen). Which vertices explore is drawn before the
-// direction, so each one's estimate divides by the density it was drawn with and stays unbiased.
-// Without the flag an off leaf's vertices sample the BSDF and all give records.
+// The strategy of a vertex with guide `guide`, from a uniform number u. Under HOLLOW_FLAG_FIELD_EXPLORE
+// a field leaf that is off (c = 0) samples the BSDF alone, unrecorded, but a share of its vertices
+// explore: they sample the leaf as a leaf that is on would and give it records, so that what it learns
+// of guiding's worth comes from directions guiding draws, as an on leaf's does (from BSDF samples alone
+// the rare bright directions an off leaf would need to see to turn on are rarely seen). Which vertices
+// explore is drawn before the direction, so each one's estimate divides by the density it was drawn
+// with and stays unbiased. Without the flag an off leaf's vertices sample the BSDF and all give records.
 HOLLOW_FN VertexStrategy vertexStrategy(FrameUniforms frame, GuideWorkItem guide, float u) {
     VertexStrategy s;
     s.probability = guide.probability;

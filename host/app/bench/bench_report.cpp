@@ -72,22 +72,37 @@ std::string speedups(const SceneBench& scene, const SamplerRun* baseline, const 
     return out;
 }
 
-// Every run's final point: the main run's, then its repeats'.
-std::vector<ConvergencePoint> finals(const SamplerRun& run) {
+// Every run's final point, its errors against the truth (the reference's floor taken off): the main
+// run's, then its repeats'.
+std::vector<ConvergencePoint> finals(const SamplerRun& run, const NoiseFloor& floor) {
     std::vector<ConvergencePoint> f;
     if (!run.curve.empty()) f.push_back(run.curve.back());
     f.insert(f.end(), run.repeats.begin(), run.repeats.end());
+    for (ConvergencePoint& p : f) {
+        p.mse8Bit = errorAgainstTruth(p.mse8Bit, floor.mse8Bit);
+        p.relativeMse = errorAgainstTruth(p.relativeMse, floor.relativeMse);
+    }
     return f;
 }
 
-// Baseline's final MSE over the run's, repeat by repeat (each against the baseline's run of the same
-// seed, run in the same round): their geometric mean, and with repeats their range "(min-max)".
-std::string equalTimeRatio(const SamplerRun* baseline, const SamplerRun& run, double ConvergencePoint::*mse) {
+// The floor of the metric `mse` picks.
+double floorOf(const NoiseFloor& floor, double ConvergencePoint::*mse) {
+    return mse == &ConvergencePoint::mse8Bit ? floor.mse8Bit : floor.relativeMse;
+}
+
+}  // namespace
+
+std::string equalTimeRatio(const SceneBench& scene, const SamplerRun* baseline, const SamplerRun& run,
+                           double ConvergencePoint::*mse) {
     if (!baseline) return "—";
-    std::vector<ConvergencePoint> a = finals(*baseline), b = finals(run);
+    const NoiseFloor& floor = scene.reference.floor;
+    std::vector<ConvergencePoint> a = finals(*baseline, floor), b = finals(run, floor);
     if (a.empty() || a.size() != b.size()) return "—";
     double logSum = 0.0, low = 1e300, high = 0.0;
+    bool uncertain = false;
     for (std::size_t i = 0; i < a.size(); ++i) {
+        if (!(a[i].*mse > 0.0) || !(b[i].*mse > 0.0)) return "— (floor)";
+        uncertain = uncertain || std::min(a[i].*mse, b[i].*mse) < floorOf(floor, mse);
         double r = a[i].*mse / b[i].*mse;
         logSum += std::log(r);
         low = std::min(low, r);
@@ -95,8 +110,10 @@ std::string equalTimeRatio(const SamplerRun* baseline, const SamplerRun& run, do
     }
     std::string text = number(std::exp(logSum / double(a.size())), "%.2fx");
     if (a.size() > 1) text += " (" + number(low, "%.2f") + "-" + number(high, "%.2f") + ")";
-    return text;
+    return uncertain ? text + "*" : text;
 }
+
+namespace {
 
 void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
     md << "| scene | sampler | spp | MSE (8-bit) | MSE - floor | rel. MSE | s to MSE 100 | s to MSE 40 "
@@ -111,8 +128,8 @@ void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
                << number(last.mse8Bit, "%.2f") << " | " << number(last.mse8Bit - s.reference.floor.mse8Bit, "%.2f")
                << " | " << number(last.relativeMse, "%.3g") << " | " << seconds(reach(s, r, kMseThresholds[0]))
                << " | " << seconds(reach(s, r, kMseThresholds[1])) << " | " << speedups(s, pt, r) << " | "
-               << speedups(s, nee, r) << " | " << equalTimeRatio(pt, r, &ConvergencePoint::mse8Bit) << " / "
-               << equalTimeRatio(nee, r, &ConvergencePoint::mse8Bit) << " |\n";
+               << speedups(s, nee, r) << " | " << equalTimeRatio(s, pt, r, &ConvergencePoint::mse8Bit) << " / "
+               << equalTimeRatio(s, nee, r, &ConvergencePoint::mse8Bit) << " |\n";
         }
     }
     md << "\nThe paper (Table 1, its own machine and resolution; seconds, standard PT / skeleton):\n\n"
@@ -160,8 +177,8 @@ void ratioTable(std::ostream& md, const std::vector<SceneBench>& scenes) {
         for (const SamplerRun& r : s.runs) {
             md << "| " << s.name << " | " << r.sampler.name << " | ";
             for (double ConvergencePoint::*mse : {&ConvergencePoint::mse8Bit, &ConvergencePoint::relativeMse}) {
-                md << equalTimeRatio(pt, r, mse) << " / " << equalTimeRatio(nee, r, mse) << " / "
-                   << equalTimeRatio(grr, r, mse) << " | ";
+                md << equalTimeRatio(s, pt, r, mse) << " / " << equalTimeRatio(s, nee, r, mse) << " / "
+                   << equalTimeRatio(s, grr, r, mse) << " | ";
             }
             md << equalSppRatios(nee, r) << " | " << equalSppRatios(ppg, r) << " |\n";
         }
@@ -179,8 +196,8 @@ void sweepTable(std::ostream& md, const std::vector<SceneBench>& scenes) {
             const ConvergencePoint& last = r.curve.back();
             md << "| " << s.name << " | " << r.sampler.name << " | " << last.samples << " | "
                << number(last.mse8Bit, "%.2f") << " | " << number(last.relativeMse, "%.3g") << " | "
-               << equalTimeRatio(nee, r, &ConvergencePoint::mse8Bit) << " | "
-               << equalTimeRatio(nee, r, &ConvergencePoint::relativeMse) << " |\n";
+               << equalTimeRatio(s, nee, r, &ConvergencePoint::mse8Bit) << " | "
+               << equalTimeRatio(s, nee, r, &ConvergencePoint::relativeMse) << " |\n";
         }
     }
 }
@@ -325,7 +342,9 @@ void writeReport(const std::string& path, const BenchSetup& setup, const std::ve
           "exposed linear values. Both are measured against the reference and so include its own noise floor "
           "(estimated from its two halves, below each figure); the seconds to reach an MSE are read where the "
           "measured 8-bit MSE reaches the threshold plus that floor, i.e. where the error against the truth "
-          "reaches the threshold. Equal-time ratios compare the raw final MSEs.";
+          "reaches the threshold. Equal-time ratios compare the final errors against the truth: each measured "
+          "MSE less the floor (* where one is below the floor itself, so the reference's noise is most of what "
+          "was measured; — (floor) where one is within it: raise --reference-spp).";
     if (setup.repeats > 1) {
         md << " Every sampler ran " << setup.repeats << " times (seeds 0 to " << setup.repeats - 1
            << ", one round of all samplers per seed): ratios are the geometric mean over the rounds of each "

@@ -38,6 +38,14 @@ void writeConvergenceCsv(const std::string& path, const SceneBench& scene);
 bool plotConvergence(const std::string& directory, const SceneBench& scene);
 // The reference and each sampler's final image, tonemapped, left to right (the paper's Figure 5).
 void writeFigure(const std::string& path, const SceneBench& scene);
+// The equal-time ratio of baseline's final error over run's in the metric `mse`, both against the truth
+// (the reference's noise floor taken off), round by round (each against the baseline's run of the same
+// seed): their geometric mean, and with repeats their range "(min-max)". A trailing * where some error
+// is below the floor itself (the reference's noise is most of what was measured: raise the reference's
+// spp); "— (floor)" where one is within it.
+std::string equalTimeRatio(const SceneBench& scene, const SamplerRun* baseline, const SamplerRun& run,
+                           double ConvergencePoint::*mse);
+
 void writeReport(const std::string& path, const BenchSetup& setup, const std::vector<SceneBench>& scenes);
 
 }  // namespace hollow

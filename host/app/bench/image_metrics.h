@@ -34,4 +34,9 @@ struct NoiseFloor {
 };
 NoiseFloor noiseFloorFromHalves(const Image& a, const Image& b, Tonemap t);
 
+// A run's error against the truth, from its error against the reference: the run's and the reference's
+// noise are independent, so E[(x - r)^2] = E[(x - t)^2] + E[(r - t)^2] and the floor comes off. Zero or
+// below where the run is as close to the truth as the reference's noise lets one tell.
+inline double errorAgainstTruth(double measured, double floor) { return measured - floor; }
+
 }  // namespace hollow

@@ -136,6 +136,19 @@ struct BenchContext {
     vk::Context* ctx;
 };
 
+// Equal-time relative MSE ratios vs pt+nee, against the truth, as report.md has them.
+void printEqualTimeRatios(const SceneBench& s) {
+    const SamplerRun* nee = nullptr;
+    for (const SamplerRun& r : s.runs) {
+        if (r.sampler.name == "pt+nee") nee = &r;
+    }
+    for (const SamplerRun& r : s.runs) {
+        if (&r == nee) continue;
+        std::fprintf(stderr, "  %-10s vs pt+nee at equal time, rel. MSE against the truth: %s\n", r.sampler.name.c_str(),
+                     equalTimeRatio(s, nee, r, &ConvergencePoint::relativeMse).c_str());
+    }
+}
+
 SceneBench benchScene(const BenchContext& b, const std::string& path) {
     SceneBench result;
     result.path = path;
@@ -170,9 +183,9 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     result.reference = loadOrRenderReference(b.ctx, tables, request);
     setup.reference = &result.reference.image;
     setup.tonemap = result.reference.tonemap;
-    std::fprintf(stderr, "%s: reference %u spp (%s), exposure %.3g, noise floor MSE %.3g\n", result.name.c_str(),
-                 result.reference.spp, result.reference.fromCache ? "cached" : "rendered",
-                 result.reference.tonemap.exposure, result.reference.floor.mse8Bit);
+    std::fprintf(stderr, "%s: reference %u spp (%s), exposure %.3g, noise floor MSE %.3g, rel. MSE %.3g\n",
+                 result.name.c_str(), result.reference.spp, result.reference.fromCache ? "cached" : "rendered",
+                 result.reference.tonemap.exposure, result.reference.floor.mse8Bit, result.reference.floor.relativeMse);
 
     // The first dispatches of a device compile its pipelines: not part of any sampler's time.
     RenderJob warmup;
@@ -199,6 +212,7 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
             }
         }
     }
+    printEqualTimeRatios(result);
     return result;
 }
 

@@ -90,6 +90,40 @@ TEST(ImageMetrics, NoiseFloorFromHalvesPredictsTheReferenceError) {
     EXPECT_NEAR(actual8 / predicted8, 1.0, 0.15) << "8-bit rounding and clamping";
 }
 
+// A run measured against a noisy reference, less the reference's floor, is the run's error against the
+// truth: the equal-time ratios the bench reports (here the run is four times as noisy as each half).
+TEST(ImageMetrics, MeasuredErrorLessTheFloorIsTheErrorAgainstTheTruth) {
+    const std::uint32_t w = 64, h = 64;
+    Image truth = constant(w, h, 0.0f);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> level(0.05f, 0.5f);
+    for (glm::vec3& p : truth.pixels) p = glm::vec3(level(rng), level(rng), level(rng));
+    auto noisy = [&](float relativeSigma) {
+        Image image = truth;
+        std::normal_distribution<float> normal;
+        for (glm::vec3& p : image.pixels) {
+            for (int c = 0; c < 3; ++c) p[c] += relativeSigma * p[c] * normal(rng);
+        }
+        return image;
+    };
+    Tonemap t;
+    double estimated = 0.0, actual = 0.0, measured = 0.0;
+    const int trials = 8;
+    for (int k = 0; k < trials; ++k) {
+        Image a = noisy(0.1f), b = noisy(0.1f), whole = a, run = noisy(0.4f);
+        for (std::size_t i = 0; i < whole.pixels.size(); ++i) whole.pixels[i] = 0.5f * (a.pixels[i] + b.pixels[i]);
+        double m = relativeMse(run, whole, t);
+        measured += m / trials;
+        estimated += errorAgainstTruth(m, noiseFloorFromHalves(a, b, t).relativeMse) / trials;
+        actual += relativeMse(run, truth, t) / trials;
+    }
+    std::printf("measured / actual %.4f, estimated / actual %.4f\n", measured / actual, estimated / actual);
+    EXPECT_GT(measured / actual, 1.02) << "the reference's noise is in what is measured";
+    // What is left is the reference in the denominator, (x - r)^2 / r^2: its noise inflates every term by
+    // about 1 + 3 x its relative variance (0.005 here), the floor's as well as the run's.
+    EXPECT_NEAR(estimated / actual, 1.0, 0.025);
+}
+
 TEST(Convergence, SecondsToReachInterpolatesLogLog) {
     std::vector<ConvergencePoint> curve;
     for (double t : {1.0, 2.0, 4.0, 8.0}) {

@@ -40,7 +40,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
       settings_(settings),
       embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
       adaptive_(adaptiveGuideFor(settings)),
-      frame_(withFieldCost(makeFrameUniforms(settings, tables.lightSummary), kCpuGuidedVertexCost)),
+      frame_(frameUniforms(initialGuideStage(settings_))),
       field_(renderField(settings, tables, kCpuGuidedVertexCost)) {
     scene_.tables = &tables_;
     scene_.embree = embree_.get();
@@ -63,6 +63,11 @@ FilmSums CpuIntegrator::readFilm() const {
     return film;
 }
 
+// The frame at adaptive guiding's stage, as this backend renders the field (render_field.h).
+gpu::FrameUniforms CpuIntegrator::frameUniforms(GuideStage stage) const {
+    return withFieldCost(makeFrameUniforms(settings_, tables_.lightSummary, stage), kCpuGuidedVertexCost);
+}
+
 void CpuIntegrator::loadFilm(const FilmSums& film) {
     film_ = film;
     film_.learned.clear();
@@ -72,7 +77,7 @@ void CpuIntegrator::loadFilm(const FilmSums& film) {
     if (adaptive_ && !film.learned.empty()) {
         restoreLearned(*adaptive_, film.learned);
         if (!adaptive_->learning()) records_.clear();
-        frame_ = withFieldCost(makeFrameUniforms(settings_, tables_.lightSummary, adaptive_->stage()), kCpuGuidedVertexCost);
+        frame_ = frameUniforms(adaptive_->stage());
     }
 }
 
@@ -264,7 +269,7 @@ void CpuIntegrator::learnFromSample(std::uint32_t sampleIndex) {
         adaptive_->add(records_.data(), records_.size());
         adaptive_->endSample();  // the bound guides are the learner's own: updated in place
         if (!adaptive_->learning() && !records_.empty()) {
-            frame_ = makeFrameUniforms(settings_, tables_.lightSummary, adaptive_->stage());
+            frame_ = frameUniforms(adaptive_->stage());
             records_.clear();
         }
     }

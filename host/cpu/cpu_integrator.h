@@ -59,6 +59,7 @@ private:
     void renderPixels(std::uint32_t first, std::uint32_t end, std::uint32_t sampleIndex, PathCounts& counts,
                       std::vector<gpu::GuideFieldRecord>* fieldRecords);
     void learnFromSample(std::uint32_t sampleIndex);
+    gpu::FrameUniforms frameUniforms(GuideStage stage) const;
     gpu::GuideWorkItem guideAt(const gpu::Surface& surf, std::uint32_t depth, std::uint32_t* node = nullptr) const;
     gpu::PathHit cameraHit(std::uint32_t pixel, std::uint32_t sampleIndex) const;
 

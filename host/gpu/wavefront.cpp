@@ -108,7 +108,7 @@ void WavefrontIntegrator::createBuffers() {
     const VkDeviceSize n = copySlotCapacity();
     const VkDeviceSize pixels = VkDeviceSize(settings_.width) * settings_.height;
     frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameUniforms));
-    gpu::FrameUniforms f = withFieldCost(makeFrameUniforms(settings_, scene_.lightSummary), kGpuGuidedVertexCost);
+    gpu::FrameUniforms f = frameUniforms(initialGuideStage(settings_));
     vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     counters_ = vk::createBuffer(ctx_, "queue counters", sizeof(gpu::QueueCounters),
                                  VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
@@ -238,10 +238,14 @@ void WavefrontIntegrator::uploadNodeGuides() {
     vk::uploadBuffer(ctx_, nodeGuideBuffer_, g.data(), g.size() * sizeof(gpu::NodeGuide));
 }
 
+// The frame at adaptive guiding's stage, as this backend renders the field (render_field.h).
+gpu::FrameUniforms WavefrontIntegrator::frameUniforms(GuideStage stage) const {
+    return withFieldCost(makeFrameUniforms(settings_, scene_.lightSummary, stage), kGpuGuidedVertexCost);
+}
+
 // The frame's flags for adaptive guiding's stage (records while learning, no lookups once retired).
 void WavefrontIntegrator::uploadAdaptiveFrame() {
-    gpu::FrameUniforms f =
-        withFieldCost(makeFrameUniforms(settings_, scene_.lightSummary, adaptive_->stage()), kGpuGuidedVertexCost);
+    gpu::FrameUniforms f = frameUniforms(adaptive_->stage());
     vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
     learningFrame_ = adaptive_->learning();
 }

@@ -51,6 +51,7 @@ private:
     VkDeviceSize copySlotCapacity() const;
     void uploadNodeGuides();
     void uploadAdaptiveFrame();
+    gpu::FrameUniforms frameUniforms(GuideStage stage) const;
     void uploadField();
     void learnFieldFromPass(std::uint32_t pathCount);
     void destroyBuffers();

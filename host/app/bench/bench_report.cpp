@@ -48,13 +48,6 @@ std::string number(double v, const char* format) {
     return text;
 }
 
-const SamplerRun* findRun(const SceneBench& scene, const std::string& name) {
-    for (const SamplerRun& r : scene.runs) {
-        if (r.sampler.name == name) return &r;
-    }
-    return nullptr;
-}
-
 // When the run's MSE against the truth reaches `mse`: its MSE against the reference includes the
 // reference's own noise floor, so the measured curve must reach mse + floor.
 double reach(const SceneBench& scene, const SamplerRun& run, double mse) {
@@ -92,6 +85,13 @@ double floorOf(const NoiseFloor& floor, double ConvergencePoint::*mse) {
 
 }  // namespace
 
+const SamplerRun* findRun(const SceneBench& scene, const std::string& name) {
+    for (const SamplerRun& r : scene.runs) {
+        if (r.sampler.name == name) return &r;
+    }
+    return nullptr;
+}
+
 std::string equalTimeRatio(const SceneBench& scene, const SamplerRun* baseline, const SamplerRun& run,
                            double ConvergencePoint::*mse) {
     if (!baseline) return "—";
@@ -125,7 +125,7 @@ void tableOne(std::ostream& md, const std::vector<SceneBench>& scenes) {
         for (const SamplerRun& r : s.runs) {
             const ConvergencePoint& last = r.curve.back();
             md << "| " << s.name << " | " << r.sampler.name << " | " << last.samples << " | "
-               << number(last.mse8Bit, "%.2f") << " | " << number(last.mse8Bit - s.reference.floor.mse8Bit, "%.2f")
+               << number(last.mse8Bit, "%.2f") << " | " << number(errorAgainstTruth(last.mse8Bit, s.reference.floor.mse8Bit), "%.2f")
                << " | " << number(last.relativeMse, "%.3g") << " | " << seconds(reach(s, r, kMseThresholds[0]))
                << " | " << seconds(reach(s, r, kMseThresholds[1])) << " | " << speedups(s, pt, r) << " | "
                << speedups(s, nee, r) << " | " << equalTimeRatio(s, pt, r, &ConvergencePoint::mse8Bit) << " / "

@@ -38,6 +38,8 @@ void writeConvergenceCsv(const std::string& path, const SceneBench& scene);
 bool plotConvergence(const std::string& directory, const SceneBench& scene);
 // The reference and each sampler's final image, tonemapped, left to right (the paper's Figure 5).
 void writeFigure(const std::string& path, const SceneBench& scene);
+// The scene's run of the sampler named `name`, or nullptr.
+const SamplerRun* findRun(const SceneBench& scene, const std::string& name);
 // The equal-time ratio of baseline's final error over run's in the metric `mse`, both against the truth
 // (the reference's noise floor taken off), round by round (each against the baseline's run of the same
 // seed): their geometric mean, and with repeats their range "(min-max)". A trailing * where some error

@@ -138,10 +138,7 @@ struct BenchContext {
 
 // Equal-time relative MSE ratios vs pt+nee, against the truth, as report.md has them.
 void printEqualTimeRatios(const SceneBench& s) {
-    const SamplerRun* nee = nullptr;
-    for (const SamplerRun& r : s.runs) {
-        if (r.sampler.name == "pt+nee") nee = &r;
-    }
+    const SamplerRun* nee = findRun(s, "pt+nee");
     for (const SamplerRun& r : s.runs) {
         if (&r == nee) continue;
         std::fprintf(stderr, "  %-10s vs pt+nee at equal time, rel. MSE against the truth: %s\n", r.sampler.name.c_str(),

@@ -274,9 +274,12 @@ void CpuIntegrator::learnFromSample(std::uint32_t sampleIndex) {
         }
     }
     if (field_) {
+        // One call for the whole sample, in pixel order: each call sorts its records by leaf.
+        sampleFieldRecords_.clear();
         for (const std::vector<gpu::GuideFieldRecord>& block : fieldRecords_) {
-            field_->add(block.data(), block.size());
+            sampleFieldRecords_.insert(sampleFieldRecords_.end(), block.begin(), block.end());
         }
+        field_->add(sampleFieldRecords_.data(), sampleFieldRecords_.size());
         if (endsFieldPass(sampleIndex)) {
             field_->endPass();
         }

@@ -74,6 +74,7 @@ private:
     std::vector<gpu::GuideRecord> records_;  // per pixel, this sample's first bounces
     std::optional<GuideField> field_;
     std::vector<std::vector<gpu::GuideFieldRecord>> fieldRecords_;  // per block of pixels, this sample's
+    std::vector<gpu::GuideFieldRecord> sampleFieldRecords_;         // ... all of them, in block order
 };
 
 }  // namespace hollow

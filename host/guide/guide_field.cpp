@@ -41,29 +41,31 @@ std::uint32_t GuideField::leafAt(std::uint32_t entry, glm::vec3 p) const {
 }
 
 // Records go to their leaves in parallel, each leaf's in their given order: the sums, and so the field,
-// do not depend on the thread count.
+// do not depend on the thread count. A record names the leaf its vertex found in this pass's field.
 void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
-    std::vector<std::uint32_t> leafOf(count, HOLLOW_INVALID_INDEX);
-    tbb::parallel_for(std::size_t(0), count, [&](std::size_t k) {
+    if (count >= HOLLOW_INVALID_INDEX) throw std::invalid_argument("too many guide field records in one call");
+    // Counting sort by leaf, stable, in buffers kept between calls (a sample's records at a time).
+    std::vector<std::uint32_t>& leafOf = sortScratch_.leafOfRecord;
+    std::vector<std::uint32_t>& start = sortScratch_.leafStart;
+    std::vector<std::uint32_t>& order = sortScratch_.recordOrder;
+    leafOf.assign(count, HOLLOW_INVALID_INDEX);
+    start.assign(leaves_.size() + 1, 0u);
+    for (std::size_t k = 0; k < count; ++k) {
         const gpu::GuideFieldRecord& r = records[k];
-        if (r.root < entryCount() && r.mixturePdf > 0.0f && std::isfinite(r.radiance / r.mixturePdf)) {
-            leafOf[k] = leafOfNode_[leafAt(r.root, r.position)];
+        if (r.leaf < leafOfNode_.size() && r.mixturePdf > 0.0f && std::isfinite(r.radiance / r.mixturePdf)) {
+            leafOf[k] = leafOfNode_[r.leaf];  // HOLLOW_INVALID_INDEX for a node that is not a leaf
+            if (leafOf[k] != HOLLOW_INVALID_INDEX) ++start[leafOf[k] + 1];
         }
-    });
-    // Counting sort by leaf, stable.
-    std::vector<std::size_t> start(leaves_.size() + 1, 0);
-    for (std::uint32_t l : leafOf) {
-        if (l != HOLLOW_INVALID_INDEX) ++start[l + 1];
     }
     for (std::size_t l = 0; l < leaves_.size(); ++l) start[l + 1] += start[l];
-    std::vector<std::size_t> order(start.back());
-    std::vector<std::size_t> next(start.begin(), start.end() - 1);
+    order.resize(start.back());
     for (std::size_t k = 0; k < count; ++k) {
-        if (leafOf[k] != HOLLOW_INVALID_INDEX) order[next[leafOf[k]]++] = k;
+        if (leafOf[k] != HOLLOW_INVALID_INDEX) order[start[leafOf[k]]++] = std::uint32_t(k);
     }
+    // Each leaf's next slot is now where the following leaf starts.
     tbb::parallel_for(std::size_t(0), leaves_.size(), [&](std::size_t l) {
         Leaf& leaf = leaves_[l];
-        for (std::size_t j = start[l]; j < start[l + 1]; ++j) {
+        for (std::uint32_t j = l == 0 ? 0u : start[l - 1]; j < start[l]; ++j) {
             const gpu::GuideFieldRecord& r = records[order[j]];
             leaf.records += 1.0;
             leaf.outgoingSum += std::isfinite(r.outgoing) ? double(r.outgoing) : 0.0;

@@ -117,6 +117,10 @@ private:
     std::vector<Leaf> leaves_;
     std::vector<gpu::GuideQuadNode> quads_;
     std::uint32_t passes_ = 0;
+    // add()'s counting sort, kept between calls so that a sample's buffers are not allocated afresh.
+    struct SortScratch {
+        std::vector<std::uint32_t> leafOfRecord, leafStart, recordOrder;
+    } sortScratch_;
 };
 
 }  // namespace hollow

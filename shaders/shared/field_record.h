@@ -12,7 +12,7 @@
 
 HOLLOW_BEGIN
 
-// Whether the vertex gives the field a record: it found its root, its path goes on, and its leaf is on
+// Whether the vertex gives the field a record: it found its leaf, its path goes on, and its leaf is on
 // or it is among the share of an off leaf's vertices that give records (VertexResult.fieldRecord).
 HOLLOW_FN bool fieldVertexRecorded(FrameUniforms frame, GuideWorkItem guide, VertexResult v) {
     return (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u && guide.node != HOLLOW_INVALID_INDEX && v.continues &&
@@ -24,7 +24,7 @@ HOLLOW_FN FieldVertex beginFieldVertex(GuideWorkItem guide, Surface surf, PathHi
                                        vec3 pathRadiance, vec3 ownLight) {
     FieldVertex f;
     f.record.position = surf.position;
-    f.record.root = guide.node;
+    f.record.leaf = guide.node;
     f.record.direction = v.nextDirection;
     f.record.radiance = 0.0f;
     f.record.outgoing = 0.0f;

@@ -286,7 +286,9 @@ struct GuideWorkItem {
     vec3 axis;
     float probability;
     float exponent;
-    uint node;  // the skeleton node whose guide applies; HOLLOW_INVALID_INDEX where the guide falls back
+    // The skeleton node whose guide applies (with the guide field: the field leaf the vertex found, for
+    // its record); HOLLOW_INVALID_INDEX where the guide falls back.
+    uint node;
     // The guide field's leaf (GuideSpatialNode index) whose distribution replaces the lobe, with
     // probability c; HOLLOW_INVALID_INDEX for the skeleton lobe. Then axis is the surface normal the
     // distribution's product with the cosine is taken against.
@@ -357,7 +359,7 @@ HOLLOW_STATIC_ASSERT_SIZE(GuideQuadNode, 32);
 // back through it (field_record.h).
 struct GuideFieldRecord {
     vec3 position;
-    uint root;          // the spatial root the vertex looked up
+    uint leaf;          // the spatial leaf (GuideSpatialNode index) the vertex looked up, in this pass's field
     vec3 direction;     // the continuation, world space
     float radiance;     // luminance of the incident radiance estimate along it (not the vertex's own NEE)
     float mixturePdf;   // its density under the vertex's mixture

@@ -15,7 +15,7 @@ HOLLOW_FN uint guideFieldRoot(FrameUniforms frame, Surface surf) {
     return nearestSkeletonNode(frame, surf);
 }
 
-// The vertex's root (node: for its record, even where the field cannot sample), its leaf's L_o, and
+// The vertex's leaf (node: for its record, even where the field cannot sample), the leaf's L_o, and
 // where bounces sample the field, the leaf and its c: where c is 0 (the BSDF alone; the field's density
 // is still taken for the vertices that give records), else where the leaf's quadtree has weight above
 // the surface. No occlusion ray: the field learned where light comes from.
@@ -25,11 +25,11 @@ HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
     if (root == HOLLOW_INVALID_INDEX) {
         return g;
     }
-    g.node = root;
     uint leaf = guideFieldLeaf(root, surf.position);
     if (leaf == HOLLOW_INVALID_INDEX) {
         return g;
     }
+    g.node = leaf;  // the record names its leaf, so the host need not walk the tree again
     GuideSpatialNode s = guideSpatialNode(leaf);
     g.outgoingRadiance = s.outgoingRadiance;
     if ((frame.flags & HOLLOW_FLAG_FIELD_SAMPLING) == 0u) {

@@ -94,6 +94,7 @@ float learnedProbability(glm::vec3 light, glm::vec3 guided, float background = 0
         records.push_back(r);
     }
     GuideField field(unitCubeRoot(), options);
+    placeInLeaves(field, records);
     field.add(records.data(), records.size());
     field.endPass();
     return field.spatialNodes()[field.leafAt(0, glm::vec3(0.5f))].guideProbability;

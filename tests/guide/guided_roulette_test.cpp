@@ -108,12 +108,30 @@ TEST(GuideField, LearnsEachLeafsOutgoingRadiance) {
     }
     GuideField field(unitCubeRoot(), options);
     EXPECT_EQ(field.spatialNodes()[0].outgoingRadiance, 0.0f) << "unknown before any record";
+    placeInLeaves(field, records);
     field.add(records.data(), records.size());
     field.endPass();
     EXPECT_NEAR(field.spatialNodes()[0].outgoingRadiance, sum / double(records.size()), 1e-5);
     field.add(records.data(), 8);  // too few to learn from: the last estimate stays
     field.endPass();
     EXPECT_NEAR(field.spatialNodes()[0].outgoingRadiance, sum / double(records.size()), 1e-5);
+}
+
+// A record names its leaf; one naming a node that is no leaf of the field (a stale or corrupt index) is
+// dropped, not counted in some other leaf.
+TEST(GuideField, DropsRecordsThatNameNoLeaf) {
+    GuideFieldOptions options;
+    options.spatialSplitRecords = 1.0e9f;  // one leaf
+    std::vector<gpu::GuideFieldRecord> records = syntheticRecords(200, 6);
+    GuideField field(unitCubeRoot(), options);
+    placeInLeaves(field, records);
+    for (std::size_t i = 0; i < records.size(); ++i) {
+        records[i].outgoing = i % 2 == 0 ? 1.0f : 5.0f;
+        if (i % 2 == 1) records[i].leaf = i % 4 == 1 ? std::uint32_t(field.spatialNodes().size()) : HOLLOW_INVALID_INDEX;
+    }
+    field.add(records.data(), records.size());
+    field.endPass();
+    EXPECT_FLOAT_EQ(field.spatialNodes()[0].outgoingRadiance, 1.0f);
 }
 
 }  // namespace

@@ -30,7 +30,6 @@ inline std::vector<gpu::GuideFieldRecord> syntheticRecords(std::size_t count, un
     for (std::size_t i = 0; i < count; ++i) {
         gpu::GuideFieldRecord r{};
         r.position = glm::vec3(unit(rng), unit(rng), unit(rng));
-        r.root = 0;
         const bool inCone = unit(rng) < 0.7f;
         const float u1 = unit(rng), u2 = unit(rng);
         r.direction = inCone ? directionInCone(kRecordCone, cosHalf, u1, u2) : gpu::squareToDirection(glm::vec2(u1, u2));
@@ -42,6 +41,11 @@ inline std::vector<gpu::GuideFieldRecord> syntheticRecords(std::size_t count, un
     return records;
 }
 
+// Each record names the leaf of `field` (entered at 0) its position lies in, as the backends' records do.
+inline void placeInLeaves(const GuideField& field, std::vector<gpu::GuideFieldRecord>& records) {
+    for (gpu::GuideFieldRecord& r : records) r.leaf = field.leafAt(0, r.position);
+}
+
 inline std::vector<FieldRoot> unitCubeRoot() { return {FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}}}; }
 
 // A field after `passes` passes of `perPass` synthetic records each.
@@ -49,6 +53,7 @@ inline GuideField trainedField(std::uint32_t passes, std::size_t perPass, const 
     GuideField field(unitCubeRoot(), options);
     for (std::uint32_t p = 0; p < passes; ++p) {
         std::vector<gpu::GuideFieldRecord> records = syntheticRecords(perPass, 100 + p);
+        placeInLeaves(field, records);
         field.add(records.data(), records.size());
         field.endPass();
     }

@@ -43,7 +43,7 @@ void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, uint slot, uint
         recordVertex(guideRecords[slot], push.depth, guide, result);
     }
     if (fieldLearning() && copyIndexOf(slot) == 0u && fieldVertexRecorded(frame, guide, result)) {
-        FieldVertex v = beginFieldVertex(guide, surf, hit, result, pathRadiance[slot], vec3(0.0));
+        FieldVertex v = beginFieldVertex(guide, hit, result, pathRadiance[slot], vec3(0.0));
         v.spare = spare;
         storeFieldVertex(push.depth, cameraPathOf(slot), v);
     }

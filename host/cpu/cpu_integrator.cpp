@@ -238,7 +238,7 @@ void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu:
     const bool recorded = path.fieldRecords && gpu::fieldVertexRecorded(frame_, guide, r);
     gpu::FieldVertex vertex{};
     if (recorded) {
-        vertex = gpu::beginFieldVertex(guide, surf, hit, r, path.radiance, ownLight);
+        vertex = gpu::beginFieldVertex(guide, hit, r, path.radiance, ownLight);
     }
     gpu::PathHit next = hit;
     next.rayDirection = r.nextDirection;

@@ -20,10 +20,9 @@ HOLLOW_FN bool fieldVertexRecorded(FrameUniforms frame, GuideWorkItem guide, Ver
 }
 
 // pathRadiance: the path's radiance so far, the vertex's light sample (ownLight) included.
-HOLLOW_FN FieldVertex beginFieldVertex(GuideWorkItem guide, Surface surf, PathHit hit, VertexResult v,
-                                       vec3 pathRadiance, vec3 ownLight) {
+HOLLOW_FN FieldVertex beginFieldVertex(GuideWorkItem guide, PathHit hit, VertexResult v, vec3 pathRadiance,
+                                       vec3 ownLight) {
     FieldVertex f;
-    f.record.position = surf.position;
     f.record.leaf = guide.node;
     f.record.direction = v.nextDirection;
     f.record.radiance = 0.0f;

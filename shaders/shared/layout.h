@@ -358,9 +358,8 @@ HOLLOW_STATIC_ASSERT_SIZE(GuideQuadNode, 32);
 // What the field learns from: one path vertex whose continuation was drawn, and the radiance that came
 // back through it (field_record.h).
 struct GuideFieldRecord {
-    vec3 position;
-    uint leaf;          // the spatial leaf (GuideSpatialNode index) the vertex looked up, in this pass's field
     vec3 direction;     // the continuation, world space
+    uint leaf;          // the spatial leaf (GuideSpatialNode index) the vertex looked up, in this pass's field
     float radiance;     // luminance of the incident radiance estimate along it (not the vertex's own NEE)
     float mixturePdf;   // its density under the vertex's mixture
     float guidePdf;     // ... under the field alone (0 where its quadtree had nothing above the surface)
@@ -369,7 +368,7 @@ struct GuideFieldRecord {
     float outgoing;     // luminance of what the vertex sent back (light sample and continuation) per unit
                         // of the throughput that reached it
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 52);
+HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 40);
 
 // A recorded vertex whose path is still being traced (field_record.h): its record, radiance still 0, and
 // what finishing it needs.
@@ -382,7 +381,7 @@ struct FieldVertex {
     uint spare;           // kernels: the copy slots after the vertex's own that its continuation's copies
                           // may take (guided_roulette.h): what it gathers is in all of them
 };
-HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 104);
+HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 92);
 
 // The kernels keep the field vertices of the first HOLLOW_FIELD_RECORDED_DEPTHS bounces of each camera
 // path's first copy (the one that is never split off), one layer per bounce (vertex of bounce d of path i

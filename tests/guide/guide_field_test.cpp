@@ -84,7 +84,6 @@ float learnedProbability(glm::vec3 light, glm::vec3 guided, float background = 0
         const float u1 = unit(rng), u2 = unit(rng);
         glm::vec3 w = fromGuide ? directionInCone(guided, cosHalf, u1, u2) : gpu::squareToDirection(glm::vec2(u1, u2));
         gpu::GuideFieldRecord r{};
-        r.position = glm::vec3(0.5f);
         r.direction = w;
         r.guidePdf = glm::dot(w, guided) >= cosHalf ? 1.0f / coneSolidAngle : 0.0f;
         r.bsdfPdf = uniform;
@@ -94,7 +93,7 @@ float learnedProbability(glm::vec3 light, glm::vec3 guided, float background = 0
         records.push_back(r);
     }
     GuideField field(unitCubeRoot(), options);
-    placeInLeaves(field, records);
+    for (gpu::GuideFieldRecord& r : records) r.leaf = field.leafAt(0, glm::vec3(0.5f));  // all at the centre
     field.add(records.data(), records.size());
     field.endPass();
     return field.spatialNodes()[field.leafAt(0, glm::vec3(0.5f))].guideProbability;

@@ -100,7 +100,8 @@ TEST(GuidedRoulette, CopiesTileTheirSlotRange) {
 TEST(GuideField, LearnsEachLeafsOutgoingRadiance) {
     GuideFieldOptions options;
     options.spatialSplitRecords = 1.0e9f;  // one leaf
-    std::vector<gpu::GuideFieldRecord> records = syntheticRecords(4000, 5);
+    SyntheticRecords synthetic = syntheticRecords(4000, 5);
+    std::vector<gpu::GuideFieldRecord>& records = synthetic.records;
     double sum = 0.0;
     for (std::size_t i = 0; i < records.size(); ++i) {
         records[i].outgoing = float(i % 7);
@@ -108,7 +109,7 @@ TEST(GuideField, LearnsEachLeafsOutgoingRadiance) {
     }
     GuideField field(unitCubeRoot(), options);
     EXPECT_EQ(field.spatialNodes()[0].outgoingRadiance, 0.0f) << "unknown before any record";
-    placeInLeaves(field, records);
+    placeInLeaves(field, synthetic);
     field.add(records.data(), records.size());
     field.endPass();
     EXPECT_NEAR(field.spatialNodes()[0].outgoingRadiance, sum / double(records.size()), 1e-5);
@@ -122,9 +123,10 @@ TEST(GuideField, LearnsEachLeafsOutgoingRadiance) {
 TEST(GuideField, DropsRecordsThatNameNoLeaf) {
     GuideFieldOptions options;
     options.spatialSplitRecords = 1.0e9f;  // one leaf
-    std::vector<gpu::GuideFieldRecord> records = syntheticRecords(200, 6);
+    SyntheticRecords synthetic = syntheticRecords(200, 6);
+    std::vector<gpu::GuideFieldRecord>& records = synthetic.records;
     GuideField field(unitCubeRoot(), options);
-    placeInLeaves(field, records);
+    placeInLeaves(field, synthetic);
     for (std::size_t i = 0; i < records.size(); ++i) {
         records[i].outgoing = i % 2 == 0 ? 1.0f : 5.0f;
         if (i % 2 == 1) records[i].leaf = i % 4 == 1 ? std::uint32_t(field.spatialNodes().size()) : HOLLOW_INVALID_INDEX;

@@ -20,30 +20,36 @@ inline glm::vec3 directionInCone(glm::vec3 axis, float cosHalf, float u1, float 
     return s * std::cos(phi) * t + s * std::sin(phi) * b + z * axis;
 }
 
+// Records of vertices at positions[i]; a record names only its leaf, which placeInLeaves finds.
+struct SyntheticRecords {
+    std::vector<glm::vec3> positions;
+    std::vector<gpu::GuideFieldRecord> records;
+};
+
 // `count` records at uniform positions in the unit cube: 70 % of directions within 25 degrees of
 // kRecordCone, the rest uniform over the sphere.
-inline std::vector<gpu::GuideFieldRecord> syntheticRecords(std::size_t count, unsigned seed) {
+inline SyntheticRecords syntheticRecords(std::size_t count, unsigned seed) {
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const float cosHalf = std::cos(glm::radians(25.0f));
-    std::vector<gpu::GuideFieldRecord> records;
+    SyntheticRecords s;
     for (std::size_t i = 0; i < count; ++i) {
         gpu::GuideFieldRecord r{};
-        r.position = glm::vec3(unit(rng), unit(rng), unit(rng));
+        s.positions.push_back(glm::vec3(unit(rng), unit(rng), unit(rng)));
         const bool inCone = unit(rng) < 0.7f;
         const float u1 = unit(rng), u2 = unit(rng);
         r.direction = inCone ? directionInCone(kRecordCone, cosHalf, u1, u2) : gpu::squareToDirection(glm::vec2(u1, u2));
         r.radiance = 1.0f;
         r.mixturePdf = r.guidePdf = r.bsdfPdf = 0.25f * HOLLOW_INV_PI;
         r.bsdfCosine = 0.5f;
-        records.push_back(r);
+        s.records.push_back(r);
     }
-    return records;
+    return s;
 }
 
 // Each record names the leaf of `field` (entered at 0) its position lies in, as the backends' records do.
-inline void placeInLeaves(const GuideField& field, std::vector<gpu::GuideFieldRecord>& records) {
-    for (gpu::GuideFieldRecord& r : records) r.leaf = field.leafAt(0, r.position);
+inline void placeInLeaves(const GuideField& field, SyntheticRecords& s) {
+    for (std::size_t i = 0; i < s.records.size(); ++i) s.records[i].leaf = field.leafAt(0, s.positions[i]);
 }
 
 inline std::vector<FieldRoot> unitCubeRoot() { return {FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}}}; }
@@ -52,9 +58,9 @@ inline std::vector<FieldRoot> unitCubeRoot() { return {FieldRoot{glm::vec3(0.0f)
 inline GuideField trainedField(std::uint32_t passes, std::size_t perPass, const GuideFieldOptions& options = {}) {
     GuideField field(unitCubeRoot(), options);
     for (std::uint32_t p = 0; p < passes; ++p) {
-        std::vector<gpu::GuideFieldRecord> records = syntheticRecords(perPass, 100 + p);
-        placeInLeaves(field, records);
-        field.add(records.data(), records.size());
+        SyntheticRecords s = syntheticRecords(perPass, 100 + p);
+        placeInLeaves(field, s);
+        field.add(s.records.data(), s.records.size());
         field.endPass();
     }
     return field;

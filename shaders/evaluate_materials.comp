@@ -36,8 +36,11 @@ void pushContinuation(VertexResult result, uint slot, uint branch, uint spare) {
 
 // One copy's light sample and continuation at the vertex. The field learns from each camera path's first
 // copy (copy slot 0, never split off); what its continuation gathers lies in its slot and its spare ones.
-void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, uint slot, uint spare, vec3 emitted) {
-    VertexResult result = scatterAtVertex(frame, hit, surf, guide);
+void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, float survival, uint slot, uint spare, vec3 emitted) {
+    VertexResult result = scatterAtVertex(frame, hit, surf, guide, survival);
+    if (result.rouletteEnded) {
+        atomicAdd(counters.rouletteEnded, 1u);
+    }
     result.emitted = emitted;
     if (guideLearning()) {
         recordVertex(guideRecords[slot], push.depth, guide, result);
@@ -95,9 +98,6 @@ void main() {
     if (fieldLearning()) {
         d = vertexRoulette(frame, hit, guide, pathFieldStates[path].estimate, copy.spare + 1u);
     }
-    if (d.copies == 0u) {
-        atomicAdd(counters.rouletteEnded, 1u);
-    }
     if (d.copies > 1u) {
         atomicAdd(counters.splitCopies, d.copies - 1u);
     }
@@ -108,7 +108,7 @@ void main() {
             pathRadiance[at] = vec3(0.0);
             atomicOr(pathFieldStates[path].usedSlots, 1u << index);
         }
-        scatterCopy(copyOfHit(hit, d, c), surf, guide, at, copyShare(copy.spare, d.copies, c),
+        scatterCopy(copyOfHit(hit, d, c), surf, guide, d.survival, at, copyShare(copy.spare, d.copies, c),
                     c == 0u ? emitted : vec3(0.0));
     }
 }

@@ -205,9 +205,8 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     }
     gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.estimate, spare + 1u);
     path.counts.splitCopies += d.copies > 1u ? d.copies - 1u : 0u;
-    path.counts.rouletteEnded += d.copies == 0u ? 1u : 0u;
     for (std::uint32_t c = 0; c < d.copies; ++c) {
-        scatter(path, gpu::copyOfHit(hit, d, c), surf, guide, c == 0 ? emitted : glm::vec3(0.0f),
+        scatter(path, gpu::copyOfHit(hit, d, c), surf, guide, d.survival, c == 0 ? emitted : glm::vec3(0.0f),
                 gpu::copyShare(spare, d.copies, c));
     }
 }
@@ -215,8 +214,10 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
 // One copy's light sample and continuation at the vertex of hit (emitted: the vertex's emission, for
 // adaptive guiding's record; spare: the copy's share of the splitting budget).
 void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu::Surface& surf,
-                            const gpu::GuideWorkItem& guide, glm::vec3 emitted, std::uint32_t spare) const {
-    gpu::VertexResult r = gpu::scatterAtVertex(frame_, hit, surf, guide);
+                            const gpu::GuideWorkItem& guide, float survival, glm::vec3 emitted,
+                            std::uint32_t spare) const {
+    gpu::VertexResult r = gpu::scatterAtVertex(frame_, hit, surf, guide, survival);
+    path.counts.rouletteEnded += r.rouletteEnded ? 1u : 0u;
     r.emitted = emitted;
     if (path.record) {
         gpu::recordVertex(*path.record, hit.depth, guide, r);

@@ -55,7 +55,7 @@ private:
     auto timed(PathCounts& counts, Call call) const;
     void traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin, std::uint32_t spare) const;
     void scatter(PathState& path, const gpu::PathHit& hit, const gpu::Surface& surf, const gpu::GuideWorkItem& guide,
-                 glm::vec3 emitted, std::uint32_t spare) const;
+                 float survival, glm::vec3 emitted, std::uint32_t spare) const;
     void renderPixels(std::uint32_t first, std::uint32_t end, std::uint32_t sampleIndex, PathCounts& counts,
                       std::vector<gpu::GuideFieldRecord>* fieldRecords);
     void learnFromSample(std::uint32_t sampleIndex);

@@ -54,6 +54,7 @@ struct VertexResult {
     float sampledGuidePdf; // under the guide alone (0 where the vertex samples the BSDF alone)
     float sampledBsdfCosine; // luminance of f * |cos| toward it
     bool fieldRecord;      // whether the vertex gives the guide field a record (field_record.h)
+    bool rouletteEnded;    // guided roulette cut the continuation
 };
 
 HOLLOW_FN bool neeEnabled(FrameUniforms frame) { return (frame.flags & HOLLOW_FLAG_NEE) != 0u; }
@@ -184,8 +185,9 @@ HOLLOW_FN VertexStrategy vertexStrategy(FrameUniforms frame, GuideWorkItem guide
     return s;
 }
 
+// survival: guided roulette's probability that the continuation survives (1 without it).
 HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
-                            GuideWorkItem guide, HOLLOW_INOUT(VertexResult) result) {
+                            GuideWorkItem guide, float survival, HOLLOW_INOUT(VertexResult) result) {
     vec4 u = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_BSDF));
     vec3 n = surf.shadingNormal;
     vec3 wo = toLocal(-hit.rayDirection, t, b, n);
@@ -232,10 +234,14 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     vec3 beta = hit.throughput * fCos / pdf;
     // Survive with probability min(1, max(beta, floor)): the floor keeps the long, dim paths that carry
     // indirect light (throughput falls as albedo^k while the light may lie behind a door). Past
-    // rouletteFloorDepth, beta alone ends the tail. Guided roulette decides at the next vertex instead.
+    // rouletteFloorDepth, beta alone ends the tail. Guided roulette decided at the vertex's arrival.
+    float survive = survival;
     if (hit.depth + 1u >= frame.rouletteDepth && !guidedRoulette(frame)) {
-        float survive = throughputSurvival(frame, hit.depth + 1u, beta);
+        survive = throughputSurvival(frame, hit.depth + 1u, beta);
+    }
+    if (survive < 1.0f) {
         if (u.w >= survive) {
+            result.rouletteEnded = guidedRoulette(frame);
             return;
         }
         beta /= survive;
@@ -278,6 +284,7 @@ HOLLOW_FN VertexResult emptyVertexResult() {
     result.sampledGuidePdf = 0.0f;
     result.sampledBsdfCosine = 0.0f;
     result.fieldRecord = false;
+    result.rouletteEnded = false;
     result.sampledDirection = vec3(0.0f);
     result.shadowLightPdf = 0.0f;
     result.shadowBsdfPdf = 0.0f;
@@ -286,7 +293,8 @@ HOLLOW_FN VertexResult emptyVertexResult() {
 
 // What the vertex scatters, its emission left out (emitted stays 0): the light sample and the
 // continuation. A split path scatters once per copy (guided_roulette.h) but emits once.
-HOLLOW_FN VertexResult scatterAtVertex(FrameUniforms frame, PathHit hit, Surface surf, GuideWorkItem guide) {
+HOLLOW_FN VertexResult scatterAtVertex(FrameUniforms frame, PathHit hit, Surface surf, GuideWorkItem guide,
+                                       float survival) {
     VertexResult result = emptyVertexResult();
     if (hit.depth >= frame.maxDepth) {
         return result;
@@ -298,7 +306,7 @@ HOLLOW_FN VertexResult scatterAtVertex(FrameUniforms frame, PathHit hit, Surface
     if (neeEnabled(frame) && frame.lights.count > 0u) {
         sampleDirectLight(frame, hit, surf, bsdf, t, b, result);
     }
-    continuePath(frame, hit, surf, bsdf, t, b, guide, result);
+    continuePath(frame, hit, surf, bsdf, t, b, guide, survival, result);
     return result;
 }
 

@@ -33,6 +33,9 @@ double expectedWeight(const gpu::FrameUniforms& f, uint32_t depth, glm::vec3 bet
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
         gpu::RouletteDecision d = gpu::arrivalRoulette(f, depth, beta, outgoing, estimate, maxCopies, (float(i) + 0.5f) / n);
+        // A copy continues with probability survival, then with weight 1 / survival (continuePath).
+        EXPECT_GE(d.survival, std::min(HOLLOW_MIN_SURVIVAL, float(beta.x)));
+        EXPECT_LE(d.survival, 1.0f);
         sum += double(d.copies) * double(d.weight);
         *mostCopies = std::max(*mostCopies, d.copies);
     }
@@ -59,7 +62,8 @@ TEST(GuidedRoulette, SplitsLargeContributionsAndThinsSmallOnes) {
     auto mean = [&](float ratio, uint32_t depth) {
         double copies = 0.0;
         for (int i = 0; i < 1000; ++i) {
-            copies += gpu::arrivalRoulette(f, depth, glm::vec3(1.0f), ratio, 1.0f, 16, (float(i) + 0.5f) / 1000.0f).copies;
+            gpu::RouletteDecision d = gpu::arrivalRoulette(f, depth, glm::vec3(1.0f), ratio, 1.0f, 16, (float(i) + 0.5f) / 1000.0f);
+            copies += d.copies * d.survival;  // the copies expected to continue past their light samples
         }
         return copies / 1000.0;
     };

@@ -27,9 +27,12 @@ HOLLOW_BEGIN
 // The weight window's width s (Vorba & Krivanek use 5): r in [2 / (1 + s), 2 s / (1 + s)] goes on as it is.
 #define HOLLOW_ROULETTE_WINDOW 5.0f
 // Copies one vertex may split into, and the least survival probability, so that a poor estimate
-// cannot blow a path up into a tree or give it a large weight (0.05 and 0.2 measured alike).
+// cannot blow a path up into a tree or give it a large weight. Since a cut path keeps its light sample,
+// 0.35 and 0.5 measured alike and better than 0.2 (guide+nee, CPU, equal time against pt+nee: Cornell
+// box 0.73 -> 0.81, door-ajar 0.94 -> 0.90-1.02, Sponza and the corridors within the noise). Above the
+// window's lower edge 1 / 3, the floor makes survival below the window one constant probability.
 #define HOLLOW_MAX_SPLIT 4u
-#define HOLLOW_MIN_SURVIVAL 0.2f
+#define HOLLOW_MIN_SURVIVAL 0.35f
 // Copies beyond the first that one camera path may make in all.
 #define HOLLOW_MAX_PATH_SPLITS 16u
 

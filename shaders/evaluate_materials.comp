@@ -98,6 +98,9 @@ void main() {
     if (fieldLearning()) {
         d = vertexRoulette(frame, hit, guide, pathFieldStates[path].estimate, copy.spare + 1u);
     }
+    if (d.copies == 0u) {
+        atomicAdd(counters.rouletteEnded, 1u);
+    }
     if (d.copies > 1u) {
         atomicAdd(counters.splitCopies, d.copies - 1u);
     }

@@ -205,6 +205,7 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     }
     gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.estimate, spare + 1u);
     path.counts.splitCopies += d.copies > 1u ? d.copies - 1u : 0u;
+    path.counts.rouletteEnded += d.copies == 0u ? 1u : 0u;
     for (std::uint32_t c = 0; c < d.copies; ++c) {
         scatter(path, gpu::copyOfHit(hit, d, c), surf, guide, d.survival, c == 0 ? emitted : glm::vec3(0.0f),
                 gpu::copyShare(spare, d.copies, c));

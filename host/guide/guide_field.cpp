@@ -16,11 +16,11 @@ GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
     if (roots_.empty()) throw std::invalid_argument("a guide field needs at least one spatial root");
     for (std::uint32_t root : roots.rootOfEntry) {
         if (root >= roots_.size()) throw std::invalid_argument("a guide field entry leads to no root");
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_REDIRECT, 0.0f, rootBase_ + root, 0.0f, 0.0f});
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_REDIRECT, 0.0f, rootBase_ + root, 0.0f, 0.0f, 0.0f});
         leafOfNode_.push_back(HOLLOW_INVALID_INDEX);
     }
     for (std::uint32_t r = 0; r < roots_.size(); ++r) {
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f});
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f, 0.0f});
         leafOfNode_.push_back(r);
         Leaf leaf{rootBase_ + r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability};
         leaf.sampling = priorTree(roots_[r].prior, options_.quadSplitFraction, options_.maxQuadDepth,
@@ -68,7 +68,9 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
         for (std::uint32_t j = l == 0 ? 0u : start[l - 1]; j < start[l]; ++j) {
             const gpu::GuideFieldRecord& r = records[order[j]];
             leaf.records += 1.0;
-            leaf.outgoingSum += std::isfinite(r.outgoing) ? double(r.outgoing) : 0.0;
+            const bool finite = std::isfinite(r.outgoing) && std::isfinite(r.direct);
+            leaf.outgoingSum += finite ? double(r.outgoing) : 0.0;
+            leaf.directSum += finite ? double(r.direct) : 0.0;
             if (!options_.directional) continue;
             leaf.collecting.splat(gpu::directionToSquare(r.direction), r.radiance / r.mixturePdf);
             // E[(f L)^2 / (p_drawn p_c)] over the drawn directions is the second moment under c.
@@ -102,7 +104,7 @@ void GuideField::splitLeaf(std::size_t index) {
     std::uint32_t axis = extent.x >= extent.y && extent.x >= extent.z ? 0u : (extent.y >= extent.z ? 1u : 2u);
     float split = 0.5f * (first.lo[int(axis)] + first.hi[int(axis)]);
     std::uint32_t child = std::uint32_t(spatial_.size());
-    spatial_[first.node] = {axis, split, child, 0.0f, 0.0f};
+    spatial_[first.node] = {axis, split, child, 0.0f, 0.0f, 0.0f};
     first.secondMoment = {};
     leafOfNode_[first.node] = HOLLOW_INVALID_INDEX;
     first.depth += 1;
@@ -113,7 +115,8 @@ void GuideField::splitLeaf(std::size_t index) {
     second.lo[int(axis)] = split;
     second.secondMoment = {};
     for (int i = 0; i < 2; ++i) {
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, first.guideProbability, first.outgoingRadiance});
+        spatial_.push_back(
+            {HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, first.guideProbability, first.outgoingRadiance, first.directRadiance});
     }
     leafOfNode_.push_back(std::uint32_t(index));
     leafOfNode_.push_back(std::uint32_t(leaves_.size()));
@@ -153,8 +156,10 @@ void GuideField::endPass() {
         learnProbability(leaf);
         if (leaf.records >= options_.minRecordsForOutgoing) {
             leaf.outgoingRadiance = float(leaf.outgoingSum / leaf.records);
+            leaf.directRadiance = float(leaf.directSum / leaf.records);
         }
         leaf.outgoingSum = 0.0;
+        leaf.directSum = 0.0;
         leaf.secondMoment = {};
         const double records = leaf.records;
         leaf.records = 0.0;
@@ -170,6 +175,7 @@ void GuideField::flatten() {
         spatial_[leaf.node].child = leaf.sampling.appendTo(quads_);
         spatial_[leaf.node].guideProbability = leaf.guideProbability;
         spatial_[leaf.node].outgoingRadiance = leaf.outgoingRadiance;
+        spatial_[leaf.node].directRadiance = leaf.directRadiance;
     }
 }
 
@@ -218,6 +224,8 @@ void GuideField::transfer(Archive& a, Field& f) {
         a.field(l.depth);
         a.field(l.outgoingSum);
         a.field(l.outgoingRadiance);
+        a.field(l.directSum);
+        a.field(l.directRadiance);
         transferTree(a, l.sampling);
         transferTree(a, l.collecting);
     }

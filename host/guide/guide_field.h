@@ -100,6 +100,8 @@ private:
         std::uint32_t depth = 0;      // splits between it and its root
         double outgoingSum = 0.0;     // of the records' L_o, this pass
         float outgoingRadiance = 0.0f;  // L_o as the kernels read it: the mean of the last pass with enough
+        double directSum = 0.0;         // of the records' light samples, this pass
+        float directRadiance = 0.0f;    // the part of L_o the light samples brought, from the same pass
     };
     template <typename Archive, typename Field>
     static void transfer(Archive& a, Field& field);

@@ -27,6 +27,7 @@ HOLLOW_FN FieldVertex beginFieldVertex(GuideWorkItem guide, PathHit hit, VertexR
     f.record.direction = v.nextDirection;
     f.record.radiance = 0.0f;
     f.record.outgoing = 0.0f;
+    f.record.direct = 0.0f;
     f.record.mixturePdf = v.sampledPdf;
     f.record.guidePdf = v.sampledGuidePdf;
     f.record.bsdfPdf = v.sampledBsdfPdf;
@@ -54,6 +55,7 @@ HOLLOW_FN GuideFieldRecord finishFieldVertex(FieldVertex f, vec3 pathRadiance) {
     GuideFieldRecord r = f.record;
     r.radiance = luminancePerThroughput(gathered, f.throughputAfter);
     r.outgoing = luminancePerThroughput(gathered + f.ownLight, f.throughputIn);
+    r.direct = luminancePerThroughput(f.ownLight, f.throughputIn);
     return r;
 }
 

@@ -63,10 +63,10 @@ HOLLOW_FN RouletteDecision oneCopy() {
 }
 
 // The guided decision at a vertex `depth` bounces in. outgoing: the field's L_o there (0: unknown, then
-// roulette by throughput); pathEstimate: I (0: unknown); maxCopies: what the path may still spend; u
-// uniform in [0, 1).
+// roulette by throughput); direct: the part of it the vertex's light sample brings; pathEstimate: I (0:
+// unknown); maxCopies: what the path may still spend; u uniform in [0, 1).
 HOLLOW_FN RouletteDecision arrivalRoulette(FrameUniforms frame, uint depth, vec3 throughput, float outgoing,
-                                           float pathEstimate, uint maxCopies, float u) {
+                                           float direct, float pathEstimate, uint maxCopies, float u) {
     RouletteDecision d = oneCopy();
     if (depth < frame.rouletteDepth) {
         return d;
@@ -85,6 +85,16 @@ HOLLOW_FN RouletteDecision arrivalRoulette(FrameUniforms frame, uint depth, vec3
             return d;
         }
         survive = max(ratio, HOLLOW_MIN_SURVIVAL);
+        if (2.0f * direct < outgoing) {
+            // The light sample brings less than half of what the vertex sends back: it is not worth its
+            // shadow ray on a path that may end, so the whole path survives or ends here.
+            if (u >= survive) {
+                d.copies = 0u;
+            } else {
+                d.weight = 1.0f / survive;
+            }
+            return d;
+        }
     } else {
         survive = throughputSurvival(frame, depth, throughput);
     }

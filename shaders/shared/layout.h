@@ -344,8 +344,9 @@ struct GuideSpatialNode {
     float guideProbability; // leaf: c, the probability of sampling the field rather than the BSDF
     float outgoingRadiance; // leaf: mean luminance its vertices sent back toward their paths (light
                             // sample and continuation, per unit throughput); 0 until it has learned it
+    float directRadiance;   // leaf: the part of outgoingRadiance their light samples brought
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideSpatialNode, 20);
+HOLLOW_STATIC_ASSERT_SIZE(GuideSpatialNode, 24);
 
 // One quadtree node: its four quadrants' flux (child i covers x half i & 1, y half i >> 1) and their
 // nodes, 0 for a quadrant that is a leaf (a root is never a child).
@@ -367,8 +368,9 @@ struct GuideFieldRecord {
     float bsdfCosine;   // luminance of f * |cos| toward it
     float outgoing;     // luminance of what the vertex sent back (light sample and continuation) per unit
                         // of the throughput that reached it
+    float direct;       // ... of that, what its light sample brought
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 40);
+HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 44);
 
 // A recorded vertex whose path is still being traced (field_record.h): its record, radiance still 0, and
 // what finishing it needs.
@@ -381,7 +383,7 @@ struct FieldVertex {
     uint spare;           // kernels: the copy slots after the vertex's own that its continuation's copies
                           // may take (guided_roulette.h): what it gathers is in all of them
 };
-HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 92);
+HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 96);
 
 // The kernels keep the field vertices of the first HOLLOW_FIELD_RECORDED_DEPTHS bounces of each camera
 // path's first copy (the one that is never split off), one layer per bounce (vertex of bounce d of path i

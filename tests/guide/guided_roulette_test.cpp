@@ -27,12 +27,13 @@ constexpr int kPoints = 1 << 16;
 // survival probability q.
 double tolerance(float survival) { return 1.0 / (kPoints * double(survival)); }
 
-double expectedWeight(const gpu::FrameUniforms& f, uint32_t depth, glm::vec3 beta, float outgoing, float estimate,
-                      uint32_t maxCopies, uint32_t* mostCopies) {
+double expectedWeight(const gpu::FrameUniforms& f, uint32_t depth, glm::vec3 beta, float outgoing, float direct,
+                      float estimate, uint32_t maxCopies, uint32_t* mostCopies) {
     const int n = kPoints;
     double sum = 0.0;
     for (int i = 0; i < n; ++i) {
-        gpu::RouletteDecision d = gpu::arrivalRoulette(f, depth, beta, outgoing, estimate, maxCopies, (float(i) + 0.5f) / n);
+        gpu::RouletteDecision d =
+            gpu::arrivalRoulette(f, depth, beta, outgoing, direct, estimate, maxCopies, (float(i) + 0.5f) / n);
         // A copy continues with probability survival, then with weight 1 / survival (continuePath).
         EXPECT_GE(d.survival, std::min(HOLLOW_MIN_SURVIVAL, float(beta.x)));
         EXPECT_LE(d.survival, 1.0f);
@@ -48,10 +49,14 @@ TEST(GuidedRoulette, KeepsEveryPathsExpectedWeight) {
         for (uint32_t maxCopies : {1u, 2u, 16u}) {
             uint32_t most = 0;
             // beta of luminance 1 against L_o / I = ratio; and with the field not knowing (roulette by throughput).
-            const double known = expectedWeight(f, 5, glm::vec3(1.0f), ratio, 1.0f, maxCopies, &most);
-            EXPECT_NEAR(known, 1.0, tolerance(std::clamp(ratio, HOLLOW_MIN_SURVIVAL, 1.0f))) << "ratio " << ratio << " max copies " << maxCopies;
-            EXPECT_LE(most, std::min(maxCopies, HOLLOW_MAX_SPLIT));
-            const double unknown = expectedWeight(f, 20, glm::vec3(ratio), 0.0f, 1.0f, maxCopies, &most);
+            // Light samples that bring all of L_o (a cut path keeps its light sample) or none (it ends here).
+            for (float direct : {ratio, 0.0f}) {
+                const double known = expectedWeight(f, 5, glm::vec3(1.0f), ratio, direct, 1.0f, maxCopies, &most);
+                EXPECT_NEAR(known, 1.0, tolerance(std::clamp(ratio, HOLLOW_MIN_SURVIVAL, 1.0f)))
+                    << "ratio " << ratio << " direct " << direct << " max copies " << maxCopies;
+                EXPECT_LE(most, std::min(maxCopies, HOLLOW_MAX_SPLIT));
+            }
+            const double unknown = expectedWeight(f, 20, glm::vec3(ratio), 0.0f, 0.0f, 1.0f, maxCopies, &most);
             EXPECT_NEAR(unknown, 1.0, tolerance(std::min(ratio, 1.0f))) << "beta " << ratio << " without an estimate";
         }
     }
@@ -59,19 +64,28 @@ TEST(GuidedRoulette, KeepsEveryPathsExpectedWeight) {
 
 TEST(GuidedRoulette, SplitsLargeContributionsAndThinsSmallOnes) {
     const gpu::FrameUniforms f = guidedFrame();
-    auto mean = [&](float ratio, uint32_t depth) {
+    // direct = ratio: the light sample is all of L_o, so a path that may not survive keeps it.
+    auto mean = [&](float ratio, uint32_t depth, float direct) {
         double copies = 0.0;
         for (int i = 0; i < 1000; ++i) {
-            gpu::RouletteDecision d = gpu::arrivalRoulette(f, depth, glm::vec3(1.0f), ratio, 1.0f, 16, (float(i) + 0.5f) / 1000.0f);
+            gpu::RouletteDecision d =
+                gpu::arrivalRoulette(f, depth, glm::vec3(1.0f), ratio, direct, 1.0f, 16, (float(i) + 0.5f) / 1000.0f);
             copies += d.copies * d.survival;  // the copies expected to continue past their light samples
         }
         return copies / 1000.0;
     };
-    EXPECT_NEAR(mean(2.5f, 5), 2.5, 1e-3) << "about r copies where r is above the window";
-    EXPECT_NEAR(mean(1.0f, 5), 1.0, 0.0) << "inside the window the path goes on as it is";
-    EXPECT_NEAR(mean(0.25f, 5), std::max(0.25f, HOLLOW_MIN_SURVIVAL), 1e-3) << "below it, it survives with probability r";
-    EXPECT_NEAR(mean(0.01f, 5), HOLLOW_MIN_SURVIVAL, 1e-3) << "but not less than the floor";
-    EXPECT_NEAR(mean(0.01f, 0), 1.0, 0.0) << "no roulette before rouletteDepth";
+    EXPECT_NEAR(mean(2.5f, 5, 2.5f), 2.5, 1e-3) << "about r copies where r is above the window";
+    EXPECT_NEAR(mean(1.0f, 5, 1.0f), 1.0, 0.0) << "inside the window the path goes on as it is";
+    EXPECT_NEAR(mean(0.25f, 5, 0.25f), std::max(0.25f, HOLLOW_MIN_SURVIVAL), 1e-3) << "below it, it survives with probability r";
+    EXPECT_NEAR(mean(0.01f, 5, 0.01f), HOLLOW_MIN_SURVIVAL, 1e-3) << "but not less than the floor";
+    EXPECT_NEAR(mean(0.01f, 0, 0.01f), 1.0, 0.0) << "no roulette before rouletteDepth";
+    int ended = 0;
+    for (int i = 0; i < 1000; ++i) {
+        gpu::RouletteDecision d = gpu::arrivalRoulette(f, 5, glm::vec3(1.0f), 0.25f, 0.1f, 1.0f, 16, (float(i) + 0.5f) / 1000.0f);
+        EXPECT_EQ(d.survival, 1.0f) << "a light sample of less than half of L_o: the path ends at arrival or goes on whole";
+        ended += d.copies == 0u ? 1 : 0;
+    }
+    EXPECT_NEAR(ended / 1000.0, 1.0 - std::max(0.25f, HOLLOW_MIN_SURVIVAL), 1e-3);
 }
 
 TEST(GuidedRoulette, CopiesDrawTheirOwnNumbers) {

@@ -295,8 +295,9 @@ struct GuideWorkItem {
     uint fieldLeaf;
     // The field leaf's estimate of the radiance a vertex there sends back (luminance); 0 where unknown.
     float outgoingRadiance;
+    float directRadiance;  // ... and of the part of it the vertex's light sample brings
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideWorkItem, 32);
+HOLLOW_STATIC_ASSERT_SIZE(GuideWorkItem, 36);
 
 // Adaptive guiding (--c-skel auto): the c and s of every skeleton node, fixed during a sample.
 struct NodeGuide {

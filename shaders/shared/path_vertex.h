@@ -265,8 +265,8 @@ HOLLOW_FN RouletteDecision vertexRoulette(FrameUniforms frame, PathHit hit, Guid
         return oneCopy();
     }
     float u = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)).w;
-    float direct = guide.node != HOLLOW_INVALID_INDEX ? guideSpatialNode(guide.node).directRadiance : 0.0f;
-    return arrivalRoulette(frame, hit.depth, hit.throughput, guide.outgoingRadiance, direct, pathEstimate, maxCopies, u);
+    return arrivalRoulette(frame, hit.depth, hit.throughput, guide.outgoingRadiance, guide.directRadiance,
+                           pathEstimate, maxCopies, u);
 }
 
 // Guided roulette's I for a path whose first vertex emitted `emitted` and has guide `guide`: what the

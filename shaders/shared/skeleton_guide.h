@@ -94,6 +94,7 @@ HOLLOW_FN GuideWorkItem noGuide(FrameUniforms frame, vec3 axis) {
     guide.node = HOLLOW_INVALID_INDEX;
     guide.fieldLeaf = HOLLOW_INVALID_INDEX;
     guide.outgoingRadiance = 0.0f;
+    guide.directRadiance = 0.0f;
     return guide;
 }
 

@@ -15,10 +15,10 @@ HOLLOW_FN uint guideFieldRoot(FrameUniforms frame, Surface surf) {
     return nearestSkeletonNode(frame, surf);
 }
 
-// The vertex's leaf (node: for its record, even where the field cannot sample), the leaf's L_o, and
-// where bounces sample the field, the leaf and its c: where c is 0 (the BSDF alone; the field's density
-// is still taken for the vertices that give records), else where the leaf's quadtree has weight above
-// the surface. No occlusion ray: the field learned where light comes from.
+// The vertex's leaf (node: for its record, even where the field cannot sample), the leaf's L_o and its
+// light samples' part of it, and where bounces sample the field, the leaf and its c: where c is 0 (the
+// BSDF alone; the field's density is still taken for the vertices that give records), else where the
+// leaf's quadtree has weight above the surface. No occlusion ray: the field learned where light comes from.
 HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
     GuideWorkItem g = noGuide(frame, surf.geometricNormal);
     uint root = guideFieldRoot(frame, surf);
@@ -32,6 +32,7 @@ HOLLOW_FN GuideWorkItem fieldGuideAtVertex(FrameUniforms frame, Surface surf) {
     g.node = leaf;  // the record names its leaf, so the host need not walk the tree again
     GuideSpatialNode s = guideSpatialNode(leaf);
     g.outgoingRadiance = s.outgoingRadiance;
+    g.directRadiance = s.directRadiance;
     if ((frame.flags & HOLLOW_FLAG_FIELD_SAMPLING) == 0u) {
         return g;
     }

@@ -8,12 +8,15 @@
 // first vertex plus that vertex's L_o. (The pixel's running mean as I, as Vorba & Krivanek have it,
 // measured 3.2-3.8x worse in relative MSE on corridor-1: its noise in dim pixels makes fireflies. The
 // first vertex's estimate depends on the field alone, so resumed and sharded renders decide alike.) Inside the weight window around 1 the
-// path goes on as it is; below it, it survives with probability r (weight 1 / r); above it, it splits
-// into about r copies of weight 1 / copies, each drawing its own light sample and continuation. A path
-// that may not survive still takes the vertex's light sample, which costs one shadow ray and is the
-// cheapest, least noisy part of what the vertex brings: roulette cuts only its continuation (killing at
-// arrival, light sample and all, cost 12 % more variance per sample on the Cornell box and 6 % on Sponza,
-// for no time saved). Any
+// path goes on as it is; below it, it survives with probability max(r, HOLLOW_MIN_SURVIVAL) (weight 1 /
+// that); above it, it splits
+// into about r copies of weight 1 / copies, each drawing its own light sample and continuation. Where
+// the leaf's light samples bring at least half of its L_o, a path that may not survive still takes the
+// vertex's light sample, one shadow ray and the least noisy part of what the vertex brings, and roulette
+// cuts only its continuation (ending every such path at arrival, light sample and all, cost 12 % more
+// variance per sample on the Cornell box and 6 % on Sponza for no time saved). Elsewhere the whole path
+// survives or ends at arrival (keeping every light sample cost the sky room a fifth of its samples, for
+// sun and sky samples that bring little at its dim vertices). Any
 // survival probability and any copy count chosen from what is known before the vertex keep the
 // estimator unbiased, whatever the estimates; they only decide where the paths go.
 #ifndef HOLLOW_GUIDED_ROULETTE_H
@@ -72,6 +75,7 @@ HOLLOW_FN RouletteDecision arrivalRoulette(FrameUniforms frame, uint depth, vec3
         return d;
     }
     float survive;
+    bool keepsLightSample = true;  // where the field does not know, as roulette by throughput does
     if (outgoing > 0.0f && pathEstimate > 0.0f) {
         float ratio = luminance(throughput) * outgoing / pathEstimate;
         if (ratio > 2.0f * HOLLOW_ROULETTE_WINDOW / (1.0f + HOLLOW_ROULETTE_WINDOW)) {
@@ -85,20 +89,19 @@ HOLLOW_FN RouletteDecision arrivalRoulette(FrameUniforms frame, uint depth, vec3
             return d;
         }
         survive = max(ratio, HOLLOW_MIN_SURVIVAL);
-        if (2.0f * direct < outgoing) {
-            // The light sample brings less than half of what the vertex sends back: it is not worth its
-            // shadow ray on a path that may end, so the whole path survives or ends here.
-            if (u >= survive) {
-                d.copies = 0u;
-            } else {
-                d.weight = 1.0f / survive;
-            }
-            return d;
-        }
+        // A light sample that brings less than half of what the vertex sends back is not worth its
+        // shadow ray on a path that may end: then the whole path survives or ends here.
+        keepsLightSample = 2.0f * direct >= outgoing;
     } else {
         survive = throughputSurvival(frame, depth, throughput);
     }
-    d.survival = survive;
+    if (keepsLightSample) {
+        d.survival = survive;
+    } else if (u >= survive) {
+        d.copies = 0u;
+    } else {
+        d.weight = 1.0f / survive;
+    }
     return d;
 }
 

@@ -76,7 +76,7 @@ TEST(GuidedRoulette, SplitsLargeContributionsAndThinsSmallOnes) {
     };
     EXPECT_NEAR(mean(2.5f, 5, 2.5f), 2.5, 1e-3) << "about r copies where r is above the window";
     EXPECT_NEAR(mean(1.0f, 5, 1.0f), 1.0, 0.0) << "inside the window the path goes on as it is";
-    EXPECT_NEAR(mean(0.25f, 5, 0.25f), std::max(0.25f, HOLLOW_MIN_SURVIVAL), 1e-3) << "below it, it survives with probability r";
+    EXPECT_NEAR(mean(0.25f, 5, 0.25f), std::max(0.25f, HOLLOW_MIN_SURVIVAL), 1e-3) << "below it, it survives with probability max(r, floor)";
     EXPECT_NEAR(mean(0.01f, 5, 0.01f), HOLLOW_MIN_SURVIVAL, 1e-3) << "but not less than the floor";
     EXPECT_NEAR(mean(0.01f, 0, 0.01f), 1.0, 0.0) << "no roulette before rouletteDepth";
     int ended = 0;

@@ -41,10 +41,10 @@ std::uint32_t copySlots(const IntegratorSettings& settings) {
     return settings.sampler.guidedRoulette ? HOLLOW_MAX_PATH_SPLITS + 1u : 1u;
 }
 
-SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton, int dilation) {
+SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton) {
     SkeletonGuide g;
     g.skeleton = &skeleton;
-    g.lookupOffset = (float(dilation) + 0.5f) * skeleton.grid.cellSize;
+    g.lookupOffset = (float(skeleton.dilation) + 0.5f) * skeleton.grid.cellSize;
     return g;
 }
 

@@ -29,9 +29,9 @@ struct SkeletonGuide {
     std::vector<gpu::NodeGuide> startNodeGuides;
 };
 
-// The guide for a skeleton whose voxelization thickened surfaces by `dilation` cells: the nearest-node
-// grid is read half a cell beyond the thickened surface, in the void the surface point faces.
-SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton, int dilation);
+// The guide for a skeleton: the nearest-node grid is read half a cell beyond the surface as its voxelization
+// thickened it (SkeletonPrecompute::dilation cells), in the void the surface point faces.
+SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton);
 
 struct IntegratorSettings {
     std::uint32_t width = 512;

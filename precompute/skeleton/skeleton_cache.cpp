@@ -41,6 +41,8 @@ void transfer(Archive& a, Result& r) {
     a.field(r.light.description);
     a.field(r.light.lightCount);
     a.field(r.light.outside);
+    a.field(r.dilation);
+    a.field(r.cameraCutOff);
     a.field(r.voidCells);
     a.field(r.droppedComponents);
     a.field(r.skeletonVoxels);
@@ -108,6 +110,8 @@ std::uint64_t skeletonCacheKey(const Scene& scene, const SkeletonOptions& o) {
         h.value(scene.sun->direction);
         h.value(scene.sun->irradiance);
     }
+    // Where the asked dilation cuts the camera off the light's void, a smaller one is taken.
+    if (scene.camera) h.value(scene.camera->position);
     h.value(o.voxelize.gridMax);
     h.value(o.voxelize.voxelSize);
     h.value(o.voxelize.dilation);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <map>
+#include <optional>
 
 #include "scene/environment_distribution.h"
 #include "shared/equirect.h"
@@ -53,6 +54,63 @@ VoidInfo keepLightComponent(const ByteGrid& coarseVoid, glm::vec3 light, const s
     ByteGrid solid = coarseVoid;
     for (std::uint8_t& c : solid.cells) c = c ? 0 : 1;
     return reachableVoid(solid, light, 4, file);
+}
+
+// Whether a void cell lies within `radius` cells of p (the camera may sit within a dilated wall's cells);
+// nullopt where p is outside the grid (the Cornell box's camera looks in from outside its bounds).
+std::optional<bool> voidNear(const ByteGrid& voidCells, glm::vec3 p, int radius) {
+    const glm::ivec3 cell = voidCells.shape.cellOf(p);
+    if (!voidCells.shape.contains(cell)) return std::nullopt;
+    for (int dz = -radius; dz <= radius; ++dz)
+        for (int dy = -radius; dy <= radius; ++dy)
+            for (int dx = -radius; dx <= radius; ++dx) {
+                glm::ivec3 c = cell + glm::ivec3(dx, dy, dz);
+                if (voidCells.shape.contains(c) && voidCells.at(c.x, c.y, c.z)) return true;
+            }
+    return false;
+}
+
+struct LitVoid {
+    VoidInfo info;
+    int dilation = 0;
+    bool cameraCutOff = false;
+    std::size_t solidBytes = 0;
+    double voxelizeSeconds = 0.0, floodSeconds = 0.0;  // of every dilation tried
+};
+
+// Voxelizes with dilation d and floods the void from the light.
+LitVoid voidWithDilation(const Scene& scene, const GridShape& grid, glm::vec3 light, int d) {
+    Stopwatch clock;
+    LitVoid r;
+    r.dilation = d;
+    ByteGrid solid = voxelizeSurfaces(scene, grid, d);
+    r.solidBytes = solid.cells.size();
+    r.voxelizeSeconds = clock.lap();
+    r.info = reachableVoid(solid, light, 4 + d, scene.sourceFile);
+    r.floodSeconds = clock.lap();
+    if (scene.camera) {
+        r.cameraCutOff = voidNear(r.info.voidCells, scene.camera->position, d + 1) == false;
+    }
+    return r;
+}
+
+// The void the light reaches, with the asked dilation, or the largest smaller one that leaves the camera in
+// it: dilation closes the cracks of leaky meshes, and with them doorways narrower than about two cells
+// (door-ajar's 10 cm slit at 250 cells), which cut the camera's room off the light's void and leave a
+// skeleton of the lit room alone. Where no dilation joins them, the asked one stands, and cameraCutOff says so.
+LitVoid litVoid(const Scene& scene, const GridShape& grid, glm::vec3 light, int dilation) {
+    LitVoid asked = voidWithDilation(scene, grid, light, dilation);
+    for (int d = dilation - 1; asked.cameraCutOff && d >= 0; --d) {
+        LitVoid tried = voidWithDilation(scene, grid, light, d);
+        asked.voxelizeSeconds += tried.voxelizeSeconds;
+        asked.floodSeconds += tried.floodSeconds;
+        if (!tried.cameraCutOff) {
+            tried.voxelizeSeconds = asked.voxelizeSeconds;
+            tried.floodSeconds = asked.floodSeconds;
+            return tried;
+        }
+    }
+    return asked;
 }
 
 // Graph nodes found on the coarse grid point at a fine void cell of their block (all of them are void).
@@ -174,14 +232,15 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     if (outside) voxelize.padding = std::max(voxelize.padding, kOutsidePadding);
     r.grid = makeGridShape(scene, voxelize);
     r.light = primaryLight(scene, (outside ? 0.5f * float(voxelize.padding) : 1.5f) * r.grid.cellSize);
-    ByteGrid solid = voxelizeSurfaces(scene, r.grid, options.voxelize.dilation);
-    r.stages.push_back({"voxelize", clock.lap(), solid.cells.size()});
-
-    VoidInfo v = reachableVoid(solid, r.light.position, 4 + options.voxelize.dilation, scene.sourceFile);
+    LitVoid lit = litVoid(scene, r.grid, r.light.position, options.voxelize.dilation);
+    clock.lap();
+    VoidInfo& v = lit.info;
+    r.dilation = lit.dilation;
+    r.cameraCutOff = lit.cameraCutOff;
     r.voidCells = v.voidCount;
     r.droppedComponents = v.droppedComponents;
-    std::vector<std::uint8_t>().swap(solid.cells);
-    r.stages.push_back({"void flood fill", clock.lap(), v.voidCells.cells.size()});
+    r.stages.push_back({"voxelize", lit.voxelizeSeconds, lit.solidBytes});
+    r.stages.push_back({"void flood fill", lit.floodSeconds, v.voidCells.cells.size()});
 
     r.skeletonScale = options.skeletonScale > 0 ? options.skeletonScale
                                                 : (std::max({r.grid.size.x, r.grid.size.y, r.grid.size.z}) > 300 ? 2 : 1);

@@ -41,6 +41,10 @@ struct PrimaryLight {
 struct SkeletonPrecompute {
     GridShape grid;
     PrimaryLight light;
+    // The surface dilation the void was found with: VoxelizeOptions::dilation, or less where that cut the
+    // camera off the light's void and less did not (precomputeSkeleton).
+    int dilation = 1;
+    bool cameraCutOff = false;  // the camera is in the grid but not in the light's void, at any dilation
     std::size_t voidCells = 0;
     std::size_t droppedComponents = 0;
     std::size_t skeletonVoxels = 0;

@@ -97,7 +97,7 @@ TEST_F(FilmResume, ResumedAdaptiveRenderEqualsUninterrupted) {
     options.voxelize.gridMax = 48;
     const SkeletonPrecompute skeleton =
         precomputeSkeleton(loadSceneFile(std::string(HOLLOW_SOURCE_DIR) + "/scenes/cornell-box/cornell-box.json"), options);
-    const SkeletonGuide guide = skeletonGuide(skeleton, options.voxelize.dilation);
+    const SkeletonGuide guide = skeletonGuide(skeleton);
     // Without NEE the prior is c = 0.5 at every node, which the updates change: a guide that learned
     // differs from one starting again.
     SamplerSpec adaptive{Sampler::Mis, false, 0.0f, 8.0f, true};

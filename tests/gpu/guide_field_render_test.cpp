@@ -27,7 +27,7 @@ std::unique_ptr<FieldSampler> fieldSampler(Sampler which, const std::string& sce
         SkeletonOptions o;
         o.voxelize.gridMax = gridMax;
         s->skeleton = precomputeSkeleton(loadSceneFile(scene), o);
-        s->sampler.guide = skeletonGuide(s->skeleton, o.voxelize.dilation);
+        s->sampler.guide = skeletonGuide(s->skeleton);
     }
     return s;
 }

@@ -21,7 +21,7 @@ SkeletonPrecompute skeletonFor(const std::string& path, int gridMax) {
 // --sampler mis with c and s, or skeleton for c = 1.
 TestSampler guideFor(const SkeletonPrecompute& k, float c, float s) {
     Sampler sampler = c >= 1.0f ? Sampler::Skeleton : Sampler::Mis;
-    return {{sampler, true, c, s}, skeletonGuide(k, SkeletonOptions().voxelize.dilation)};
+    return {{sampler, true, c, s}, skeletonGuide(k)};
 }
 
 // --c-skel auto: c and s per node, learned between samples.

@@ -26,11 +26,18 @@ TEST(SkeletonCache, RoundTripStaleAndCorrupt) {
     EXPECT_EQ(first.nearestNode.node, second.nearestNode.node);
     EXPECT_EQ(first.importance.points, second.importance.points);
     EXPECT_EQ(first.graph.edges.size(), second.graph.edges.size());
+    EXPECT_EQ(first.dilation, second.dilation);
+    EXPECT_EQ(first.cameraCutOff, second.cameraCutOff);
 
     // Other parameters: another key, so another entry.
     SkeletonOptions other = o;
     other.nodeSpacing = 6.0f;
     EXPECT_NE(skeletonCacheKey(scene, o), skeletonCacheKey(scene, other));
+    // Another camera may take another dilation (precomputeSkeleton): another key too.
+    Scene moved = scene;
+    moved.camera = Camera{};
+    moved.camera->position = glm::vec3(1.0f, 1.0f, 20.0f);
+    EXPECT_NE(skeletonCacheKey(scene, o), skeletonCacheKey(moved, o));
     std::string why;
     std::uint64_t key = skeletonCacheKey(scene, o);
     char name[32];

@@ -148,5 +148,34 @@ TEST(SkeletonPipeline, SkyLitRoomSkeletonLeadsOutThroughTheWindow) {
     EXPECT_FALSE(inRoom(k.graph.nodes[k.importance.lightNode].position)) << "the light node is outside";
 }
 
+// Door-ajar's rooms are joined by a 10 cm slit, three cells at 250 cells: the default dilation closes it,
+// which would leave the camera's room out of the light's void and the skeleton one node in the lit room.
+// The precompute takes dilation 0, which keeps the camera's room, and a skeleton running through the slit.
+// A camera inside the dividing wall (a hollow of its own) is cut off at every dilation: it is reported,
+// and the asked dilation stands.
+TEST(SkeletonPipeline, DilationKeepsTheCamerasRoomInTheLightsVoid) {
+    Scene scene = loadSceneFile(std::string(HOLLOW_SOURCE_DIR) + "/scenes/door-ajar/door-ajar.json");
+    ASSERT_TRUE(scene.camera.has_value());
+    SkeletonOptions o;
+    o.voxelize.gridMax = 250;
+    SkeletonPrecompute k = precomputeSkeleton(scene, o);
+    EXPECT_EQ(k.dilation, 0);
+    EXPECT_FALSE(k.cameraCutOff);
+    std::size_t cameraRoomNodes = 0, towardSlit = 0;
+    for (std::size_t n = 0; n < k.graph.nodes.size(); ++n) {
+        glm::vec3 p = k.graph.nodes[n].position;
+        if (p.x > 4.0f) continue;
+        ++cameraRoomNodes;
+        towardSlit += k.importance.points[n].x > p.x ? 1 : 0;
+    }
+    EXPECT_GT(cameraRoomNodes, 2u) << k.graph.nodes.size() << " nodes";
+    EXPECT_EQ(towardSlit, cameraRoomNodes) << "every camera-room node's importance point lies toward the slit";
+
+    scene.camera->position = glm::vec3(4.2f, 1.0f, 1.0f);  // inside the dividing wall
+    SkeletonPrecompute walled = precomputeSkeleton(scene, o);
+    EXPECT_EQ(walled.dilation, 1);
+    EXPECT_TRUE(walled.cameraCutOff);
+}
+
 }  // namespace
 }  // namespace hollow::test

@@ -11,7 +11,7 @@ SamplerRun runConvergence(const ConvergenceSetup& setup, const BenchSampler& sam
     job.settings = setup.settings;
     job.settings.sampler = sampler.spec;
     if (sampler.spec.usesSkeleton() && setup.skeleton) {
-        job.settings.guide = skeletonGuide(*setup.skeleton, setup.skeletonDilation);
+        job.settings.guide = skeletonGuide(*setup.skeleton);
     }
     job.backend = setup.backend;
     job.seconds = setup.seconds;

@@ -37,7 +37,6 @@ struct ConvergenceSetup {
     Backend backend = Backend::Gpu;
     IntegratorSettings settings;         // resolution, camera, depth, seed
     const SkeletonPrecompute* skeleton = nullptr;
-    int skeletonDilation = 1;
     double seconds = 10.0;               // per sampler: equal time
     const Image* reference = nullptr;
     Tonemap tonemap;

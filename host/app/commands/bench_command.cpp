@@ -158,6 +158,7 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     SkeletonOptions options;
     options.voxelize.gridMax = b.size.skeletonGrid;
     result.skeleton = precomputeSkeleton(scene, options);
+    warnIfCameraCutOff(result.skeleton, "--skeleton-grid");
 
     ConvergenceSetup setup;
     setup.tables = &tables;
@@ -168,7 +169,6 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
     setup.settings.maxDepth = scene.settings.maxDepth.value_or(kDefaultMaxDepth);
     setup.settings.camera = scene.camera.value_or(defaultCamera(scene));
     setup.skeleton = &result.skeleton;
-    setup.skeletonDilation = options.voxelize.dilation;
     setup.seconds = b.size.seconds;
 
     ReferenceRequest request;

@@ -18,6 +18,11 @@ Action addSkeletonCommand(CLI::App& app);
 Action addBenchCommand(CLI::App& app);
 Action addMergeCommand(CLI::App& app);
 
+struct SkeletonPrecompute;
+// Warns on stderr where the camera is not in the void the light reaches (SkeletonPrecompute::cameraCutOff):
+// the skeleton then leads nowhere near what the camera sees. gridFlag: the command's grid flag.
+void warnIfCameraCutOff(const SkeletonPrecompute& skeleton, const char* gridFlag);
+
 // "WIDTHxHEIGHT" (each 1..16384), for --res; throws std::runtime_error naming the flag.
 void parseResolution(const std::string& text, std::uint32_t& width, std::uint32_t& height);
 

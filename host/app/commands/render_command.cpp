@@ -273,6 +273,7 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
         holder = cachedSkeleton(scene, options, defaultCacheDirectory(), status);
         if (!a.quiet) std::fprintf(stderr, "skeleton: %s\n", status.c_str());
         if (!holder->grid.note.empty()) std::fprintf(stderr, "note: skeleton %s\n", holder->grid.note.c_str());
+        warnIfCameraCutOff(*holder, "--skeleton-grid");
     } catch (const InputError& e) {
         // The field learns without a skeleton too, from one uniform root (what ppg does).
         const Sampler fallback = job.settings.sampler.learnsField() ? Sampler::Ppg : Sampler::Bsdf;
@@ -281,7 +282,7 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
                      samplerInfo(fallback).name);
         return;
     }
-    job.settings.guide = skeletonGuide(*holder, options.voxelize.dilation);
+    job.settings.guide = skeletonGuide(*holder);
 }
 
 // --guide-ply: the skeleton graph with the c and s every node ended with (learned, or the render's own).

@@ -39,7 +39,7 @@ void addGridOptions(CLI::App* cmd, SkeletonArgs& a) {
     cmd->add_option("--voxel-size", a.voxelSize, "Cell size in scene units, instead of --grid-max")
         ->check(CLI::PositiveNumber)
         ->excludes(grid);
-    cmd->add_option("--dilation", a.dilation, "Thicken surfaces by this many cells to close cracks in non-watertight meshes (default 1)")
+    cmd->add_option("--dilation", a.dilation, "Thicken surfaces by this many cells to close cracks in non-watertight meshes (default 1); fewer where that many would cut the camera off the light's void (a doorway narrower than about two cells) and fewer would not")
         ->check(CLI::Range(0, 4));
     cmd->add_option("--skeleton-scale", a.skeletonScale,
                     "Thin on a grid this many times coarser (default: 2 above 300 cells on the longest side, else 1)")
@@ -55,12 +55,11 @@ SkeletonPrecompute run(const SkeletonArgs& a, const Scene& scene) {
     options.voxelize.voxelSize = a.voxelSize;
     options.voxelize.dilation = a.dilation;
     options.skeletonScale = a.skeletonScale;
-    if (a.noCache) {
-        return precomputeSkeleton(scene, options);
-    }
     std::string status;
-    SkeletonPrecompute r = cachedSkeleton(scene, options, a.cacheDir, status);
-    std::fprintf(stderr, "skeleton: %s\n", status.c_str());
+    SkeletonPrecompute r = a.noCache ? precomputeSkeleton(scene, options)
+                                     : cachedSkeleton(scene, options, a.cacheDir, status);
+    if (!a.noCache) std::fprintf(stderr, "skeleton: %s\n", status.c_str());
+    warnIfCameraCutOff(r, "--grid-max");
     return r;
 }
 
@@ -76,6 +75,8 @@ nlohmann::json report(const SkeletonPrecompute& r) {
             {"grid_note", r.grid.note},
             {"light", r.light.description},
             {"lights_in_scene", r.light.lightCount},
+            {"dilation", r.dilation},
+            {"camera_cut_off", r.cameraCutOff},
             {"void_cells", r.voidCells},
             {"dropped_void_components", r.droppedComponents},
             {"skeleton_voxels", r.skeletonVoxels},
@@ -109,6 +110,8 @@ void printReport(const nlohmann::json& j) {
                 j["void_cells"].get<std::size_t>(), j["dropped_void_components"].get<std::size_t>(),
                 j["skeleton_voxels"].get<std::size_t>(), j["thinning_rounds"].get<int>(),
                 j["cavity_punctures"].get<std::size_t>());
+    std::printf("surfaces dilated by %d cells%s\n", j["dilation"].get<int>(),
+                j["camera_cut_off"].get<bool>() ? "; the camera is not in the light's void (see the render's warning)" : "");
     std::printf("skeleton computed at 1/%d resolution (%zu void pieces cut off by coarsening)\n",
                 j["skeleton_scale"].get<int>(), j["coarse_dropped_components"].get<std::size_t>());
     std::printf("graph: %zu nodes, %zu edges, %u components, %lld independent cycles\n",
@@ -143,6 +146,15 @@ void writeOverlay(const SkeletonArgs& a, const Scene& scene, const SkeletonPreco
 }
 
 }  // namespace
+
+void warnIfCameraCutOff(const SkeletonPrecompute& skeleton, const char* gridFlag) {
+    if (!skeleton.cameraCutOff) return;
+    std::fprintf(stderr,
+                 "warning: the camera is not in the void the light reaches on the skeleton's grid (a passage on the "
+                 "way is narrower than about a cell, or there is none): the skeleton leads nowhere near what the "
+                 "camera sees; a finer %s may open it\n",
+                 gridFlag);
+}
 
 Action addPrecomputeCommand(CLI::App& app) {
     auto args = std::make_shared<SkeletonArgs>();

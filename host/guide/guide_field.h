@@ -44,8 +44,13 @@ struct GuideFieldOptions {
 
 // The c a leaf chooses from: the one of least estimated second moment of the vertex's estimate
 // (f cos L_i / mixture density) over its pass's records, times its cost (guidedVertexCost). 0 turns the
-// field off there.
-inline constexpr std::array<float, 6> kGuideProbabilityCandidates = {0.0f, 0.1f, 0.3f, 0.5f, 0.7f, 0.9f};
+// field off there. Up to 0.7: a direction the field thinks dark is still drawn with at least 1 - c of the
+// BSDF's density, so its weight is at most 1 / (1 - c) of the BSDF's, and that compounds over a path's
+// vertices in one leaf. With 0.9 (10x a vertex) a door-ajar path bouncing in a corner of the camera's
+// room reached the slit at 170000x its pixel (equal time: 0.47x of pt+nee over 5 rounds, one of them
+// 0.02x); with 0.7 1.00x, and the corridors are unchanged (corridor-1 3.67 -> 3.65x, corridor-2 4.63 ->
+// 4.98x); 0.5 cost corridor-1 a fifth of its samples' worth.
+inline constexpr std::array<float, 5> kGuideProbabilityCandidates = {0.0f, 0.1f, 0.3f, 0.5f, 0.7f};
 
 // One spatial root: its box and its prior.
 struct FieldRoot {

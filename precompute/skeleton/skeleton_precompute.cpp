@@ -59,15 +59,8 @@ VoidInfo keepLightComponent(const ByteGrid& coarseVoid, glm::vec3 light, const s
 // Whether a void cell lies within `radius` cells of p (the camera may sit within a dilated wall's cells);
 // nullopt where p is outside the grid (the Cornell box's camera looks in from outside its bounds).
 std::optional<bool> voidNear(const ByteGrid& voidCells, glm::vec3 p, int radius) {
-    const glm::ivec3 cell = voidCells.shape.cellOf(p);
-    if (!voidCells.shape.contains(cell)) return std::nullopt;
-    for (int dz = -radius; dz <= radius; ++dz)
-        for (int dy = -radius; dy <= radius; ++dy)
-            for (int dx = -radius; dx <= radius; ++dx) {
-                glm::ivec3 c = cell + glm::ivec3(dx, dy, dz);
-                if (voidCells.shape.contains(c) && voidCells.at(c.x, c.y, c.z)) return true;
-            }
-    return false;
+    if (!voidCells.shape.contains(voidCells.shape.cellOf(p))) return std::nullopt;
+    return nearestCellHolding(voidCells, p, radius, 1).x >= 0;
 }
 
 struct LitVoid {
@@ -233,7 +226,7 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     r.grid = makeGridShape(scene, voxelize);
     r.light = primaryLight(scene, (outside ? 0.5f * float(voxelize.padding) : 1.5f) * r.grid.cellSize);
     LitVoid lit = litVoid(scene, r.grid, r.light.position, options.voxelize.dilation);
-    clock.lap();
+    clock.lap();  // litVoid timed its own stages, over every dilation it tried
     VoidInfo& v = lit.info;
     r.dilation = lit.dilation;
     r.cameraCutOff = lit.cameraCutOff;

@@ -39,4 +39,24 @@ struct ByteGrid {
     std::uint8_t at(int x, int y, int z) const { return cells[shape.index(x, y, z)]; }
 };
 
+// Among the cells within `radius` cells of p's (a box), the one holding `value` whose centre is nearest p;
+// ivec3(-1) where none does.
+inline glm::ivec3 nearestCellHolding(const ByteGrid& grid, glm::vec3 p, int radius, std::uint8_t value) {
+    const glm::ivec3 cell = grid.shape.cellOf(p);
+    float best = 3.4e38f;
+    glm::ivec3 nearest(-1);
+    for (int dz = -radius; dz <= radius; ++dz)
+        for (int dy = -radius; dy <= radius; ++dy)
+            for (int dx = -radius; dx <= radius; ++dx) {
+                const glm::ivec3 c = cell + glm::ivec3(dx, dy, dz);
+                if (!grid.shape.contains(c) || grid.at(c.x, c.y, c.z) != value) continue;
+                const float d = glm::length(grid.shape.center(c) - p);
+                if (d < best) {
+                    best = d;
+                    nearest = c;
+                }
+            }
+    return nearest;
+}
+
 }  // namespace hollow

@@ -243,23 +243,7 @@ VoidInfo reachableVoid(const ByteGrid& solid, glm::vec3 seedPoint, int searchRad
         throw InputError(file, "light", "the light lies outside the voxel grid");
     }
     // Nearest empty cell to the seed point (lights sit on surfaces, whose cells are solid).
-    float best = 3.4e38f;
-    glm::ivec3 seed(-1);
-    for (int dz = -searchRadius; dz <= searchRadius; ++dz) {
-        for (int dy = -searchRadius; dy <= searchRadius; ++dy) {
-            for (int dx = -searchRadius; dx <= searchRadius; ++dx) {
-                glm::ivec3 c = cell + glm::ivec3(dx, dy, dz);
-                if (!shape.contains(c) || solid.at(c.x, c.y, c.z)) {
-                    continue;
-                }
-                float d = glm::length(shape.center(c) - seedPoint);
-                if (d < best) {
-                    best = d;
-                    seed = c;
-                }
-            }
-        }
-    }
+    const glm::ivec3 seed = nearestCellHolding(solid, seedPoint, searchRadius, 0);
     if (seed.x < 0) {
         throw InputError(file, "void", "no empty cell within " + std::to_string(searchRadius) +
                                            " cells of the light: the scene has no void there");

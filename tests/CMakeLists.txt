@@ -67,12 +67,14 @@ add_executable(hollow_tests
   ${GLSL_OFFSETS}
   support/chi_square.cpp
   shared/sampling_chi_square_test.cpp
+  shared/portal_sampling_test.cpp
   support/void_grids.cpp
   skeleton/simple_points_test.cpp
   skeleton/distance_transform_test.cpp
   skeleton/thinning_test.cpp
   skeleton/skeleton_precompute_test.cpp
   skeleton/skeleton_cache_test.cpp
+  skeleton/portals_test.cpp
   skeleton/nearest_node_bricks_test.cpp)
 target_include_directories(hollow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(hollow_tests PRIVATE hollow_skeleton hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb

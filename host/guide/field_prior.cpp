@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 #include "shared/equal_area.h"
@@ -23,48 +22,15 @@ std::optional<PriorCone> coneToward(glm::vec3 from, glm::vec3 to, float radius, 
     return PriorCone{d / distance, std::cos(halfAngle), weight};
 }
 
-std::vector<std::vector<std::uint32_t>> neighbours(const SkeletonGraph& graph) {
-    std::vector<std::vector<std::uint32_t>> adjacent(graph.nodes.size());
-    for (const SkeletonEdge& e : graph.edges) {
-        adjacent[e.a].push_back(e.b);
-        adjacent[e.b].push_back(e.a);
-    }
-    return adjacent;
-}
-
-// The node of least radius on n's descent to the light node (always to the neighbour of least path
-// cost), n itself and the light node excluded; n when there is none.
-std::uint32_t openingOnTheWay(const SkeletonPrecompute& k, const std::vector<std::vector<std::uint32_t>>& adjacent,
-                              std::uint32_t n) {
-    const std::vector<float>& cost = k.importance.pathCost;
-    std::uint32_t opening = n;
-    float least = std::numeric_limits<float>::infinity();
-    std::uint32_t at = n;
-    for (std::size_t steps = 0; steps < k.graph.nodes.size() && at != k.importance.lightNode; ++steps) {
-        std::uint32_t next = at;
-        for (std::uint32_t m : adjacent[at]) {
-            if (cost[m] < cost[next]) next = m;
-        }
-        if (next == at) break;  // no way down: unreachable or a local minimum
-        at = next;
-        if (at != k.importance.lightNode && k.graph.nodes[at].radius < least) {
-            least = k.graph.nodes[at].radius;
-            opening = at;
-        }
-    }
-    return opening;
-}
-
 }  // namespace
 
 std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& k) {
-    const auto adjacent = neighbours(k.graph);
     std::vector<FieldPrior> priors(k.graph.nodes.size());
     for (std::uint32_t n = 0; n < priors.size(); ++n) {
         const SkeletonNode& node = k.graph.nodes[n];
         std::vector<PriorCone> cones;
         if (auto c = coneToward(node.position, k.importance.points[n], node.radius, 1.0f)) cones.push_back(*c);
-        std::uint32_t opening = openingOnTheWay(k, adjacent, n);
+        std::uint32_t opening = k.portals.openingOfNode[n];
         if (opening != n) {
             const SkeletonNode& o = k.graph.nodes[opening];
             if (auto c = coneToward(node.position, o.position, o.radius, 1.0f)) cones.push_back(*c);

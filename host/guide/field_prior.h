@@ -23,8 +23,8 @@ struct FieldPrior {
 };
 
 // Per skeleton node, seen from the node: a cone toward its importance point, and a cone across the
-// opening on its way to the light, the node of least void radius on its descent to the light node
-// (pathCost), as a disk of that radius facing the node. Each carries 0.4, the uniform share 0.2; a node
+// opening on its way to the light (SkeletonPortals::openingOfNode), as a disk of its radius facing the
+// node. Each carries 0.4, the uniform share 0.2; a node
 // without one of them gives its share to the other.
 std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& skeleton);
 

@@ -1,5 +1,7 @@
 #include "guide/field_roots.h"
 
+#include <algorithm>
+#include <map>
 #include <numeric>
 
 #include "scene/scene.h"
@@ -71,6 +73,31 @@ void mixPrior(FieldPrior& into, const FieldPrior& node, float share) {
     into.uniformWeight += share * node.uniformWeight;
 }
 
+gpu::GuidePortal guidePortal(const SkeletonPortal& p) {
+    gpu::GuidePortal g{};
+    g.corner = p.corner;
+    g.edgeU = p.edgeU;
+    g.edgeV = p.edgeV;
+    g.share = kPriorPortalShare;
+    return g;
+}
+
+// The portal of most of the members' void (none where no portal holds half of it).
+gpu::GuidePortal rootPortal(const SkeletonPrecompute& k, const std::vector<NodeRegion>& regions,
+                            const std::vector<std::uint32_t>& members) {
+    std::map<std::uint32_t, double> cellsOfPortal;
+    double cells = 0.0;
+    for (std::uint32_t n : members) {
+        const double c = std::max(regions[n].cells, 1.0);
+        cells += c;
+        if (k.portals.portalOfNode[n] != kNoPortal) cellsOfPortal[k.portals.portalOfNode[n]] += c;
+    }
+    auto most = std::max_element(cellsOfPortal.begin(), cellsOfPortal.end(),
+                                 [](const auto& a, const auto& b) { return a.second < b.second; });
+    if (most == cellsOfPortal.end() || most->second < 0.5 * cells) return gpu::GuidePortal{};
+    return guidePortal(k.portals.portals[most->first]);
+}
+
 }  // namespace
 
 FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots) {
@@ -79,7 +106,8 @@ FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots)
     FieldRoots out;
     if (regions.size() <= maxRoots) {
         for (std::size_t n = 0; n < regions.size(); ++n) {
-            out.roots.push_back(FieldRoot{regions[n].box.min, regions[n].box.max, std::move(priors[n])});
+            out.roots.push_back(FieldRoot{regions[n].box.min, regions[n].box.max, std::move(priors[n]),
+                                          rootPortal(k, regions, {std::uint32_t(n)})});
         }
         return out;
     }
@@ -102,7 +130,7 @@ FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots)
             mixPrior(prior, priors[n], float(std::max(regions[n].cells, 1.0) / cells));
             out.rootOfEntry[n] = std::uint32_t(out.roots.size());
         }
-        out.roots.push_back(FieldRoot{box.min, box.max, std::move(prior)});
+        out.roots.push_back(FieldRoot{box.min, box.max, std::move(prior), rootPortal(k, regions, members)});
         members.clear();
     };
     double filled = 0.0;
@@ -127,7 +155,7 @@ FieldRoots sceneFieldRoot(const SceneTables& tables) {
         bounds.extend(glm::vec3(1.0f));
     }
     FieldRoots out;
-    out.roots = {FieldRoot{bounds.min, bounds.max, FieldPrior{}}};
+    out.roots = {FieldRoot{bounds.min, bounds.max, FieldPrior{}, gpu::GuidePortal{}}};
     return out;
 }
 

@@ -16,13 +16,14 @@ GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
     if (roots_.empty()) throw std::invalid_argument("a guide field needs at least one spatial root");
     for (std::uint32_t root : roots.rootOfEntry) {
         if (root >= roots_.size()) throw std::invalid_argument("a guide field entry leads to no root");
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_REDIRECT, 0.0f, rootBase_ + root, 0.0f, 0.0f, 0.0f});
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_REDIRECT, 0.0f, rootBase_ + root, 0.0f, 0.0f, 0.0f, {}});
         leafOfNode_.push_back(HOLLOW_INVALID_INDEX);
     }
     for (std::uint32_t r = 0; r < roots_.size(); ++r) {
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f, 0.0f});
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f, 0.0f, {}});
         leafOfNode_.push_back(r);
-        Leaf leaf{rootBase_ + r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability};
+        Leaf leaf{rootBase_ + r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability,
+                  roots_[r].portal.share};
         leaf.sampling = priorTree(roots_[r].prior, options_.quadSplitFraction, options_.maxQuadDepth,
                                   options_.maxQuadNodes);
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
@@ -73,28 +74,42 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
             leaf.directSum += finite ? double(r.direct) : 0.0;
             if (!options_.directional) continue;
             leaf.collecting.splat(gpu::directionToSquare(r.direction), r.radiance / r.mixturePdf);
-            // E[(f L)^2 / (p_drawn p_c)] over the drawn directions is the second moment under c.
+            // E[(f L)^2 / (p_drawn p_cq)] over the drawn directions is the second moment under (c, q).
             const double estimate = double(r.bsdfCosine) * double(r.radiance);
+            const std::size_t shares = roots_[leaf.root].portal.share > 0.0f ? kPortalShareCandidates.size() : 1;
             for (std::size_t c = 0; c < kGuideProbabilityCandidates.size(); ++c) {
                 const double pc = kGuideProbabilityCandidates[c];
-                const double mixture = pc * r.guidePdf + (1.0 - pc) * r.bsdfPdf;
-                leaf.secondMoment[c] += mixture > 0.0 ? estimate * estimate / (double(r.mixturePdf) * mixture) : 0.0;
+                for (std::size_t q = 0; q < shares; ++q) {
+                    const double pq = kPortalShareCandidates[q];
+                    const double guide = (1.0 - pq) * r.guidePdf + pq * r.portalPdf;
+                    const double mixture = pc * guide + (1.0 - pc) * r.bsdfPdf;
+                    leaf.secondMoment[c][q] += mixture > 0.0 ? estimate * estimate / (double(r.mixturePdf) * mixture) : 0.0;
+                }
             }
         }
     });
 }
 
-// The candidate c of least second moment times cost, once the leaf has records enough to tell.
+// The candidates c and q of least second moment times cost, once the leaf has records enough to tell. A
+// leaf without a portal tries q = 0 alone; one that turns off (c = 0) keeps its q for the vertices that
+// explore.
 void GuideField::learnProbability(Leaf& leaf) const {
     if (leaf.records < options_.minRecordsForProbability) return;
-    auto costed = [&](std::size_t c) {
-        return leaf.secondMoment[c] * (kGuideProbabilityCandidates[c] > 0.0f ? double(options_.guidedVertexCost) : 1.0);
+    const std::size_t shares = roots_[leaf.root].portal.share > 0.0f ? kPortalShareCandidates.size() : 1;
+    auto costed = [&](std::size_t c, std::size_t q) {
+        return leaf.secondMoment[c][q] * (kGuideProbabilityCandidates[c] > 0.0f ? double(options_.guidedVertexCost) : 1.0);
     };
-    std::size_t best = 0;
+    std::size_t bestC = 0, bestQ = 0;
     for (std::size_t c = 1; c < kGuideProbabilityCandidates.size(); ++c) {
-        if (costed(c) < costed(best)) best = c;
+        for (std::size_t q = 0; q < shares; ++q) {
+            if (costed(c, q) < costed(bestC, bestQ)) {
+                bestC = c;
+                bestQ = q;
+            }
+        }
     }
-    leaf.guideProbability = kGuideProbabilityCandidates[best];
+    leaf.guideProbability = kGuideProbabilityCandidates[bestC];
+    if (bestC > 0 && shares > 1) leaf.portalShare = kPortalShareCandidates[bestQ];
 }
 
 // The leaf becomes two across the longest side of its box; both start from its distributions.
@@ -104,7 +119,7 @@ void GuideField::splitLeaf(std::size_t index) {
     std::uint32_t axis = extent.x >= extent.y && extent.x >= extent.z ? 0u : (extent.y >= extent.z ? 1u : 2u);
     float split = 0.5f * (first.lo[int(axis)] + first.hi[int(axis)]);
     std::uint32_t child = std::uint32_t(spatial_.size());
-    spatial_[first.node] = {axis, split, child, 0.0f, 0.0f, 0.0f};
+    spatial_[first.node] = {axis, split, child, 0.0f, 0.0f, 0.0f, {}};
     first.secondMoment = {};
     leafOfNode_[first.node] = HOLLOW_INVALID_INDEX;
     first.depth += 1;
@@ -116,7 +131,7 @@ void GuideField::splitLeaf(std::size_t index) {
     second.secondMoment = {};
     for (int i = 0; i < 2; ++i) {
         spatial_.push_back(
-            {HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, first.guideProbability, first.outgoingRadiance, first.directRadiance});
+            {HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, first.guideProbability, first.outgoingRadiance, first.directRadiance, {}});
     }
     leafOfNode_.push_back(std::uint32_t(index));
     leafOfNode_.push_back(std::uint32_t(leaves_.size()));
@@ -176,6 +191,8 @@ void GuideField::flatten() {
         spatial_[leaf.node].guideProbability = leaf.guideProbability;
         spatial_[leaf.node].outgoingRadiance = leaf.outgoingRadiance;
         spatial_[leaf.node].directRadiance = leaf.directRadiance;
+        spatial_[leaf.node].portal = roots_[leaf.root].portal;
+        spatial_[leaf.node].portal.share = leaf.portalShare;
     }
 }
 
@@ -220,6 +237,7 @@ void GuideField::transfer(Archive& a, Field& f) {
         a.field(l.hi);
         a.field(l.records);
         a.field(l.guideProbability);
+        a.field(l.portalShare);
         a.field(l.secondMoment);
         a.field(l.depth);
         a.field(l.outgoingSum);

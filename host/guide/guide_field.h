@@ -52,10 +52,16 @@ struct GuideFieldOptions {
 // 4.98x); 0.5 cost corridor-1 a fifth of its samples' worth.
 inline constexpr std::array<float, 5> kGuideProbabilityCandidates = {0.0f, 0.1f, 0.3f, 0.5f, 0.7f};
 
-// One spatial root: its box and its prior.
+// The portal's share q of a leaf's guide density (guide_portal.h), learned with c from the same second
+// moments; a leaf starts from kPriorPortalShare where its root has a portal.
+inline constexpr std::array<float, 4> kPortalShareCandidates = {0.0f, 0.25f, 0.5f, 0.75f};
+inline constexpr float kPriorPortalShare = 0.5f;
+
+// One spatial root: its box, its prior and its portal (share 0: none; else the share its leaves start from).
 struct FieldRoot {
     glm::vec3 lo, hi;
     FieldPrior prior;
+    gpu::GuidePortal portal{};
 };
 
 // The roots, and what leads to them: entry e (what the kernels look up, a skeleton node) belongs to root
@@ -101,7 +107,9 @@ private:
         DirectionalQuadtree sampling, collecting;
         double records = 0.0;
         float guideProbability;
-        std::array<double, kGuideProbabilityCandidates.size()> secondMoment{};  // per candidate c, this pass
+        float portalShare;
+        // Per candidate c and q, this pass.
+        std::array<std::array<double, kPortalShareCandidates.size()>, kGuideProbabilityCandidates.size()> secondMoment{};
         std::uint32_t depth = 0;      // splits between it and its root
         double outgoingSum = 0.0;     // of the records' L_o, this pass
         float outgoingRadiance = 0.0f;  // L_o as the kernels read it: the mean of the last pass with enough

@@ -60,6 +60,9 @@ void transfer(Archive& a, Result& r) {
     a.field(r.importance.pathCost);
     a.field(r.importance.seesLight);
     a.field(r.importance.visibilityTests);
+    a.field(r.portals.portals);
+    a.field(r.portals.openingOfNode);
+    a.field(r.portals.portalOfNode);
     transferStages(a, r.stages);
 }
 
@@ -73,7 +76,8 @@ SkeletonPrecompute deserialize(std::string_view data) {
     transfer(rd, r);
     r.nearestNode.shape = r.grid;
     if (r.nearestNode.node.size() != r.grid.cellCount() || r.importance.points.size() != r.graph.nodes.size() ||
-        r.importance.seesLight.size() != r.graph.nodes.size()) {
+        r.importance.seesLight.size() != r.graph.nodes.size() || r.portals.portalOfNode.size() != r.graph.nodes.size() ||
+        r.portals.openingOfNode.size() != r.graph.nodes.size()) {
         throw std::runtime_error("inconsistent sizes");
     }
     for (const SkeletonEdge& e : r.graph.edges) {
@@ -81,6 +85,12 @@ SkeletonPrecompute deserialize(std::string_view data) {
     }
     for (std::uint32_t n : r.nearestNode.node) {
         if (n >= r.graph.nodes.size()) throw std::runtime_error("node id out of range");
+    }
+    for (std::uint32_t p : r.portals.portalOfNode) {
+        if (p != kNoPortal && p >= r.portals.portals.size()) throw std::runtime_error("portal id out of range");
+    }
+    for (std::uint32_t o : r.portals.openingOfNode) {
+        if (o >= r.graph.nodes.size()) throw std::runtime_error("opening node out of range");
     }
     r.nearestNodeBricks = packNearestNodeGrid(r.nearestNode);
     return r;

@@ -1,5 +1,5 @@
 // The paper's CPU stage end to end: voxelize, keep the void the light reaches, distance transform, curve
-// skeleton, graph, nearest-node grid, importance points; with the time and memory of every stage.
+// skeleton, graph, nearest-node grid, importance points, the portals on the way to the light; with the time and memory of every stage.
 #pragma once
 #include <string>
 #include <vector>
@@ -7,6 +7,7 @@
 #include "skeleton/importance_points.h"
 #include "skeleton/nearest_node_bricks.h"
 #include "skeleton/nearest_node_grid.h"
+#include "skeleton/portals.h"
 #include "scene/scene.h"
 #include "skeleton/skeleton_graph.h"
 #include "skeleton/thinning.h"
@@ -56,6 +57,7 @@ struct SkeletonPrecompute {
     NearestNodeGrid nearestNode;
     NearestNodeBricks nearestNodeBricks;  // the grid as the renderers read it (not cached: rebuilt on load)
     ImportancePoints importance;
+    SkeletonPortals portals;
     std::vector<StageReport> stages;
 };
 

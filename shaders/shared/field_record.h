@@ -30,6 +30,7 @@ HOLLOW_FN FieldVertex beginFieldVertex(GuideWorkItem guide, PathHit hit, VertexR
     f.record.direct = 0.0f;
     f.record.mixturePdf = v.sampledPdf;
     f.record.guidePdf = v.sampledGuidePdf;
+    f.record.portalPdf = v.sampledPortalPdf;
     f.record.bsdfPdf = v.sampledBsdfPdf;
     f.record.bsdfCosine = v.sampledBsdfCosine;
     f.radianceBefore = pathRadiance;

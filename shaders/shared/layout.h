@@ -337,6 +337,16 @@ HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 40);
 #define HOLLOW_GUIDE_OFF_RECORD_SHARE 0.25f
 #define HOLLOW_GUIDE_EXPLORE_PROBABILITY 0.5f
 
+// A leaf's portal (guide_portal.h): a rectangle on the way to the light, sampled by area from the vertex,
+// the share `share` of the leaf's guide density; share 0 where the leaf has none.
+struct GuidePortal {
+    vec3 corner;   // the rectangle is corner + u edgeU + v edgeV, u and v in [0, 1]
+    float share;
+    vec3 edgeU;
+    vec3 edgeV;
+};
+HOLLOW_STATIC_ASSERT_SIZE(GuidePortal, 40);
+
 struct GuideSpatialNode {
     uint axis;     // 0, 1, 2: interior, split across x, y or z; HOLLOW_GUIDE_SPATIAL_LEAF: a leaf;
                    // HOLLOW_GUIDE_SPATIAL_REDIRECT: an entry whose root is node `child`
@@ -346,8 +356,9 @@ struct GuideSpatialNode {
     float outgoingRadiance; // leaf: mean luminance its vertices sent back toward their paths (light
                             // sample and continuation, per unit throughput); 0 until it has learned it
     float directRadiance;   // leaf: the part of outgoingRadiance their light samples brought
+    GuidePortal portal;     // leaf: its portal
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideSpatialNode, 24);
+HOLLOW_STATIC_ASSERT_SIZE(GuideSpatialNode, 64);
 
 // One quadtree node: its four quadrants' flux (child i covers x half i & 1, y half i >> 1) and their
 // nodes, 0 for a quadrant that is a leaf (a root is never a child).
@@ -364,14 +375,15 @@ struct GuideFieldRecord {
     uint leaf;          // the spatial leaf (GuideSpatialNode index) the vertex looked up, in this pass's field
     float radiance;     // luminance of the incident radiance estimate along it (not the vertex's own NEE)
     float mixturePdf;   // its density under the vertex's mixture
-    float guidePdf;     // ... under the field alone (0 where its quadtree had nothing above the surface)
+    float guidePdf;     // ... under the field's quadtree alone (0 where it had nothing above the surface)
+    float portalPdf;    // ... under the leaf's portal alone (0 where it has none, or the direction misses it)
     float bsdfPdf;      // ... under the BSDF alone
     float bsdfCosine;   // luminance of f * |cos| toward it
     float outgoing;     // luminance of what the vertex sent back (light sample and continuation) per unit
                         // of the throughput that reached it
     float direct;       // ... of that, what its light sample brought
 };
-HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 44);
+HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 48);
 
 // A recorded vertex whose path is still being traced (field_record.h): its record, radiance still 0, and
 // what finishing it needs.
@@ -384,7 +396,7 @@ struct FieldVertex {
     uint spare;           // kernels: the copy slots after the vertex's own that its continuation's copies
                           // may take (guided_roulette.h): what it gathers is in all of them
 };
-HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 96);
+HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 100);
 
 // The kernels keep the field vertices of the first HOLLOW_FIELD_RECORDED_DEPTHS bounces of each camera
 // path's first copy (the one that is never split off), one layer per bounce (vertex of bounce d of path i

@@ -5,6 +5,7 @@
 #ifndef HOLLOW_PATH_VERTEX_H
 #define HOLLOW_PATH_VERTEX_H
 #include "shared/guide_field.h"
+#include "shared/guide_portal.h"
 #include "shared/guided_roulette.h"
 #include "shared/intersect.h"
 #include "shared/light_sampling.h"
@@ -51,7 +52,9 @@ struct VertexResult {
     vec3 sampledDirection;
     float sampledPdf;      // under the vertex's mixture
     float sampledBsdfPdf;  // under BSDF sampling alone
-    float sampledGuidePdf; // under the guide alone (0 where the vertex samples the BSDF alone)
+    float sampledGuidePdf; // under the guide alone (0 where the vertex samples the BSDF alone); for a
+                           // field leaf, under its quadtree alone
+    float sampledPortalPdf; // under a field leaf's portal alone
     float sampledBsdfCosine; // luminance of f * |cos| toward it
     bool fieldRecord;      // whether the vertex gives the guide field a record (field_record.h)
     bool rouletteEnded;    // guided roulette cut the continuation
@@ -80,30 +83,72 @@ HOLLOW_FN vec3 escapedAtMiss(FrameUniforms frame, vec3 direction, float mixtureP
     return escapedRadiance(frame.lights, direction, neeEnabled(frame) && mixturePdf > 0.0f, mixturePdf);
 }
 
-// Density of direction wi under the guide alone: the field's leaf, or the skeleton lobe.
-HOLLOW_FN float guidePdf(GuideWorkItem guide, vec3 wi) {
-    if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
-        return guideQuadtreePdf(guideSpatialNode(guide.fieldLeaf).child, guide.axis, wi);
-    }
-    return skeletonLobePdf(guide.axis, guide.exponent, wi);
+// A direction's densities under the guide alone (guide), and for a field leaf under its two parts: its
+// quadtree and its portal, which the leaf's portal share q mixes, guide = (1 - q) quadtree + q portal.
+struct GuideDensity {
+    float guide;
+    float quadtree;
+    float portal;
+};
+
+HOLLOW_FN GuideDensity lobeDensity(float pdf) {
+    GuideDensity d;
+    d.guide = pdf;
+    d.quadtree = pdf;
+    d.portal = 0.0f;
+    return d;
 }
 
-// A direction from the guide alone, with its density under the guide; false where it has none.
-HOLLOW_FN bool sampleGuide(GuideWorkItem guide, vec3 u, HOLLOW_OUT(vec3) wi, HOLLOW_OUT(float) pdf) {
+HOLLOW_FN GuideDensity fieldDensity(GuidePortal portal, float quadtree, float portalDensity) {
+    GuideDensity d;
+    d.quadtree = quadtree;
+    d.portal = portalDensity;
+    d.guide = portal.share > 0.0f ? (1.0f - portal.share) * quadtree + portal.share * portalDensity : quadtree;
+    return d;
+}
+
+// The densities of direction wi from p: the field's leaf, or the skeleton lobe.
+HOLLOW_FN GuideDensity guideDensity(GuideWorkItem guide, vec3 p, vec3 wi) {
     if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
-        return sampleGuideQuadtree(guideSpatialNode(guide.fieldLeaf).child, guide.axis, u, wi, pdf);
+        GuideSpatialNode s = guideSpatialNode(guide.fieldLeaf);
+        float toPortal = s.portal.share > 0.0f ? portalPdf(s.portal, p, wi) : 0.0f;
+        return fieldDensity(s.portal, guideQuadtreePdf(s.child, guide.axis, wi), toPortal);
+    }
+    return lobeDensity(skeletonLobePdf(guide.axis, guide.exponent, wi));
+}
+
+// A direction from p under the guide alone, with its densities; false where it has none. pick (uniform)
+// chooses a field leaf's portal (below its share) or its quadtree.
+HOLLOW_FN bool sampleGuide(GuideWorkItem guide, vec3 p, float pick, vec3 u, HOLLOW_OUT(vec3) wi,
+                           HOLLOW_OUT(GuideDensity) d) {
+    if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
+        GuideSpatialNode s = guideSpatialNode(guide.fieldLeaf);
+        float pdf;
+        if (pick < s.portal.share) {
+            if (!samplePortal(s.portal, p, vec2(u.x, u.y), wi, pdf)) {
+                return false;
+            }
+            d = fieldDensity(s.portal, guideQuadtreePdf(s.child, guide.axis, wi), pdf);
+            return true;
+        }
+        if (!sampleGuideQuadtree(s.child, guide.axis, u, wi, pdf)) {
+            return false;
+        }
+        d = fieldDensity(s.portal, pdf, s.portal.share > 0.0f ? portalPdf(s.portal, p, wi) : 0.0f);
+        return true;
     }
     wi = sampleSkeletonLobe(guide.axis, guide.exponent, vec2(u.x, u.y));
-    pdf = skeletonLobePdf(guide.axis, guide.exponent, wi);
+    d = lobeDensity(skeletonLobePdf(guide.axis, guide.exponent, wi));
     return true;
 }
 
-// Density of direction wi (world) under the vertex's sampling mixture, given its BSDF density pBsdf.
-HOLLOW_FN float mixturePdf(GuideWorkItem guide, float pBsdf, vec3 wi) {
+// Density of direction wi (world) under the vertex's mixture of the skeleton lobe and the BSDF, given its
+// BSDF density pBsdf.
+HOLLOW_FN float lobeMixturePdf(GuideWorkItem guide, float pBsdf, vec3 wi) {
     if (guide.probability <= 0.0f) {
         return pBsdf;
     }
-    return skeletonMixturePdf(guide.probability, guidePdf(guide, wi), pBsdf);
+    return skeletonMixturePdf(guide.probability, skeletonLobePdf(guide.axis, guide.exponent, wi), pBsdf);
 }
 
 HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf, BsdfParams bsdf, vec3 t, vec3 b,
@@ -142,7 +187,7 @@ HOLLOW_FN float continuationMisPdf(GuideWorkItem guide, float pBsdf, vec3 wi) {
     if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
         return max(pBsdf, 1e-30f);
     }
-    return mixturePdf(guide, pBsdf, wi);
+    return lobeMixturePdf(guide, pBsdf, wi);
 }
 
 // The light sample's MIS weight against the continuation.
@@ -195,11 +240,11 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     vec3 wi;
     float pdf;
     vec4 g = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
-    float pGuide = -1.0f;  // not known yet
+    GuideDensity pGuide = lobeDensity(-1.0f);  // not known yet
     VertexStrategy strategy = vertexStrategy(frame, guide, g.x);
     result.fieldRecord = strategy.recorded;
     if (strategy.probability > 0.0f && strategy.u < strategy.probability) {
-        if (!sampleGuide(guide, vec3(g.y, g.z, g.w), wi, pGuide)) {
+        if (!sampleGuide(guide, surf.position, strategy.u / strategy.probability, vec3(g.y, g.z, g.w), wi, pGuide)) {
             return;
         }
         wiLocal = toLocal(wi, t, b, n);
@@ -211,17 +256,18 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     }
     // Both strategies' densities for whichever drew the direction (balance heuristic, one sample).
     float pBsdf = bsdfPdf(bsdf, wo, wiLocal);
-    if (pGuide < 0.0f) {
+    if (pGuide.guide < 0.0f) {
         // The field's density also where c = 0 for a vertex that gives a record: what the field learns
         // c from.
         bool recordsField = guide.fieldLeaf != HOLLOW_INVALID_INDEX && strategy.recorded;
-        pGuide = strategy.probability > 0.0f || recordsField ? guidePdf(guide, wi) : 0.0f;
+        pGuide = strategy.probability > 0.0f || recordsField ? guideDensity(guide, surf.position, wi) : lobeDensity(0.0f);
     }
-    pdf = strategy.probability > 0.0f ? skeletonMixturePdf(strategy.probability, pGuide, pBsdf) : pBsdf;
+    pdf = strategy.probability > 0.0f ? skeletonMixturePdf(strategy.probability, pGuide.guide, pBsdf) : pBsdf;
     result.sampledDirection = wi;
     result.sampledPdf = pdf;
     result.sampledBsdfPdf = pBsdf;
-    result.sampledGuidePdf = pGuide;
+    result.sampledGuidePdf = pGuide.quadtree;
+    result.sampledPortalPdf = pGuide.portal;
     if (!(pdf > 0.0f) || wiLocal.z <= 0.0f) {
         return;
     }
@@ -283,6 +329,7 @@ HOLLOW_FN VertexResult emptyVertexResult() {
     result.sampledPdf = 0.0f;
     result.sampledBsdfPdf = 0.0f;
     result.sampledGuidePdf = 0.0f;
+    result.sampledPortalPdf = 0.0f;
     result.sampledBsdfCosine = 0.0f;
     result.fieldRecord = false;
     result.rouletteEnded = false;

@@ -23,7 +23,7 @@ float fieldPdf(const GuideField& field, glm::vec3 p, glm::vec3 n, glm::vec3 w) {
 TEST(GuideField, ThePriorGuidesBeforeAnyRecord) {
     const glm::vec3 down(0.0f, 0.0f, -1.0f);
     FieldPrior prior{{PriorCone{down, std::cos(glm::radians(20.0f)), 0.8f}}, 0.2f};
-    GuideField field({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), prior}}, {});
+    GuideField field({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), prior, gpu::GuidePortal{}}}, {});
     const float uniform = 0.25f * HOLLOW_INV_PI;
     // A surface seeing both the cone and the side direction.
     const glm::vec3 n = glm::normalize(glm::vec3(0.6f, 0.0f, -0.8f)), side(1.0f, 0.0f, 0.0f);

@@ -52,7 +52,7 @@ inline void placeInLeaves(const GuideField& field, SyntheticRecords& s) {
     for (std::size_t i = 0; i < s.records.size(); ++i) s.records[i].leaf = field.leafAt(0, s.positions[i]);
 }
 
-inline std::vector<FieldRoot> unitCubeRoot() { return {FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}}}; }
+inline std::vector<FieldRoot> unitCubeRoot() { return {FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}, gpu::GuidePortal{}}}; }
 
 // A field after `passes` passes of `perPass` synthetic records each.
 inline GuideField trainedField(std::uint32_t passes, std::size_t perPass, const GuideFieldOptions& options = {}) {

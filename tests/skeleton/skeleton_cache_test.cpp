@@ -28,6 +28,13 @@ TEST(SkeletonCache, RoundTripStaleAndCorrupt) {
     EXPECT_EQ(first.graph.edges.size(), second.graph.edges.size());
     EXPECT_EQ(first.dilation, second.dilation);
     EXPECT_EQ(first.cameraCutOff, second.cameraCutOff);
+    EXPECT_EQ(first.portals.openingOfNode, second.portals.openingOfNode);
+    EXPECT_EQ(first.portals.portalOfNode, second.portals.portalOfNode);
+    ASSERT_EQ(first.portals.portals.size(), second.portals.portals.size());
+    for (std::size_t i = 0; i < first.portals.portals.size(); ++i) {
+        EXPECT_EQ(first.portals.portals[i].corner, second.portals.portals[i].corner);
+        EXPECT_EQ(first.portals.portals[i].edgeU, second.portals.portals[i].edgeU);
+    }
 
     // Other parameters: another key, so another entry.
     SkeletonOptions other = o;

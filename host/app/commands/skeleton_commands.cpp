@@ -1,5 +1,6 @@
 // `hollow precompute` (the skeleton stage's statistics, time and memory) and `hollow skeleton` (the graph
 // and importance points as PLY).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -63,6 +64,19 @@ SkeletonPrecompute run(const SkeletonArgs& a, const Scene& scene) {
     return r;
 }
 
+nlohmann::json portalReport(const SkeletonPortals& p) {
+    nlohmann::json portals = nlohmann::json::array();
+    for (std::size_t i = 0; i < p.portals.size(); ++i) {
+        const SkeletonPortal& q = p.portals[i];
+        const glm::vec3 centre = q.corner + 0.5f * (q.edgeU + q.edgeV);
+        portals.push_back({{"centre", {centre.x, centre.y, centre.z}},
+                           {"size", {glm::length(q.edgeU), glm::length(q.edgeV)}},
+                           {"opening_node", q.openingNode},
+                           {"nodes", std::count(p.portalOfNode.begin(), p.portalOfNode.end(), std::uint32_t(i))}});
+    }
+    return portals;
+}
+
 nlohmann::json report(const SkeletonPrecompute& r) {
     nlohmann::json stages = nlohmann::json::array();
     double total = 0.0;
@@ -93,6 +107,7 @@ nlohmann::json report(const SkeletonPrecompute& r) {
             {"nearest_node_uniform_bricks", r.nearestNodeBricks.uniformBricks},
             {"nearest_node_mixed_bricks", r.nearestNodeBricks.mixedBricks},
             {"visibility_tests", r.importance.visibilityTests},
+            {"portals", portalReport(r.portals)},
             {"stages", stages},
             {"total_seconds", total}};
 }
@@ -121,6 +136,11 @@ void printReport(const nlohmann::json& j) {
                 "bricks, %zu mixed)\n",
                 double(j["nearest_node_grid_bytes"].get<std::size_t>()) / 1e6, j["nearest_node_uniform_blocks"].get<std::size_t>(),
                 j["nearest_node_uniform_bricks"].get<std::size_t>(), j["nearest_node_mixed_bricks"].get<std::size_t>());
+    for (const auto& p : j["portals"]) {
+        std::printf("portal at (%.3g, %.3g, %.3g), %.3g x %.3g, the opening of %zu nodes\n", p["centre"][0].get<double>(),
+                    p["centre"][1].get<double>(), p["centre"][2].get<double>(), p["size"][0].get<double>(),
+                    p["size"][1].get<double>(), p["nodes"].get<std::size_t>());
+    }
     for (const auto& s : j["stages"]) {
         std::printf("  %-20s %8.3f s %10.1f MB\n", s["stage"].get<std::string>().c_str(), s["seconds"].get<double>(),
                     double(s["bytes"].get<std::size_t>()) / 1e6);

@@ -1,0 +1,51 @@
+// A guide field leaf's portal (layout.h GuidePortal), shared by the kernels and the CPU backend: the
+// opening the skeleton found on the leaf's way to the light (precompute/skeleton/portals.h), sampled
+// from the vertex itself, so its directions follow the vertex across the leaf (a leaf's quadtree holds
+// one distribution for all of its points, and a 10 cm slit seen from a room is a different direction
+// from every point). A point uniform on the rectangle: in solid angle the density toward a point at
+// distance t is t^2 / (A |cos theta|) = t^2 / |(edgeU x edgeV) . w|.
+#ifndef HOLLOW_GUIDE_PORTAL_H
+#define HOLLOW_GUIDE_PORTAL_H
+#include "shared/layout.h"
+
+HOLLOW_BEGIN
+
+// A direction from p toward the portal, from two uniform numbers, with its density; false where p lies
+// in the portal's plane.
+HOLLOW_FN bool samplePortal(GuidePortal q, vec3 p, vec2 u, HOLLOW_OUT(vec3) w, HOLLOW_OUT(float) pdf) {
+    vec3 d = q.corner + u.x * q.edgeU + u.y * q.edgeV - p;
+    float t2 = dot(d, d);
+    if (!(t2 > 0.0f)) {
+        return false;
+    }
+    w = d / sqrt(t2);
+    float projected = abs(dot(cross(q.edgeU, q.edgeV), w));
+    if (!(projected > 0.0f)) {
+        return false;
+    }
+    pdf = t2 / projected;
+    return true;
+}
+
+// The density of direction w from p under samplePortal: 0 where the ray misses the rectangle.
+HOLLOW_FN float portalPdf(GuidePortal q, vec3 p, vec3 w) {
+    vec3 n = cross(q.edgeU, q.edgeV);
+    float along = dot(n, w);
+    if (along == 0.0f) {
+        return 0.0f;
+    }
+    float t = dot(n, q.corner - p) / along;
+    if (!(t > 0.0f)) {
+        return 0.0f;
+    }
+    vec3 x = p + t * w - q.corner;
+    float a = dot(x, q.edgeU) / dot(q.edgeU, q.edgeU);
+    float b = dot(x, q.edgeV) / dot(q.edgeV, q.edgeV);
+    if (a < 0.0f || a > 1.0f || b < 0.0f || b > 1.0f) {
+        return 0.0f;
+    }
+    return t * t / abs(along);
+}
+
+HOLLOW_END
+#endif

@@ -26,7 +26,8 @@ struct Slice {
 Slice floodSlice(const ByteGrid& v, int axis, glm::ivec3 start) {
     const int b = (axis + 1) % 3, c = (axis + 2) % 3;
     const glm::ivec3 size = v.shape.size;
-    std::vector<std::uint8_t> seen(std::size_t(size[b]) * std::size_t(size[c]), 0);
+    const std::size_t sliceCells = static_cast<std::size_t>(size[b]) * static_cast<std::size_t>(size[c]);
+    std::vector<std::uint8_t> seen(sliceCells, 0);
     auto seenAt = [&](glm::ivec3 p) -> std::uint8_t& { return seen[std::size_t(p[c]) * std::size_t(size[b]) + std::size_t(p[b])]; };
     Slice s;
     s.lo = s.hi = start;

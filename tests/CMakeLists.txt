@@ -35,7 +35,7 @@ gtest_discover_tests(hollow_gpu_tests
 # Host code that needs no device: the benchmark's metrics, adaptive guiding's learner.
 add_executable(hollow_host_tests app/bench/image_metrics_test.cpp film/adaptive_guide_test.cpp
   film/sampler_spec_test.cpp cpu/cpu_integrator_test.cpp
-  app/film_resume_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp
+  app/film_resume_test.cpp app/guide_picture_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp
   guide/directional_quadtree_test.cpp guide/guide_field_test.cpp guide/guide_field_sampling_test.cpp
   guide/guided_roulette_test.cpp scene/environment_sampling_test.cpp
   support/chi_square.cpp)

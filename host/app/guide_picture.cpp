@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "shared/equal_area.h"
+#include "shared/guide_portal.h"
+
 namespace hollow {
 
 std::optional<std::uint32_t> fieldEntryAt(const SkeletonPrecompute* skeleton, glm::vec3 p) {
@@ -20,6 +23,9 @@ std::optional<std::uint32_t> fieldEntryAt(const SkeletonPrecompute* skeleton, gl
     return node == HOLLOW_INVALID_INDEX ? std::nullopt : std::optional<std::uint32_t>(node);
 }
 
+namespace {
+
+// The quadtree's density at s, per unit area of the square.
 float squareDensity(const GuideField& field, std::uint32_t leaf, glm::vec2 s) {
     const std::vector<gpu::GuideQuadNode>& quads = field.quadNodes();
     std::uint32_t node = field.spatialNodes()[leaf].child;
@@ -41,15 +47,13 @@ float squareDensity(const GuideField& field, std::uint32_t leaf, glm::vec2 s) {
     return density;
 }
 
-namespace {
-
 // One panel's densities at pixel centres, as log(1 + d) / log(1 + largest): a narrow peak would leave
 // everything else black on a linear scale (1 is the uniform density, the square's mean).
-std::vector<float> panel(const GuideField& field, std::uint32_t leaf, std::uint32_t n) {
+std::vector<float> panel(const GuideField& field, std::uint32_t leaf, glm::vec3 p, std::uint32_t n) {
     std::vector<float> d(std::size_t(n) * n);
     for (std::uint32_t y = 0; y < n; ++y) {
         for (std::uint32_t x = 0; x < n; ++x) {
-            d[std::size_t(y) * n + x] = squareDensity(field, leaf, (glm::vec2(x, y) + 0.5f) / float(n));
+            d[std::size_t(y) * n + x] = guideSquareDensity(field, leaf, p, (glm::vec2(x, y) + 0.5f) / float(n));
         }
     }
     float top = *std::max_element(d.begin(), d.end());
@@ -59,6 +63,14 @@ std::vector<float> panel(const GuideField& field, std::uint32_t leaf, std::uint3
 
 }  // namespace
 
+float guideSquareDensity(const GuideField& field, std::uint32_t leaf, glm::vec3 p, glm::vec2 s) {
+    const gpu::GuidePortal& portal = field.spatialNodes()[leaf].portal;
+    const float quadtree = squareDensity(field, leaf, s);
+    if (!(portal.share > 0.0f)) return quadtree;
+    const float toPortal = 4.0f * HOLLOW_PI * gpu::portalPdf(portal, p, gpu::squareToDirection(s));
+    return (1.0f - portal.share) * quadtree + portal.share * toPortal;
+}
+
 GuidePicture guidePicture(const GuideField& prior, const GuideField& learned, std::uint32_t entry, glm::vec3 p,
                           std::uint32_t panelSize) {
     constexpr std::uint32_t kGap = 4;
@@ -66,8 +78,8 @@ GuidePicture guidePicture(const GuideField& prior, const GuideField& learned, st
     g.leaf = learned.leafAt(entry, p);
     g.guideProbability = learned.spatialNodes()[g.leaf].guideProbability;
     g.outgoingRadiance = learned.spatialNodes()[g.leaf].outgoingRadiance;
-    const std::vector<float> left = panel(prior, prior.leafAt(entry, p), panelSize);
-    const std::vector<float> right = panel(learned, g.leaf, panelSize);
+    const std::vector<float> left = panel(prior, prior.leafAt(entry, p), p, panelSize);
+    const std::vector<float> right = panel(learned, g.leaf, p, panelSize);
     g.image.width = 2 * panelSize + kGap;
     g.image.height = panelSize;
     g.image.pixels.assign(std::size_t(g.image.width) * panelSize, glm::vec3(0.25f));

@@ -68,6 +68,7 @@ add_executable(hollow_tests
   support/chi_square.cpp
   shared/sampling_chi_square_test.cpp
   shared/portal_sampling_test.cpp
+  shared/pixel_samples_test.cpp
   support/void_grids.cpp
   skeleton/simple_points_test.cpp
   skeleton/distance_transform_test.cpp

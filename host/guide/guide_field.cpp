@@ -79,7 +79,8 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
             const std::size_t shares = roots_[leaf.root].portal.share > 0.0f ? kPortalShareCandidates.size() : 1;
             for (std::size_t c = 0; c < kGuideProbabilityCandidates.size(); ++c) {
                 const double pc = kGuideProbabilityCandidates[c];
-                for (std::size_t q = 0; q < shares; ++q) {
+                // At c = 0 the guide is not drawn, so q does not matter: learnProbability reads q = 0 alone.
+                for (std::size_t q = 0; q < (c == 0 ? 1 : shares); ++q) {
                     const double pq = kPortalShareCandidates[q];
                     const double guide = (1.0 - pq) * r.guidePdf + pq * r.portalPdf;
                     const double mixture = pc * guide + (1.0 - pc) * r.bsdfPdf;

@@ -2,6 +2,7 @@
 // where records pile up and stay within the memory bound, each leaf picks its guide probability by its
 // records' second moments, and the result does not depend on the thread count.
 #include <cstring>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <tbb/task_arena.h>
@@ -10,6 +11,7 @@
 #include "guide/field_roots.h"
 #include "guide/trained_field.h"
 #include "scene/scene_descriptor.h"
+#include "shared/guide_portal.h"
 
 namespace hollow::test {
 namespace {
@@ -116,6 +118,65 @@ TEST(GuideField, GuidingStaysOffWhereItDoesNotPayForItsCost) {
     dear.guidedVertexCost = 2.0f;
     EXPECT_GT(learnedProbability(up, up, 0.2f, free), 0.0f);
     EXPECT_EQ(learnedProbability(up, up, 0.2f, dear), 0.0f);
+}
+
+// Records drawn with c = 0.5 and portal share 0.5 from a leaf whose root has a small portal straight
+// above the vertex, a quadtree uniform except, where `quadCone` is set, a 15-degree cone around it, and a
+// uniform "BSDF"; radiance 1 in the directions `lit` says. What the leaf learns: its (c, q).
+std::pair<float, float> learnedShares(bool quadCone, glm::vec3 coneAxis, bool (*lit)(const gpu::GuidePortal&, glm::vec3, glm::vec3)) {
+    const glm::vec3 p(0.5f);
+    gpu::GuidePortal portal{};
+    portal.corner = glm::vec3(0.4f, 0.4f, 3.0f);
+    portal.edgeU = glm::vec3(0.2f, 0.0f, 0.0f);
+    portal.edgeV = glm::vec3(0.0f, 0.2f, 0.0f);
+    portal.share = kPriorPortalShare;
+    const float cosHalf = std::cos(glm::radians(15.0f));
+    const float coneSolidAngle = 2.0f * HOLLOW_PI * (1.0f - cosHalf), uniform = 0.25f * HOLLOW_INV_PI;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    GuideField field({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}, portal}}, {});
+    std::vector<gpu::GuideFieldRecord> records;
+    for (int i = 0; i < 4000; ++i) {
+        const float pick = unit(rng), u1 = unit(rng), u2 = unit(rng);
+        glm::vec3 w;
+        float portalPdf = 0.0f;
+        if (pick < 0.25f) {
+            gpu::samplePortal(portal, p, glm::vec2(u1, u2), w, portalPdf);
+        } else if (pick < 0.5f && quadCone) {
+            w = directionInCone(coneAxis, cosHalf, u1, u2);
+        } else {
+            w = gpu::squareToDirection(glm::vec2(u1, u2));
+        }
+        gpu::GuideFieldRecord r{};
+        r.leaf = field.leafAt(0, p);
+        r.direction = w;
+        r.portalPdf = gpu::portalPdf(portal, p, w);
+        r.guidePdf = quadCone ? (glm::dot(w, coneAxis) >= cosHalf ? 1.0f / coneSolidAngle : 0.0f) : uniform;
+        r.bsdfPdf = uniform;
+        r.mixturePdf = 0.5f * r.bsdfPdf + 0.5f * (0.5f * r.guidePdf + 0.5f * r.portalPdf);
+        r.radiance = lit(portal, p, w) ? 1.0f : 0.0f;
+        r.bsdfCosine = 1.0f;
+        records.push_back(r);
+    }
+    field.add(records.data(), records.size());
+    field.endPass();
+    const gpu::GuideSpatialNode& leaf = field.spatialNodes()[field.leafAt(0, p)];
+    return {leaf.guideProbability, leaf.portal.share};
+}
+
+// Light that comes only through the portal makes the leaf draw the portal as much as it may; light from
+// a cone the quadtree covers, beside the portal, turns the portal off and keeps the quadtree.
+TEST(GuideField, EachLeafLearnsItsPortalsShare) {
+    auto throughPortal = [](const gpu::GuidePortal& q, glm::vec3 p, glm::vec3 w) { return gpu::portalPdf(q, p, w) > 0.0f; };
+    auto fromTheSide = [](const gpu::GuidePortal&, glm::vec3, glm::vec3 w) {
+        return glm::dot(w, glm::vec3(1.0f, 0.0f, 0.0f)) >= std::cos(glm::radians(15.0f));
+    };
+    const auto [cPortal, qPortal] = learnedShares(false, glm::vec3(0.0f, 0.0f, 1.0f), throughPortal);
+    EXPECT_EQ(cPortal, kGuideProbabilityCandidates.back());
+    EXPECT_EQ(qPortal, kPortalShareCandidates.back());
+    const auto [cSide, qSide] = learnedShares(true, glm::vec3(1.0f, 0.0f, 0.0f), fromTheSide);
+    EXPECT_EQ(cSide, kGuideProbabilityCandidates.back());
+    EXPECT_EQ(qSide, 0.0f);
 }
 
 // A skeleton of more nodes than roots: every node leads to one root, roots hold whole runs of nodes and

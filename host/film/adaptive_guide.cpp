@@ -31,11 +31,7 @@ constexpr float kExponents[3] = {2.0f, 8.0f, 32.0f};  // guideExponentCandidates
 // Graph hops from every node to the nearest node that sees the light (BFS from all of them).
 std::vector<std::uint32_t> hopsToLight(const SkeletonPrecompute& k) {
     const std::size_t n = k.graph.nodes.size();
-    std::vector<std::vector<std::uint32_t>> adjacency(n);
-    for (const SkeletonEdge& e : k.graph.edges) {
-        adjacency[e.a].push_back(e.b);
-        adjacency[e.b].push_back(e.a);
-    }
+    const std::vector<std::vector<std::uint32_t>> adjacency = nodeNeighbours(k.graph);
     std::vector<std::uint32_t> hops(n, std::numeric_limits<std::uint32_t>::max());
     std::deque<std::uint32_t> queue;
     for (std::uint32_t v = 0; v < n; ++v) {

@@ -38,11 +38,7 @@ std::vector<NodeRegion> nodeRegions(const SkeletonPrecompute& k) {
 // The nodes in depth-first preorder over the graph, component after component: consecutive nodes
 // mostly neighbour along a branch, so runs of them are connected pieces of the void.
 std::vector<std::uint32_t> depthFirstOrder(const SkeletonGraph& g) {
-    std::vector<std::vector<std::uint32_t>> neighbours(g.nodes.size());
-    for (const SkeletonEdge& e : g.edges) {
-        neighbours[e.a].push_back(e.b);
-        neighbours[e.b].push_back(e.a);
-    }
+    const std::vector<std::vector<std::uint32_t>> neighbours = nodeNeighbours(g);
     std::vector<std::uint32_t> order, stack;
     std::vector<bool> seen(g.nodes.size(), false);
     for (std::uint32_t start = 0; start < g.nodes.size(); ++start) {

@@ -76,7 +76,7 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
             leaf.collecting.splat(gpu::directionToSquare(r.direction), r.radiance / r.mixturePdf);
             // E[(f L)^2 / (p_drawn p_cq)] over the drawn directions is the second moment under (c, q).
             const double estimate = double(r.bsdfCosine) * double(r.radiance);
-            const std::size_t shares = roots_[leaf.root].portal.share > 0.0f ? kPortalShareCandidates.size() : 1;
+            const std::size_t shares = portalShareCount(leaf);
             for (std::size_t c = 0; c < kGuideProbabilityCandidates.size(); ++c) {
                 const double pc = kGuideProbabilityCandidates[c];
                 // At c = 0 the guide is not drawn, so q does not matter: learnProbability reads q = 0 alone.
@@ -96,7 +96,7 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
 // explore.
 void GuideField::learnProbability(Leaf& leaf) const {
     if (leaf.records < options_.minRecordsForProbability) return;
-    const std::size_t shares = roots_[leaf.root].portal.share > 0.0f ? kPortalShareCandidates.size() : 1;
+    const std::size_t shares = portalShareCount(leaf);
     auto costed = [&](std::size_t c, std::size_t q) {
         return leaf.secondMoment[c][q] * (kGuideProbabilityCandidates[c] > 0.0f ? double(options_.guidedVertexCost) : 1.0);
     };

@@ -119,6 +119,10 @@ private:
     template <typename Archive, typename Field>
     static void transfer(Archive& a, Field& field);
     void learnProbability(Leaf& leaf) const;
+    // The portal shares q a leaf tries: all of kPortalShareCandidates where its root has a portal, else q = 0.
+    std::size_t portalShareCount(const Leaf& leaf) const {
+        return roots_[leaf.root].portal.share > 0.0f ? kPortalShareCandidates.size() : 1;
+    }
     std::size_t worstCaseBytes(std::size_t leaves, std::size_t spatialNodes) const;
     void splitLeaf(std::size_t leaf);
     void splitWhileCrowded(std::size_t leaf, double records, double splitAt);

@@ -52,6 +52,16 @@ Slice floodSlice(const ByteGrid& v, int axis, glm::ivec3 start) {
     return s;
 }
 
+// The neighbour of `at` of least path cost to the light, or `at` itself where none is lower.
+std::uint32_t downhill(const std::vector<std::vector<std::uint32_t>>& adjacent, const std::vector<float>& cost,
+                       std::uint32_t at) {
+    std::uint32_t next = at;
+    for (std::uint32_t m : adjacent[at]) {
+        if (cost[m] < cost[next]) next = m;
+    }
+    return next;
+}
+
 int mainAxis(glm::vec3 d) {
     glm::vec3 a = glm::abs(d);
     return a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
@@ -61,10 +71,7 @@ int mainAxis(glm::vec3 d) {
 // back by the dilation; none where every slice is open.
 bool portalAt(const SkeletonGraph& g, const ImportancePoints& imp, const std::vector<std::vector<std::uint32_t>>& adjacent,
               const ByteGrid& v, int dilation, std::uint32_t o, SkeletonPortal& out) {
-    std::uint32_t next = o;
-    for (std::uint32_t m : adjacent[o]) {
-        if (imp.pathCost[m] < imp.pathCost[next]) next = m;
-    }
+    const std::uint32_t next = downhill(adjacent, imp.pathCost, o);
     if (next == o) return false;
     const int axis = mainAxis(g.nodes[next].position - g.nodes[o].position);
     const glm::ivec3 at = v.shape.coords(g.nodes[o].voxel);
@@ -94,15 +101,6 @@ bool portalAt(const SkeletonGraph& g, const ImportancePoints& imp, const std::ve
     return true;
 }
 
-std::vector<std::vector<std::uint32_t>> graphNeighbours(const SkeletonGraph& graph) {
-    std::vector<std::vector<std::uint32_t>> adjacent(graph.nodes.size());
-    for (const SkeletonEdge& e : graph.edges) {
-        adjacent[e.a].push_back(e.b);
-        adjacent[e.b].push_back(e.a);
-    }
-    return adjacent;
-}
-
 // n's opening, and the largest radius on the way before it, n's included.
 struct OpeningOnTheWay {
     std::uint32_t node;
@@ -116,16 +114,12 @@ bool within(const Bounds* inside, glm::vec3 p) {
 OpeningOnTheWay openingOnTheWay(const SkeletonGraph& graph, const ImportancePoints& importance,
                                 const std::vector<std::vector<std::uint32_t>>& adjacent, const Bounds* inside,
                                 std::uint32_t n) {
-    const std::vector<float>& cost = importance.pathCost;
     OpeningOnTheWay opening{n, graph.nodes[n].radius};
     float least = std::numeric_limits<float>::infinity();
     float widest = graph.nodes[n].radius;
     std::uint32_t at = n;
     for (std::size_t steps = 0; steps < graph.nodes.size() && at != importance.lightNode; ++steps) {
-        std::uint32_t next = at;
-        for (std::uint32_t m : adjacent[at]) {
-            if (cost[m] < cost[next]) next = m;
-        }
+        const std::uint32_t next = downhill(adjacent, importance.pathCost, at);
         if (next == at) break;  // no way down: unreachable or a local minimum
         at = next;
         if (at == importance.lightNode || !within(inside, graph.nodes[at].position)) break;
@@ -142,7 +136,7 @@ OpeningOnTheWay openingOnTheWay(const SkeletonGraph& graph, const ImportancePoin
 
 SkeletonPortals findPortals(const SkeletonGraph& graph, const ImportancePoints& importance, const ByteGrid& voidCells,
                             int dilation, const Bounds* inside) {
-    const auto adjacent = graphNeighbours(graph);
+    const auto adjacent = nodeNeighbours(graph);
     SkeletonPortals out;
     out.portalOfNode.assign(graph.nodes.size(), kNoPortal);
     out.openingOfNode.resize(graph.nodes.size());

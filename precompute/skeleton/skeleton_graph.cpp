@@ -207,4 +207,13 @@ SkeletonGraph buildSkeletonGraph(const ByteGrid& skeleton, const std::vector<flo
     return GraphBuilder(skeleton, distance2, spacing).build();
 }
 
+std::vector<std::vector<std::uint32_t>> nodeNeighbours(const SkeletonGraph& graph) {
+    std::vector<std::vector<std::uint32_t>> neighbours(graph.nodes.size());
+    for (const SkeletonEdge& e : graph.edges) {
+        neighbours[e.a].push_back(e.b);
+        neighbours[e.b].push_back(e.a);
+    }
+    return neighbours;
+}
+
 }  // namespace hollow

@@ -31,4 +31,7 @@ struct SkeletonGraph {
 // distance2: squared distance to the walls in cells (for node radii).
 SkeletonGraph buildSkeletonGraph(const ByteGrid& skeleton, const std::vector<float>& distance2, float spacing);
 
+// Per node, the nodes its edges join it to.
+std::vector<std::vector<std::uint32_t>> nodeNeighbours(const SkeletonGraph& graph);
+
 }  // namespace hollow

@@ -283,10 +283,10 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
         return len <= 0.0f || !embree.occluded(a, d / len, len * (1.0f - 1e-4f));
     });
     r.stages.push_back({"importance points", clock.lap(), r.importance.points.size() * sizeof(glm::vec3)});
-    const Bounds inside = sceneBounds(scene);
-    r.portals = findPortals(r.graph, r.importance, v.voidCells, r.dilation, r.light.outside ? &inside : nullptr);
+    const std::optional<Bounds> inside = r.light.outside ? std::optional<Bounds>(sceneBounds(scene)) : std::nullopt;
+    r.portals = findPortals(r.graph, r.importance, v.voidCells, r.dilation, inside ? &*inside : nullptr);
     r.stages.push_back({"portals", clock.lap(), r.portals.portals.size() * sizeof(SkeletonPortal) +
-                                                    r.portals.portalOfNode.size() * sizeof(std::uint32_t)});
+                                                    2 * r.portals.portalOfNode.size() * sizeof(std::uint32_t)});
     return r;
 }
 

@@ -10,6 +10,13 @@
 
 HOLLOW_BEGIN
 
+// Whether a leaf's root has a portal (a leaf without one carries a zero rectangle). Its density is
+// evaluated wherever there is one, whatever the leaf's share q, so that records carry it and a leaf
+// that learned q = 0 can learn a larger q later.
+HOLLOW_FN bool hasPortal(GuidePortal q) {
+    return dot(q.edgeU, q.edgeU) > 0.0f && dot(q.edgeV, q.edgeV) > 0.0f;
+}
+
 // A direction from p toward the portal, from two uniform numbers, with its density; false where p lies
 // in the portal's plane.
 HOLLOW_FN bool samplePortal(GuidePortal q, vec3 p, vec2 u, HOLLOW_OUT(vec3) w, HOLLOW_OUT(float) pdf) {

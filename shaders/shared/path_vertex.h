@@ -111,7 +111,7 @@ HOLLOW_FN GuideDensity fieldDensity(GuidePortal portal, float quadtree, float po
 HOLLOW_FN GuideDensity guideDensity(GuideWorkItem guide, vec3 p, vec3 wi) {
     if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
         GuideSpatialNode s = guideSpatialNode(guide.fieldLeaf);
-        float toPortal = s.portal.share > 0.0f ? portalPdf(s.portal, p, wi) : 0.0f;
+        float toPortal = hasPortal(s.portal) ? portalPdf(s.portal, p, wi) : 0.0f;
         return fieldDensity(s.portal, guideQuadtreePdf(s.child, guide.axis, wi), toPortal);
     }
     return lobeDensity(skeletonLobePdf(guide.axis, guide.exponent, wi));
@@ -134,7 +134,7 @@ HOLLOW_FN bool sampleGuide(GuideWorkItem guide, vec3 p, float pick, vec3 u, HOLL
         if (!sampleGuideQuadtree(s.child, guide.axis, u, wi, pdf)) {
             return false;
         }
-        d = fieldDensity(s.portal, pdf, s.portal.share > 0.0f ? portalPdf(s.portal, p, wi) : 0.0f);
+        d = fieldDensity(s.portal, pdf, hasPortal(s.portal) ? portalPdf(s.portal, p, wi) : 0.0f);
         return true;
     }
     wi = sampleSkeletonLobe(guide.axis, guide.exponent, vec2(u.x, u.y));

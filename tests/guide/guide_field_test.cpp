@@ -12,6 +12,7 @@
 #include "guide/trained_field.h"
 #include "scene/scene_descriptor.h"
 #include "shared/guide_portal.h"
+#include "shared/path_vertex.h"
 
 namespace hollow::test {
 namespace {
@@ -177,6 +178,67 @@ TEST(GuideField, EachLeafLearnsItsPortalsShare) {
     const auto [cSide, qSide] = learnedShares(true, glm::vec3(1.0f, 0.0f, 0.0f), fromTheSide);
     EXPECT_EQ(cSide, kGuideProbabilityCandidates.back());
     EXPECT_EQ(qSide, 0.0f);
+}
+
+// One pass of records from a vertex at p, normal +z, drawn as the render draws them (path_vertex.h): the
+// leaf's guide with its probability c, else a uniform "BSDF"; radiance 1 in the directions `lit` says.
+void passOfDrawnRecords(GuideField& field, glm::vec3 p, bool (*lit)(glm::vec3), unsigned seed) {
+    BoundScene scene{nullptr, nullptr, nullptr, nullptr, &field};
+    SceneBinding binding(scene);
+    gpu::GuideWorkItem guide{};
+    guide.axis = glm::vec3(0.0f, 0.0f, 1.0f);
+    guide.fieldLeaf = field.leafAt(0, p);
+    const float c = field.spatialNodes()[guide.fieldLeaf].guideProbability, uniform = 0.25f * HOLLOW_INV_PI;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<gpu::GuideFieldRecord> records;
+    for (int i = 0; i < 20000; ++i) {
+        const float pick = unit(rng), u1 = unit(rng), u2 = unit(rng), u3 = unit(rng);
+        glm::vec3 w;
+        gpu::GuideDensity d;
+        if (pick < c) {
+            if (!gpu::sampleGuide(guide, p, pick / c, glm::vec3(u1, u2, u3), w, d)) continue;
+        } else {
+            w = gpu::squareToDirection(glm::vec2(u1, u2));
+            d = gpu::guideDensity(guide, p, w);
+        }
+        gpu::GuideFieldRecord r{};
+        r.leaf = guide.fieldLeaf;
+        r.direction = w;
+        r.guidePdf = d.quadtree;
+        r.portalPdf = d.portal;
+        r.bsdfPdf = uniform;
+        r.mixturePdf = c * d.guide + (1.0f - c) * uniform;
+        r.radiance = lit(w) ? 1.0f : 0.0f;
+        r.bsdfCosine = 1.0f;
+        records.push_back(r);
+    }
+    field.add(records.data(), records.size());
+    field.endPass();
+}
+
+// A leaf that turned its portal off (q = 0) while the light came from beside it takes the portal up
+// again once the light comes through it: its vertices still report the portal's density, q > 0 or not.
+TEST(GuideField, ALeafThatDroppedItsPortalTakesItUpAgain) {
+    const glm::vec3 p(0.5f);
+    gpu::GuidePortal portal{};
+    portal.corner = glm::vec3(0.0f, 0.0f, 3.0f);
+    portal.edgeU = glm::vec3(1.0f, 0.0f, 0.0f);
+    portal.edgeV = glm::vec3(0.0f, 1.0f, 0.0f);
+    portal.share = kPriorPortalShare;
+    GuideField field({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}, portal}}, {});
+    auto fromTheSide = [](glm::vec3 w) {
+        return glm::dot(w, glm::normalize(glm::vec3(1.0f, 0.0f, 1.0f))) >= std::cos(glm::radians(15.0f));
+    };
+    auto upward = [](glm::vec3 w) { return glm::dot(w, glm::vec3(0.0f, 0.0f, 1.0f)) >= std::cos(glm::radians(12.0f)); };
+    passOfDrawnRecords(field, p, fromTheSide, 1);
+    passOfDrawnRecords(field, p, fromTheSide, 2);
+    const gpu::GuideSpatialNode& dropped = field.spatialNodes()[field.leafAt(0, p)];
+    ASSERT_GT(dropped.guideProbability, 0.0f) << "the side light must be worth guiding toward";
+    ASSERT_EQ(dropped.portal.share, 0.0f) << "light from beside the portal must turn it off";
+    passOfDrawnRecords(field, p, upward, 3);
+    passOfDrawnRecords(field, p, upward, 4);
+    EXPECT_GT(field.spatialNodes()[field.leafAt(0, p)].portal.share, 0.0f);
 }
 
 // A skeleton of more nodes than roots: every node leads to one root, roots hold whole runs of nodes and

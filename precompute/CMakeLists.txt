@@ -17,7 +17,8 @@ add_library(hollow_scene STATIC
   scene/bvh_build.cpp
   scene/wide_bvh.cpp
   scene/scene_tables.cpp
-  scene/embree_scene.cpp)
+  scene/embree_scene.cpp
+  scene/embree_bvh_build.cpp)
 target_include_directories(hollow_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(hollow_scene PRIVATE /usr/include/stb)
 target_link_libraries(hollow_scene

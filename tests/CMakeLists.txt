@@ -61,6 +61,7 @@ add_executable(hollow_tests
   scene/gltf_load_test.cpp
   scene/scene_descriptor_test.cpp
   scene/preetham_sky_test.cpp
+  scene/bvh_build_quality_test.cpp
   tools/generated_scenes_test.cpp
   shared/bsdf_test.cpp
   shared/layout_test.cpp

@@ -9,11 +9,9 @@ namespace hollow {
 namespace {
 
 constexpr int kBins = 16;
-constexpr std::uint32_t kMaxLeafTriangles = 8;
-constexpr std::uint32_t kMaxDepth = HOLLOW_BVH_STACK_SIZE - 2;
-// SAH costs relative to one triangle test.
-constexpr float kTraversalCost = 1.0f;
-constexpr float kIntersectionCost = 1.0f;
+constexpr std::uint32_t kMaxDepth = kMaxBvhDepth;
+constexpr float kTraversalCost = kSahTraversalCost;
+constexpr float kIntersectionCost = kSahIntersectionCost;
 
 float surfaceArea(const Bounds& b) {
     if (b.empty()) {
@@ -53,11 +51,7 @@ public:
         bvh.triangleOrder = std::move(order_);
         bvh.stats = stats_;
         bvh.stats.nodeCount = std::uint32_t(bvh.nodes.size());
-        Bounds root;
-        root.extend(bvh.nodes[0].boundsMin);
-        root.extend(bvh.nodes[0].boundsMax);
-        float rootArea = surfaceArea(root);
-        bvh.stats.sahCost = rootArea > 0.0f ? sahSum_ / rootArea : 0.0;
+        bvh.stats.sahCost = bvhSahCost(bvh.nodes);
         return bvh;
     }
 
@@ -115,12 +109,11 @@ private:
         return best;
     }
 
-    void makeLeaf(std::uint32_t node, std::uint32_t begin, std::uint32_t end, const Bounds& b) {
+    void makeLeaf(std::uint32_t node, std::uint32_t begin, std::uint32_t end) {
         nodes_[node].firstChildOrTriangle = begin;
         nodes_[node].triangleCount = end - begin;
         stats_.leafCount++;
         stats_.maxLeafTriangles = std::max(stats_.maxLeafTriangles, end - begin);
-        sahSum_ += double(surfaceArea(b)) * kIntersectionCost * (end - begin);
     }
 
     void buildNode(std::uint32_t node, std::uint32_t begin, std::uint32_t end, std::uint32_t depth) {
@@ -130,7 +123,7 @@ private:
         stats_.maxDepth = std::max(stats_.maxDepth, depth);
         std::uint32_t count = end - begin;
         if (count <= 1 || depth >= kMaxDepth) {
-            makeLeaf(node, begin, end, b);
+            makeLeaf(node, begin, end);
             return;
         }
         Bounds centroidBounds;
@@ -150,7 +143,7 @@ private:
         } else if (count > kMaxLeafTriangles) {
             mid = begin + count / 2;  // all centroids coincide: split the list in half
         } else {
-            makeLeaf(node, begin, end, b);
+            makeLeaf(node, begin, end);
             return;
         }
         if (mid == begin || mid == end) {
@@ -161,7 +154,6 @@ private:
         nodes_.push_back({});
         nodes_[node].firstChildOrTriangle = left;
         nodes_[node].triangleCount = 0;
-        sahSum_ += double(area) * kTraversalCost;
         buildNode(left, begin, mid, depth + 1);
         buildNode(left + 1, mid, end, depth + 1);
     }
@@ -171,10 +163,28 @@ private:
     std::vector<std::uint32_t> order_;
     std::vector<gpu::BvhNode> nodes_;
     BvhBuildStats stats_;
-    double sahSum_ = 0.0;
 };
 
+float nodeArea(const gpu::BvhNode& n) {
+    Bounds b;
+    b.extend(n.boundsMin);
+    b.extend(n.boundsMax);
+    return surfaceArea(b);
+}
+
 }  // namespace
+
+double bvhSahCost(const std::vector<gpu::BvhNode>& nodes) {
+    if (nodes.empty() || !(nodeArea(nodes[0]) > 0.0f)) {
+        return 0.0;
+    }
+    double sum = 0.0;
+    for (const gpu::BvhNode& n : nodes) {
+        const double cost = n.triangleCount > 0 ? kIntersectionCost * double(n.triangleCount) : kTraversalCost;
+        sum += double(nodeArea(n)) * cost;
+    }
+    return sum / double(nodeArea(nodes[0]));
+}
 
 Bvh buildBvh(const Scene& scene) {
     auto start = std::chrono::steady_clock::now();

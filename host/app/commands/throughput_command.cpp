@@ -5,6 +5,8 @@
 // threads, divided by their count). Both backends trace the same estimator's rays from the same random
 // numbers, so the ray sets are alike (their counts are printed). The GPU renders twice, through the
 // two-wide BVH (the default) and the four-wide one (--bvh 4), and the last columns compare their traversal.
+// A second table compares the host's BVH build with Embree's rtcBuildBVH on the same triangles: seconds
+// and the trees' SAH costs (embree_bvh_build.h).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -13,6 +15,7 @@
 #include "app/commands/commands.h"
 #include "app/render_job.h"
 #include "gpu/kernels.h"
+#include "scene/embree_bvh_build.h"
 #include "scene/scene_descriptor.h"
 
 namespace hollow {
@@ -38,6 +41,26 @@ double gpuTraversalMrays(const RenderResult& r) {
 double cpuTraversalMrays(const RenderResult& r, unsigned threads) {
     double seconds = r.stats.traversalThreadSeconds / double(threads);
     return seconds > 0.0 ? traceRays(r) / seconds * 1e-6 : 0.0;
+}
+
+// Our binned-SAH build against Embree's, on one thread and on all: seconds, and SAH cost (lower: a tree
+// rays cross more cheaply).
+void printBuildComparison(const std::vector<std::string>& scenes, unsigned threads) {
+    std::printf("\n%-20s %9s %10s %9s %14s %12s %13s %12s\n", "scene", "triangles", "ours ms", "ours SAH",
+                "embree 1 th ms", "embree SAH", "embree all ms", "ours/embree");
+    for (const std::string& path : scenes) {
+        Scene scene = loadSceneFile(path);
+        const Bvh ours = buildBvh(scene);
+        const EmbreeBvh single = buildBvhWithEmbree(scene, 1), all = buildBvhWithEmbree(scene, 0);
+        const double embreeSah = bvhSahCost(single.nodes);
+        std::printf("%-20s %9zu %10.3f %9.2f %14.3f %12.2f %13.3f %12.2f\n", std::filesystem::path(path).stem().c_str(),
+                    scene.triangleCount(), 1e3 * ours.stats.seconds, ours.stats.sahCost, 1e3 * single.seconds, embreeSah,
+                    1e3 * all.seconds, single.seconds > 0.0 ? ours.stats.seconds / single.seconds : 0.0);
+    }
+    std::printf("BVH build on the host: ours (binned SAH, 16 bins, one thread) against Embree's rtcBuildBVH (medium "
+                "quality: binned SAH) with the same costs, leaf size (%u) and depth bound, on 1 and on %u threads; "
+                "ours/embree: build time on one thread each; SAH: expected cost of a ray in triangle tests\n",
+                kMaxLeafTriangles, threads);
 }
 
 int runThroughput(const ThroughputArgs& a) {
@@ -86,6 +109,7 @@ int runThroughput(const ThroughputArgs& a) {
                 "(GPU: intersect_closest + trace_shadow_rays kernel time; CPU: time in Embree calls / threads); "
                 "gpu columns: the two-wide BVH, 4-wide: the same render through the four-wide one\n",
                 context.get().info.name.c_str(), threads, a.width, a.height, a.maxDepth);
+    printBuildComparison(a.scenes, threads);
     return context.get().validationMessages.load() ? 3 : 0;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "app/guide_picture.h"
+#include "guide/trained_field.h"
 #include "shared/equal_area.h"
 
 namespace hollow::test {
@@ -10,10 +11,7 @@ namespace {
 
 // A unit-cube root with a uniform prior and a 1 x 1 portal in the plane z = 2 over it, share 0.5.
 GuideField fieldWithPortal() {
-    gpu::GuidePortal portal{};
-    portal.corner = glm::vec3(0.0f, 0.0f, 2.0f);
-    portal.edgeU = glm::vec3(1.0f, 0.0f, 0.0f);
-    portal.edgeV = glm::vec3(0.0f, 1.0f, 0.0f);
+    gpu::GuidePortal portal = rootPortal(glm::vec3(0.0f, 0.0f, 2.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
     portal.share = 0.5f;
     return GuideField({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}, portal}}, {});
 }

@@ -126,11 +126,7 @@ TEST(GuideField, GuidingStaysOffWhereItDoesNotPayForItsCost) {
 // uniform "BSDF"; radiance 1 in the directions `lit` says. What the leaf learns: its (c, q).
 std::pair<float, float> learnedShares(bool quadCone, glm::vec3 coneAxis, bool (*lit)(const gpu::GuidePortal&, glm::vec3, glm::vec3)) {
     const glm::vec3 p(0.5f);
-    gpu::GuidePortal portal{};
-    portal.corner = glm::vec3(0.4f, 0.4f, 3.0f);
-    portal.edgeU = glm::vec3(0.2f, 0.0f, 0.0f);
-    portal.edgeV = glm::vec3(0.0f, 0.2f, 0.0f);
-    portal.share = kPriorPortalShare;
+    const gpu::GuidePortal portal = rootPortal(glm::vec3(0.4f, 0.4f, 3.0f), glm::vec3(0.2f, 0.0f, 0.0f), glm::vec3(0.0f, 0.2f, 0.0f));
     const float cosHalf = std::cos(glm::radians(15.0f));
     const float coneSolidAngle = 2.0f * HOLLOW_PI * (1.0f - cosHalf), uniform = 0.25f * HOLLOW_INV_PI;
     std::mt19937 rng(3);
@@ -221,11 +217,7 @@ void passOfDrawnRecords(GuideField& field, glm::vec3 p, bool (*lit)(glm::vec3), 
 // again once the light comes through it: its vertices still report the portal's density, q > 0 or not.
 TEST(GuideField, ALeafThatDroppedItsPortalTakesItUpAgain) {
     const glm::vec3 p(0.5f);
-    gpu::GuidePortal portal{};
-    portal.corner = glm::vec3(0.0f, 0.0f, 3.0f);
-    portal.edgeU = glm::vec3(1.0f, 0.0f, 0.0f);
-    portal.edgeV = glm::vec3(0.0f, 1.0f, 0.0f);
-    portal.share = kPriorPortalShare;
+    const gpu::GuidePortal portal = rootPortal(glm::vec3(0.0f, 0.0f, 3.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
     GuideField field({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}, portal}}, {});
     auto fromTheSide = [](glm::vec3 w) {
         return glm::dot(w, glm::normalize(glm::vec3(1.0f, 0.0f, 1.0f))) >= std::cos(glm::radians(15.0f));

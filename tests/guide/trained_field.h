@@ -52,6 +52,16 @@ inline void placeInLeaves(const GuideField& field, SyntheticRecords& s) {
     for (std::size_t i = 0; i < s.records.size(); ++i) s.records[i].leaf = field.leafAt(0, s.positions[i]);
 }
 
+// A root's portal: the rectangle corner + u edgeU + v edgeV, u and v in [0, 1], at the prior's share.
+inline gpu::GuidePortal rootPortal(glm::vec3 corner, glm::vec3 edgeU, glm::vec3 edgeV) {
+    gpu::GuidePortal portal{};
+    portal.corner = corner;
+    portal.edgeU = edgeU;
+    portal.edgeV = edgeV;
+    portal.share = kPriorPortalShare;
+    return portal;
+}
+
 inline std::vector<FieldRoot> unitCubeRoot() { return {FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}, gpu::GuidePortal{}}}; }
 
 // A field after `passes` passes of `perPass` synthetic records each.

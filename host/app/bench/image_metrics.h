@@ -1,6 +1,7 @@
 // Error of a render against a reference, as the paper measures it (MSE of 8-bit tonemapped pixel values,
 // 0..255) and as renderers usually do (relative MSE of linear HDR values), plus the reference's own noise.
 #pragma once
+#include <cstdint>
 #include <vector>
 
 #include "film/film.h"
@@ -38,5 +39,16 @@ NoiseFloor noiseFloorFromHalves(const Image& a, const Image& b, Tonemap t);
 // noise are independent, so E[(x - r)^2] = E[(x - t)^2] + E[(r - t)^2] and the floor comes off. Zero or
 // below where the run is as close to the truth as the reference's noise lets one tell.
 inline double errorAgainstTruth(double measured, double floor) { return measured - floor; }
+
+// The reference spp (a power of two, at least `spp`) whose noise floor, which falls as 1 / spp, would be
+// at most a quarter of `error` (a run's error against the truth), from the floor `floor` at `spp`; `spp`
+// itself where it already is, or where the error is not positive.
+inline std::uint32_t referenceSppForFloor(std::uint32_t spp, double floor, double error) {
+    if (!(error > 0.0) || !(floor > 0.25 * error)) return spp;
+    double wanted = double(spp) * floor / (0.25 * error);
+    std::uint64_t s = spp;
+    while (double(s) < wanted && s < (std::uint64_t(1) << 24)) s *= 2;
+    return std::uint32_t(s);
+}
 
 }  // namespace hollow

@@ -136,13 +136,25 @@ struct BenchContext {
     vk::Context* ctx;
 };
 
-// Equal-time relative MSE ratios vs pt+nee, against the truth, as report.md has them.
+// Equal-time relative MSE ratios vs pt+nee, against the truth, as report.md has them; and where the
+// reference's noise floor is over a quarter of some run's final error, the --reference-spp that would
+// bring it under (the ratios lean on the floor's subtraction there).
 void printEqualTimeRatios(const SceneBench& s) {
     const SamplerRun* nee = findRun(s, "pt+nee");
+    const Reference& ref = s.reference;
+    std::uint32_t wanted = ref.spp;
     for (const SamplerRun& r : s.runs) {
+        if (!r.curve.empty()) {
+            const double floor = ref.floor.relativeMse;
+            wanted = std::max(wanted, referenceSppForFloor(ref.spp, floor, errorAgainstTruth(r.curve.back().relativeMse, floor)));
+        }
         if (&r == nee) continue;
         std::fprintf(stderr, "  %-10s vs pt+nee at equal time, rel. MSE against the truth: %s\n", r.sampler.name.c_str(),
                      equalTimeRatio(s, nee, r, &ConvergencePoint::relativeMse).c_str());
+    }
+    if (wanted > ref.spp) {
+        std::fprintf(stderr, "  note: the reference's noise floor is over a quarter of a run's error; --reference-spp %u would bring it under\n",
+                     wanted);
     }
 }
 

@@ -124,6 +124,20 @@ TEST(ImageMetrics, MeasuredErrorLessTheFloorIsTheErrorAgainstTheTruth) {
     EXPECT_NEAR(estimated / actual, 1.0, 0.025);
 }
 
+// The floor falls as 1 / spp: the suggested reference has it at most a quarter of the error, and is the
+// least power of two doubling of the current spp that does. Door-ajar at 128x128 had a 4096-spp floor of
+// 0.0199 against guide+nee's 0.0174 (its measured 0.0373 less the floor).
+TEST(ImageMetrics, ReferenceSppForFloorPutsTheFloorUnderAQuarter) {
+    EXPECT_EQ(referenceSppForFloor(4096, 0.01, 0.02), 8192u);
+    const std::uint32_t doorAjar = referenceSppForFloor(4096, 0.0199, 0.0174);
+    EXPECT_EQ(doorAjar, 32768u);
+    EXPECT_LE(0.0199 * 4096.0 / doorAjar, 0.25 * 0.0174);
+    EXPECT_GT(0.0199 * 4096.0 / (doorAjar / 2), 0.25 * 0.0174) << "the least power of two that does";
+    EXPECT_EQ(referenceSppForFloor(4096, 0.001, 0.1), 4096u) << "already under a quarter";
+    EXPECT_EQ(referenceSppForFloor(4096, 0.01, 0.0), 4096u) << "no error to compare with";
+    EXPECT_EQ(referenceSppForFloor(4096, 0.01, -0.001), 4096u);
+}
+
 TEST(Convergence, SecondsToReachInterpolatesLogLog) {
     std::vector<ConvergencePoint> curve;
     for (double t : {1.0, 2.0, 4.0, 8.0}) {

@@ -9,9 +9,6 @@ namespace hollow {
 namespace {
 
 constexpr int kBins = 16;
-constexpr std::uint32_t kMaxDepth = kMaxBvhDepth;
-constexpr float kTraversalCost = kSahTraversalCost;
-constexpr float kIntersectionCost = kSahIntersectionCost;
 
 float surfaceArea(const Bounds& b) {
     if (b.empty()) {
@@ -122,7 +119,7 @@ private:
         nodes_[node].boundsMax = b.max;
         stats_.maxDepth = std::max(stats_.maxDepth, depth);
         std::uint32_t count = end - begin;
-        if (count <= 1 || depth >= kMaxDepth) {
+        if (count <= 1 || depth >= kMaxBvhDepth) {
             makeLeaf(node, begin, end);
             return;
         }
@@ -132,8 +129,8 @@ private:
         }
         Split split = findSplit(begin, end, centroidBounds);
         float area = surfaceArea(b);
-        float splitCost = kTraversalCost + kIntersectionCost * split.cost / std::max(area, 1e-30f);
-        float leafCost = kIntersectionCost * float(count);
+        float splitCost = kSahTraversalCost + kSahIntersectionCost * split.cost / std::max(area, 1e-30f);
+        float leafCost = kSahIntersectionCost * float(count);
         std::uint32_t mid;
         if (split.axis >= 0 && (splitCost < leafCost || count > kMaxLeafTriangles)) {
             auto it = std::partition(order_.begin() + begin, order_.begin() + end, [&](std::uint32_t t) {
@@ -180,7 +177,7 @@ double bvhSahCost(const std::vector<gpu::BvhNode>& nodes) {
     }
     double sum = 0.0;
     for (const gpu::BvhNode& n : nodes) {
-        const double cost = n.triangleCount > 0 ? kIntersectionCost * double(n.triangleCount) : kTraversalCost;
+        const double cost = n.triangleCount > 0 ? kSahIntersectionCost * double(n.triangleCount) : kSahTraversalCost;
         sum += double(nodeArea(n)) * cost;
     }
     return sum / double(nodeArea(nodes[0]));

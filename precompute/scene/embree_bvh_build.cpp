@@ -3,10 +3,8 @@
 #include <chrono>
 #include <memory>
 #include <new>
-#include <stdexcept>
-#include <string>
 
-#include <embree3/rtcore.h>
+#include "scene/embree_device.h"
 
 namespace hollow {
 namespace {
@@ -54,13 +52,6 @@ void* createLeaf(RTCThreadLocalAllocator allocator, const RTCBuildPrimitive* pri
     return n;
 }
 
-void checkDevice(RTCDevice device, const char* what) {
-    RTCError e = rtcGetDeviceError(device);
-    if (e != RTC_ERROR_NONE) {
-        throw std::runtime_error(std::string("Embree: ") + what + " failed with error " + std::to_string(int(e)));
-    }
-}
-
 // The built tree into the kernels' layout, depth first, each inner node's children side by side.
 class Flattener {
 public:
@@ -94,8 +85,7 @@ private:
 
 EmbreeBvh buildBvhWithEmbree(const Scene& scene, unsigned threads) {
     const std::string config = threads > 0 ? "threads=" + std::to_string(threads) : std::string();
-    std::unique_ptr<RTCDeviceTy, decltype(&rtcReleaseDevice)> device(rtcNewDevice(config.c_str()), rtcReleaseDevice);
-    if (!device) throw std::runtime_error("Embree: rtcNewDevice failed with error " + std::to_string(int(rtcGetDeviceError(nullptr))));
+    std::unique_ptr<RTCDeviceTy, decltype(&rtcReleaseDevice)> device(newEmbreeDevice(config.c_str()), rtcReleaseDevice);
     std::vector<RTCBuildPrimitive> primitives(scene.triangleCount());
     Bounds all;
     for (std::size_t t = 0; t < primitives.size(); ++t) {
@@ -108,7 +98,7 @@ EmbreeBvh buildBvhWithEmbree(const Scene& scene, unsigned threads) {
     out.nodes.resize(1);  // a scene without triangles: one empty leaf
     if (primitives.empty()) return out;
     std::unique_ptr<RTCBVHTy, decltype(&rtcReleaseBVH)> bvh(rtcNewBVH(device.get()), rtcReleaseBVH);
-    checkDevice(device.get(), "rtcNewBVH");
+    checkEmbreeDevice(device.get(), "rtcNewBVH");
     BuildContext context{primitives.data()};
     RTCBuildArguments args = rtcDefaultBuildArguments();
     args.buildQuality = RTC_BUILD_QUALITY_MEDIUM;
@@ -129,7 +119,7 @@ EmbreeBvh buildBvhWithEmbree(const Scene& scene, unsigned threads) {
     const auto start = std::chrono::steady_clock::now();
     auto* root = static_cast<const BuiltNode*>(rtcBuildBVH(&args));
     out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    checkDevice(device.get(), "rtcBuildBVH");
+    checkEmbreeDevice(device.get(), "rtcBuildBVH");
     if (!root) throw std::runtime_error("Embree: rtcBuildBVH returned no tree");
     Flattener(primitives, out).node(root, all, 0);
     return out;

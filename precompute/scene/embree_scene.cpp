@@ -1,29 +1,13 @@
 #include "scene/embree_scene.h"
 
 #include <limits>
-#include <stdexcept>
-#include <string>
 
-#include <embree3/rtcore.h>
+#include "scene/embree_device.h"
 
 namespace hollow {
-namespace {
-
-void checkDevice(RTCDevice device, const char* what) {
-    RTCError e = rtcGetDeviceError(device);
-    if (e != RTC_ERROR_NONE) {
-        throw std::runtime_error(std::string("Embree: ") + what + " failed with error " + std::to_string(int(e)));
-    }
-}
-
-}  // namespace
 
 EmbreeScene::EmbreeScene(const std::vector<glm::vec3>& positions) {
-    device_ = rtcNewDevice(nullptr);
-    if (!device_) {
-        throw std::runtime_error("Embree: rtcNewDevice failed with error " +
-                                 std::to_string(int(rtcGetDeviceError(nullptr))));
-    }
+    device_ = newEmbreeDevice(nullptr);
     scene_ = rtcNewScene(device_);
     RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
     std::size_t n = positions.size() / 3;
@@ -31,7 +15,7 @@ EmbreeScene::EmbreeScene(const std::vector<glm::vec3>& positions) {
         rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
     auto* indices = static_cast<std::uint32_t*>(
         rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(std::uint32_t), n));
-    checkDevice(device_, "allocating geometry buffers");
+    checkEmbreeDevice(device_, "allocating geometry buffers");
     for (std::size_t i = 0; i < 3 * n; ++i) {
         vertices[3 * i] = positions[i].x;
         vertices[3 * i + 1] = positions[i].y;
@@ -43,7 +27,7 @@ EmbreeScene::EmbreeScene(const std::vector<glm::vec3>& positions) {
     rtcReleaseGeometry(geom);
     rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
     rtcCommitScene(scene_);
-    checkDevice(device_, "building the scene");
+    checkEmbreeDevice(device_, "building the scene");
 }
 
 EmbreeScene::~EmbreeScene() {

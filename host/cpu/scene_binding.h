@@ -60,7 +60,10 @@ inline bool sceneOccluded(vec3 origin, vec3 direction, float tMax) {
 
 inline vec3 skeletonImportancePoint(uint node) { return threadBoundScene()->skeleton->importance.points[node]; }
 inline NodeGuide skeletonNodeGuide(uint node) { return (*threadBoundScene()->nodeGuides)[node]; }
-inline uint skeletonGridWord(uint i) { return threadBoundScene()->skeleton->nearestNodeBricks.words[i]; }
+inline uint packedGridWord(uint g, uint i) {
+    const BoundScene& s = *threadBoundScene();
+    return g == HOLLOW_GRID_FIELD_ROOT ? s.field->rootGridWords()[i] : s.skeleton->nearestNodeBricks.words[i];
+}
 
 inline GuideSpatialNode guideSpatialNode(uint i) { return threadBoundScene()->field->spatialNodes()[i]; }
 inline GuideQuadNode guideQuadNode(uint i) { return threadBoundScene()->field->quadNodes()[i]; }

@@ -147,9 +147,14 @@ void WavefrontIntegrator::createSkeletonBuffers() {
     nearestNodeGrid_ = vk::createBufferWith(ctx_, "nearest-node grid", k.nearestNodeBricks.words);
 }
 
-// The guide field's nodes (sized to the field, grown as it grows: uploadField), and per path of a pass
-// its field vertices and state; placeholders without a field.
+// The guide field's root grid and nodes (the nodes sized to the field, grown as it grows: uploadField),
+// and per path of a pass its field vertices and state; placeholders without a field.
 void WavefrontIntegrator::createFieldBuffers() {
+    if (!field_ || field_->rootGridWords().empty()) {
+        guideRootGrid_ = vk::createBuffer(ctx_, "guide field root grid (unused)", 16);
+    } else {
+        guideRootGrid_ = vk::createBufferWith(ctx_, "guide field root grid", field_->rootGridWords());
+    }
     if (!field_) {
         guideSpatialNodes_ = vk::createBuffer(ctx_, "guide field spatial nodes (unused)", 16);
         guideQuadNodes_ = vk::createBuffer(ctx_, "guide field quadtree nodes (unused)", 32);
@@ -253,7 +258,7 @@ void WavefrontIntegrator::uploadAdaptiveFrame() {
 void WavefrontIntegrator::destroyBuffers() {
     for (vk::Buffer* b : {&frame_, &counters_, &countersReadback_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
                           &throughput_, &radiance_, &filmSum_, &filmSquares_, &importancePoints_,
-                          &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_, &guideSpatialNodes_,
+                          &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_, &guideSpatialNodes_, &guideRootGrid_,
                           &guideQuadNodes_, &fieldVertices_, &pathFieldStates_, &pathCopies_}) {
         vk::destroyBuffer(ctx_, *b);
     }
@@ -295,6 +300,7 @@ void WavefrontIntegrator::bindAll() {
     b[BINDING_FIELD_VERTICES] = &fieldVertices_;
     b[BINDING_PATH_FIELD_STATES] = &pathFieldStates_;
     b[BINDING_PATH_COPIES] = &pathCopies_;
+    b[BINDING_GUIDE_ROOT_GRID] = &guideRootGrid_;
     vk::bindBuffers(ctx_, pipelines_, b);
 }
 

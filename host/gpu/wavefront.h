@@ -74,7 +74,7 @@ private:
     vk::Buffer frame_, counters_, countersReadback_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_, pathCopies_;
     vk::Buffer filmSum_, filmSquares_;
     vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;
-    vk::Buffer guideSpatialNodes_, guideQuadNodes_, fieldVertices_, pathFieldStates_;
+    vk::Buffer guideSpatialNodes_, guideQuadNodes_, guideRootGrid_, fieldVertices_, pathFieldStates_;
     std::optional<AdaptiveGuide> adaptive_;
     std::optional<GuideField> field_;
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;

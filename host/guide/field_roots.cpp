@@ -100,6 +100,7 @@ FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots)
     std::vector<FieldPrior> priors = skeletonFieldPriors(k);
     std::vector<NodeRegion> regions = nodeRegions(k);
     FieldRoots out;
+    out.entryCells = &k.nearestNode;
     if (regions.size() <= maxRoots) {
         for (std::size_t n = 0; n < regions.size(); ++n) {
             out.roots.push_back(FieldRoot{regions[n].box.min, regions[n].box.max, std::move(priors[n]),

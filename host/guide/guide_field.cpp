@@ -29,6 +29,13 @@ GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
         leaves_.push_back(std::move(leaf));
     }
+    if (roots.entryCells) {
+        std::vector<std::uint32_t> rootNodeOfEntry(entryCount());
+        for (std::uint32_t e = 0; e < rootNodeOfEntry.size(); ++e) {
+            rootNodeOfEntry[e] = spatial_[e].axis == HOLLOW_GUIDE_SPATIAL_REDIRECT ? spatial_[e].child : e;
+        }
+        rootGrid_ = packNearestNodeGrid(*roots.entryCells, rootNodeOfEntry);
+    }
     flatten();
 }
 
@@ -200,7 +207,8 @@ void GuideField::flatten() {
 // Every leaf's quadtree may grow to maxQuadNodes in later passes without a split: a split is allowed
 // only while the field stays within maxBytes even then.
 std::size_t GuideField::worstCaseBytes(std::size_t leaves, std::size_t spatialNodes) const {
-    return leaves * options_.maxQuadNodes * sizeof(gpu::GuideQuadNode) + spatialNodes * sizeof(gpu::GuideSpatialNode);
+    return leaves * options_.maxQuadNodes * sizeof(gpu::GuideQuadNode) + spatialNodes * sizeof(gpu::GuideSpatialNode) +
+           rootGrid_.bytes();
 }
 
 namespace {
@@ -265,7 +273,8 @@ void GuideField::restore(const std::string& state) {
 }
 
 std::size_t GuideField::bytes() const {
-    return spatial_.size() * sizeof(gpu::GuideSpatialNode) + quads_.size() * sizeof(gpu::GuideQuadNode);
+    return spatial_.size() * sizeof(gpu::GuideSpatialNode) + quads_.size() * sizeof(gpu::GuideQuadNode) +
+           rootGrid_.bytes();
 }
 
 }  // namespace hollow

@@ -18,6 +18,7 @@
 
 #include "guide/directional_quadtree.h"
 #include "guide/field_prior.h"
+#include "skeleton/nearest_node_bricks.h"
 
 namespace hollow {
 
@@ -30,7 +31,7 @@ struct GuideFieldOptions {
     std::uint32_t maxQuadDepth = HOLLOW_GUIDE_MAX_QUAD_DEPTH;
     std::uint32_t maxQuadNodes = 1024; // per leaf
     float spatialSplitRecords = 2000.0f;  // c of the S-tree rule
-    std::size_t maxBytes = std::size_t(64) << 20;  // spatial and quadtree nodes together
+    std::size_t maxBytes = std::size_t(64) << 20;  // spatial and quadtree nodes and the root grid together
     float guideProbability = 0.5f;     // c of every leaf until it has learned its own
     double minRecordsForProbability = 256.0;  // a leaf learns c from a pass with at least this many records
     double minRecordsForOutgoing = 32.0;      // ... and its L_o (guided roulette) from at least this many
@@ -64,11 +65,14 @@ struct FieldRoot {
     gpu::GuidePortal portal{};
 };
 
-// The roots, and what leads to them: entry e (what the kernels look up, a skeleton node) belongs to root
-// rootOfEntry[e]; with no rootOfEntry, entry e is root e.
+// The roots, and what leads to them: entry e (a skeleton node) belongs to root rootOfEntry[e]; with no
+// rootOfEntry, entry e is root e. entryCells (may be null): each cell's entry, from which the field packs
+// the grid of each cell's root that the kernels read (rootGridWords); it need only live through the
+// field's construction.
 struct FieldRoots {
     std::vector<FieldRoot> roots;
     std::vector<std::uint32_t> rootOfEntry;
+    const NearestNodeGrid* entryCells = nullptr;
 };
 
 class GuideField {
@@ -82,10 +86,13 @@ public:
     // The pass's records become the distribution the next pass samples.
     void endPass();
 
-    // What the kernels read: the entries are nodes 0 .. entries - 1 (the roots, or redirects to them).
+    // What the kernels read: the entries are nodes 0 .. entries - 1 (the roots, or redirects to them),
+    // and per cell of entryCells its root's spatial node, packed (nearest_node_lookup.h's fieldRootOfCell;
+    // empty without entryCells).
     const std::vector<gpu::GuideSpatialNode>& spatialNodes() const { return spatial_; }
+    const std::vector<std::uint32_t>& rootGridWords() const { return rootGrid_.words; }
     const std::vector<gpu::GuideQuadNode>& quadNodes() const { return quads_; }
-    std::size_t bytes() const;
+    std::size_t bytes() const;  // what the kernels read: nodes and root grid
     std::uint32_t passes() const { return passes_; }
     std::size_t leafCount() const { return leaves_.size(); }
     std::uint32_t rootCount() const { return std::uint32_t(roots_.size()); }
@@ -130,6 +137,7 @@ private:
 
     std::vector<FieldRoot> roots_;
     std::uint32_t rootBase_ = 0;  // the spatial node of root 0: after the redirect entries, if any
+    NearestNodeBricks rootGrid_;
     GuideFieldOptions options_;
     std::vector<gpu::GuideSpatialNode> spatial_;
     std::vector<std::uint32_t> leafOfNode_;  // per spatial node: its Leaf, or HOLLOW_INVALID_INDEX

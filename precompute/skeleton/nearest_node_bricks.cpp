@@ -15,14 +15,21 @@ constexpr std::uint32_t kBrickCells = kBrick * kBrick * kBrick;
 // in a block.
 glm::ivec3 localCoords(std::uint32_t i) { return glm::ivec3(i % kBrick, (i / kBrick) % kBrick, i / (kBrick * kBrick)); }
 
+// A cell's id in the packed grid: its node, or the node's label where the grid is relabelled.
+std::uint32_t packedId(std::uint32_t node, const std::vector<std::uint32_t>* relabel) {
+    if (!relabel) return node;
+    return node < relabel->size() ? (*relabel)[node] : HOLLOW_INVALID_INDEX;
+}
+
 // A brick's ids; cells past the grid's end repeat the nearest cell inside, so they make no brick mixed.
-std::vector<std::uint32_t> brickIds(const NearestNodeGrid& grid, glm::ivec3 brick) {
+std::vector<std::uint32_t> brickIds(const NearestNodeGrid& grid, glm::ivec3 brick,
+                                    const std::vector<std::uint32_t>* relabel) {
     std::vector<std::uint32_t> ids(kBrickCells);
     glm::ivec3 base = brick * int(kBrick);
     for (std::uint32_t i = 0; i < kBrickCells; ++i) {
         glm::ivec3 c = base + localCoords(i);
         c = glm::min(c, grid.shape.size - 1);
-        ids[i] = grid.node[grid.shape.index(c.x, c.y, c.z)];
+        ids[i] = packedId(grid.node[grid.shape.index(c.x, c.y, c.z)], relabel);
     }
     return ids;
 }
@@ -76,11 +83,9 @@ void appendBlock(const std::vector<std::vector<std::uint32_t>>& bricks, NearestN
     }
 }
 
-}  // namespace
-
-NearestNodeBricks packNearestNodeGrid(const NearestNodeGrid& grid) {
+NearestNodeBricks packGrid(const NearestNodeGrid& grid, const std::vector<std::uint32_t>* relabel) {
     NearestNodeBricks out;
-    out.wideIds = grid.bytesPerCell() == 4;
+    out.wideIds = relabel || grid.bytesPerCell() == 4;
     const int side = int(kBrick * kBrick);
     glm::ivec3 blocks = (grid.shape.size + glm::ivec3(side - 1)) / side;
     out.words.resize(std::size_t(blocks.x) * blocks.y * blocks.z);
@@ -90,7 +95,7 @@ NearestNodeBricks packNearestNodeGrid(const NearestNodeGrid& grid) {
                 std::vector<std::vector<std::uint32_t>> bricks(kBrickCells);
                 bool uniform = true;
                 for (std::uint32_t k = 0; k < kBrickCells; ++k) {
-                    bricks[k] = brickIds(grid, glm::ivec3(x, y, z) * int(kBrick) + localCoords(k));
+                    bricks[k] = brickIds(grid, glm::ivec3(x, y, z) * int(kBrick) + localCoords(k), relabel);
                     uniform = uniform && allEqual(bricks[k]) && bricks[k][0] == bricks[0][0];
                 }
                 std::size_t b = (std::size_t(z) * blocks.y + y) * blocks.x + x;
@@ -108,6 +113,14 @@ NearestNodeBricks packNearestNodeGrid(const NearestNodeGrid& grid) {
         }
     }
     return out;
+}
+
+}  // namespace
+
+NearestNodeBricks packNearestNodeGrid(const NearestNodeGrid& grid) { return packGrid(grid, nullptr); }
+
+NearestNodeBricks packNearestNodeGrid(const NearestNodeGrid& grid, const std::vector<std::uint32_t>& relabel) {
+    return packGrid(grid, &relabel);
 }
 
 }  // namespace hollow

@@ -19,4 +19,10 @@ struct NearestNodeBricks {
 
 NearestNodeBricks packNearestNodeGrid(const NearestNodeGrid& grid);
 
+// The same packing of another label per cell: relabel[node] where the grid holds node (nodes past its
+// end, and cells of no node, become HOLLOW_INVALID_INDEX), always with 32-bit ids. Grouping nodes into
+// fewer labels (the guide field's roots) makes most bricks and blocks uniform, so the lookup reads one
+// or two words where the node grid reads four.
+NearestNodeBricks packNearestNodeGrid(const NearestNodeGrid& grid, const std::vector<std::uint32_t>& relabel);
+
 }  // namespace hollow

@@ -23,6 +23,7 @@ layout(scalar, binding = BINDING_FILM_SQUARES) buffer FilmSquares { vec4 filmSqu
 
 layout(scalar, binding = BINDING_IMPORTANCE_POINTS) readonly buffer ImportancePoints { vec3 importancePoints[]; };
 layout(scalar, binding = BINDING_NEAREST_NODE_GRID) readonly buffer NearestNodeGrid { uint nearestNodeWords[]; };
+layout(scalar, binding = BINDING_GUIDE_ROOT_GRID) readonly buffer GuideRootGrid { uint fieldRootWords[]; };
 layout(scalar, binding = BINDING_GUIDES) buffer Guides { GuideWorkItem guides[]; };
 layout(scalar, binding = BINDING_NODE_GUIDES) readonly buffer NodeGuides { NodeGuide nodeGuides[]; };
 layout(scalar, binding = BINDING_GUIDE_RECORDS) buffer GuideRecords { GuideRecord guideRecords[]; };

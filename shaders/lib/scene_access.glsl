@@ -12,7 +12,7 @@ TextureInfo sceneTexture(uint i) { return textures[i]; }
 vec3 skeletonImportancePoint(uint node) { return importancePoints[node]; }
 NodeGuide skeletonNodeGuide(uint node) { return nodeGuides[node]; }
 
-uint skeletonGridWord(uint i) { return nearestNodeWords[i]; }
+uint packedGridWord(uint g, uint i) { return g == HOLLOW_GRID_FIELD_ROOT ? fieldRootWords[i] : nearestNodeWords[i]; }
 
 GuideSpatialNode guideSpatialNode(uint i) { return guideSpatialNodes[i]; }
 GuideQuadNode guideQuadNode(uint i) { return guideQuadNodes[i]; }

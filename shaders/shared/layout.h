@@ -47,7 +47,8 @@ HOLLOW_BEGIN
 #define BINDING_FIELD_VERTICES 28
 #define BINDING_PATH_FIELD_STATES 29
 #define BINDING_PATH_COPIES 30
-#define HOLLOW_BINDING_COUNT 31
+#define BINDING_GUIDE_ROOT_GRID 31 // cell -> field root (nearest_node_lookup.h)
+#define HOLLOW_BINDING_COUNT 32
 
 // Device addresses (low word, high word) of the scene's arrays that grow with its input, for scenes where
 // one of them is larger than maxStorageBufferRange (128 MiB on lavapipe: about 2M triangles' shading):
@@ -178,6 +179,10 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 // The nearest-node grid's bricks (see nearest_node_lookup.h).
 #define HOLLOW_NODE_BRICK_SIZE 4u
 #define HOLLOW_UNIFORM_BRICK 0x80000000u
+// The grids packed that way (scene_access.h's packedGridWord): cell -> skeleton node, and cell -> the
+// guide field root of its node.
+#define HOLLOW_GRID_NEAREST_NODE 0u
+#define HOLLOW_GRID_FIELD_ROOT 1u
 
 // The lights of a scene as the kernels see them: the list's length, and which of its entries lie at
 // infinity, where rays that leave the scene find them (environment.h).

@@ -24,7 +24,9 @@ HOLLOW_FN bool sceneOccluded(vec3 origin, vec3 direction, float tMax);
 // The skeleton guide's data (skeleton_guide.h).
 HOLLOW_FN vec3 skeletonImportancePoint(uint node);
 HOLLOW_FN NodeGuide skeletonNodeGuide(uint node);  // adaptive c and s
-HOLLOW_FN uint skeletonGridWord(uint i);           // word i of the nearest-node bricks (nearest_node_lookup.h)
+// Word i of packed grid g (HOLLOW_GRID_*): the nearest-node bricks or the field's root grid
+// (nearest_node_lookup.h).
+HOLLOW_FN uint packedGridWord(uint g, uint i);
 
 // The guide field (guide_field.h).
 HOLLOW_FN GuideSpatialNode guideSpatialNode(uint i);

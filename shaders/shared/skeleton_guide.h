@@ -29,20 +29,31 @@ HOLLOW_FN bool guideLobeNeeded(FrameUniforms frame, uint node, uint depth) {
     return depth == 0u && (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u;
 }
 
-// The skeleton node of the void a surface point faces, read just off the surface on the ray's side;
-// HOLLOW_INVALID_INDEX outside the grid or without a skeleton.
-HOLLOW_FN uint nearestSkeletonNode(FrameUniforms frame, Surface surf) {
+// The skeleton grid's cell of the void a surface point faces, read just off the surface on the ray's
+// side; false outside the grid or without a skeleton.
+HOLLOW_FN bool skeletonCellOf(FrameUniforms frame, Surface surf, HOLLOW_OUT(uvec3) cell) {
     if (frame.skeletonNodeCount == 0u) {
-        return HOLLOW_INVALID_INDEX;
+        return false;
     }
     vec3 p = surf.position + surf.geometricNormal * frame.guideLookupOffset;
-    vec3 cell = (p - frame.skeletonOrigin) / frame.skeletonCellSize;
+    vec3 c = (p - frame.skeletonOrigin) / frame.skeletonCellSize;
     // Inside the grid (NaN fails too); then truncation is floor, which costs more on CPUs without SSE4.1.
-    if (!(cell.x >= 0.0f && cell.y >= 0.0f && cell.z >= 0.0f && cell.x < float(frame.skeletonSize.x) &&
-          cell.y < float(frame.skeletonSize.y) && cell.z < float(frame.skeletonSize.z))) {
+    if (!(c.x >= 0.0f && c.y >= 0.0f && c.z >= 0.0f && c.x < float(frame.skeletonSize.x) &&
+          c.y < float(frame.skeletonSize.y) && c.z < float(frame.skeletonSize.z))) {
+        return false;
+    }
+    cell = uvec3(c);
+    return true;
+}
+
+// The skeleton node of the void a surface point faces; HOLLOW_INVALID_INDEX outside the grid or without
+// a skeleton.
+HOLLOW_FN uint nearestSkeletonNode(FrameUniforms frame, Surface surf) {
+    uvec3 cell;
+    if (!skeletonCellOf(frame, surf, cell)) {
         return HOLLOW_INVALID_INDEX;
     }
-    uint node = nearestNodeOfCell(frame, uvec3(cell));
+    uint node = nearestNodeOfCell(frame, cell);
     return node < frame.skeletonNodeCount ? node : HOLLOW_INVALID_INDEX;
 }
 

@@ -7,12 +7,14 @@
 
 HOLLOW_BEGIN
 
-// The field's spatial root of the vertex: its skeleton node's, or the one root over the scene.
+// The field's spatial root of the vertex: its skeleton node's (from the field's own root grid, which
+// skips the node and its redirect), or the one root over the scene.
 HOLLOW_FN uint guideFieldRoot(FrameUniforms frame, Surface surf) {
     if ((frame.flags & HOLLOW_FLAG_FIELD_ON_SKELETON) == 0u) {
         return 0u;
     }
-    return nearestSkeletonNode(frame, surf);
+    uvec3 cell;
+    return skeletonCellOf(frame, surf, cell) ? fieldRootOfCell(frame, cell) : HOLLOW_INVALID_INDEX;
 }
 
 // The vertex's leaf (node: for its record, even where the field cannot sample), the leaf's L_o and its

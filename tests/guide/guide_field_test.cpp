@@ -271,6 +271,19 @@ TEST(FieldRoots, ManyNodesAreGroupedIntoFewRoots) {
         EXPECT_EQ(gpu::guideFieldLeaf(node, p), field.leafAt(node, p));
         EXPECT_EQ(field.spatialNodes()[field.leafAt(node, p)].axis, HOLLOW_GUIDE_SPATIAL_LEAF);
     }
+    // The kernels find a cell's root in the field's root grid: the root its node leads to.
+    gpu::FrameUniforms frame{};
+    frame.skeletonSize = glm::uvec3(k.nearestNode.shape.size);
+    std::size_t wrong = 0, rooted = 0;
+    for (std::size_t c = 0; c < k.nearestNode.node.size(); ++c) {
+        const std::uint32_t node = k.nearestNode.node[c];
+        const std::uint32_t expected = node < k.graph.nodes.size() ? field.spatialNodes()[node].child : HOLLOW_INVALID_INDEX;
+        rooted += expected != HOLLOW_INVALID_INDEX;
+        wrong += gpu::fieldRootOfCell(frame, glm::uvec3(k.nearestNode.shape.coords(c))) != expected;
+    }
+    EXPECT_EQ(wrong, 0u) << "of " << k.nearestNode.node.size() << " cells";
+    EXPECT_GT(rooted, 0u);
+    EXPECT_GE(field.bytes(), field.rootGridWords().size() * 4) << "the field's memory counts its root grid";
 }
 
 }  // namespace

@@ -11,7 +11,7 @@ namespace hollow::gpu {
 namespace {
 const std::vector<std::uint32_t>* testWords = nullptr;
 }
-inline uint skeletonGridWord(uint i) { return testWords->at(i); }
+inline uint packedGridWord(uint, uint i) { return testWords->at(i); }
 }  // namespace hollow::gpu
 
 #include "shared/nearest_node_lookup.h"
@@ -66,6 +66,29 @@ TEST(NearestNodeBricks, ThirtyTwoBitIdsDecodeToTheDenseGrid) {
     NearestNodeGrid g = syntheticGrid({25, 30, 18}, 100000, 2);
     ASSERT_EQ(g.bytesPerCell(), 4u);
     expectDecodesToDense(g);
+}
+
+// Relabelled (as the guide field packs its roots): each cell decodes to its node's label, 32-bit ids,
+// and nodes past the labels' end to no label.
+TEST(NearestNodeBricks, RelabelledGridDecodesToTheLabels) {
+    const NearestNodeGrid dense = syntheticGrid({37, 22, 29}, 3000, 3);
+    std::vector<std::uint32_t> relabel(2990);
+    for (std::uint32_t n = 0; n < relabel.size(); ++n) relabel[n] = 70000u + n / 7u;  // past 16 bits
+    NearestNodeBricks packed = packNearestNodeGrid(dense, relabel);
+    EXPECT_TRUE(packed.wideIds);
+    EXPECT_GT(packed.mixedBricks, 0u);
+    gpu::testWords = &packed.words;
+    std::size_t wrong = 0, unlabelled = 0;
+    for (std::size_t i = 0; i < dense.node.size(); ++i) {
+        const std::uint32_t n = dense.node[i];
+        const std::uint32_t expected = n < relabel.size() ? relabel[n] : HOLLOW_INVALID_INDEX;
+        unlabelled += expected == HOLLOW_INVALID_INDEX;
+        wrong += gpu::packedGridCell(HOLLOW_GRID_FIELD_ROOT, true, glm::uvec3(dense.shape.size),
+                                     glm::uvec3(dense.shape.coords(i))) != expected;
+    }
+    EXPECT_EQ(wrong, 0u) << "of " << dense.node.size() << " cells";
+    EXPECT_GT(unlabelled, 0u) << "the grid must hold nodes past the labels";
+    gpu::testWords = nullptr;
 }
 
 TEST(NearestNodeBricks, OneNodeEverywhereIsOneWordPerBlock) {

@@ -40,8 +40,8 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
       settings_(settings),
       embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
       adaptive_(adaptiveGuideFor(settings)),
-      frame_(frameUniforms(initialGuideStage(settings_))),
-      field_(renderField(settings, tables, kCpuGuidedVertexCost)) {
+      field_(renderField(settings, tables, kCpuGuidedVertexCost)),
+      frame_(frameUniforms(initialGuideStage(settings_))) {
     scene_.tables = &tables_;
     scene_.embree = embree_.get();
     scene_.skeleton = settings.guided() ? settings.guide.skeleton : nullptr;
@@ -65,7 +65,8 @@ FilmSums CpuIntegrator::readFilm() const {
 
 // The frame at adaptive guiding's stage, as this backend renders the field (render_field.h).
 gpu::FrameUniforms CpuIntegrator::frameUniforms(GuideStage stage) const {
-    return withFieldCost(makeFrameUniforms(settings_, tables_.lightSummary, stage), kCpuGuidedVertexCost);
+    return withField(makeFrameUniforms(settings_, tables_.lightSummary, stage), guideField(),
+                     kCpuGuidedVertexCost);
 }
 
 void CpuIntegrator::loadFilm(const FilmSums& film) {

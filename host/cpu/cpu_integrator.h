@@ -67,12 +67,12 @@ private:
     IntegratorSettings settings_;
     std::unique_ptr<EmbreeScene> embree_;
     std::optional<AdaptiveGuide> adaptive_;
-    gpu::FrameUniforms frame_;
+    std::optional<GuideField> field_;
+    gpu::FrameUniforms frame_;  // after field_: it says whether the field has a root grid
     BoundScene scene_;  // what this render's tasks bind (scene_binding.h)
     FilmSums film_;
     RenderStats stats_;
     std::vector<gpu::GuideRecord> records_;  // per pixel, this sample's first bounces
-    std::optional<GuideField> field_;
     std::vector<std::vector<gpu::GuideFieldRecord>> fieldRecords_;  // per block of pixels, this sample's
     std::vector<gpu::GuideFieldRecord> sampleFieldRecords_;         // ... all of them, in block order
 };

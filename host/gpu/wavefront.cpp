@@ -245,7 +245,8 @@ void WavefrontIntegrator::uploadNodeGuides() {
 
 // The frame at adaptive guiding's stage, as this backend renders the field (render_field.h).
 gpu::FrameUniforms WavefrontIntegrator::frameUniforms(GuideStage stage) const {
-    return withFieldCost(makeFrameUniforms(settings_, scene_.lightSummary, stage), kGpuGuidedVertexCost);
+    return withField(makeFrameUniforms(settings_, scene_.lightSummary, stage), guideField(),
+                     kGpuGuidedVertexCost);
 }
 
 // The frame's flags for adaptive guiding's stage (records while learning, no lookups once retired).

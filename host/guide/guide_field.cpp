@@ -29,10 +29,10 @@ GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
         leaves_.push_back(std::move(leaf));
     }
-    if (roots.entryCells) {
+    if (roots.entryCells && rootBase_ > 0) {
         std::vector<std::uint32_t> rootNodeOfEntry(entryCount());
         for (std::uint32_t e = 0; e < rootNodeOfEntry.size(); ++e) {
-            rootNodeOfEntry[e] = spatial_[e].axis == HOLLOW_GUIDE_SPATIAL_REDIRECT ? spatial_[e].child : e;
+            rootNodeOfEntry[e] = spatial_[e].child;  // every entry is a redirect
         }
         rootGrid_ = packNearestNodeGrid(*roots.entryCells, rootNodeOfEntry);
     }

@@ -66,9 +66,9 @@ struct FieldRoot {
 };
 
 // The roots, and what leads to them: entry e (a skeleton node) belongs to root rootOfEntry[e]; with no
-// rootOfEntry, entry e is root e. entryCells (may be null): each cell's entry, from which the field packs
-// the grid of each cell's root that the kernels read (rootGridWords); it need only live through the
-// field's construction.
+// rootOfEntry, entry e is root e. entryCells (may be null): each cell's entry, from which a field of
+// grouped entries packs the grid of each cell's root that the kernels read (rootGridWords); it need only
+// live through the field's construction.
 struct FieldRoots {
     std::vector<FieldRoot> roots;
     std::vector<std::uint32_t> rootOfEntry;
@@ -88,7 +88,7 @@ public:
 
     // What the kernels read: the entries are nodes 0 .. entries - 1 (the roots, or redirects to them),
     // and per cell of entryCells its root's spatial node, packed (nearest_node_lookup.h's fieldRootOfCell;
-    // empty without entryCells).
+    // empty without entryCells or rootOfEntry: the kernels then look up the entry itself).
     const std::vector<gpu::GuideSpatialNode>& spatialNodes() const { return spatial_; }
     const std::vector<std::uint32_t>& rootGridWords() const { return rootGrid_.words; }
     const std::vector<gpu::GuideQuadNode>& quadNodes() const { return quads_; }

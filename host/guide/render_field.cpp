@@ -26,9 +26,12 @@ std::optional<GuideField> renderField(const IntegratorSettings& settings, const 
     return GuideField(std::move(roots), options);
 }
 
-gpu::FrameUniforms withFieldCost(gpu::FrameUniforms f, float guidedVertexCost) {
+gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, float guidedVertexCost) {
     if ((f.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u && guidedVertexCost > 1.0f) {
         f.flags |= HOLLOW_FLAG_FIELD_EXPLORE;
+    }
+    if (field && !field->rootGridWords().empty()) {
+        f.flags |= HOLLOW_FLAG_FIELD_ROOT_GRID;
     }
     return f;
 }

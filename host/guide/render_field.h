@@ -22,12 +22,13 @@ namespace hollow {
 inline constexpr float kCpuGuidedVertexCost = 1.25f;
 inline constexpr float kGpuGuidedVertexCost = 1.0f;
 
-// The frame f as a backend of that cost renders the field: where the cost can turn off leaves that
+// The frame f as a backend of that cost renders the field (none: null): where it has a root grid, vertices
+// read it (HOLLOW_FLAG_FIELD_ROOT_GRID); where the cost can turn off leaves that
 // guiding helps a little, off leaves explore (HOLLOW_FLAG_FIELD_EXPLORE), so that they can learn to turn
 // on again (corridor-1, CPU: 2.18x of pt+nee without, 2.68x with); at cost 1 a leaf is off only where
 // guiding measurably hurts, and exploring there only adds variance (door-ajar, lavapipe: 0.96x without,
 // 0.54x with).
-gpu::FrameUniforms withFieldCost(gpu::FrameUniforms f, float guidedVertexCost);
+gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, float guidedVertexCost);
 
 // The render's field, or none where its sampler learns none; guidedVertexCost: the backend's.
 std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables,

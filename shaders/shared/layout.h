@@ -175,6 +175,8 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 #define HOLLOW_FLAG_GUIDED_ROULETTE 128u  // roulette and splitting by expected contribution (guided_roulette.h)
 #define HOLLOW_FLAG_FIELD_EXPLORE 512u // field leaves that are off skip the field but for the vertices that
                                        // explore (path_vertex.h's vertexStrategy)
+#define HOLLOW_FLAG_FIELD_ROOT_GRID 1024u // on the skeleton, vertices find their field root in the field's own
+                                          // grid (its nodes are grouped into fewer roots), else their node is it
 
 // The nearest-node grid's bricks (see nearest_node_lookup.h).
 #define HOLLOW_NODE_BRICK_SIZE 4u

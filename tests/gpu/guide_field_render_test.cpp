@@ -7,8 +7,9 @@
 
 #include <tbb/task_arena.h>
 
-#include "support/gpu_test.h"
+#include "guide/field_roots.h"
 #include "skeleton/skeleton_precompute.h"
+#include "support/gpu_test.h"
 
 namespace hollow::test {
 namespace {
@@ -118,11 +119,14 @@ TEST_F(GuideFieldRender, GpuMatchesCpuOnTheCorridor) {
 
 // Sky-room, lit only from outside through its window by a sun and Preetham's sky: the guide field on the
 // outside's skeleton (its uniform-prior cells, environment MIS, the kernels specialized for lights at
-// infinity) gives the CPU's image on the GPU, per block.
+// infinity) gives the CPU's image on the GPU, per block. On the render's own grid its nodes are more than
+// the field's roots, so the kernels read the field's root grid (bound and read under the validation
+// layer; which root a cell finds is tested exactly in FieldRoots, as any root would keep the image unbiased).
 TEST_F(GuideFieldRender, GpuMatchesCpuInTheSkyLitRoom) {
     const std::string scene = repoScene("sky-room");
-    auto s = fieldSampler(Sampler::Guide, scene, 96);
+    auto s = fieldSampler(Sampler::Guide, scene, 250);
     ASSERT_TRUE(s->skeleton.light.outside) << s->skeleton.light.description;
+    ASSERT_FALSE(skeletonFieldRoots(s->skeleton).rootOfEntry.empty()) << "the nodes must be grouped into roots";
     RenderResult cpu = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 38, Backend::Cpu, s->sampler);
     RenderResult gpu = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 39, Backend::Gpu, s->sampler);
     ASSERT_TRUE(gpu.guideField.has_value());

@@ -160,7 +160,7 @@ TEST(GuideFieldSampling, AnOffLeafExploresAShareOfItsVertices) {
     BoundField bound(prior);
     gpu::FrameUniforms frame{};
     frame.flags = HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_FIELD_SAMPLING;
-    frame = withFieldCost(frame, 1.25f);
+    frame = withField(frame, &prior, 1.25f);
     ASSERT_NE(frame.flags & HOLLOW_FLAG_FIELD_EXPLORE, 0u);
     gpu::GuideWorkItem guide{};
     guide.axis = kNormals[0];
@@ -196,7 +196,7 @@ TEST(GuideFieldSampling, AnOffLeafExploresAShareOfItsVertices) {
     // At cost 1 an off leaf's vertices sample the BSDF and all give records.
     gpu::FrameUniforms plain{};
     plain.flags = HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_FIELD_SAMPLING;
-    plain = withFieldCost(plain, 1.0f);
+    plain = withField(plain, &prior, 1.0f);
     EXPECT_EQ(plain.flags & HOLLOW_FLAG_FIELD_EXPLORE, 0u);
     for (float u : {0.1f, 0.6f}) {
         gpu::VertexStrategy s = gpu::vertexStrategy(plain, guide, u);

@@ -70,10 +70,14 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
     for (std::size_t k = 0; k < count; ++k) {
         if (leafOf[k] != HOLLOW_INVALID_INDEX) order[start[leafOf[k]]++] = std::uint32_t(k);
     }
-    // Each leaf's next slot is now where the following leaf starts.
+    // Each leaf's next slot is now where the following leaf starts. A leaf's records lie scattered over
+    // the sample's (megabytes of them): each is fetched a few records ahead, else the wait for it is
+    // most of the learning (door-ajar, CPU).
+    constexpr std::uint32_t kPrefetchAhead = 8;
     tbb::parallel_for(std::size_t(0), leaves_.size(), [&](std::size_t l) {
         Leaf& leaf = leaves_[l];
         for (std::uint32_t j = l == 0 ? 0u : start[l - 1]; j < start[l]; ++j) {
+            if (j + kPrefetchAhead < start[l]) __builtin_prefetch(&records[order[j + kPrefetchAhead]]);
             const gpu::GuideFieldRecord& r = records[order[j]];
             leaf.records += 1.0;
             const bool finite = std::isfinite(r.outgoing) && std::isfinite(r.direct);

@@ -9,7 +9,7 @@ HOLLOW_BEGIN
 
 // The field's spatial root of the vertex: its skeleton node's, or the one root over the scene. Where
 // nodes are grouped into roots, the field's own root grid leads there without the node and its redirect
-// (on Sponza's 3876 nodes in 64 roots it is 1.1 MB to the node grid's 9 MB, and a tenth faster).
+// (on Sponza at grid 250, 3358 nodes in 64 roots: 1.1 MB to the node grid's 2.3 MB, and a tenth faster).
 HOLLOW_FN uint guideFieldRoot(FrameUniforms frame, Surface surf) {
     if ((frame.flags & HOLLOW_FLAG_FIELD_ON_SKELETON) == 0u) {
         return 0u;

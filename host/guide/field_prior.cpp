@@ -43,25 +43,34 @@ std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& k) {
     return priors;
 }
 
-void splatPrior(DirectionalQuadtree& tree, const FieldPrior& prior, float weight) {
-    tree.splatUniform(weight * prior.uniformWeight);
+PriorSplats priorSplats(const FieldPrior& prior) {
+    PriorSplats out;
+    out.uniformWeight = prior.uniformWeight;
     const float golden = 2.39996323f;
     for (const PriorCone& c : prior.cones) {
         glm::vec3 t, b;
         gpu::orthonormalBasis(c.axis, t, b);
-        const float each = weight * c.weight / float(kConeDirections);
         // A Fibonacci spiral: even in solid angle over the cap.
         for (int j = 0; j < kConeDirections; ++j) {
             float z = 1.0f - (1.0f - c.cosHalfAngle) * (float(j) + 0.5f) / float(kConeDirections);
             float r = std::sqrt(std::max(0.0f, 1.0f - z * z));
             float phi = golden * float(j);
             glm::vec3 w = t * (r * std::cos(phi)) + b * (r * std::sin(phi)) + c.axis * z;
-            tree.splat(gpu::directionToSquare(glm::normalize(w)), each);
+            out.squares.push_back(gpu::directionToSquare(glm::normalize(w)));
+            out.shares.push_back(c.weight);
         }
+    }
+    return out;
+}
+
+void splatPrior(DirectionalQuadtree& tree, const PriorSplats& prior, float weight) {
+    tree.splatUniform(weight * prior.uniformWeight);
+    for (std::size_t i = 0; i < prior.squares.size(); ++i) {
+        tree.splat(prior.squares[i], weight * prior.shares[i] / float(kConeDirections));
     }
 }
 
-DirectionalQuadtree priorTree(const FieldPrior& prior, float splitFraction, std::uint32_t maxDepth,
+DirectionalQuadtree priorTree(const PriorSplats& prior, float splitFraction, std::uint32_t maxDepth,
                               std::uint32_t maxNodes) {
     DirectionalQuadtree tree;
     splatPrior(tree, prior, 1.0f);

@@ -28,12 +28,22 @@ struct FieldPrior {
 // without one of them gives its share to the other.
 std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& skeleton);
 
-// Adds the prior, of total weight `weight`, to the tree: each cone as a fixed spiral of directions.
-void splatPrior(DirectionalQuadtree& tree, const FieldPrior& prior, float weight);
+// The prior as it is splatted: each cone as a fixed spiral of directions on the equal-area square, each
+// with its cone's share. Made once per prior, since a field splats it into every leaf at every pass (a
+// grouped root's prior has a hundred cones on Sponza).
+struct PriorSplats {
+    std::vector<glm::vec2> squares;
+    std::vector<float> shares;
+    float uniformWeight = 1.0f;
+};
+PriorSplats priorSplats(const FieldPrior& prior);
+
+// Adds the prior, of total weight `weight`, to the tree.
+void splatPrior(DirectionalQuadtree& tree, const PriorSplats& prior, float weight);
 
 // A tree holding the prior alone, refined until its structure resolves it (splitFraction, maxDepth as
 // DirectionalQuadtree::refined). Its total flux is 1.
-DirectionalQuadtree priorTree(const FieldPrior& prior, float splitFraction, std::uint32_t maxDepth,
+DirectionalQuadtree priorTree(const PriorSplats& prior, float splitFraction, std::uint32_t maxDepth,
                               std::uint32_t maxNodes);
 
 }  // namespace hollow

@@ -20,11 +20,12 @@ GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
         leafOfNode_.push_back(HOLLOW_INVALID_INDEX);
     }
     for (std::uint32_t r = 0; r < roots_.size(); ++r) {
+        priorSplats_.push_back(priorSplats(roots_[r].prior));
         spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f, 0.0f, {}});
         leafOfNode_.push_back(r);
         Leaf leaf{rootBase_ + r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability,
                   roots_[r].portal.share};
-        leaf.sampling = priorTree(roots_[r].prior, options_.quadSplitFraction, options_.maxQuadDepth,
+        leaf.sampling = priorTree(priorSplats_[r], options_.quadSplitFraction, options_.maxQuadDepth,
                                   options_.maxQuadNodes);
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
         leaves_.push_back(std::move(leaf));
@@ -174,9 +175,9 @@ void GuideField::endPass() {
         leaf.sampling = std::move(leaf.collecting);
         if (flux > 0.0f && leaf.records > 0.0) {
             // The prior keeps the share K / (K + n) of the flux.
-            splatPrior(leaf.sampling, roots_[leaf.root].prior, flux * k / float(leaf.records));
+            splatPrior(leaf.sampling, priorSplats_[leaf.root], flux * k / float(leaf.records));
         } else {
-            leaf.sampling = priorTree(roots_[leaf.root].prior, options_.quadSplitFraction, options_.maxQuadDepth,
+            leaf.sampling = priorTree(priorSplats_[leaf.root], options_.quadSplitFraction, options_.maxQuadDepth,
                                       options_.maxQuadNodes);
         }
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);

@@ -136,6 +136,7 @@ private:
     void flatten();
 
     std::vector<FieldRoot> roots_;
+    std::vector<PriorSplats> priorSplats_;  // per root: its prior as splatted
     std::uint32_t rootBase_ = 0;  // the spatial node of root 0: after the redirect entries, if any
     NearestNodeBricks rootGrid_;
     GuideFieldOptions options_;

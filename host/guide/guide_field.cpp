@@ -31,10 +31,8 @@ GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
         leaves_.push_back(std::move(leaf));
     }
     if (roots.entryCells && rootBase_ > 0) {
-        std::vector<std::uint32_t> rootNodeOfEntry(entryCount());
-        for (std::uint32_t e = 0; e < rootNodeOfEntry.size(); ++e) {
-            rootNodeOfEntry[e] = spatial_[e].child;  // every entry is a redirect
-        }
+        std::vector<std::uint32_t> rootNodeOfEntry = roots.rootOfEntry;
+        for (std::uint32_t& node : rootNodeOfEntry) node += rootBase_;
         rootGrid_ = packNearestNodeGrid(*roots.entryCells, rootNodeOfEntry);
     }
     flatten();

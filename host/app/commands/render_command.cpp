@@ -352,7 +352,8 @@ void writeGuidePicture(const RenderArgs& args, const SceneTables& tables, const 
     }
     // The cost only steers learning; the picture shows what the film's field learned.
     const float cost = job.backend == Backend::Cpu ? kCpuGuidedVertexCost : kGpuGuidedVertexCost;
-    std::optional<GuideField> prior = renderField(job.settings, tables, cost), learned = renderField(job.settings, tables, cost);
+    const std::optional<GuideField> prior = renderField(job.settings, tables, cost);
+    std::optional<GuideField> learned = prior;
     restoreLearned(*learned, result.film.learned);
     GuidePicture g = guidePicture(*prior, *learned, *entry, p, 256);
     std::fprintf(stderr, "guide field at %s: entry %u, leaf %u, c %.2f, L_o %.4g; left the prior, right learned\n",

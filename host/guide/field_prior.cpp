@@ -12,6 +12,16 @@ namespace {
 constexpr int kConeDirections = 64;
 constexpr float kMinHalfAngle = 0.05f;  // radians: a cone narrower than the quadtree resolves is a spike
 constexpr float kMaxHalfAngle = 1.0f;
+// The importance point's cone takes half of a prior, the uniform share the other half. A second cone
+// across the node's opening, with 0.8 of the prior in the two cones, was the prior before the portals
+// (portals.h) gave cells behind a narrow opening their own way to it (sampled by area, with its own
+// learned share). Measured at 128x128, guide, 10 seeds, geometric mean of relative MSE at 1 / 4 / 16
+// spp, cones 0.4 + 0.4 and uniform 0.2 -> this: corridor-1 75 / 10.7 / 1.48 -> 79 / 10.2 / 1.41,
+// corridor-2 714 / 59 / 5.6 -> 343 / 35 / 3.9, door-ajar 32 / 8.7 / 1.76 -> 36 / 8.4 / 1.69, Sponza
+// 4.4 / 0.77 / 0.169 -> 3.5 / 0.70 / 0.163. Where the opening's cone stayed for nodes without a portal,
+// corridor-1 (which has none) fell to 137 / 14.7 / 1.73; a uniform prior alone cost it as much (63 /
+// 13.8 / 1.70), and an importance cone of 0.8 cost every scene but door-ajar.
+constexpr float kImportanceConeShare = 0.5f;
 
 // A cone from `from` to the disk of radius r around `to`; none when they coincide.
 std::optional<PriorCone> coneToward(glm::vec3 from, glm::vec3 to, float radius, float weight) {
@@ -28,17 +38,11 @@ std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& k) {
     std::vector<FieldPrior> priors(k.graph.nodes.size());
     for (std::uint32_t n = 0; n < priors.size(); ++n) {
         const SkeletonNode& node = k.graph.nodes[n];
-        std::vector<PriorCone> cones;
-        if (auto c = coneToward(node.position, k.importance.points[n], node.radius, 1.0f)) cones.push_back(*c);
-        std::uint32_t opening = k.portals.openingOfNode[n];
-        if (opening != n) {
-            const SkeletonNode& o = k.graph.nodes[opening];
-            if (auto c = coneToward(node.position, o.position, o.radius, 1.0f)) cones.push_back(*c);
-        }
         FieldPrior& p = priors[n];
-        p.uniformWeight = cones.empty() ? 1.0f : 0.2f;
-        for (PriorCone& c : cones) c.weight = 0.8f / float(cones.size());
-        p.cones = std::move(cones);
+        if (auto c = coneToward(node.position, k.importance.points[n], node.radius, kImportanceConeShare)) {
+            p.cones.push_back(*c);
+            p.uniformWeight = 1.0f - kImportanceConeShare;
+        }
     }
     return priors;
 }

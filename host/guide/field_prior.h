@@ -22,10 +22,10 @@ struct FieldPrior {
     float uniformWeight = 1.0f;  // the rest of the prior, spread over the sphere
 };
 
-// Per skeleton node, seen from the node: a cone toward its importance point, and a cone across the
-// opening on its way to the light (SkeletonPortals::openingOfNode), as a disk of its radius facing the
-// node. Each carries 0.4, the uniform share 0.2; a node
-// without one of them gives its share to the other.
+// Per skeleton node, seen from the node: a cone toward its importance point (the disk of the node's
+// radius around it) with half of the prior, the other half uniform; uniform alone where the point is
+// the node's own position. The opening on its way to the light enters as its root's portal instead
+// (field_roots.h), where the skeleton finds one.
 std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& skeleton);
 
 // The prior as it is splatted: each cone as a fixed spiral of directions on the equal-area square, each

@@ -117,39 +117,24 @@ HOLLOW_FN bool guideQuadtreeUsable(uint root, vec3 n) {
     return w.x + w.y + w.z + w.w > 0.0f;
 }
 
-// Density (solid angle) of direction w under the quadtree at root times the cosine bound of normal n.
-HOLLOW_FN float guideQuadtreePdf(uint root, vec3 n, vec3 w) {
+// One walk down the quadtree at root times the cosine bound of normal n that either draws a direction
+// (draw: u.x picks the quadrants and is rescaled at each level, u.yz the point within the leaf) or finds
+// the density of direction w, with the same loop: a vertex that samples the BSDF still needs the guide's
+// density of its direction, and SIMD lanes that draw and lanes that evaluate then walk together instead
+// of one after the other (lavapipe runs a row of eight vertices, GPUs 32 or 64).
+struct QuadtreeWalk {
+    vec3 direction;  // the drawn direction; w where not drawing
+    float pdf;       // its density (solid angle); 0 where nothing is above the surface or w has none
+};
+
+HOLLOW_FN QuadtreeWalk walkGuideQuadtree(uint root, vec3 n, bool draw, vec3 u, vec3 w) {
     GuideNormal g = guideNormal(n);
-    vec2 s = directionToSquare(w);
+    vec2 s = draw ? vec2(0.0f) : directionToSquare(w);
+    QuadtreeWalk walk;
+    walk.direction = w;
+    walk.pdf = 0.0f;
     QuadCursor c = rootCursor();
     float density = 1.0f;  // on the unit square
-    uint node = root;
-    for (uint depth = 0u; depth < HOLLOW_GUIDE_MAX_QUAD_DEPTH; ++depth) {
-        GuideQuadNode q = guideQuadNode(node);
-        vec4 weights = quadrantWeights(q, g, c, depth);
-        float total = weights.x + weights.y + weights.z + weights.w;
-        float h = 0.5f * c.size;
-        uint i = (s.x >= c.lo.x + h ? 1u : 0u) + (s.y >= c.lo.y + h ? 2u : 0u);
-        if (!(total > 0.0f) || !(weights[i] > 0.0f)) {
-            return 0.0f;
-        }
-        density *= 4.0f * weights[i] / total;
-        c = descend(c, i);
-        node = q.child[i];
-        if (node == 0u) {
-            break;
-        }
-    }
-    return density * (0.25f * HOLLOW_INV_PI);
-}
-
-// A direction from the quadtree at root times the cosine bound of normal n, with its density (what
-// guideQuadtreePdf gives): u.x picks the quadrants (and is rescaled at each level), u.yz the point within
-// the leaf. False where nothing is above the surface.
-HOLLOW_FN bool sampleGuideQuadtree(uint root, vec3 n, vec3 u, HOLLOW_OUT(vec3) w, HOLLOW_OUT(float) pdf) {
-    GuideNormal g = guideNormal(n);
-    float density = 1.0f;
-    QuadCursor c = rootCursor();
     float r = u.x;
     uint node = root;
     for (uint depth = 0u; depth < HOLLOW_GUIDE_MAX_QUAD_DEPTH; ++depth) {
@@ -157,19 +142,24 @@ HOLLOW_FN bool sampleGuideQuadtree(uint root, vec3 n, vec3 u, HOLLOW_OUT(vec3) w
         vec4 weights = quadrantWeights(q, g, c, depth);
         float total = weights.x + weights.y + weights.z + weights.w;
         if (!(total > 0.0f)) {
-            return false;
+            return walk;
         }
-        float target = r * total;
         uint i = 0u;
         float below = 0.0f;
-        while (i < 3u && (target >= below + weights[i] || !(weights[i] > 0.0f))) {
-            below += weights[i];
-            ++i;
+        if (draw) {
+            float target = r * total;
+            while (i < 3u && (target >= below + weights[i] || !(weights[i] > 0.0f))) {
+                below += weights[i];
+                ++i;
+            }
+            r = clamp((target - below) / weights[i], 0.0f, 0.99999994f);
+        } else {
+            float h = 0.5f * c.size;
+            i = (s.x >= c.lo.x + h ? 1u : 0u) + (s.y >= c.lo.y + h ? 2u : 0u);
         }
         if (!(weights[i] > 0.0f)) {
-            return false;  // rounding put u.x past the last quadrant with weight
+            return walk;  // drawing: rounding put u.x past the last quadrant with weight
         }
-        r = clamp((target - below) / weights[i], 0.0f, 0.99999994f);
         density *= 4.0f * weights[i] / total;
         c = descend(c, i);
         node = q.child[i];
@@ -177,9 +167,23 @@ HOLLOW_FN bool sampleGuideQuadtree(uint root, vec3 n, vec3 u, HOLLOW_OUT(vec3) w
             break;
         }
     }
-    w = squareToDirection(c.lo + vec2(u.y, u.z) * c.size);
-    pdf = density * (0.25f * HOLLOW_INV_PI);
-    return true;
+    if (draw) {
+        walk.direction = squareToDirection(c.lo + vec2(u.y, u.z) * c.size);
+    }
+    walk.pdf = density * (0.25f * HOLLOW_INV_PI);
+    return walk;
+}
+
+// Density (solid angle) of direction w under the quadtree at root times the cosine bound of normal n.
+HOLLOW_FN float guideQuadtreePdf(uint root, vec3 n, vec3 w) { return walkGuideQuadtree(root, n, false, vec3(0.0f), w).pdf; }
+
+// A direction from the quadtree at root times the cosine bound of normal n, with its density (what
+// guideQuadtreePdf gives); false where nothing is above the surface.
+HOLLOW_FN bool sampleGuideQuadtree(uint root, vec3 n, vec3 u, HOLLOW_OUT(vec3) w, HOLLOW_OUT(float) pdf) {
+    QuadtreeWalk walk = walkGuideQuadtree(root, n, true, u, n);
+    w = walk.direction;
+    pdf = walk.pdf;
+    return walk.pdf > 0.0f;
 }
 
 // The spatial leaf holding position p, from the entry of the vertex's cell (its root, or a redirect to it).

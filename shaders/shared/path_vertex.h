@@ -107,38 +107,38 @@ HOLLOW_FN GuideDensity fieldDensity(GuidePortal portal, float quadtree, float po
     return d;
 }
 
-// The densities of direction wi from p: the field's leaf, or the skeleton lobe.
-HOLLOW_FN GuideDensity guideDensity(GuideWorkItem guide, vec3 p, vec3 wi) {
-    if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
-        GuideSpatialNode s = guideSpatialNode(guide.fieldLeaf);
-        float toPortal = hasPortal(s.portal) ? portalPdf(s.portal, p, wi) : 0.0f;
-        return fieldDensity(s.portal, guideQuadtreePdf(s.child, guide.axis, wi), toPortal);
-    }
-    return lobeDensity(skeletonLobePdf(guide.axis, guide.exponent, wi));
-}
-
-// A direction from p under the guide alone, with its densities; false where it has none. pick (uniform)
-// chooses a field leaf's portal (below its share) or its quadtree.
-HOLLOW_FN bool sampleGuide(GuideWorkItem guide, vec3 p, float pick, vec3 u, HOLLOW_OUT(vec3) wi,
-                           HOLLOW_OUT(GuideDensity) d) {
-    if (guide.fieldLeaf != HOLLOW_INVALID_INDEX) {
-        GuideSpatialNode s = guideSpatialNode(guide.fieldLeaf);
-        float pdf;
-        if (pick < s.portal.share) {
-            if (!samplePortal(s.portal, p, vec2(u.x, u.y), wi, pdf)) {
-                return false;
-            }
-            d = fieldDensity(s.portal, guideQuadtreePdf(s.child, guide.axis, wi), pdf);
-            return true;
+// The guide's part of a continuation from p: where `draw`, a direction wi drawn from the guide alone (pick,
+// uniform, chooses a field leaf's portal below its share, else its quadtree; u the rest), else the
+// direction wi as given; either way its densities. False where drawing finds nothing. A field leaf walks
+// its quadtree once either way (guide_field.h's walkGuideQuadtree), so that vertices that draw from the
+// guide and vertices that only need its density share one walk on SIMD hardware.
+HOLLOW_FN bool guideStep(GuideWorkItem guide, vec3 p, bool draw, float pick, vec3 u, HOLLOW_INOUT(vec3) wi,
+                         HOLLOW_OUT(GuideDensity) d) {
+    if (guide.fieldLeaf == HOLLOW_INVALID_INDEX) {
+        if (draw) {
+            wi = sampleSkeletonLobe(guide.axis, guide.exponent, vec2(u.x, u.y));
         }
-        if (!sampleGuideQuadtree(s.child, guide.axis, u, wi, pdf)) {
-            return false;
-        }
-        d = fieldDensity(s.portal, pdf, hasPortal(s.portal) ? portalPdf(s.portal, p, wi) : 0.0f);
+        d = lobeDensity(skeletonLobePdf(guide.axis, guide.exponent, wi));
         return true;
     }
-    wi = sampleSkeletonLobe(guide.axis, guide.exponent, vec2(u.x, u.y));
-    d = lobeDensity(skeletonLobePdf(guide.axis, guide.exponent, wi));
+    GuideSpatialNode s = guideSpatialNode(guide.fieldLeaf);
+    bool viaPortal = draw && pick < s.portal.share;
+    float toPortal = 0.0f;
+    if (viaPortal && !samplePortal(s.portal, p, vec2(u.x, u.y), wi, toPortal)) {
+        return false;
+    }
+    bool drawsQuadtree = draw && !viaPortal;
+    QuadtreeWalk walk = walkGuideQuadtree(s.child, guide.axis, drawsQuadtree, u, wi);
+    if (drawsQuadtree) {
+        if (!(walk.pdf > 0.0f)) {
+            return false;
+        }
+        wi = walk.direction;
+    }
+    if (!viaPortal && hasPortal(s.portal)) {
+        toPortal = portalPdf(s.portal, p, wi);
+    }
+    d = fieldDensity(s.portal, walk.pdf, toPortal);
     return true;
 }
 
@@ -240,28 +240,28 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     vec3 wi;
     float pdf;
     vec4 g = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
-    GuideDensity pGuide = lobeDensity(-1.0f);  // not known yet
     VertexStrategy strategy = vertexStrategy(frame, guide, g.x);
     result.fieldRecord = strategy.recorded;
-    if (strategy.probability > 0.0f && strategy.u < strategy.probability) {
-        if (!sampleGuide(guide, surf.position, strategy.u / strategy.probability, vec3(g.y, g.z, g.w), wi, pGuide)) {
-            return;
-        }
-        wiLocal = toLocal(wi, t, b, n);
-    } else {
+    bool drawsGuide = strategy.probability > 0.0f && strategy.u < strategy.probability;
+    if (!drawsGuide) {
         if (!bsdfSample(bsdf, wo, vec3(u), wiLocal, pdf)) {
             return;
         }
         wi = toWorld(wiLocal, t, b, n);
     }
-    // Both strategies' densities for whichever drew the direction (balance heuristic, one sample).
-    float pBsdf = bsdfPdf(bsdf, wo, wiLocal);
-    if (pGuide.guide < 0.0f) {
-        // The field's density also where c = 0 for a vertex that gives a record: what the field learns
-        // c from.
-        bool recordsField = guide.fieldLeaf != HOLLOW_INVALID_INDEX && strategy.recorded;
-        pGuide = strategy.probability > 0.0f || recordsField ? guideDensity(guide, surf.position, wi) : lobeDensity(0.0f);
+    // Both strategies' densities for whichever drew the direction (balance heuristic, one sample); the
+    // field's also where c = 0 for a vertex that gives a record: what the field learns c from.
+    GuideDensity pGuide = lobeDensity(0.0f);
+    if (strategy.probability > 0.0f || (guide.fieldLeaf != HOLLOW_INVALID_INDEX && strategy.recorded)) {
+        float pick = drawsGuide ? strategy.u / strategy.probability : 0.0f;
+        if (!guideStep(guide, surf.position, drawsGuide, pick, vec3(g.y, g.z, g.w), wi, pGuide)) {
+            return;
+        }
     }
+    if (drawsGuide) {
+        wiLocal = toLocal(wi, t, b, n);
+    }
+    float pBsdf = bsdfPdf(bsdf, wo, wiLocal);
     pdf = strategy.probability > 0.0f ? skeletonMixturePdf(strategy.probability, pGuide.guide, pBsdf) : pBsdf;
     result.sampledDirection = wi;
     result.sampledPdf = pdf;

@@ -192,12 +192,9 @@ void passOfDrawnRecords(GuideField& field, glm::vec3 p, bool (*lit)(glm::vec3), 
         const float pick = unit(rng), u1 = unit(rng), u2 = unit(rng), u3 = unit(rng);
         glm::vec3 w;
         gpu::GuideDensity d;
-        if (pick < c) {
-            if (!gpu::sampleGuide(guide, p, pick / c, glm::vec3(u1, u2, u3), w, d)) continue;
-        } else {
-            w = gpu::squareToDirection(glm::vec2(u1, u2));
-            d = gpu::guideDensity(guide, p, w);
-        }
+        const bool draw = pick < c;
+        w = gpu::squareToDirection(glm::vec2(u1, u2));
+        if (!gpu::guideStep(guide, p, draw, pick / c, glm::vec3(u1, u2, u3), w, d)) continue;
         gpu::GuideFieldRecord r{};
         r.leaf = guide.fieldLeaf;
         r.direction = w;

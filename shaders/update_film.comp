@@ -13,12 +13,14 @@ void main() {
     if (i >= push.pixelCount) {
         return;
     }
-    // through[k]: what copy slots 0 .. k gathered, what a field vertex of spare k finishes with. Slots
-    // no copy took are never read.
+    // through[k]: what copy slots 0 .. k gathered, what a field vertex of spare k finishes with, up to
+    // the last slot a copy took (slot 0 always): past it, through[k] is the whole path's. Most paths
+    // never split, and the array lives in memory on lavapipe: one slot, not all 17, costs a pass over it.
     vec3 through[HOLLOW_MAX_PATH_SPLITS + 1u];
-    uint used = fieldLearning() ? pathFieldStates[i].usedSlots : 1u;
+    uint used = (fieldLearning() ? pathFieldStates[i].usedSlots : 0u) | 1u;
+    uint lastUsed = uint(findMSB(used));
     vec3 radiance = vec3(0.0);
-    for (uint c = 0u; c < frame.copySlots; ++c) {
+    for (uint c = 0u; c <= lastUsed; ++c) {
         if (((used >> c) & 1u) != 0u) {
             radiance += pathRadiance[copySlot(i, c)];
         }
@@ -30,7 +32,7 @@ void main() {
         finishGuideRecord(guideRecords[i], radiance, pixelMeanLuminance(filmSum[pixel]));
     }
     if (fieldLearning()) {
-        finishFieldVertices(i, through);
+        finishFieldVertices(i, through, lastUsed);
     }
     if (any(isnan(radiance)) || any(isinf(radiance))) {
         atomicAdd(counters.nonFiniteCount, 1u);

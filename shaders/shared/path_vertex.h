@@ -237,7 +237,7 @@ HOLLOW_FN void continuePath(FrameUniforms frame, PathHit hit, Surface surf, Bsdf
     vec3 n = surf.shadingNormal;
     vec3 wo = toLocal(-hit.rayDirection, t, b, n);
     vec3 wiLocal;
-    vec3 wi;
+    vec3 wi = n;  // drawn from the BSDF or the guide below
     float pdf;
     vec4 g = random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit), rngDimension(hit.depth, HOLLOW_RNG_STREAM_GUIDE));
     VertexStrategy strategy = vertexStrategy(frame, guide, g.x);

@@ -145,9 +145,9 @@ HOLLOW_FN QuadtreeWalk walkGuideQuadtree(uint root, vec3 n, bool draw, vec3 u, v
             return walk;
         }
         uint i = 0u;
-        float below = 0.0f;
         if (draw) {
             float target = r * total;
+            float below = 0.0f;
             while (i < 3u && (target >= below + weights[i] || !(weights[i] > 0.0f))) {
                 below += weights[i];
                 ++i;

@@ -35,6 +35,7 @@ add_library(hollow_skeleton STATIC
   skeleton/nearest_node_bricks.cpp
   skeleton/importance_points.cpp
   skeleton/portals.cpp
+  skeleton/windows.cpp
   skeleton/skeleton_precompute.cpp
   skeleton/skeleton_cache.cpp)
 target_link_libraries(hollow_skeleton PUBLIC hollow_scene PRIVATE hollow_warnings TBB::tbb)

@@ -22,7 +22,7 @@ void main() {
     if (hit.triangle == HOLLOW_INVALID_INDEX) {
         if (kLightsAtInfinity) {
             pathRadiance[ray.pixel] +=
-                pathThroughput[ray.pixel] * escapedAtMiss(frame, ray.direction, ray.mixturePdf, push.depth);
+                pathThroughput[ray.pixel] * escapedAtMiss(frame, ray.origin, ray.direction, ray.mixturePdf, push.depth);
         }
         return;
     }

@@ -69,6 +69,7 @@ add_executable(hollow_tests
   support/chi_square.cpp
   shared/sampling_chi_square_test.cpp
   shared/portal_sampling_test.cpp
+  shared/window_sampling_test.cpp
   shared/pixel_samples_test.cpp
   support/void_grids.cpp
   skeleton/simple_points_test.cpp
@@ -77,6 +78,7 @@ add_executable(hollow_tests
   skeleton/skeleton_precompute_test.cpp
   skeleton/skeleton_cache_test.cpp
   skeleton/portals_test.cpp
+  skeleton/windows_test.cpp
   skeleton/nearest_node_bricks_test.cpp)
 target_include_directories(hollow_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(hollow_tests PRIVATE hollow_skeleton hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json TBB::tbb

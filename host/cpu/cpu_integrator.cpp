@@ -188,7 +188,7 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     }
     std::optional<EmbreeHit> h = timed(path.counts, [&] { return embree_->intersect(origin, hit.rayDirection, 3.0e38f); });
     if (!h) {
-        path.radiance += hit.throughput * gpu::escapedAtMiss(frame_, hit.rayDirection, hit.mixturePdf, hit.depth);
+        path.radiance += hit.throughput * gpu::escapedAtMiss(frame_, origin, hit.rayDirection, hit.mixturePdf, hit.depth);
         return;
     }
     hit.triangle = h->triangle;

@@ -35,6 +35,15 @@ std::uint32_t frameFlags(const IntegratorSettings& s, GuideStage stage) {
     return flags;
 }
 
+// The skeleton's windows, for the environment's light samples (shared/window_sampling.h).
+void addWindows(gpu::SceneLights& lights, const std::vector<SkeletonPortal>& windows) {
+    if (lights.environment == HOLLOW_INVALID_INDEX) return;
+    for (const SkeletonPortal& w : windows) {
+        if (lights.windowCount == HOLLOW_MAX_WINDOWS) break;
+        lights.windows[lights.windowCount++] = gpu::GuidePortal{w.corner, 0.0f, w.edgeU, w.edgeV};
+    }
+}
+
 }  // namespace
 
 std::uint32_t copySlots(const IntegratorSettings& settings) {
@@ -88,6 +97,7 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, const gpu::Sce
         f.skeletonCellSize = k.grid.cellSize;
         f.skeletonSize = glm::uvec3(k.grid.size);
         f.guideLookupOffset = s.guide.lookupOffset;
+        if (s.sampler.windows) addWindows(f.lights, k.windows);
     }
     return f;
 }

@@ -87,6 +87,7 @@ SamplerSpec resolveSamplerSpec(const SamplerArgs& a, const RenderSettings& descr
                                     "samplers learn no guide field)");
     }
     spec.guidedRoulette = spec.samplesField() ? a.roulette != "throughput" : a.roulette == "guided";
+    spec.windows = a.windows != "off";
     return spec;
 }
 

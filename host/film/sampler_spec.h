@@ -47,6 +47,9 @@ struct SamplerSpec {
     // field's L_o; else roulette by throughput. Guide and ppg sample their field; bsdf with guided
     // roulette learns one only for its L_o.
     bool guidedRoulette = false;
+    // Next-event estimation samples the environment through the windows the skeleton found, where the
+    // render has a skeleton (shared/window_sampling.h).
+    bool windows = true;
 
     // c as the kernels use it.
     float lobeProbability() const;
@@ -69,6 +72,7 @@ struct SamplerArgs {
     float exponent = -1.0f;  // s
     std::string nee;         // "on", "off" or empty
     std::string roulette;    // "guided", "throughput" or empty (guided where the sampler samples a field)
+    std::string windows;     // "on", "off" or empty (on)
 };
 
 // Command line over the descriptor's render block over the defaults (nee on; mis: c and s learned per

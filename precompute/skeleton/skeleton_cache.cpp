@@ -9,6 +9,7 @@
 #include "scene/byte_archive.h"
 #include "scene/content_hash.h"
 #include "scene/file_bytes.h"
+#include "shared/layout.h"
 
 namespace hollow {
 namespace {
@@ -63,6 +64,7 @@ void transfer(Archive& a, Result& r) {
     a.field(r.portals.portals);
     a.field(r.portals.openingOfNode);
     a.field(r.portals.portalOfNode);
+    a.field(r.windows);
     transferStages(a, r.stages);
 }
 
@@ -77,7 +79,7 @@ SkeletonPrecompute deserialize(std::string_view data) {
     r.nearestNode.shape = r.grid;
     if (r.nearestNode.node.size() != r.grid.cellCount() || r.importance.points.size() != r.graph.nodes.size() ||
         r.importance.seesLight.size() != r.graph.nodes.size() || r.portals.portalOfNode.size() != r.graph.nodes.size() ||
-        r.portals.openingOfNode.size() != r.graph.nodes.size()) {
+        r.portals.openingOfNode.size() != r.graph.nodes.size() || r.windows.size() > HOLLOW_MAX_WINDOWS) {
         throw std::runtime_error("inconsistent sizes");
     }
     for (const SkeletonEdge& e : r.graph.edges) {

@@ -10,7 +10,7 @@
 
 namespace hollow {
 
-inline constexpr std::uint32_t kSkeletonCacheVersion = 6;
+inline constexpr std::uint32_t kSkeletonCacheVersion = 7;
 
 std::uint64_t skeletonCacheKey(const Scene& scene, const SkeletonOptions& options);
 

@@ -8,6 +8,7 @@
 #include "scene/environment_distribution.h"
 #include "shared/equirect.h"
 #include "skeleton/distance_transform.h"
+#include "skeleton/windows.h"
 #include "scene/embree_scene.h"
 #include "scene/error.h"
 #include "shared/sampling.h"
@@ -285,6 +286,10 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     r.stages.push_back({"importance points", clock.lap(), r.importance.points.size() * sizeof(glm::vec3)});
     const std::optional<Bounds> inside = r.light.outside ? std::optional<Bounds>(sceneBounds(scene)) : std::nullopt;
     r.portals = findPortals(r.graph, r.importance, v.voidCells, r.dilation, inside ? &*inside : nullptr);
+    if (r.light.outside) {
+        r.windows = findWindows(r.portals.portals, [&](glm::vec3 o, glm::vec3 d) { return !embree.occluded(o, d, 3.0e38f); },
+                                HOLLOW_MAX_WINDOWS);
+    }
     r.stages.push_back({"portals", clock.lap(), r.portals.portals.size() * sizeof(SkeletonPortal) +
                                                     2 * r.portals.portalOfNode.size() * sizeof(std::uint32_t)});
     return r;

@@ -58,6 +58,9 @@ struct SkeletonPrecompute {
     NearestNodeBricks nearestNodeBricks;  // the grid as the renderers read it (not cached: rebuilt on load)
     ImportancePoints importance;
     SkeletonPortals portals;
+    // Where the light is the outside: the portals the sky shows through, oriented out (windows.h), at
+    // most HOLLOW_MAX_WINDOWS.
+    std::vector<SkeletonPortal> windows;
     std::vector<StageReport> stages;
 };
 

@@ -10,6 +10,7 @@
 #include "shared/equirect.h"
 #include "shared/sampling.h"
 #include "shared/scene_access.h"
+#include "shared/window_sampling.h"
 
 HOLLOW_BEGIN
 
@@ -93,10 +94,11 @@ HOLLOW_FN vec3 sampleSun(Light sun, vec2 u) {
     return toWorld(sampleUniformCone(u, sun.cosOuter), t, b, axis);
 }
 
-// What a ray along d that leaves the scene brings back per unit throughput: the environment and the sun,
-// each MIS-weighted against its light sampling (power heuristic) where next-event estimation could have
-// drawn it, i.e. when neeWeighted (the ray was drawn by a bounce of density mixturePdf).
-HOLLOW_FN vec3 escapedRadiance(SceneLights lights, vec3 d, bool neeWeighted, float mixturePdf) {
+// What a ray from origin along d that leaves the scene brings back per unit throughput: the environment
+// and the sun, each MIS-weighted against its light sampling (power heuristic) where next-event
+// estimation could have drawn it, i.e. when neeWeighted (the ray was drawn by a bounce of density
+// mixturePdf; the environment's light samples from origin may go through its windows).
+HOLLOW_FN vec3 escapedRadiance(SceneLights lights, vec3 origin, vec3 d, bool neeWeighted, float mixturePdf) {
     vec3 l = vec3(0.0f);
     if (lights.environment != HOLLOW_INVALID_INDEX) {
         vec2 uv = environmentUv(lights, d);  // once, for the radiance and the density
@@ -104,7 +106,8 @@ HOLLOW_FN vec3 escapedRadiance(SceneLights lights, vec3 d, bool neeWeighted, flo
         vec3 le = texelRadiance(lights, t);
         float w = 1.0f;
         if (neeWeighted) {
-            w = powerHeuristic(mixturePdf, sceneLight(lights.environment).pmf * environmentPdfAt(lights, uv, t));
+            float lightPdf = environmentLightPdf(lights, origin, d, environmentPdfAt(lights, uv, t));
+            w = powerHeuristic(mixturePdf, sceneLight(lights.environment).pmf * lightPdf);
         }
         l += le * w;
     }

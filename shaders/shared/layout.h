@@ -186,8 +186,23 @@ HOLLOW_STATIC_ASSERT_SIZE(TextureInfo, 16);
 #define HOLLOW_GRID_NEAREST_NODE 0u
 #define HOLLOW_GRID_FIELD_ROOT 1u
 
-// The lights of a scene as the kernels see them: the list's length, and which of its entries lie at
-// infinity, where rays that leave the scene find them (environment.h).
+// A rectangle a point samples by area (guide_portal.h): a guide field leaf's portal, where `share` is
+// the share of the leaf's guide density it takes (0 where the leaf has none), or a window the sky
+// shows through (window_sampling.h), where edgeU x edgeV points outside and `share` is unused (0).
+struct GuidePortal {
+    vec3 corner;   // the rectangle is corner + u edgeU + v edgeV, u and v in [0, 1]
+    float share;
+    vec3 edgeU;
+    vec3 edgeV;
+};
+HOLLOW_STATIC_ASSERT_SIZE(GuidePortal, 40);
+
+// Windows next-event estimation samples the environment through (window_sampling.h), at most.
+#define HOLLOW_MAX_WINDOWS 8u
+
+// The lights of a scene as the kernels see them: the list's length, which of its entries lie at
+// infinity, where rays that leave the scene find them (environment.h), and the windows the
+// environment is sampled through from inside (none unless the skeleton found them).
 struct SceneLights {
     uint count;
     uint environment;        // index of the HOLLOW_LIGHT_ENVIRONMENT entry, HOLLOW_INVALID_INDEX if none
@@ -195,8 +210,10 @@ struct SceneLights {
     uvec2 environmentSize;   // texels of the map: width (longitude), height (latitude)
     float environmentRotation; // radians about +y
     uint cameraSeesInfinite;   // 1: camera rays see the environment and the sun (the descriptor's background)
+    uint windowCount;
+    GuidePortal windows[HOLLOW_MAX_WINDOWS];
 };
-HOLLOW_STATIC_ASSERT_SIZE(SceneLights, 28);
+HOLLOW_STATIC_ASSERT_SIZE(SceneLights, 352);
 
 // Constants of one render, uploaded once.
 struct FrameUniforms {
@@ -224,7 +241,7 @@ struct FrameUniforms {
     uint rouletteFloorDepth; // ... at bounces before this one
     uint copySlots;          // kernels: path state slots per camera path, one per copy splitting may make
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 164);
+HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 488);
 
 // Per-dispatch values.
 struct PushConstants {
@@ -343,16 +360,6 @@ HOLLOW_STATIC_ASSERT_SIZE(GuideRecord, 40);
 // that it can turn itself on again.
 #define HOLLOW_GUIDE_OFF_RECORD_SHARE 0.25f
 #define HOLLOW_GUIDE_EXPLORE_PROBABILITY 0.5f
-
-// A leaf's portal (guide_portal.h): a rectangle on the way to the light, sampled by area from the vertex,
-// the share `share` of the leaf's guide density; share 0 where the leaf has none.
-struct GuidePortal {
-    vec3 corner;   // the rectangle is corner + u edgeU + v edgeV, u and v in [0, 1]
-    float share;
-    vec3 edgeU;
-    vec3 edgeV;
-};
-HOLLOW_STATIC_ASSERT_SIZE(GuidePortal, 40);
 
 struct GuideSpatialNode {
     uint axis;     // 0, 1, 2: interior, split across x, y or z; HOLLOW_GUIDE_SPATIAL_LEAF: a leaf;

@@ -75,30 +75,53 @@ HOLLOW_FN LightSample samplePunctualLight(Light light, vec3 from) {
     return ls;
 }
 
-// The lights at infinity (environment.h): a direction, no distance.
-HOLLOW_FN LightSample sampleInfiniteLight(SceneLights lights, Light light, vec2 u) {
+// The environment seen from origin (environment.h): through its windows (window_sampling.h) with v
+// below their share where origin sees one from inside, else from the map; v uniform, u the 2-D sample.
+HOLLOW_FN LightSample sampleEnvironmentLight(SceneLights lights, Light light, vec3 origin, float v, vec2 u) {
     LightSample ls;
     ls.isDelta = false;
     ls.distance = HOLLOW_INFINITE_DISTANCE;
-    if (light.type == HOLLOW_LIGHT_SUN) {
-        ls.direction = sampleSun(light, u);
-        ls.radiance = light.intensity;
-        ls.pdf = light.pmf * uniformConePdf(light.cosOuter);
-        return ls;
+    float mapPdf;
+    bool throughWindow = v < HOLLOW_WINDOW_SAMPLE_SHARE && lights.windowCount > 0u &&
+                         sampleWindows(lights, origin, v / HOLLOW_WINDOW_SAMPLE_SHARE, u, ls.direction);
+    if (throughWindow) {
+        vec2 uv = environmentUv(lights, ls.direction);
+        uvec2 t = environmentTexel(lights, uv);
+        ls.radiance = texelRadiance(lights, t);
+        mapPdf = environmentPdfAt(lights, uv, t);
+    } else {
+        ls.direction = sampleEnvironment(lights, u, mapPdf, ls.radiance);
     }
-    float pdf;
-    ls.direction = sampleEnvironment(lights, u, pdf, ls.radiance);
-    ls.pdf = light.pmf * pdf;
+    ls.pdf = light.pmf * environmentLightPdf(lights, origin, ls.direction, mapPdf);
     return ls;
 }
 
-HOLLOW_FN LightSample sampleLight(SceneLights lights, vec3 from, vec3 u) {
-    Light light = sceneLight(pickLight(u.x));
+// The sun (environment.h): a direction in its cone, no distance.
+HOLLOW_FN LightSample sampleSunLight(Light light, vec2 u) {
+    LightSample ls;
+    ls.isDelta = false;
+    ls.distance = HOLLOW_INFINITE_DISTANCE;
+    ls.direction = sampleSun(light, u);
+    ls.radiance = light.intensity;
+    ls.pdf = light.pmf * uniformConePdf(light.cosOuter);
+    return ls;
+}
+
+// A light sample for the point `from`, whose shadow ray starts at `origin` (the environment's windows
+// are seen from there, as they are by the rays that leave the scene: environment.h).
+HOLLOW_FN LightSample sampleLight(SceneLights lights, vec3 from, vec3 origin, vec3 u) {
+    uint picked = pickLight(u.x);
+    Light light = sceneLight(picked);
     if (light.type == HOLLOW_LIGHT_TRIANGLE) {
         return sampleTriangleLight(light, from, vec2(u.y, u.z));
     }
-    if (light.type == HOLLOW_LIGHT_ENVIRONMENT || light.type == HOLLOW_LIGHT_SUN) {
-        return sampleInfiniteLight(lights, light, vec2(u.y, u.z));
+    if (light.type == HOLLOW_LIGHT_ENVIRONMENT) {
+        // u.x again, rescaled within the light's interval of the list: a fresh uniform number.
+        float v = clamp((u.x - (light.cdf - light.pmf)) / light.pmf, 0.0f, 0.99999994f);
+        return sampleEnvironmentLight(lights, light, origin, v, vec2(u.y, u.z));
+    }
+    if (light.type == HOLLOW_LIGHT_SUN) {
+        return sampleSunLight(light, vec2(u.y, u.z));
     }
     return samplePunctualLight(light, from);
 }

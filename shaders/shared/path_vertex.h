@@ -74,13 +74,13 @@ HOLLOW_FN vec3 emissionAtHit(FrameUniforms frame, PathHit hit, Surface surf) {
     return hit.throughput * le * weight;
 }
 
-// What a ray that left the scene brings back: the lights at infinity, weighted against light sampling
-// as emitter hits are; camera rays see them only where the scene shows its background.
-HOLLOW_FN vec3 escapedAtMiss(FrameUniforms frame, vec3 direction, float mixturePdf, uint depth) {
+// What a ray from origin that left the scene brings back: the lights at infinity, weighted against light
+// sampling as emitter hits are; camera rays see them only where the scene shows its background.
+HOLLOW_FN vec3 escapedAtMiss(FrameUniforms frame, vec3 origin, vec3 direction, float mixturePdf, uint depth) {
     if (depth == 0u && frame.lights.cameraSeesInfinite == 0u) {
         return vec3(0.0f);
     }
-    return escapedRadiance(frame.lights, direction, neeEnabled(frame) && mixturePdf > 0.0f, mixturePdf);
+    return escapedRadiance(frame.lights, origin, direction, neeEnabled(frame) && mixturePdf > 0.0f, mixturePdf);
 }
 
 // A direction's densities under the guide alone (guide), and for a field leaf under its two parts: its
@@ -155,7 +155,8 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
                                  HOLLOW_INOUT(VertexResult) result) {
     vec3 u = vec3(random4(hit.pixel, hit.sampleIndex, pathSeed(frame, hit),
                           rngDimension(hit.depth, HOLLOW_RNG_STREAM_LIGHT)));
-    LightSample ls = sampleLight(frame.lights, surf.position, u);
+    vec3 origin = offsetRayOrigin(surf.position, surf.geometricNormal);
+    LightSample ls = sampleLight(frame.lights, surf.position, origin, u);
     if (ls.pdf <= 0.0f || maxComponent(ls.radiance) <= 0.0f || dot(ls.direction, surf.geometricNormal) <= 0.0f) {
         return;
     }
@@ -167,7 +168,7 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
         return;
     }
     result.shadowRay = true;
-    result.shadowOrigin = offsetRayOrigin(surf.position, surf.geometricNormal);
+    result.shadowOrigin = origin;
     result.shadowDirection = ls.direction;
     // Stop short of the sampled point so the emitter itself does not occlude it.
     result.shadowTMax = ls.distance >= HOLLOW_INFINITE_DISTANCE ? ls.distance : ls.distance * (1.0f - 1e-4f);

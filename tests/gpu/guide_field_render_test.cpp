@@ -1,6 +1,7 @@
 // The guide field end to end (--sampler guide, ppg): on both backends the furnace stays exact, with
 // guided roulette and splitting or roulette by throughput, acting from the first bounce too;
-// corridor-1 converges to BSDF sampling's image on the CPU, and the GPU's to the CPU's; and the image
+// corridor-1 converges to BSDF sampling's image on the CPU, and the GPU's to the CPU's; sky-room's light
+// samples through its window keep its image; and the image
 // depends neither on the thread count (CPU), though the field learns from every thread's paths and paths
 // split, nor on how the pixels are split into passes (GPU).
 #include <cstring>
@@ -127,6 +128,7 @@ TEST_F(GuideFieldRender, GpuMatchesCpuInTheSkyLitRoom) {
     auto s = fieldSampler(Sampler::Guide, scene, 250);
     ASSERT_TRUE(s->skeleton.light.outside) << s->skeleton.light.description;
     ASSERT_FALSE(skeletonFieldRoots(s->skeleton).rootOfEntry.empty()) << "the nodes must be grouped into roots";
+    ASSERT_EQ(s->skeleton.windows.size(), 1u) << "the light samples go through the window on both backends";
     RenderResult cpu = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 38, Backend::Cpu, s->sampler);
     RenderResult gpu = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 39, Backend::Gpu, s->sampler);
     ASSERT_TRUE(gpu.guideField.has_value());
@@ -140,6 +142,21 @@ TEST_F(GuideFieldRender, GpuMatchesCpuInTheSkyLitRoom) {
 
 // The field learns the pass's records path by path whatever the passes' sizes, and split copies' slots
 // are summed in slot order: the same field and the same image, to the bit.
+// The sky's light samples through sky-room's window (shared/window_sampling.h), MIS-weighted against the
+// continuations that leave through it, give the image of the map's samples alone, per block.
+TEST_F(GuideFieldRender, WindowsKeepTheSkyLitRoomsImage) {
+    const std::string scene = repoScene("sky-room");
+    auto s = fieldSampler(Sampler::Guide, scene, 250);
+    ASSERT_EQ(s->skeleton.windows.size(), 1u);
+    RenderResult windows = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 40, Backend::Cpu, s->sampler);
+    s->sampler.spec.windows = false;
+    RenderResult map = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 41, Backend::Cpu, s->sampler);
+    EXPECT_GT(blockStats(map.film, 0, 0, 32, 32, -1).mean, 0.01) << "the sky lights the room";
+    BlockComparison z = compareBlocks(windows.film, map.film, 4);
+    std::printf("sky-room: largest block z, windows vs the map alone: %.2f\n", z.largestZ);
+    EXPECT_LT(z.largestZ, z.threshold());
+}
+
 TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
     const std::string scene = repoScene("corridor-1");
     auto s = fieldSampler(Sampler::Guide, scene, 96);

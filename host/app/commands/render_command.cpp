@@ -502,6 +502,12 @@ Action addRenderCommand(CLI::App& app) {
                     "their default) or throughput (survive with max(throughput, 0.8) to bounce 16, then "
                     "throughput; every other sampler's)")
         ->check(CLI::IsMember({"guided", "throughput"}));
+    cmd->add_option("--windows", args->sampler.windows,
+                    "Where the sky lights the scene and the sampler uses the skeleton (guide, mis, skeleton): "
+                    "next-event estimation samples the environment through the windows the skeleton found "
+                    "(Bitterli et al. 2015's portals, found instead of placed), three samples in four, the rest "
+                    "from the map (on), or from the map alone (off); unbiased either way (default on)")
+        ->check(CLI::IsMember({"on", "off"}));
     cmd->add_option("--out", args->outputs,
                     "Output image, .exr (linear float) or .png (sRGB, clamped to [0,1]); repeatable "
                     "(default: render.exr and render.png)");

@@ -1,0 +1,89 @@
+// Next-event estimation of the environment through the windows the skeleton found (Bitterli et al.
+// 2015's portals, found here instead of placed by hand: precompute/skeleton/windows.h). In a room lit
+// through a window, most directions the environment map's own sampling draws end on a wall; a point
+// drawn on a window the sample's origin sees from inside reaches the sky wherever nothing stands in the
+// way. The map keeps a share of the samples, so directions no window covers (an opening the skeleton
+// missed) keep a density, and the estimator stays unbiased whatever the windows are.
+//
+// Light samples and the rays that leave the scene weigh each other by this density (MIS) from the same
+// point: the vertex's offset ray origin, where both its shadow ray and its continuation start.
+#ifndef HOLLOW_WINDOW_SAMPLING_H
+#define HOLLOW_WINDOW_SAMPLING_H
+#include "shared/guide_portal.h"
+#include "shared/layout.h"
+#include "shared/sampling.h"
+
+HOLLOW_BEGIN
+
+// The share of environment light samples drawn through the windows where a point sees one from inside
+// (0.5 and 0.8 measured alike on sky-room).
+#define HOLLOW_WINDOW_SAMPLE_SHARE 0.75f
+
+// How likely the point x is to pick window w: its solid angle, approximated from the rectangle's centre
+// as A cos / d^2 (at most 2 pi); 0 where x is on the window's outer side, or in its plane.
+HOLLOW_FN float windowWeight(GuidePortal w, vec3 x) {
+    vec3 toCentre = w.corner + 0.5f * (w.edgeU + w.edgeV) - x;
+    float along = dot(cross(w.edgeU, w.edgeV), toCentre);  // the area times |toCentre| cos
+    if (!(along > 0.0f)) {
+        return 0.0f;
+    }
+    float d2 = dot(toCentre, toCentre);
+    return min(along / (d2 * sqrt(d2)), 2.0f * HOLLOW_PI);
+}
+
+HOLLOW_FN float windowWeightSum(SceneLights lights, vec3 x) {
+    float sum = 0.0f;
+    for (uint k = 0u; k < lights.windowCount; ++k) {
+        sum += windowWeight(lights.windows[k], x);
+    }
+    return sum;
+}
+
+// The density (solid angle) of direction d from x under window sampling, given the weights' sum (> 0):
+// every window's share of it, as windows may lie behind one another.
+HOLLOW_FN float windowPdf(SceneLights lights, vec3 x, vec3 d, float weightSum) {
+    float pdf = 0.0f;
+    for (uint k = 0u; k < lights.windowCount; ++k) {
+        float w = windowWeight(lights.windows[k], x);
+        if (w > 0.0f) {
+            pdf += w * portalPdf(lights.windows[k], x, d);
+        }
+    }
+    return pdf / weightSum;
+}
+
+// A direction from x through a window, picked by weight with v and drawn uniformly on it with u; false
+// where x sees no window from inside, or lies in the drawn one's plane.
+HOLLOW_FN bool sampleWindows(SceneLights lights, vec3 x, float v, vec2 u, HOLLOW_OUT(vec3) d) {
+    float sum = windowWeightSum(lights, x);
+    if (!(sum > 0.0f)) {
+        return false;
+    }
+    float target = v * sum;
+    uint chosen = 0u;
+    for (uint k = 0u; k < lights.windowCount; ++k) {
+        float w = windowWeight(lights.windows[k], x);
+        if (w > 0.0f) {
+            chosen = k;
+            if (target < w) {
+                break;
+            }
+            target -= w;
+        }
+    }
+    float pdf;
+    return samplePortal(lights.windows[chosen], x, u, d, pdf);
+}
+
+// The environment's light-sample density of direction d from x, its light's selection left out: the
+// mixture of window sampling (where x sees a window from inside) and the map's own density mapPdf.
+HOLLOW_FN float environmentLightPdf(SceneLights lights, vec3 x, vec3 d, float mapPdf) {
+    float sum = lights.windowCount > 0u ? windowWeightSum(lights, x) : 0.0f;
+    if (!(sum > 0.0f)) {
+        return mapPdf;
+    }
+    return HOLLOW_WINDOW_SAMPLE_SHARE * windowPdf(lights, x, d, sum) + (1.0f - HOLLOW_WINDOW_SAMPLE_SHARE) * mapPdf;
+}
+
+HOLLOW_END
+#endif

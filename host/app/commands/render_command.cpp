@@ -272,6 +272,10 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
         std::string status;
         holder = cachedSkeleton(scene, options, defaultCacheDirectory(), status);
         if (!a.quiet) std::fprintf(stderr, "skeleton: %s\n", status.c_str());
+        if (!a.quiet && !holder->windows.empty() && job.settings.sampler.windows) {
+            std::fprintf(stderr, "skeleton: %zu window%s, which the sky's light samples go through (--windows)\n",
+                         holder->windows.size(), holder->windows.size() == 1 ? "" : "s");
+        }
         if (!holder->grid.note.empty()) std::fprintf(stderr, "note: skeleton %s\n", holder->grid.note.c_str());
         warnIfCameraCutOff(*holder, "--skeleton-grid");
     } catch (const InputError& e) {

@@ -64,14 +64,19 @@ SkeletonPrecompute run(const SkeletonArgs& a, const Scene& scene) {
     return r;
 }
 
-nlohmann::json portalReport(const SkeletonPortals& p) {
+// windows: those of the portals the sky shows through (the same rectangles, perhaps turned over).
+nlohmann::json portalReport(const SkeletonPortals& p, const std::vector<SkeletonPortal>& windows) {
     nlohmann::json portals = nlohmann::json::array();
     for (std::size_t i = 0; i < p.portals.size(); ++i) {
         const SkeletonPortal& q = p.portals[i];
         const glm::vec3 centre = q.corner + 0.5f * (q.edgeU + q.edgeV);
+        const bool window = std::any_of(windows.begin(), windows.end(), [&](const SkeletonPortal& w) {
+            return w.openingNode == q.openingNode && w.corner == q.corner;
+        });
         portals.push_back({{"centre", {centre.x, centre.y, centre.z}},
                            {"size", {glm::length(q.edgeU), glm::length(q.edgeV)}},
                            {"opening_node", q.openingNode},
+                           {"window", window},
                            {"nodes", std::count(p.portalOfNode.begin(), p.portalOfNode.end(), std::uint32_t(i))}});
     }
     return portals;
@@ -107,7 +112,7 @@ nlohmann::json report(const SkeletonPrecompute& r) {
             {"nearest_node_uniform_bricks", r.nearestNodeBricks.uniformBricks},
             {"nearest_node_mixed_bricks", r.nearestNodeBricks.mixedBricks},
             {"visibility_tests", r.importance.visibilityTests},
-            {"portals", portalReport(r.portals)},
+            {"portals", portalReport(r.portals, r.windows)},
             {"stages", stages},
             {"total_seconds", total}};
 }
@@ -137,9 +142,10 @@ void printReport(const nlohmann::json& j) {
                 double(j["nearest_node_grid_bytes"].get<std::size_t>()) / 1e6, j["nearest_node_uniform_blocks"].get<std::size_t>(),
                 j["nearest_node_uniform_bricks"].get<std::size_t>(), j["nearest_node_mixed_bricks"].get<std::size_t>());
     for (const auto& p : j["portals"]) {
-        std::printf("portal at (%.3g, %.3g, %.3g), %.3g x %.3g, the opening of %zu nodes\n", p["centre"][0].get<double>(),
+        std::printf("portal at (%.3g, %.3g, %.3g), %.3g x %.3g, the opening of %zu nodes%s\n", p["centre"][0].get<double>(),
                     p["centre"][1].get<double>(), p["centre"][2].get<double>(), p["size"][0].get<double>(),
-                    p["size"][1].get<double>(), p["nodes"].get<std::size_t>());
+                    p["size"][1].get<double>(), p["nodes"].get<std::size_t>(),
+                    p["window"].get<bool>() ? "; a window: the sky's light samples go through it" : "");
     }
     for (const auto& s : j["stages"]) {
         std::printf("  %-20s %8.3f s %10.1f MB\n", s["stage"].get<std::string>().c_str(), s["seconds"].get<double>(),

@@ -41,8 +41,10 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
       embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
       adaptive_(adaptiveGuideFor(settings)),
       field_(renderField(settings, tables, kCpuGuidedVertexCost)),
-      frame_(frameUniforms(initialGuideStage(settings_))) {
+      frame_(frameUniforms(initialGuideStage(settings_))),
+      windows_(frameWindows(settings_, tables.lightSummary)) {
     scene_.tables = &tables_;
+    scene_.windows = windows_.data();
     scene_.embree = embree_.get();
     scene_.skeleton = settings.guided() ? settings.guide.skeleton : nullptr;
     if (adaptive_) {

@@ -1,5 +1,6 @@
 #include "film/integrator_settings.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "shared/guided_roulette.h"
@@ -35,16 +36,24 @@ std::uint32_t frameFlags(const IntegratorSettings& s, GuideStage stage) {
     return flags;
 }
 
-// The skeleton's windows, for the environment's light samples (shared/window_sampling.h).
-void addWindows(gpu::SceneLights& lights, const std::vector<SkeletonPortal>& windows) {
-    if (lights.environment == HOLLOW_INVALID_INDEX) return;
-    for (const SkeletonPortal& w : windows) {
-        if (lights.windowCount == HOLLOW_MAX_WINDOWS) break;
-        lights.windows[lights.windowCount++] = gpu::GuidePortal{w.corner, 0.0f, w.edgeU, w.edgeV};
+}  // namespace
+
+std::vector<gpu::GuidePortal> frameWindows(const IntegratorSettings& s, const gpu::SceneLights& lights) {
+    std::vector<gpu::GuidePortal> windows;
+    if (!s.guided() || !s.sampler.windows || lights.environment == HOLLOW_INVALID_INDEX) return windows;
+    for (const SkeletonPortal& w : s.guide.skeleton->windows) {
+        if (windows.size() == HOLLOW_MAX_WINDOWS) break;
+        windows.push_back(gpu::GuidePortal{w.corner, 0.0f, w.edgeU, w.edgeV});
     }
+    return windows;
 }
 
-}  // namespace
+gpu::FrameBlock frameBlock(const gpu::FrameUniforms& frame, const std::vector<gpu::GuidePortal>& windows) {
+    gpu::FrameBlock b{};
+    b.frame = frame;
+    std::copy_n(windows.begin(), std::min<std::size_t>(windows.size(), HOLLOW_MAX_WINDOWS), b.windows);
+    return b;
+}
 
 std::uint32_t copySlots(const IntegratorSettings& settings) {
     return settings.sampler.guidedRoulette ? HOLLOW_MAX_PATH_SPLITS + 1u : 1u;
@@ -80,6 +89,7 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, const gpu::Sce
     f.width = s.width;
     f.height = s.height;
     f.lights = lights;
+    f.lights.windowCount = std::uint32_t(frameWindows(s, lights).size());
     f.maxDepth = s.maxDepth;
     f.seed = s.seed;
     f.flags = frameFlags(s, stage);
@@ -97,7 +107,6 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, const gpu::Sce
         f.skeletonCellSize = k.grid.cellSize;
         f.skeletonSize = glm::uvec3(k.grid.size);
         f.guideLookupOffset = s.guide.lookupOffset;
-        if (s.sampler.windows) addWindows(f.lights, k.windows);
     }
     return f;
 }

@@ -23,6 +23,7 @@ std::uint64_t renderKey(const SceneTables& t, const IntegratorSettings& settings
     hashVector(h, t.texels);
     hashVector(h, t.environmentRadiance);
     h.value(makeFrameUniforms(settings, t.lightSummary));
+    hashVector(h, frameWindows(settings, t.lightSummary));
     h.value(settings.rouletteDepth);
     if (settings.guided()) {
         hashVector(h, settings.guide.skeleton->importance.points);

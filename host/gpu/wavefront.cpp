@@ -107,9 +107,8 @@ VkDeviceSize WavefrontIntegrator::copySlotCapacity() const {
 void WavefrontIntegrator::createBuffers() {
     const VkDeviceSize n = copySlotCapacity();
     const VkDeviceSize pixels = VkDeviceSize(settings_.width) * settings_.height;
-    frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameUniforms));
-    gpu::FrameUniforms f = frameUniforms(initialGuideStage(settings_));
-    vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
+    frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameBlock));
+    uploadFrame(frameUniforms(initialGuideStage(settings_)));
     counters_ = vk::createBuffer(ctx_, "queue counters", sizeof(gpu::QueueCounters),
                                  VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
     countersReadback_ = vk::createReadbackBuffer(ctx_, "queue counters (host copy)", sizeof(gpu::QueueCounters));
@@ -249,10 +248,15 @@ gpu::FrameUniforms WavefrontIntegrator::frameUniforms(GuideStage stage) const {
                      kGpuGuidedVertexCost);
 }
 
+// The frame and its windows (FrameBlock).
+void WavefrontIntegrator::uploadFrame(const gpu::FrameUniforms& f) {
+    gpu::FrameBlock block = frameBlock(f, frameWindows(settings_, scene_.lightSummary));
+    vk::uploadBuffer(ctx_, frame_, &block, sizeof(block));
+}
+
 // The frame's flags for adaptive guiding's stage (records while learning, no lookups once retired).
 void WavefrontIntegrator::uploadAdaptiveFrame() {
-    gpu::FrameUniforms f = frameUniforms(adaptive_->stage());
-    vk::uploadBuffer(ctx_, frame_, &f, sizeof(f));
+    uploadFrame(frameUniforms(adaptive_->stage()));
     learningFrame_ = adaptive_->learning();
 }
 
@@ -275,6 +279,7 @@ std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
     s[HOLLOW_SPEC_SKELETON_GUIDE] = !field_ && settings_.guided();
     s[HOLLOW_SPEC_GUIDE_RECORDS] = adaptive_ && adaptive_->learning();
     s[HOLLOW_SPEC_SCENE_BY_ADDRESS] = scene_.byAddress;
+    s[HOLLOW_SPEC_WINDOWS] = !frameWindows(settings_, scene_.lightSummary).empty();
     return s;
 }
 

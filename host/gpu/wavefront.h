@@ -52,6 +52,7 @@ private:
     void uploadNodeGuides();
     void uploadAdaptiveFrame();
     gpu::FrameUniforms frameUniforms(GuideStage stage) const;
+    void uploadFrame(const gpu::FrameUniforms& f);
     void uploadField();
     void learnFieldFromPass(std::uint32_t pathCount);
     void destroyBuffers();

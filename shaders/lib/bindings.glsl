@@ -8,7 +8,10 @@
 layout(scalar, binding = BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
 layout(scalar, binding = BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
 layout(scalar, binding = BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
-layout(scalar, binding = BINDING_FRAME) readonly buffer Frame { FrameUniforms frame; };
+layout(scalar, binding = BINDING_FRAME) readonly buffer Frame {  // FrameBlock
+    FrameUniforms frame;
+    GuidePortal frameWindows[HOLLOW_MAX_WINDOWS];
+};
 
 layout(scalar, binding = BINDING_COUNTERS) coherent buffer Counters { QueueCounters counters; };
 layout(scalar, binding = BINDING_RAY_QUEUE_0) buffer RayQueue0 { RayWorkItem rayQueue0[]; };
@@ -43,6 +46,8 @@ layout(constant_id = HOLLOW_SPEC_LIGHTS_AT_INFINITY) const bool kLightsAtInfinit
 layout(constant_id = HOLLOW_SPEC_GUIDE_FIELD) const bool kGuideField = false;
 layout(constant_id = HOLLOW_SPEC_SKELETON_GUIDE) const bool kSkeletonGuide = false;
 layout(constant_id = HOLLOW_SPEC_GUIDE_RECORDS) const bool kGuideRecords = false;
+layout(constant_id = HOLLOW_SPEC_WINDOWS) const bool kWindows = false;
+#define HOLLOW_WINDOWS_COMPILED kWindows  // shared/window_sampling.h
 
 // Adaptive guiding is still learning: paths write their GuideRecord.
 bool guideLearning() { return kGuideRecords && (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u; }

@@ -81,7 +81,8 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 #define HOLLOW_SPEC_SKELETON_GUIDE 3     // the render may sample the skeleton lobe (HOLLOW_FLAG_GUIDE may be set)
 #define HOLLOW_SPEC_GUIDE_RECORDS 4      // adaptive guiding may record (HOLLOW_FLAG_GUIDE_LEARNING may be set)
 #define HOLLOW_SPEC_SCENE_BY_ADDRESS 5   // the scene's large arrays are read through SceneArrays' addresses
-#define HOLLOW_SPEC_COUNT 6
+#define HOLLOW_SPEC_WINDOWS 6            // environment light samples may go through windows (window_sampling.h)
+#define HOLLOW_SPEC_COUNT 7
 
 // Four-wide BVH node, collapsed from the two-wide tree (wide_bvh.h): each slot holds a child's box and
 // either an inner node's index (count 0) or a leaf's triangle range (count > 0); unused slots have
@@ -201,8 +202,8 @@ HOLLOW_STATIC_ASSERT_SIZE(GuidePortal, 40);
 #define HOLLOW_MAX_WINDOWS 8u
 
 // The lights of a scene as the kernels see them: the list's length, which of its entries lie at
-// infinity, where rays that leave the scene find them (environment.h), and the windows the
-// environment is sampled through from inside (none unless the skeleton found them).
+// infinity, where rays that leave the scene find them (environment.h), and how many windows the
+// environment is sampled through from inside (none unless the skeleton found them; FrameBlock).
 struct SceneLights {
     uint count;
     uint environment;        // index of the HOLLOW_LIGHT_ENVIRONMENT entry, HOLLOW_INVALID_INDEX if none
@@ -211,9 +212,8 @@ struct SceneLights {
     float environmentRotation; // radians about +y
     uint cameraSeesInfinite;   // 1: camera rays see the environment and the sun (the descriptor's background)
     uint windowCount;
-    GuidePortal windows[HOLLOW_MAX_WINDOWS];
 };
-HOLLOW_STATIC_ASSERT_SIZE(SceneLights, 352);
+HOLLOW_STATIC_ASSERT_SIZE(SceneLights, 32);
 
 // Constants of one render, uploaded once.
 struct FrameUniforms {
@@ -241,7 +241,16 @@ struct FrameUniforms {
     uint rouletteFloorDepth; // ... at bounces before this one
     uint copySlots;          // kernels: path state slots per camera path, one per copy splitting may make
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 488);
+HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 168);
+
+// The frame's storage buffer: the frame, then the windows its environment light samples go through
+// (frame.lights.windowCount of them), read through sceneWindow (scene_access.h) and not kept in the
+// frame, which functions take by value: on lavapipe copying 8 windows with it doubled the shade stage.
+struct FrameBlock {
+    FrameUniforms frame;
+    GuidePortal windows[HOLLOW_MAX_WINDOWS];
+};
+HOLLOW_STATIC_ASSERT_SIZE(FrameBlock, 488);
 
 // Per-dispatch values.
 struct PushConstants {

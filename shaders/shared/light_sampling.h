@@ -82,7 +82,7 @@ HOLLOW_FN LightSample sampleEnvironmentLight(SceneLights lights, Light light, ve
     ls.isDelta = false;
     ls.distance = HOLLOW_INFINITE_DISTANCE;
     float mapPdf;
-    bool throughWindow = v < HOLLOW_WINDOW_SAMPLE_SHARE && lights.windowCount > 0u &&
+    bool throughWindow = HOLLOW_WINDOWS_COMPILED && v < HOLLOW_WINDOW_SAMPLE_SHARE && lights.windowCount > 0u &&
                          sampleWindows(lights, origin, v / HOLLOW_WINDOW_SAMPLE_SHARE, u, ls.direction);
     if (throughWindow) {
         vec2 uv = environmentUv(lights, ls.direction);

@@ -12,8 +12,16 @@
 #include "shared/guide_portal.h"
 #include "shared/layout.h"
 #include "shared/sampling.h"
+#include "shared/scene_access.h"
 
 HOLLOW_BEGIN
+
+// Whether window sampling is compiled in: in the kernels, their specialization constant kWindows
+// (lib/bindings.glsl), so that renders without windows do not carry its code (on lavapipe it alone cost
+// the Cornell box's shade stage a fifth, never running); on the CPU always, and windowCount decides.
+#ifndef HOLLOW_WINDOWS_COMPILED
+#define HOLLOW_WINDOWS_COMPILED true
+#endif
 
 // The share of environment light samples drawn through the windows where a point sees one from inside
 // (0.5 and 0.8 measured alike on sky-room).
@@ -34,22 +42,34 @@ HOLLOW_FN float windowWeight(GuidePortal w, vec3 x) {
 HOLLOW_FN float windowWeightSum(SceneLights lights, vec3 x) {
     float sum = 0.0f;
     for (uint k = 0u; k < lights.windowCount; ++k) {
-        sum += windowWeight(lights.windows[k], x);
+        sum += windowWeight(sceneWindow(k), x);
     }
     return sum;
 }
 
-// The density (solid angle) of direction d from x under window sampling, given the weights' sum (> 0):
-// every window's share of it, as windows may lie behind one another.
-HOLLOW_FN float windowPdf(SceneLights lights, vec3 x, vec3 d, float weightSum) {
-    float pdf = 0.0f;
+// The density (solid angle) of direction d from x under window sampling, every window's share of it (they
+// may lie behind one another), and the weights' sum (0: x sees no window from inside), in one pass.
+struct WindowDensity {
+    float pdf;
+    float weightSum;
+};
+
+HOLLOW_FN WindowDensity windowDensity(SceneLights lights, vec3 x, vec3 d) {
+    WindowDensity r;
+    r.pdf = 0.0f;
+    r.weightSum = 0.0f;
     for (uint k = 0u; k < lights.windowCount; ++k) {
-        float w = windowWeight(lights.windows[k], x);
+        GuidePortal q = sceneWindow(k);
+        float w = windowWeight(q, x);
         if (w > 0.0f) {
-            pdf += w * portalPdf(lights.windows[k], x, d);
+            r.weightSum += w;
+            r.pdf += w * portalPdf(q, x, d);
         }
     }
-    return pdf / weightSum;
+    if (r.weightSum > 0.0f) {
+        r.pdf /= r.weightSum;
+    }
+    return r;
 }
 
 // A direction from x through a window, picked by weight with v and drawn uniformly on it with u; false
@@ -62,7 +82,7 @@ HOLLOW_FN bool sampleWindows(SceneLights lights, vec3 x, float v, vec2 u, HOLLOW
     float target = v * sum;
     uint chosen = 0u;
     for (uint k = 0u; k < lights.windowCount; ++k) {
-        float w = windowWeight(lights.windows[k], x);
+        float w = windowWeight(sceneWindow(k), x);
         if (w > 0.0f) {
             chosen = k;
             if (target < w) {
@@ -72,17 +92,20 @@ HOLLOW_FN bool sampleWindows(SceneLights lights, vec3 x, float v, vec2 u, HOLLOW
         }
     }
     float pdf;
-    return samplePortal(lights.windows[chosen], x, u, d, pdf);
+    return samplePortal(sceneWindow(chosen), x, u, d, pdf);
 }
 
 // The environment's light-sample density of direction d from x, its light's selection left out: the
 // mixture of window sampling (where x sees a window from inside) and the map's own density mapPdf.
 HOLLOW_FN float environmentLightPdf(SceneLights lights, vec3 x, vec3 d, float mapPdf) {
-    float sum = lights.windowCount > 0u ? windowWeightSum(lights, x) : 0.0f;
-    if (!(sum > 0.0f)) {
+    if (!(HOLLOW_WINDOWS_COMPILED && lights.windowCount > 0u)) {
         return mapPdf;
     }
-    return HOLLOW_WINDOW_SAMPLE_SHARE * windowPdf(lights, x, d, sum) + (1.0f - HOLLOW_WINDOW_SAMPLE_SHARE) * mapPdf;
+    WindowDensity w = windowDensity(lights, x, d);
+    if (!(w.weightSum > 0.0f)) {
+        return mapPdf;
+    }
+    return HOLLOW_WINDOW_SAMPLE_SHARE * w.pdf + (1.0f - HOLLOW_WINDOW_SAMPLE_SHARE) * mapPdf;
 }
 
 HOLLOW_END

@@ -27,22 +27,30 @@ GuidePortal window(vec3 corner, vec3 edgeU, vec3 edgeV) {
 // a midpoint rule, which edges across them defeat: a window facing +x fails it with portal sampling
 // alone): a window ahead (+z), a larger one behind it that it partly covers, and one at -z whose outer
 // side (edgeU x edgeV, +z) faces the origin.
+const GuidePortal kWindows[] = {window(vec3(-1.0f, -1.0f, 0.3f), vec3(2.0f, 0.0f, 0.0f), vec3(0.0f, 2.0f, 0.0f)),
+                                window(vec3(-0.5f, -1.5f, 0.6f), vec3(2.5f, 0.0f, 0.0f), vec3(0.0f, 3.0f, 0.0f)),
+                                window(vec3(-1.0f, -1.0f, -3.0f), vec3(2.0f, 0.0f, 0.0f), vec3(0.0f, 2.0f, 0.0f))};
+
 SceneLights windowedLights() {
     SceneLights l{};
     l.windowCount = 3;
-    l.windows[0] = window(vec3(-1.0f, -1.0f, 0.3f), vec3(2.0f, 0.0f, 0.0f), vec3(0.0f, 2.0f, 0.0f));
-    l.windows[1] = window(vec3(-0.5f, -1.5f, 0.6f), vec3(2.5f, 0.0f, 0.0f), vec3(0.0f, 3.0f, 0.0f));
-    l.windows[2] = window(vec3(-1.0f, -1.0f, -3.0f), vec3(2.0f, 0.0f, 0.0f), vec3(0.0f, 2.0f, 0.0f));
     return l;
 }
+
+}  // namespace
+
+// The frame's windows as window_sampling.h reads them (scene_access.h): the test's.
+GuidePortal sceneWindow(uint i) { return kWindows[i]; }
+
+namespace {
 
 TEST(WindowSampling, ChiSquare) {
     const SceneLights lights = windowedLights();
     const float sum = windowWeightSum(lights, vec3(0.0f));
     ASSERT_GT(sum, 0.0f);
-    EXPECT_EQ(windowWeight(lights.windows[2], vec3(0.0f)), 0.0f) << "seen from its outer side";
+    EXPECT_EQ(windowWeight(kWindows[2], vec3(0.0f)), 0.0f) << "seen from its outer side";
     double pValue = chiSquarePValue([&](vec3 u, vec3& w) { return sampleWindows(lights, vec3(0.0f), u.x, vec2(u.y, u.z), w); },
-                                    [&](vec3 w) { return windowPdf(lights, vec3(0.0f), w, sum); }, 41);
+                                    [&](vec3 w) { return windowDensity(lights, vec3(0.0f), w).pdf; }, 41);
     EXPECT_GT(pValue, 0.01);
 }
 
@@ -64,7 +72,6 @@ glm::dvec2 meanAndError(int n, F f) {
 // directions, must agree; a density that missed the window behind the first would not.
 TEST(WindowSampling, SamplesAndDensityAgreeOnIntegrals) {
     const SceneLights lights = windowedLights();
-    const float sum = windowWeightSum(lights, vec3(0.0f));
     std::mt19937 rng(43);
     std::uniform_real_distribution<float> unit(0.0f, 1.0f);
     const int n = 1000000;
@@ -74,11 +81,11 @@ TEST(WindowSampling, SamplesAndDensityAgreeOnIntegrals) {
         glm::dvec2 sampled = meanAndError(n, [&] {
             vec3 w;
             if (!sampleWindows(lights, vec3(0.0f), unit(rng), vec2(unit(rng), unit(rng)), w)) return 0.0;
-            return f(w) / double(windowPdf(lights, vec3(0.0f), w, sum));
+            return f(w) / double(windowDensity(lights, vec3(0.0f), w).pdf);
         });
         glm::dvec2 uniform = meanAndError(n, [&] {
             vec3 w = sampleUniformCone(vec2(unit(rng), unit(rng)), -1.0f);
-            return windowPdf(lights, vec3(0.0f), w, sum) > 0.0f ? 4.0 * HOLLOW_PI * f(w) : 0.0;
+            return windowDensity(lights, vec3(0.0f), w).pdf > 0.0f ? 4.0 * HOLLOW_PI * f(w) : 0.0;
         });
         EXPECT_NEAR(sampled.x, uniform.x, 5.0 * std::sqrt(sampled.y * sampled.y + uniform.y * uniform.y))
             << sampled.x << " from the windows' samples, " << uniform.x << " from uniform directions";

@@ -23,8 +23,10 @@ HOLLOW_BEGIN
 #define HOLLOW_WINDOWS_COMPILED true
 #endif
 
-// The share of environment light samples drawn through the windows where a point sees one from inside
-// (0.5 and 0.8 measured alike on sky-room).
+// The share of environment light samples drawn through the windows where a point sees one from inside.
+// Guide+nee at 256 spp, relative MSE minus the reference's floor: sky-room 6.30e-3 at 0.5, 6.00e-3 at
+// 0.75, 5.80e-3 at 0.9; hotel-room 7.59e-3 at 0.75, 7.62e-3 at 0.9. A quarter stays with the map, for
+// the openings the skeleton missed.
 #define HOLLOW_WINDOW_SAMPLE_SHARE 0.75f
 
 // How likely the point x is to pick window w: its solid angle, approximated from the rectangle's centre

@@ -110,8 +110,7 @@ HOLLOW_FN LightSample sampleSunLight(Light light, vec2 u) {
 // A light sample for the point `from`, whose shadow ray starts at `origin` (the environment's windows
 // are seen from there, as they are by the rays that leave the scene: environment.h).
 HOLLOW_FN LightSample sampleLight(SceneLights lights, vec3 from, vec3 origin, vec3 u) {
-    uint picked = pickLight(u.x);
-    Light light = sceneLight(picked);
+    Light light = sceneLight(pickLight(u.x));
     if (light.type == HOLLOW_LIGHT_TRIANGLE) {
         return sampleTriangleLight(light, from, vec2(u.y, u.z));
     }

@@ -140,8 +140,6 @@ TEST_F(GuideFieldRender, GpuMatchesCpuInTheSkyLitRoom) {
     EXPECT_LT(z.largestZ, z.threshold());
 }
 
-// The field learns the pass's records path by path whatever the passes' sizes, and split copies' slots
-// are summed in slot order: the same field and the same image, to the bit.
 // The sky's light samples through sky-room's window (shared/window_sampling.h), MIS-weighted against the
 // continuations that leave through it, give the image of the map's samples alone, per block.
 TEST_F(GuideFieldRender, WindowsKeepTheSkyLitRoomsImage) {
@@ -157,6 +155,8 @@ TEST_F(GuideFieldRender, WindowsKeepTheSkyLitRoomsImage) {
     EXPECT_LT(z.largestZ, z.threshold());
 }
 
+// The field learns the pass's records path by path whatever the passes' sizes, and split copies' slots
+// are summed in slot order: the same field and the same image, to the bit.
 TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
     const std::string scene = repoScene("corridor-1");
     auto s = fieldSampler(Sampler::Guide, scene, 96);

@@ -272,7 +272,8 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
         std::string status;
         holder = cachedSkeleton(scene, options, defaultCacheDirectory(), status);
         if (!a.quiet) std::fprintf(stderr, "skeleton: %s\n", status.c_str());
-        if (!a.quiet && !holder->windows.empty() && job.settings.sampler.windows) {
+        // As frameWindows decides: the windows serve the environment map's light samples.
+        if (!a.quiet && !holder->windows.empty() && job.settings.sampler.windows && scene.environment) {
             std::fprintf(stderr, "skeleton: %zu window%s, which the sky's light samples go through (--windows)\n",
                          holder->windows.size(), holder->windows.size() == 1 ? "" : "s");
         }

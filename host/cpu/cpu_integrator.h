@@ -69,7 +69,7 @@ private:
     std::optional<AdaptiveGuide> adaptive_;
     std::optional<GuideField> field_;
     gpu::FrameUniforms frame_;  // after field_: it says whether the field has a root grid
-    std::vector<gpu::GuidePortal> windows_;  // frame_.lights.windowCount of them
+    std::vector<gpu::Window> windows_;  // frame_.lights.windowCount of them
     BoundScene scene_;  // what this render's tasks bind (scene_binding.h)
     FilmSums film_;
     RenderStats stats_;

@@ -19,7 +19,7 @@ struct BoundScene {
     const SkeletonPrecompute* skeleton = nullptr;
     const std::vector<gpu::NodeGuide>* nodeGuides = nullptr;
     const GuideField* field = nullptr;
-    const gpu::GuidePortal* windows = nullptr;  // the frame's (FrameBlock)
+    const gpu::Window* windows = nullptr;  // the frame's (FrameBlock)
 };
 
 inline const BoundScene*& threadBoundScene() {
@@ -55,7 +55,7 @@ inline TextureInfo sceneTexture(uint i) { return boundTables().textures[i]; }
 inline uint sceneTexel(uint i) { return boundTables().texels[i]; }
 inline vec3 sceneEnvironmentRadiance(uint i) { return boundTables().environmentRadiance[i]; }
 inline float sceneEnvironmentCdf(uint i) { return boundTables().environmentCdf[i]; }
-inline GuidePortal sceneWindow(uint i) { return threadBoundScene()->windows[i]; }
+inline Window sceneWindow(uint i) { return threadBoundScene()->windows[i]; }
 inline bool sceneOccluded(vec3 origin, vec3 direction, float tMax) {
     return threadBoundScene()->embree->occluded(origin, direction, tMax);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "shared/guided_roulette.h"
+#include "shared/window.h"
 
 namespace hollow {
 namespace {
@@ -38,17 +39,17 @@ std::uint32_t frameFlags(const IntegratorSettings& s, GuideStage stage) {
 
 }  // namespace
 
-std::vector<gpu::GuidePortal> frameWindows(const IntegratorSettings& s, const gpu::SceneLights& lights) {
-    std::vector<gpu::GuidePortal> windows;
+std::vector<gpu::Window> frameWindows(const IntegratorSettings& s, const gpu::SceneLights& lights) {
+    std::vector<gpu::Window> windows;
     if (!s.guided() || !s.sampler.windows || lights.environment == HOLLOW_INVALID_INDEX) return windows;
     for (const SkeletonPortal& w : s.guide.skeleton->windows) {
         if (windows.size() == HOLLOW_MAX_WINDOWS) break;
-        windows.push_back(gpu::GuidePortal{w.corner, 0.0f, w.edgeU, w.edgeV});
+        windows.push_back(gpu::makeWindow(w.corner, w.edgeU, w.edgeV));
     }
     return windows;
 }
 
-gpu::FrameBlock frameBlock(const gpu::FrameUniforms& frame, const std::vector<gpu::GuidePortal>& windows) {
+gpu::FrameBlock frameBlock(const gpu::FrameUniforms& frame, const std::vector<gpu::Window>& windows) {
     gpu::FrameBlock b{};
     b.frame = frame;
     std::copy_n(windows.begin(), std::min<std::size_t>(windows.size(), HOLLOW_MAX_WINDOWS), b.windows);

@@ -71,10 +71,10 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, const g
 // The windows the render's environment light samples go through (shared/window_sampling.h): the
 // skeleton's, where it has one, the sampler takes them (--windows) and there is an environment map;
 // makeFrameUniforms counts them in the frame's lights.
-std::vector<gpu::GuidePortal> frameWindows(const IntegratorSettings& settings, const gpu::SceneLights& lights);
+std::vector<gpu::Window> frameWindows(const IntegratorSettings& settings, const gpu::SceneLights& lights);
 
 // The frame's storage buffer as the kernels read it: the frame and its windows.
-gpu::FrameBlock frameBlock(const gpu::FrameUniforms& frame, const std::vector<gpu::GuidePortal>& windows);
+gpu::FrameBlock frameBlock(const gpu::FrameUniforms& frame, const std::vector<gpu::Window>& windows);
 // At the render's start (initialGuideStage).
 gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, const gpu::SceneLights& lights);
 

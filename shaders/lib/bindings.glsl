@@ -10,7 +10,7 @@ layout(scalar, binding = BINDING_LIGHTS) readonly buffer Lights { Light lights[]
 layout(scalar, binding = BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
 layout(scalar, binding = BINDING_FRAME) readonly buffer Frame {  // FrameBlock
     FrameUniforms frame;
-    GuidePortal frameWindows[HOLLOW_MAX_WINDOWS];
+    Window frameWindows[HOLLOW_MAX_WINDOWS];
 };
 
 layout(scalar, binding = BINDING_COUNTERS) coherent buffer Counters { QueueCounters counters; };

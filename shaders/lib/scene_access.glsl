@@ -6,7 +6,7 @@
 
 Material sceneMaterial(uint i) { return materials[i]; }
 Light sceneLight(uint i) { return lights[i]; }
-GuidePortal sceneWindow(uint i) { return frameWindows[i]; }
+Window sceneWindow(uint i) { return frameWindows[i]; }
 uint sceneLightCount() { return frame.lights.count; }
 TextureInfo sceneTexture(uint i) { return textures[i]; }
 

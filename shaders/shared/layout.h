@@ -201,6 +201,19 @@ HOLLOW_STATIC_ASSERT_SIZE(GuidePortal, 40);
 // Windows next-event estimation samples the environment through (window_sampling.h), at most.
 #define HOLLOW_MAX_WINDOWS 8u
 
+// A window as light samples read it, several times per sample: the rectangle corner + u edgeU + v edgeV
+// (u, v in [0, 1]) with what every test of it needs, computed once (window_sampling.h's makeWindow).
+struct Window {
+    vec3 corner;
+    float inverseLengthU2;  // 1 / |edgeU|^2
+    vec3 edgeU;
+    float inverseLengthV2;  // 1 / |edgeV|^2
+    vec3 edgeV;
+    vec3 areaNormal;  // edgeU x edgeV: out of the scene, its length the area
+    vec3 centre;
+};
+HOLLOW_STATIC_ASSERT_SIZE(Window, 68);
+
 // The lights of a scene as the kernels see them: the list's length, which of its entries lie at
 // infinity, where rays that leave the scene find them (environment.h), and how many windows the
 // environment is sampled through from inside (none unless the skeleton found them; FrameBlock).
@@ -248,9 +261,9 @@ HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 168);
 // frame, which functions take by value: on lavapipe copying 8 windows with it doubled the shade stage.
 struct FrameBlock {
     FrameUniforms frame;
-    GuidePortal windows[HOLLOW_MAX_WINDOWS];
+    Window windows[HOLLOW_MAX_WINDOWS];
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameBlock, 488);
+HOLLOW_STATIC_ASSERT_SIZE(FrameBlock, 712);
 
 // Per-dispatch values.
 struct PushConstants {

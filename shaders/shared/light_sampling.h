@@ -3,6 +3,7 @@
 #ifndef HOLLOW_LIGHT_SAMPLING_H
 #define HOLLOW_LIGHT_SAMPLING_H
 #include "shared/environment.h"
+#include "shared/light_groups.h"
 #include "shared/lights.h"
 #include "shared/sampling.h"
 #include "shared/surface.h"
@@ -14,6 +15,7 @@ struct LightSample {
     float distance;  // to the sampled point; HOLLOW_INFINITE_DISTANCE for directional lights
     vec3 radiance;   // arriving radiance (or intensity / distance^2 for punctual lights)
     float pdf;       // solid-angle density, or the selection probability for delta lights
+    float misPdf;    // ... where the light is picked by power, which MIS weighs it by (light_groups.h)
     bool isDelta;
 };
 
@@ -107,22 +109,67 @@ HOLLOW_FN LightSample sampleSunLight(Light light, vec2 u) {
     return ls;
 }
 
-// A light sample for the point `from`, whose shadow ray starts at `origin` (the environment's windows
-// are seen from there, as they are by the rays that leave the scene: environment.h).
-HOLLOW_FN LightSample sampleLight(SceneLights lights, vec3 from, vec3 origin, vec3 u) {
-    Light light = sceneLight(pickLight(u.x));
+// Light i's sample for the point `from`, whose shadow ray starts at `origin` (the environment's windows
+// are seen from there, as they are by the rays that leave the scene: environment.h); v: a uniform number
+// of its own (the environment's choice of window or map), u: the point on the light.
+HOLLOW_FN LightSample samplePickedLight(SceneLights lights, uint i, float v, vec3 from, vec3 origin, vec2 u) {
+    Light light = sceneLight(i);
+    LightSample ls;
     if (light.type == HOLLOW_LIGHT_TRIANGLE) {
-        return sampleTriangleLight(light, from, vec2(u.y, u.z));
+        ls = sampleTriangleLight(light, from, u);
+    } else if (light.type == HOLLOW_LIGHT_ENVIRONMENT) {
+        ls = sampleEnvironmentLight(lights, light, origin, v, u);
+    } else if (light.type == HOLLOW_LIGHT_SUN) {
+        ls = sampleSunLight(light, u);
+    } else {
+        ls = samplePunctualLight(light, from);
     }
-    if (light.type == HOLLOW_LIGHT_ENVIRONMENT) {
-        // u.x again, rescaled within the light's interval of the list: a fresh uniform number.
-        float v = clamp((u.x - (light.cdf - light.pmf)) / light.pmf, 0.0f, 0.99999994f);
-        return sampleEnvironmentLight(lights, light, origin, v, vec2(u.y, u.z));
+    ls.misPdf = ls.pdf;
+    return ls;
+}
+
+// Which light a light sample draws: its index, a fresh uniform number v for it, and how much likelier it
+// is than under the pick by power (the sample's density is scaled by that).
+struct LightChoice {
+    uint index;
+    float v;
+    float scale;
+};
+
+// The light of u's interval of the light list's CDF; v: u rescaled within it.
+HOLLOW_FN LightChoice chooseLightByPower(float u) {
+    LightChoice c;
+    c.index = pickLight(u);
+    Light light = sceneLight(c.index);
+    c.v = clamp((u - (light.cdf - light.pmf)) / light.pmf, 0.0f, 0.99999994f);
+    c.scale = 1.0f;
+    return c;
+}
+
+// The group u picks by the point's selection (light_groups.h), then a light of the group by power: the
+// group's lights keep their order of the list, so the scene's own are picked within their interval of
+// its CDF.
+HOLLOW_FN LightChoice chooseLightByGroup(SceneLights lights, vec3 origin, float u) {
+    vec3 shares = lightGroupShares(lights);
+    LightGroupPick g = pickLightGroup(lightGroupSelection(lights, shares, origin), shares, u);
+    LightChoice c;
+    c.index = g.group == HOLLOW_LIGHT_GROUP_SUN ? lights.sun : lights.environment;
+    if (g.group == HOLLOW_LIGHT_GROUP_LOCAL) {
+        c.index = pickLight(g.v * shares.x);
     }
-    if (light.type == HOLLOW_LIGHT_SUN) {
-        return sampleSunLight(light, vec2(u.y, u.z));
-    }
-    return samplePunctualLight(light, from);
+    c.v = g.v;
+    c.scale = g.selection / g.share;
+    return c;
+}
+
+// A light sample for the point `from`, whose shadow ray starts at `origin`. One call of
+// samplePickedLight, whichever way the light is chosen: on lavapipe a second copy of the light
+// sampling code slowed the shade stage by a third.
+HOLLOW_FN LightSample sampleLight(SceneLights lights, vec3 from, vec3 origin, vec3 u) {
+    LightChoice c = lightGroupsReweighed(lights) ? chooseLightByGroup(lights, origin, u.x) : chooseLightByPower(u.x);
+    LightSample ls = samplePickedLight(lights, c.index, c.v, from, origin, vec2(u.y, u.z));
+    ls.pdf *= c.scale;
+    return ls;
 }
 
 // Density with which sampleLight would have produced the emitter point hit at distance t.

@@ -173,7 +173,7 @@ HOLLOW_FN void sampleDirectLight(FrameUniforms frame, PathHit hit, Surface surf,
     // Stop short of the sampled point so the emitter itself does not occlude it.
     result.shadowTMax = ls.distance >= HOLLOW_INFINITE_DISTANCE ? ls.distance : ls.distance * (1.0f - 1e-4f);
     result.shadowRadiance = hit.throughput * f * ls.radiance / ls.pdf;
-    result.shadowLightPdf = ls.isDelta ? 0.0f : ls.pdf;
+    result.shadowLightPdf = ls.isDelta ? 0.0f : ls.misPdf;
     result.shadowBsdfPdf = bsdfPdf(bsdf, wo, wi);
 }
 

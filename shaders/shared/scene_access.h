@@ -19,7 +19,7 @@ HOLLOW_FN uint sceneTexel(uint i);  // packed RGBA8 texel i of all textures (tex
 HOLLOW_FN vec3 sceneEnvironmentRadiance(uint i);
 HOLLOW_FN float sceneEnvironmentCdf(uint i);
 // Window i of the frame's (window_sampling.h; FrameBlock).
-HOLLOW_FN GuidePortal sceneWindow(uint i);
+HOLLOW_FN Window sceneWindow(uint i);
 // Whether anything lies on the ray from origin along direction before tMax (an any-hit ray).
 HOLLOW_FN bool sceneOccluded(vec3 origin, vec3 direction, float tMax);
 

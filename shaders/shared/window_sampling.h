@@ -9,7 +9,7 @@
 // point: the vertex's offset ray origin, where both its shadow ray and its continuation start.
 #ifndef HOLLOW_WINDOW_SAMPLING_H
 #define HOLLOW_WINDOW_SAMPLING_H
-#include "shared/guide_portal.h"
+#include "shared/window.h"
 #include "shared/layout.h"
 #include "shared/sampling.h"
 #include "shared/scene_access.h"
@@ -28,18 +28,6 @@ HOLLOW_BEGIN
 // 0.75, 5.80e-3 at 0.9; hotel-room 7.59e-3 at 0.75, 7.62e-3 at 0.9. A quarter stays with the map, for
 // the openings the skeleton missed.
 #define HOLLOW_WINDOW_SAMPLE_SHARE 0.75f
-
-// How likely the point x is to pick window w: its solid angle, approximated from the rectangle's centre
-// as A cos / d^2 (at most 2 pi); 0 where x is on the window's outer side, or in its plane.
-HOLLOW_FN float windowWeight(GuidePortal w, vec3 x) {
-    vec3 toCentre = w.corner + 0.5f * (w.edgeU + w.edgeV) - x;
-    float along = dot(cross(w.edgeU, w.edgeV), toCentre);  // the area times |toCentre| cos
-    if (!(along > 0.0f)) {
-        return 0.0f;
-    }
-    float d2 = dot(toCentre, toCentre);
-    return min(along / (d2 * sqrt(d2)), 2.0f * HOLLOW_PI);
-}
 
 HOLLOW_FN float windowWeightSum(SceneLights lights, vec3 x) {
     float sum = 0.0f;
@@ -61,11 +49,11 @@ HOLLOW_FN WindowDensity windowDensity(SceneLights lights, vec3 x, vec3 d) {
     r.pdf = 0.0f;
     r.weightSum = 0.0f;
     for (uint k = 0u; k < lights.windowCount; ++k) {
-        GuidePortal q = sceneWindow(k);
+        Window q = sceneWindow(k);
         float w = windowWeight(q, x);
         if (w > 0.0f) {
             r.weightSum += w;
-            r.pdf += w * portalPdf(q, x, d);
+            r.pdf += w * windowRayPdf(q, x, d);
         }
     }
     if (r.weightSum > 0.0f) {
@@ -93,8 +81,9 @@ HOLLOW_FN bool sampleWindows(SceneLights lights, vec3 x, float v, vec2 u, HOLLOW
             target -= w;
         }
     }
+    Window w = sceneWindow(chosen);
     float pdf;
-    return samplePortal(sceneWindow(chosen), x, u, d, pdf);
+    return sampleRectangle(w.corner, w.edgeU, w.edgeV, w.areaNormal, x, u, d, pdf);
 }
 
 // The environment's light-sample density of direction d from x, its light's selection left out: the

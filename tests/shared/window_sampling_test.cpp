@@ -15,21 +15,13 @@
 namespace hollow::gpu {
 namespace {
 
-GuidePortal window(vec3 corner, vec3 edgeU, vec3 edgeV) {
-    GuidePortal w{};
-    w.corner = corner;
-    w.edgeU = edgeU;
-    w.edgeV = edgeV;
-    return w;
-}
-
 // Seen from the origin, large and facing the bins' pole (the chi-square's bins integrate the density by
 // a midpoint rule, which edges across them defeat: a window facing +x fails it with portal sampling
 // alone): a window ahead (+z), a larger one behind it that it partly covers, and one at -z whose outer
 // side (edgeU x edgeV, +z) faces the origin.
-const GuidePortal kWindows[] = {window(vec3(-1.0f, -1.0f, 0.3f), vec3(2.0f, 0.0f, 0.0f), vec3(0.0f, 2.0f, 0.0f)),
-                                window(vec3(-0.5f, -1.5f, 0.6f), vec3(2.5f, 0.0f, 0.0f), vec3(0.0f, 3.0f, 0.0f)),
-                                window(vec3(-1.0f, -1.0f, -3.0f), vec3(2.0f, 0.0f, 0.0f), vec3(0.0f, 2.0f, 0.0f))};
+const Window kWindows[] = {makeWindow(vec3(-1.0f, -1.0f, 0.3f), vec3(2.0f, 0.0f, 0.0f), vec3(0.0f, 2.0f, 0.0f)),
+                           makeWindow(vec3(-0.5f, -1.5f, 0.6f), vec3(2.5f, 0.0f, 0.0f), vec3(0.0f, 3.0f, 0.0f)),
+                           makeWindow(vec3(-1.0f, -1.0f, -3.0f), vec3(2.0f, 0.0f, 0.0f), vec3(0.0f, 2.0f, 0.0f))};
 
 SceneLights windowedLights() {
     SceneLights l{};
@@ -40,7 +32,7 @@ SceneLights windowedLights() {
 }  // namespace
 
 // The frame's windows as window_sampling.h reads them (scene_access.h): the test's.
-GuidePortal sceneWindow(uint i) { return kWindows[i]; }
+Window sceneWindow(uint i) { return kWindows[i]; }
 
 namespace {
 

@@ -511,7 +511,9 @@ Action addRenderCommand(CLI::App& app) {
                     "Where the sky lights the scene and the sampler uses the skeleton (guide, mis, skeleton): "
                     "next-event estimation samples the environment through the windows the skeleton found "
                     "(Bitterli et al. 2015's portals, found instead of placed), three samples in four, the rest "
-                    "from the map (on), or from the map alone (off); unbiased either way (default on)")
+                    "from the map, and a point picks the sky and the sun by what reaches it through them (the sun "
+                    "only where its ray toward the sun leaves through a window, the sky by the windows' solid "
+                    "angle) (on); or the map alone, lights picked by power (off); unbiased either way (default on)")
         ->check(CLI::IsMember({"on", "off"}));
     cmd->add_option("--out", args->outputs,
                     "Output image, .exr (linear float) or .png (sRGB, clamped to [0,1]); repeatable "

@@ -91,6 +91,7 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, const gpu::Sce
     f.height = s.height;
     f.lights = lights;
     f.lights.windowCount = std::uint32_t(frameWindows(s, lights).size());
+    f.lights.skyBesideWindows = f.lights.windowCount > 0u ? 1.0f - s.guide.skeleton->windowCoverage : 1.0f;
     f.maxDepth = s.maxDepth;
     f.seed = s.seed;
     f.flags = frameFlags(s, stage);

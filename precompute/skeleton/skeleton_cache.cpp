@@ -65,6 +65,7 @@ void transfer(Archive& a, Result& r) {
     a.field(r.portals.openingOfNode);
     a.field(r.portals.portalOfNode);
     a.field(r.windows);
+    a.field(r.windowCoverage);
     transferStages(a, r.stages);
 }
 

@@ -10,7 +10,7 @@
 
 namespace hollow {
 
-inline constexpr std::uint32_t kSkeletonCacheVersion = 7;
+inline constexpr std::uint32_t kSkeletonCacheVersion = 8;
 
 std::uint64_t skeletonCacheKey(const Scene& scene, const SkeletonOptions& options);
 

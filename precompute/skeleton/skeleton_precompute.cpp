@@ -115,6 +115,17 @@ void refineNodes(SkeletonGraph& graph, const GridShape& coarse, const GridShape&
     }
 }
 
+// The nodes' positions within the scene's bounds: the points the windows are seen from.
+std::vector<glm::vec3> nodesInside(const SkeletonGraph& graph, const Bounds& inside) {
+    std::vector<glm::vec3> points;
+    for (const SkeletonNode& n : graph.nodes) {
+        if (glm::all(glm::greaterThan(n.position, inside.min)) && glm::all(glm::lessThan(n.position, inside.max))) {
+            points.push_back(n.position);
+        }
+    }
+    return points;
+}
+
 struct EmitterGroup {
     double power = 0.0;
     glm::dvec3 weightedCentre{0.0};
@@ -287,8 +298,9 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     const std::optional<Bounds> inside = r.light.outside ? std::optional<Bounds>(sceneBounds(scene)) : std::nullopt;
     r.portals = findPortals(r.graph, r.importance, v.voidCells, r.dilation, inside ? &*inside : nullptr);
     if (r.light.outside) {
-        r.windows = findWindows(r.portals.portals, [&](glm::vec3 o, glm::vec3 d) { return !embree.occluded(o, d, 3.0e38f); },
-                                HOLLOW_MAX_WINDOWS);
+        const EscapeTest escapes = [&](glm::vec3 o, glm::vec3 d) { return !embree.occluded(o, d, 3.0e38f); };
+        r.windows = findWindows(r.portals.portals, escapes, HOLLOW_MAX_WINDOWS);
+        r.windowCoverage = windowCoverage(r.windows, nodesInside(r.graph, *inside), escapes);
     }
     r.stages.push_back({"portals", clock.lap(), r.portals.portals.size() * sizeof(SkeletonPortal) +
                                                     2 * r.portals.portalOfNode.size() * sizeof(std::uint32_t)});

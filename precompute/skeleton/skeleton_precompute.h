@@ -61,6 +61,7 @@ struct SkeletonPrecompute {
     // Where the light is the outside: the portals the sky shows through, oriented out (windows.h), at
     // most HOLLOW_MAX_WINDOWS.
     std::vector<SkeletonPortal> windows;
+    float windowCoverage = 1.0f;  // of the sky seen from the nodes inside the scene, the share through them
     std::vector<StageReport> stages;
 };
 

@@ -5,6 +5,8 @@
 
 #include <glm/glm.hpp>
 
+#include "shared/window.h"
+
 namespace hollow {
 namespace {
 
@@ -51,6 +53,33 @@ std::vector<SkeletonPortal> findWindows(const std::vector<SkeletonPortal>& porta
                      [](const SkeletonPortal& a, const SkeletonPortal& b) { return area(a) > area(b); });
     if (windows.size() > maxWindows) windows.resize(maxWindows);
     return windows;
+}
+
+float windowCoverage(const std::vector<SkeletonPortal>& windows, const std::vector<glm::vec3>& inside,
+                     const EscapeTest& escapes) {
+    std::vector<gpu::Window> shapes;
+    for (const SkeletonPortal& w : windows) shapes.push_back(gpu::makeWindow(w.corner, w.edgeU, w.edgeV));
+    auto throughWindow = [&](glm::vec3 o, glm::vec3 d) {
+        return std::any_of(shapes.begin(), shapes.end(), [&](const gpu::Window& w) {
+            return gpu::windowWeight(w, o) > 0.0f && gpu::windowRayPdf(w, o, d) > 0.0f;
+        });
+    };
+    std::size_t escaped = 0, throughWindows = 0;
+    for (glm::vec3 o : inside) {
+        // Light samples trust the windows only from where they see one from inside.
+        if (std::none_of(shapes.begin(), shapes.end(), [&](const gpu::Window& w) { return gpu::windowWeight(w, o) > 0.0f; })) {
+            continue;
+        }
+        for (int k = 0; k < kWindowTestRays; ++k) {
+            // Half the spiral around +y, half around -y: the whole sphere.
+            const glm::vec3 axis(0.0f, k % 2 == 0 ? 1.0f : -1.0f, 0.0f);
+            const glm::vec3 d = hemisphereDirection(axis, k / 2, kWindowTestRays / 2);
+            if (!escapes(o, d)) continue;
+            ++escaped;
+            throughWindows += throughWindow(o, d) ? 1 : 0;
+        }
+    }
+    return escaped == 0 ? 1.0f : float(double(throughWindows) / double(escaped));
 }
 
 }  // namespace hollow

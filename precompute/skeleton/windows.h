@@ -23,4 +23,11 @@ inline constexpr int kWindowMinEscapes = kWindowTestRays / 8;
 std::vector<SkeletonPortal> findWindows(const std::vector<SkeletonPortal>& portals, const EscapeTest& escapes,
                                         std::size_t maxWindows);
 
+// Of the rays from the points inside that see a window from inside (kWindowTestRays from each, spread
+// over the sphere) that leave the scene, the share that leaves through a window seen from inside: 1 where the windows are every way out
+// (sky-room), less where the sky also shows through openings that are not windows (Sponza's atrium
+// roof). 1 where no ray leaves. Light samples trust the windows by it (shared/light_groups.h).
+float windowCoverage(const std::vector<SkeletonPortal>& windows, const std::vector<glm::vec3>& inside,
+                     const EscapeTest& escapes);
+
 }  // namespace hollow

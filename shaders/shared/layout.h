@@ -225,8 +225,12 @@ struct SceneLights {
     float environmentRotation; // radians about +y
     uint cameraSeesInfinite;   // 1: camera rays see the environment and the sun (the descriptor's background)
     uint windowCount;
+    // Of the sky seen from points inside that see a window, the share seen through other openings (the
+    // skeleton's window coverage, 1 - it): what light samples keep of the sky's and the sun's weight by
+    // power where the windows say they do not reach (light_groups.h).
+    float skyBesideWindows;
 };
-HOLLOW_STATIC_ASSERT_SIZE(SceneLights, 32);
+HOLLOW_STATIC_ASSERT_SIZE(SceneLights, 36);
 
 // Constants of one render, uploaded once.
 struct FrameUniforms {
@@ -254,7 +258,7 @@ struct FrameUniforms {
     uint rouletteFloorDepth; // ... at bounces before this one
     uint copySlots;          // kernels: path state slots per camera path, one per copy splitting may make
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 168);
+HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 172);
 
 // The frame's storage buffer: the frame, then the windows its environment light samples go through
 // (frame.lights.windowCount of them), read through sceneWindow (scene_access.h) and not kept in the
@@ -263,7 +267,7 @@ struct FrameBlock {
     FrameUniforms frame;
     Window windows[HOLLOW_MAX_WINDOWS];
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameBlock, 712);
+HOLLOW_STATIC_ASSERT_SIZE(FrameBlock, 716);
 
 // Per-dispatch values.
 struct PushConstants {

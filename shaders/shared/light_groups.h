@@ -4,8 +4,8 @@
 // a room lit through windows (window_sampling.h) they reach a point only through them: the environment
 // by the windows' solid angle from the point (of the 2 pi a point under the open sky sees), the sun only
 // where the point's ray toward it leaves through a window (on sky-room, its patch on the floor). The
-// infinite groups' weights are scaled so, each to at least HOLLOW_UNSEEN_SKY_SHARE of its own for the
-// openings the skeleton missed; a point that sees no window from inside keeps the shares by power.
+// infinite groups' weights are scaled so, each keeping at least the share of the sky the skeleton saw
+// beside the windows (unseenSkyShare); a point that sees no window from inside keeps the shares by power.
 //
 // The group's probability is a function of the point alone, so the sample stays unbiased by dividing by
 // the density it was drawn with. Its MIS weight keeps the density by power (LightSample.misPdf), as the
@@ -22,9 +22,13 @@ HOLLOW_BEGIN
 #define HOLLOW_LIGHT_GROUP_ENVIRONMENT 1u
 #define HOLLOW_LIGHT_GROUP_SUN 2u
 
-// The least share of its weight by power that the environment or the sun keeps at a point inside: what
-// window sampling leaves to the map (window_sampling.h), for the same openings the skeleton missed.
+// The least share of its weight by power that the environment or the sun keeps at a point inside where
+// the windows say it does not reach: what window sampling leaves to the map (window_sampling.h), or
+// more where the skeleton measured more of the sky beside the windows (SceneLights.skyBesideWindows:
+// sky-room and hotel-room 9 % and 16 %, Sponza's atrium, open to the sky above, 98 %).
 #define HOLLOW_UNSEEN_SKY_SHARE (1.0f - HOLLOW_WINDOW_SAMPLE_SHARE)
+
+HOLLOW_FN float unseenSkyShare(SceneLights lights) { return max(HOLLOW_UNSEEN_SKY_SHARE, lights.skyBesideWindows); }
 
 // Lights at the head of the list that are the scene's own: those before the first light at infinity.
 HOLLOW_FN uint localLightCount(SceneLights lights) {
@@ -58,8 +62,9 @@ HOLLOW_FN vec3 lightGroupSelection(SceneLights lights, vec3 shares, vec3 origin)
         return shares;
     }
     vec3 weights = shares;
-    weights.y *= clamp(view.weightSum / (2.0f * HOLLOW_PI), HOLLOW_UNSEEN_SKY_SHARE, 1.0f);
-    weights.z *= view.pdf > 0.0f ? 1.0f : HOLLOW_UNSEEN_SKY_SHARE;
+    float unseen = unseenSkyShare(lights);
+    weights.y *= clamp(view.weightSum / (2.0f * HOLLOW_PI), unseen, 1.0f);
+    weights.z *= view.pdf > 0.0f ? 1.0f : unseen;
     return weights / (weights.x + weights.y + weights.z);
 }
 

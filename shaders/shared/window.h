@@ -5,6 +5,7 @@
 #define HOLLOW_WINDOW_H
 #include "shared/guide_portal.h"
 #include "shared/layout.h"
+#include "shared/sampling.h"
 
 HOLLOW_BEGIN
 

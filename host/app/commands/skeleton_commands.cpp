@@ -113,6 +113,7 @@ nlohmann::json report(const SkeletonPrecompute& r) {
             {"nearest_node_mixed_bricks", r.nearestNodeBricks.mixedBricks},
             {"visibility_tests", r.importance.visibilityTests},
             {"portals", portalReport(r.portals, r.windows)},
+            {"window_coverage", r.windowCoverage},
             {"stages", stages},
             {"total_seconds", total}};
 }
@@ -146,6 +147,10 @@ void printReport(const nlohmann::json& j) {
                     p["centre"][1].get<double>(), p["centre"][2].get<double>(), p["size"][0].get<double>(),
                     p["size"][1].get<double>(), p["nodes"].get<std::size_t>(),
                     p["window"].get<bool>() ? "; a window: the sky's light samples go through it" : "");
+    }
+    if (!j["portals"].empty() && j.contains("window_coverage")) {
+        std::printf("of the rays from the nodes inside that reach the sky, %.0f %% leave through a window\n",
+                    100.0 * j["window_coverage"].get<double>());
     }
     for (const auto& s : j["stages"]) {
         std::printf("  %-20s %8.3f s %10.1f MB\n", s["stage"].get<std::string>().c_str(), s["seconds"].get<double>(),

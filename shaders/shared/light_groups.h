@@ -25,7 +25,7 @@ HOLLOW_BEGIN
 // The least share of its weight by power that the environment or the sun keeps at a point inside where
 // the windows say it does not reach: what window sampling leaves to the map (window_sampling.h), or
 // more where the skeleton measured more of the sky beside the windows (SceneLights.skyBesideWindows:
-// sky-room and hotel-room 9 % and 16 %, Sponza's atrium, open to the sky above, 98 %).
+// sky-room 0 %, hotel-room 16 %, Sponza's atrium, open to the sky above, 98 %).
 #define HOLLOW_UNSEEN_SKY_SHARE (1.0f - HOLLOW_WINDOW_SAMPLE_SHARE)
 
 HOLLOW_FN float unseenSkyShare(SceneLights lights) { return max(HOLLOW_UNSEEN_SKY_SHARE, lights.skyBesideWindows); }
@@ -70,8 +70,7 @@ HOLLOW_FN vec3 lightGroupSelection(SceneLights lights, vec3 shares, vec3 origin)
 
 // Where a uniform number u falls among the groups of probabilities `selection`: the group, its
 // probability and its share by power, and u rescaled to a fresh uniform number within it. A group
-// without lights (of share 0) is never picked, whatever rounding leaves in its selection. (Written
-// without indexing a vector by the group: on lavapipe that put the vectors in scratch memory.)
+// without lights (of share 0) is never picked, whatever rounding leaves in its selection.
 struct LightGroupPick {
     uint group;
     float selection;

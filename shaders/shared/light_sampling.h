@@ -164,7 +164,7 @@ HOLLOW_FN LightChoice chooseLightByGroup(SceneLights lights, vec3 origin, float 
 
 // A light sample for the point `from`, whose shadow ray starts at `origin`. One call of
 // samplePickedLight, whichever way the light is chosen: on lavapipe a second copy of the light
-// sampling code slowed the shade stage by a third.
+// sampling code slowed sky-room's shade stage by a sixth.
 HOLLOW_FN LightSample sampleLight(SceneLights lights, vec3 from, vec3 origin, vec3 u) {
     LightChoice c = lightGroupsReweighed(lights) ? chooseLightByGroup(lights, origin, u.x) : chooseLightByPower(u.x);
     LightSample ls = samplePickedLight(lights, c.index, c.v, from, origin, vec2(u.y, u.z));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 #include <glm/glm.hpp>
 
@@ -59,24 +60,24 @@ float windowCoverage(const std::vector<SkeletonPortal>& windows, const std::vect
                      const EscapeTest& escapes) {
     std::vector<gpu::Window> shapes;
     for (const SkeletonPortal& w : windows) shapes.push_back(gpu::makeWindow(w.corner, w.edgeU, w.edgeV));
-    auto throughWindow = [&](glm::vec3 o, glm::vec3 d) {
-        return std::any_of(shapes.begin(), shapes.end(), [&](const gpu::Window& w) {
-            return gpu::windowWeight(w, o) > 0.0f && gpu::windowRayPdf(w, o, d) > 0.0f;
-        });
-    };
     std::size_t escaped = 0, throughWindows = 0;
+    std::vector<gpu::Window> seen;
     for (glm::vec3 o : inside) {
+        seen.clear();
+        std::copy_if(shapes.begin(), shapes.end(), std::back_inserter(seen),
+                     [&](const gpu::Window& w) { return gpu::windowWeight(w, o) > 0.0f; });
         // Light samples trust the windows only from where they see one from inside.
-        if (std::none_of(shapes.begin(), shapes.end(), [&](const gpu::Window& w) { return gpu::windowWeight(w, o) > 0.0f; })) {
-            continue;
-        }
+        if (seen.empty()) continue;
+        auto throughWindow = [&](glm::vec3 d) {
+            return std::any_of(seen.begin(), seen.end(), [&](const gpu::Window& w) { return gpu::windowRayPdf(w, o, d) > 0.0f; });
+        };
         for (int k = 0; k < kWindowTestRays; ++k) {
             // Half the spiral around +y, half around -y: the whole sphere.
             const glm::vec3 axis(0.0f, k % 2 == 0 ? 1.0f : -1.0f, 0.0f);
             const glm::vec3 d = hemisphereDirection(axis, k / 2, kWindowTestRays / 2);
             if (!escapes(o, d)) continue;
             ++escaped;
-            throughWindows += throughWindow(o, d) ? 1 : 0;
+            throughWindows += throughWindow(d) ? 1 : 0;
         }
     }
     return escaped == 0 ? 1.0f : float(double(throughWindows) / double(escaped));

@@ -202,7 +202,7 @@ HOLLOW_STATIC_ASSERT_SIZE(GuidePortal, 40);
 #define HOLLOW_MAX_WINDOWS 8u
 
 // A window as light samples read it, several times per sample: the rectangle corner + u edgeU + v edgeV
-// (u, v in [0, 1]) with what every test of it needs, computed once (window_sampling.h's makeWindow).
+// (u, v in [0, 1]) with what every test of it needs, computed once (window.h's makeWindow).
 struct Window {
     vec3 corner;
     float inverseLengthU2;  // 1 / |edgeU|^2

@@ -30,6 +30,7 @@ add_library(hollow_guide STATIC
   guide/directional_quadtree.cpp
   guide/field_prior.cpp
   guide/field_roots.cpp
+  guide/field_trial.cpp
   guide/guide_field.cpp
   guide/render_field.cpp)
 target_include_directories(hollow_guide PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

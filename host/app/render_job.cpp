@@ -131,6 +131,9 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
         if (const GuideField* field = integrator.guideField()) {
             result.guideField = RenderResult::FieldSummary{field->leafCount(), field->bytes(), field->passes()};
         }
+        if (const FieldTrial* trial = integrator.fieldTrial()) {
+            result.fieldTrial = trial->verdict();
+        }
     }
     return result;
 }

@@ -5,6 +5,7 @@
 #include <functional>
 
 #include "film/film.h"
+#include "guide/field_trial.h"
 #include "film/integrator_settings.h"
 #include "scene/scene_tables.h"
 #include "vk/context.h"
@@ -48,6 +49,7 @@ struct RenderResult {
         std::uint32_t passes = 0;
     };
     std::optional<FieldSummary> guideField;  // --sampler guide, ppg: the learned field at the end
+    std::optional<TrialVerdict> fieldTrial;  // --sampler guide: what the field's trial measured, once it has
     struct DeviceScene {
         std::uint64_t bytes = 0;  // the scene's buffers on the device
         bool byAddress = false;   // its large arrays read through device addresses (gpu_scene.h)

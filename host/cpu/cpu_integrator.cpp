@@ -41,6 +41,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
       embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
       adaptive_(adaptiveGuideFor(settings)),
       field_(renderField(settings, tables, kCpuGuidedVertexCost)),
+      trial_(renderTrial(settings, kCpuFieldVertexCost)),
       frame_(frameUniforms(initialGuideStage(settings_))),
       windows_(frameWindows(settings_, tables.lightSummary)) {
     scene_.tables = &tables_;
@@ -61,7 +62,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
 
 FilmSums CpuIntegrator::readFilm() const {
     FilmSums film = film_;
-    film.learned = field_ ? field_->learnedState() : adaptive_ ? adaptive_->learnedState() : std::string();
+    film.learned = field_ ? fieldLearnedState(*field_, fieldTrial()) : adaptive_ ? adaptive_->learnedState() : std::string();
     return film;
 }
 
@@ -75,7 +76,7 @@ void CpuIntegrator::loadFilm(const FilmSums& film) {
     film_ = film;
     film_.learned.clear();
     if (field_) {
-        restoreLearned(*field_, film.learned);
+        restoreFieldLearned(*field_, trial_ ? &*trial_ : nullptr, film.learned);
     }
     if (adaptive_ && !film.learned.empty()) {
         restoreLearned(*adaptive_, film.learned);
@@ -278,6 +279,9 @@ void CpuIntegrator::learnFromSample(std::uint32_t sampleIndex) {
             records_.clear();
         }
     }
+    if (field_ && fieldStage_ == GuideStage::Unguided && sampleIndex >= FieldTrial::kEndSample) {
+        return;  // the trial retired the field: nothing more to learn
+    }
     if (field_) {
         // One call for the whole sample, in pixel order: each call sorts its records by leaf.
         sampleFieldRecords_.clear();
@@ -292,6 +296,19 @@ void CpuIntegrator::learnFromSample(std::uint32_t sampleIndex) {
 }
 
 void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass) {
+    const RenderStats before = stats_;
+    if (trial_) {
+        const GuideStage stage = trialStage(
+            *trial_, sampleIndex, [&] { return film_; },
+            [&](const FilmSums& film) {
+                film_.sum = film.sum;
+                film_.squares = film.squares;
+            });
+        if (stage != fieldStage_) {
+            fieldStage_ = stage;
+            frame_ = frameUniforms(stage);
+        }
+    }
     tbb::combinable<PathCounts> counts;
     const std::uint32_t pixels = settings_.width * settings_.height;
     const std::uint32_t blocks = (pixels + kPixelBlock - 1) / kPixelBlock;
@@ -315,6 +332,7 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
         stats_.traversalThreadSeconds += double(c.traversalNs) * 1e-9;
     });
     stats_.cameraPaths += pixels;
+    if (trial_) trial_->afterSample(sampleIndex, before, stats_);
     learnFromSample(sampleIndex);
     if (onPass) onPass(1.0);
 }

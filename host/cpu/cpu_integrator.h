@@ -12,6 +12,7 @@
 #include "film/integrator_settings.h"
 #include "scene/scene_tables.h"
 #include "cpu/scene_binding.h"
+#include "guide/field_trial.h"
 #include "guide/guide_field.h"
 
 namespace hollow {
@@ -43,6 +44,8 @@ public:
     const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
     // The learned guide field (--sampler guide, ppg) as the next sample will read it; null without one.
     const GuideField* guideField() const { return field_ ? &*field_ : nullptr; }
+    // The field's trial (guide/field_trial.h); null without one.
+    const FieldTrial* fieldTrial() const { return trial_ ? &*trial_ : nullptr; }
     // The first vertex of sample sampleIndex's camera ray in every pixel, as tracePath sees it.
     std::vector<PrimaryGuide> primaryGuides(std::uint32_t sampleIndex) const;
 
@@ -68,6 +71,8 @@ private:
     std::unique_ptr<EmbreeScene> embree_;
     std::optional<AdaptiveGuide> adaptive_;
     std::optional<GuideField> field_;
+    std::optional<FieldTrial> trial_;
+    GuideStage fieldStage_ = GuideStage::Fixed;  // what frame_ renders a field render's samples at
     gpu::FrameUniforms frame_;  // after field_: it says whether the field has a root grid
     std::vector<gpu::Window> windows_;  // frame_.lights.windowCount of them
     BoundScene scene_;  // what this render's tasks bind (scene_binding.h)

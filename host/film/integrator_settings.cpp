@@ -11,6 +11,9 @@ namespace {
 
 std::uint32_t frameFlags(const IntegratorSettings& s, GuideStage stage) {
     std::uint32_t flags = s.sampler.nee ? HOLLOW_FLAG_NEE : 0u;
+    if (stage == GuideStage::Unguided) {
+        return flags;
+    }
     if (s.sampler.learnsField()) {
         flags |= HOLLOW_FLAG_GUIDE_FIELD;
     }

@@ -16,7 +16,9 @@ const std::vector<SamplerInfo>& samplers() {
          kProbabilityFromSpec},
         {Sampler::Guide, "guide",
          "a guide field learned from the render's own paths in passes of doubling length, one cell tree per "
-         "skeleton node region, starting from the skeleton's prior; mixed with the BSDF",
+         "skeleton node region, starting from the skeleton's prior; mixed with the BSDF. Samples 63-126 try "
+         "it: their second half renders without the field (BSDF sampling, roulette by throughput), and from "
+         "sample 127 the render keeps whichever had the smaller relative variance times rays per sample",
          true, 0.0f},
         {Sampler::Ppg, "ppg",
          "practical path guiding (Mueller 2017) as a baseline: the same learning on one spatial tree over the "

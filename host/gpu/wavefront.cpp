@@ -61,6 +61,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const SceneTables& ta
       passPaths_(std::min(passCapacity_, kMinPassPaths)),  // grows to the device's speed
       learningFrame_(true),
       field_(renderField(settings, tables, kGpuGuidedVertexCost)),
+      trial_(renderTrial(settings, kGpuFieldVertexCost)),
       timer_(ctx, kTimestampCapacity) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
@@ -411,6 +412,19 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     // so how the pixels are split into passes changes nothing in the image.
     constexpr double kTargetPassSeconds = 0.25;
     const std::uint32_t pixels = settings_.width * settings_.height;
+    const RenderStats before = stats_;
+    if (trial_) {
+        const GuideStage stage = trialStage(
+            *trial_, sampleIndex, [&] { return readFilm(); }, [&](const FilmSums& film) { uploadFilm(film); });
+        if (stage != fieldStage_) {
+            fieldStage_ = stage;
+            uploadFrame(frameUniforms(stage));
+        }
+    }
+    // An unguided sample leaves no records (nor resets the paths' field states: none are read), and once
+    // the trial has retired the field, its passes end no more.
+    const bool recordsField = field_ && fieldStage_ != GuideStage::Unguided;
+    const bool fieldLearns = field_ && !(fieldStage_ == GuideStage::Unguided && sampleIndex >= FieldTrial::kEndSample);
     for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
         count = std::min(passPaths_, pixels - offset);
         auto start = std::chrono::steady_clock::now();
@@ -422,7 +436,7 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
         stats_.rouletteEnded += counters.rouletteEnded;
         stats_.splitCopies += counters.splitCopies;
         learnFromPass(count);
-        if (field_) {
+        if (recordsField) {
             learnFieldFromPass(count);
         }
         double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -436,7 +450,8 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     if (adaptive_ && adaptive_->endSample()) {
         uploadNodeGuides();
     }
-    if (field_ && endsFieldPass(sampleIndex)) {
+    if (trial_) trial_->afterSample(sampleIndex, before, stats_);
+    if (fieldLearns && endsFieldPass(sampleIndex)) {
         field_->endPass();
         uploadField();
     }
@@ -457,11 +472,11 @@ FilmSums WavefrontIntegrator::readFilm() {
         film.sum[i] = glm::dvec4(sum[i]);
         film.squares[i] = glm::dvec4(squares[i]);
     }
-    film.learned = field_ ? field_->learnedState() : adaptive_ ? adaptive_->learnedState() : std::string();
+    film.learned = field_ ? fieldLearnedState(*field_, fieldTrial()) : adaptive_ ? adaptive_->learnedState() : std::string();
     return film;
 }
 
-void WavefrontIntegrator::loadFilm(const FilmSums& film) {
+void WavefrontIntegrator::uploadFilm(const FilmSums& film) {
     std::vector<glm::vec4> sum(film.sum.size()), squares(film.sum.size());
     for (std::size_t i = 0; i < sum.size(); ++i) {
         sum[i] = glm::vec4(film.sum[i]);
@@ -469,8 +484,12 @@ void WavefrontIntegrator::loadFilm(const FilmSums& film) {
     }
     vk::uploadBuffer(ctx_, filmSum_, sum.data(), sum.size() * sizeof(glm::vec4));
     vk::uploadBuffer(ctx_, filmSquares_, squares.data(), squares.size() * sizeof(glm::vec4));
+}
+
+void WavefrontIntegrator::loadFilm(const FilmSums& film) {
+    uploadFilm(film);
     if (field_) {
-        restoreLearned(*field_, film.learned);
+        restoreFieldLearned(*field_, trial_ ? &*trial_ : nullptr, film.learned);
         uploadField();
     }
     if (adaptive_ && !film.learned.empty()) {

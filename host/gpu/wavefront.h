@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "film/adaptive_guide.h"
+#include "guide/field_trial.h"
 #include "film/film.h"
 #include "film/integrator_settings.h"
 #include "gpu/gpu_scene.h"
@@ -41,6 +42,8 @@ public:
     const AdaptiveGuide* adaptiveGuide() const { return adaptive_ ? &*adaptive_ : nullptr; }
     // The learned guide field (--sampler guide, ppg) as the next sample will read it; null without one.
     const GuideField* guideField() const { return field_ ? &*field_ : nullptr; }
+    // The field's trial (guide/field_trial.h); null without one.
+    const FieldTrial* fieldTrial() const { return trial_ ? &*trial_ : nullptr; }
 
 private:
     void release();
@@ -52,6 +55,7 @@ private:
     void uploadNodeGuides();
     void uploadAdaptiveFrame();
     gpu::FrameUniforms frameUniforms(GuideStage stage) const;
+    void uploadFilm(const FilmSums& film);  // its sums and squares, as the device holds them
     void uploadFrame(const gpu::FrameUniforms& f);
     void uploadField();
     void learnFieldFromPass(std::uint32_t pathCount);
@@ -78,6 +82,8 @@ private:
     vk::Buffer guideSpatialNodes_, guideQuadNodes_, guideRootGrid_, fieldVertices_, pathFieldStates_;
     std::optional<AdaptiveGuide> adaptive_;
     std::optional<GuideField> field_;
+    std::optional<FieldTrial> trial_;
+    GuideStage fieldStage_ = GuideStage::Fixed;  // what the frame renders a field render's samples at
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;
     VkFence fence_ = VK_NULL_HANDLE;
     vk::KernelTimer timer_;

@@ -1,6 +1,8 @@
 #include "guide/render_field.h"
 
+#include "film/film.h"
 #include "guide/field_roots.h"
+#include "scene/byte_archive.h"
 
 namespace hollow {
 
@@ -34,6 +36,51 @@ gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, floa
         f.flags |= HOLLOW_FLAG_FIELD_ROOT_GRID;
     }
     return f;
+}
+
+std::optional<FieldTrial> renderTrial(const IntegratorSettings& settings, double fieldVertexCost) {
+    if (!settings.guided() || settings.sampler.sampler != Sampler::Guide) {
+        return std::nullopt;
+    }
+    return FieldTrial(fieldVertexCost);
+}
+
+std::string fieldLearnedState(const GuideField& field, const FieldTrial* trial) {
+    if (!trial) return field.learnedState();
+    ArchiveWriter w;
+    w.field(field.learnedState());
+    w.field(trial->state());
+    return w.data();
+}
+
+namespace {
+
+// The film's bytes as restoreLearned takes them: the field's, then the trial's.
+struct FieldAndTrial {
+    GuideField& field;
+    FieldTrial& trial;
+    void restore(const std::string& learned) {
+        ArchiveReader r(learned);
+        std::string fieldState, trialState;
+        r.field(fieldState);
+        r.field(trialState);
+        if (!r.atEnd()) throw std::runtime_error("bytes after the field trial's state");
+        FieldTrial restoredTrial = trial;
+        restoredTrial.restore(trialState);
+        field.restore(fieldState);
+        trial = std::move(restoredTrial);
+    }
+};
+
+}  // namespace
+
+void restoreFieldLearned(GuideField& field, FieldTrial* trial, const std::string& learned) {
+    if (!trial) {
+        restoreLearned(field, learned);
+        return;
+    }
+    FieldAndTrial both{field, *trial};
+    restoreLearned(both, learned);
 }
 
 bool endsFieldPass(std::uint32_t sampleIndex) { return ((sampleIndex + 2u) & (sampleIndex + 1u)) == 0u; }

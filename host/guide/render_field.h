@@ -8,6 +8,7 @@
 #include <string>
 
 #include "film/integrator_settings.h"
+#include "guide/field_trial.h"
 #include "guide/guide_field.h"
 #include "scene/scene_tables.h"
 
@@ -33,6 +34,26 @@ gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, floa
 // The render's field, or none where its sampler learns none; guidedVertexCost: the backend's.
 std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables,
                                       float guidedVertexCost);
+
+// The render's trial of its field (--sampler guide on the skeleton), or none; fieldVertexCost: the backend's
+// (field_trial.h).
+std::optional<FieldTrial> renderTrial(const IntegratorSettings& settings, double fieldVertexCost);
+
+// What a render's field and its trial (may be null) learned, as a film's bytes; and back into them from a
+// film's bytes (throws std::runtime_error, as restoreLearned does, where they are not theirs).
+std::string fieldLearnedState(const GuideField& field, const FieldTrial* trial);
+void restoreFieldLearned(GuideField& field, FieldTrial* trial, const std::string& learned);
+
+// Before sample sampleIndex of a render with a field trial: the trial reads the film where it needs it
+// (readFilm(): the film of the samples before it) and, where it ends, gives the render the film to go on
+// from (loadFilm); then the stage the sample renders at (unguided where the trial says so, else fixed).
+template <typename ReadFilm, typename LoadFilm>
+GuideStage trialStage(FieldTrial& trial, std::uint32_t sampleIndex, ReadFilm readFilm, LoadFilm loadFilm) {
+    if (FieldTrial::readsFilm(sampleIndex)) {
+        if (std::optional<FilmSums> goOnFrom = trial.beforeSample(sampleIndex, readFilm())) loadFilm(*goOnFrom);
+    }
+    return trial.guided(sampleIndex) ? GuideStage::Fixed : GuideStage::Unguided;
+}
 
 // Whether sample sampleIndex ends a field pass: pass k holds samples 2^k - 1 .. 2^(k+1) - 2.
 bool endsFieldPass(std::uint32_t sampleIndex);

@@ -35,28 +35,24 @@ HOLLOW_FN float phiRangeBound(GuideNormal g, vec2 csA, vec2 csB, float atA, floa
     return cross2(csA, nxy) >= 0.0f && cross2(nxy, csB) >= 0.0f ? g.rho : max(atA, atB);
 }
 
-// The largest n.z z + a sqrt(1 - z^2) over z in [z0, z1] (s = sqrt(1 - z^2) at either end): a sinusoid in
-// theta, largest at its peak z = n.z / |(n.z, a)| when a > 0 and the peak is in range, else at an end.
-HOLLOW_FN float zRangeBound(float nz, float a, float z0, float s0, float z1, float s1) {
-    float best = max(nz * z0 + a * s0, nz * z1 + a * s1);
-    if (a > 0.0f) {
-        float r = sqrt(nz * nz + a * a);
-        float zPeak = nz / r;
-        if (zPeak >= z0 && zPeak <= z1) {
-            best = r;
-        }
-    }
-    return best;
+// The largest n.z z + a sqrt(1 - z^2) over z in [z0, z1] (s = sqrt(1 - z^2) at either end), given
+// r = |(n.z, a)|: a sinusoid in theta, largest at its peak z = n.z / r when a > 0 and the peak is in
+// range (tested as n.z against z r, with no division), else at an end.
+HOLLOW_FN float zRangeBound(float nz, float a, float r, float z0, float s0, float z1, float s1) {
+    float atEnds = max(nz * z0 + a * s0, nz * z1 + a * s1);
+    return a > 0.0f && nz >= z0 * r && nz <= z1 * r ? r : atEnds;
 }
 
-// Where a walk down a quadtree is: the node's rectangle [lo, lo + size] of the square, and the cosine and
-// sine of its phi range's ends and of half its width (pi size), carried down instead of recomputed.
+// Where a walk down a quadtree is: the node's rectangle [lo, lo + size] of the square; the cosine and
+// sine of its phi range's ends and of half its width (pi size); and sqrt(1 - z^2) at its z range's ends
+// (z = 2 x - 1): carried down instead of recomputed.
 struct QuadCursor {
     vec2 lo;
     float size;
     vec2 csLo;
     vec2 csHi;
     vec2 csHalf;
+    vec2 sinZ;
 };
 
 HOLLOW_FN QuadCursor rootCursor() {
@@ -66,12 +62,19 @@ HOLLOW_FN QuadCursor rootCursor() {
     c.csLo = vec2(1.0f, 0.0f);
     c.csHi = vec2(1.0f, 0.0f);
     c.csHalf = vec2(-1.0f, 0.0f);
+    c.sinZ = vec2(0.0f);
     return c;
 }
 
 // (cos, sin) of phi at the middle of the cursor's phi range.
 HOLLOW_FN vec2 cursorMiddle(QuadCursor c) {
     return vec2(c.csLo.x * c.csHalf.x - c.csLo.y * c.csHalf.y, c.csLo.y * c.csHalf.x + c.csLo.x * c.csHalf.y);
+}
+
+// z at the middle of the cursor's x range, and sqrt(1 - z^2) there.
+HOLLOW_FN vec2 cursorMiddleZ(QuadCursor c) {
+    float z = 2.0f * (c.lo.x + 0.5f * c.size) - 1.0f;
+    return vec2(z, sqrt(max(0.0f, 1.0f - z * z)));
 }
 
 // The four quadrants' sampling weights at the cursor's node `depth` levels down: flux times the largest
@@ -81,24 +84,35 @@ HOLLOW_FN vec4 quadrantWeights(GuideQuadNode q, GuideNormal g, QuadCursor c, uin
     if (depth >= HOLLOW_GUIDE_COSINE_LEVELS) {
         return q.flux;
     }
-    float h = 0.5f * c.size;
     vec2 mid = cursorMiddle(c);
-    vec3 along = vec3(dot(vec2(g.n.x, g.n.y), c.csLo), dot(vec2(g.n.x, g.n.y), mid), dot(vec2(g.n.x, g.n.y), c.csHi));
+    vec2 nxy = vec2(g.n.x, g.n.y);
+    vec3 along = vec3(dot(nxy, c.csLo), dot(nxy, mid), dot(nxy, c.csHi));
     float aLow = phiRangeBound(g, c.csLo, mid, along.x, along.y);
     float aHigh = phiRangeBound(g, mid, c.csHi, along.y, along.z);
-    vec3 z = 2.0f * vec3(c.lo.x, c.lo.x + h, c.lo.x + c.size) - 1.0f;
-    vec3 sz = sqrt(max(vec3(0.0f), 1.0f - z * z));
-    vec4 bound = vec4(zRangeBound(g.n.z, aLow, z.x, sz.x, z.y, sz.y), zRangeBound(g.n.z, aLow, z.y, sz.y, z.z, sz.z),
-                      zRangeBound(g.n.z, aHigh, z.x, sz.x, z.y, sz.y), zRangeBound(g.n.z, aHigh, z.y, sz.y, z.z, sz.z));
+    float rLow = sqrt(g.n.z * g.n.z + aLow * aLow);
+    float rHigh = sqrt(g.n.z * g.n.z + aHigh * aHigh);
+    float z0 = 2.0f * c.lo.x - 1.0f;
+    float z1 = 2.0f * (c.lo.x + c.size) - 1.0f;
+    vec2 m = cursorMiddleZ(c);
+    vec4 bound = vec4(zRangeBound(g.n.z, aLow, rLow, z0, c.sinZ.x, m.x, m.y),
+                      zRangeBound(g.n.z, aLow, rLow, m.x, m.y, z1, c.sinZ.y),
+                      zRangeBound(g.n.z, aHigh, rHigh, z0, c.sinZ.x, m.x, m.y),
+                      zRangeBound(g.n.z, aHigh, rHigh, m.x, m.y, z1, c.sinZ.y));
     return q.flux * max(vec4(0.0f), bound);
 }
 
 // The cursor moved into quadrant i (x half i & 1, y half i >> 1).
 HOLLOW_FN QuadCursor descend(QuadCursor c, uint i) {
     vec2 mid = cursorMiddle(c);
+    float sinMidZ = cursorMiddleZ(c).y;
     float h = 0.5f * c.size;
     c.lo += vec2(float(i & 1u), float(i >> 1u)) * h;
     c.size = h;
+    if ((i & 1u) == 0u) {
+        c.sinZ.y = sinMidZ;
+    } else {
+        c.sinZ.x = sinMidZ;
+    }
     if ((i >> 1u) == 0u) {
         c.csHi = mid;
     } else {
@@ -112,8 +126,14 @@ HOLLOW_FN QuadCursor descend(QuadCursor c, uint i) {
 }
 
 // Whether the quadtree at root has any weight above the surface of normal n (else it cannot sample).
+// Where all four quadrants have flux it has: they tile the sphere, so one holds directions above the
+// surface, and its bound is positive (the bounds then need not be taken, a tenth of a guided vertex).
 HOLLOW_FN bool guideQuadtreeUsable(uint root, vec3 n) {
-    vec4 w = quadrantWeights(guideQuadNode(root), guideNormal(n), rootCursor(), 0u);
+    GuideQuadNode q = guideQuadNode(root);
+    if (all(greaterThan(q.flux, vec4(0.0f)))) {
+        return true;
+    }
+    vec4 w = quadrantWeights(q, guideNormal(n), rootCursor(), 0u);
     return w.x + w.y + w.z + w.w > 0.0f;
 }
 

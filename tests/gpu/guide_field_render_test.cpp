@@ -195,6 +195,42 @@ TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
         << "the comparison must be able to fail";
 }
 
+// Through the field's trial (samples 63-126, guide/field_trial.h) the furnace stays exact on both
+// backends, whatever the render keeps after it, its unguided half left out of the image; and a render
+// resumed inside the trial's second half (from sample 100's film) goes on exactly as the uninterrupted one.
+TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
+    const std::string furnace = repoScene("furnace");
+    auto f = fieldSampler(Sampler::Guide, furnace, 48);
+    for (Backend backend : {Backend::Cpu, Backend::Gpu}) {
+        RenderResult r = renderForTest(ctx(), furnace, 8, 8, FieldTrial::kEndSample + 13, 64, true, 41, backend, f->sampler);
+        ASSERT_TRUE(r.fieldTrial.has_value()) << "the render must have gone through the trial";
+        EXPECT_EQ(r.film.sum[0].w, double(FieldTrial::kEndSample + 13 - (FieldTrial::kEndSample - FieldTrial::kHalfSample)))
+            << "the unguided half only measures: its samples are not in the image";
+        FilmStats stats = blockStats(r.film, 0, 0, 8, 8, -1);
+        EXPECT_NEAR(stats.mean, 2.0, sidakZThreshold(2) * stats.standardError) << (backend == Backend::Gpu ? "GPU" : "CPU");
+    }
+    const LoadedScene cornell = loadTestScene(repoScene("cornell-box"));
+    auto c = fieldSampler(Sampler::Guide, repoScene("cornell-box"), 48);
+    for (Backend backend : {Backend::Cpu, Backend::Gpu}) {
+        auto render = [&](std::uint32_t first, std::uint32_t count, const FilmSums* start) {
+            return renderSampleRange(ctx(), cornell, first, count, start, [&](IntegratorSettings& s) {
+                s.width = s.height = 16;
+                s.seed = 12;
+                s.sampler = c->sampler.spec;
+                s.guide = c->sampler.guide;
+            }, backend);
+        };
+        const std::uint32_t end = FieldTrial::kEndSample + 5;
+        FilmSums whole = render(0, end, nullptr);
+        FilmSums firstPart = render(0, 100, nullptr);
+        FilmSums resumed = render(100, end - 100, &firstPart);
+        EXPECT_TRUE(sameSums(whole, resumed)) << (backend == Backend::Gpu ? "GPU" : "CPU");
+        FilmSums forgetting = firstPart;  // the field's state without the trial's is no state of this render
+        forgetting.learned.clear();
+        EXPECT_FALSE(sameSums(whole, render(100, end - 100, &forgetting))) << "the comparison must be able to fail";
+    }
+}
+
 TEST_F(GuideFieldRender, SameImageWhateverTheThreadCount) {
     const std::string scene = repoScene("corridor-1");
     auto s = fieldSampler(Sampler::Guide, scene, 96);

@@ -145,8 +145,10 @@ LoadedScene loadTestScene(const std::string& path) {
 }
 
 FilmSums renderSampleRange(vk::Context& ctx, const LoadedScene& scene, std::uint32_t first, std::uint32_t count,
-                           const FilmSums* start, const std::function<void(IntegratorSettings&)>& adjust) {
+                           const FilmSums* start, const std::function<void(IntegratorSettings&)>& adjust,
+                           Backend backend) {
     RenderJob job;
+    job.backend = backend;
     job.settings.width = job.settings.height = 32;
     job.settings.camera = scene.scene.camera.value_or(defaultCamera(scene.scene));
     adjust(job.settings);

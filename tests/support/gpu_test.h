@@ -83,6 +83,7 @@ LoadedScene loadTestScene(const std::string& path);
 // Samples first .. first + count - 1 of a 32x32 render of the scene on the GPU, continuing `start` when
 // given (resume and shard tests); adjust sets the rest (seed, depth, sampler).
 FilmSums renderSampleRange(vk::Context& ctx, const LoadedScene& scene, std::uint32_t first, std::uint32_t count,
-                           const FilmSums* start, const std::function<void(IntegratorSettings&)>& adjust);
+                           const FilmSums* start, const std::function<void(IntegratorSettings&)>& adjust,
+                           Backend backend = Backend::Gpu);
 
 }  // namespace hollow::test

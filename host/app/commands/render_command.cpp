@@ -225,6 +225,15 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
         std::fprintf(stderr, "guide field: %zu leaves after %u passes, %.2f MiB\n", r.guideField->leaves,
                      r.guideField->passes, double(r.guideField->bytes) / double(1 << 20));
     }
+    if (r.fieldTrial) {
+        const TrialVerdict& v = *r.fieldTrial;
+        std::fprintf(stderr,
+                     "guide field trial (samples %u-%u): guided %.3g relative variance x %.2f rays per sample, "
+                     "unguided %.3g x %.2f: %s\n",
+                     FieldTrial::kFirstSample, FieldTrial::kEndSample - 1, v.guided.variance, v.guided.cost,
+                     v.unguided.variance, v.unguided.cost,
+                     v.keepsField ? "the field stays" : "the field retired (BSDF sampling and roulette by throughput since)");
+    }
     if (job.settings.sampler.guidedRoulette) {
         std::fprintf(stderr, "guided roulette: %.3f copies split off and %.3f paths ended per camera path\n",
                      double(r.stats.splitCopies) / double(r.stats.cameraPaths),
@@ -362,7 +371,8 @@ void writeGuidePicture(const RenderArgs& args, const SceneTables& tables, const 
     const float cost = job.backend == Backend::Cpu ? kCpuGuidedVertexCost : kGpuGuidedVertexCost;
     const std::optional<GuideField> prior = renderField(job.settings, tables, cost);
     std::optional<GuideField> learned = prior;
-    restoreLearned(*learned, result.film.learned);
+    std::optional<FieldTrial> trial = renderTrial(job.settings, kCpuFieldVertexCost);  // what the film holds beside it
+    restoreFieldLearned(*learned, trial ? &*trial : nullptr, result.film.learned);
     GuidePicture g = guidePicture(*prior, *learned, *entry, p, 256);
     std::fprintf(stderr, "guide field at %s: entry %u, leaf %u, c %.2f, L_o %.4g; left the prior, right learned\n",
                  args.guideAt.c_str(), *entry, g.leaf, g.guideProbability, g.outgoingRadiance);

@@ -1,0 +1,100 @@
+// Whether the guide field pays for itself in this render (--sampler guide). A leaf turns guiding off
+// where its records say it does not pay, but the field still costs every vertex its lookup and guided
+// roulette its decisions: on the Cornell box a guide+nee sample was 1.15x better than a pt+nee one and
+// cost 1.4x its time. So the render measures both ways once, on its own samples: in the field's pass 6
+// (samples 63-126) the first half renders guided and the second unguided (the same light sampling,
+// windows included, with BSDF sampling and roulette by throughput; no lookups, no records), and from
+// sample 127 on the render keeps the one of smaller relative variance per sample times cost per
+// sample, unless guiding cut the variance by a fifth or more (field_trial.cpp says why). Variance: each half's per-pixel sample variance, from the film's sums and squares before and
+// after it, weighed as the bench's relative MSE weighs a pixel's error (1 / (exposed mean^2 + 0.01),
+// mean luminance exposed to 0.18). Cost: counted, not timed, so that the same seed gives the same
+// image on any machine: closest-hit rays plus half a shadow ray, and for a guided sample its field
+// vertices (one per closest-hit ray) at the backend's field vertex cost more.
+//
+// Unbiased: which way a sample renders depends only on its index and on samples before it, so each
+// sample is an unbiased estimate; the unguided half only measures and leaves the image (whatever the
+// verdict, so what enters it does not depend on the values it measured), and the film is the plain
+// average of the rest. Its 32 samples are not in the film's sample count either.
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "film/film.h"
+
+namespace hollow {
+
+// What a field vertex adds to a closest-hit ray's cost (a ray plus half a shadow ray), per backend: from
+// 64-spp renders at 128x128 of the guided and the unguided way alone, their times and ray counts, on the
+// Cornell box, sky-room, hotel-room and corridor-1: CPU 0.26-0.76 (mean 0.47), lavapipe 0.18-0.55 (0.41).
+// Hotel-room's is the least: its textures and windows cost both ways alike, and rays do not see them.
+inline constexpr double kCpuFieldVertexCost = 0.5;
+inline constexpr double kGpuFieldVertexCost = 0.4;
+
+// One half of the trial as measured.
+struct TrialHalf {
+    double variance = 0.0;  // relative variance of one sample, the mean over pixels and channels
+    double cost = 0.0;      // per camera path, in closest-hit rays
+};
+
+// The two halves and what the render chose.
+struct TrialVerdict {
+    TrialHalf guided, unguided;
+    bool keepsField = true;
+};
+
+// What the cost is counted in (RenderStats').
+struct TrialCounts {
+    std::uint64_t cameraPaths = 0;
+    std::uint64_t rays = 0;
+    std::uint64_t shadowRays = 0;
+};
+
+class FieldTrial {
+public:
+    static constexpr std::uint32_t kFirstSample = 63;  // pass 6: samples 63 .. 126
+    static constexpr std::uint32_t kHalfSample = 95;
+    static constexpr std::uint32_t kEndSample = 127;
+
+    explicit FieldTrial(double fieldVertexCost) : fieldVertexCost_(fieldVertexCost) {}
+
+    // Whether sample sampleIndex renders with the field (beforeSample has seen it).
+    bool guided(std::uint32_t sampleIndex) const;
+    // Whether before sample sampleIndex the trial reads the film (beforeSample's film must be current).
+    static bool readsFilm(std::uint32_t sampleIndex) {
+        return sampleIndex == kFirstSample || sampleIndex == kHalfSample || sampleIndex == kEndSample;
+    }
+    // Before sample sampleIndex: the film of the samples before it. Where the trial ends (sample
+    // kEndSample), the film the render goes on from: the one before the unguided half, whose samples
+    // served only to measure (with them in, a corridor's image had 3x the error at 20 s, their variance
+    // among a few hundred guided samples'; kept only where the field retires, they would enter the image
+    // depending on their own values).
+    std::optional<FilmSums> beforeSample(std::uint32_t sampleIndex, const FilmSums& film);
+    // After sample sampleIndex: the render's stats before and after it.
+    void afterSample(std::uint32_t sampleIndex, const RenderStats& before, const RenderStats& after);
+
+    const std::optional<TrialVerdict>& verdict() const { return verdict_; }
+
+    // What the trial holds, as bytes (its half measured so far, the film where a half began), for a
+    // resumed render to go on exactly; restore throws std::runtime_error on bytes that are not a state.
+    std::string state() const;
+    void restore(const std::string& state);
+
+private:
+    // The film where the half under way began, and what its samples counted so far.
+    struct Start {
+        std::vector<glm::dvec4> sum, squares;
+        TrialCounts counts;
+    };
+    TrialHalf measure(const FilmSums& film, bool guidedHalf) const;
+    template <typename Archive, typename Trial>
+    static void transfer(Archive& a, Trial& trial);
+
+    double fieldVertexCost_;
+    std::optional<Start> start_;
+    std::optional<TrialHalf> guidedHalf_;  // the first half, once measured
+    std::optional<TrialVerdict> verdict_;
+};
+
+}  // namespace hollow

@@ -1,0 +1,150 @@
+// The guide field's trial (guide/field_trial.h) on films made up sample by sample, whose halves' per-pixel
+// variances and costs are known: it measures them as the bench weighs pixels, keeps the field exactly when
+// its variance times cost is the smaller, follows its schedule, and goes on exactly from its state.
+#include <gtest/gtest.h>
+
+#include "guide/field_trial.h"
+
+namespace hollow {
+namespace {
+
+constexpr std::uint32_t kPixels = 16;
+constexpr double kFieldVertexCost = 0.6;
+
+// One trial driven through samples first .. end - 1: every pixel of a guided sample gets mean +- guidedSpread
+// (alternating by sample), of an unguided one mean +- unguidedSpread; each sample counts its rays.
+struct TrialRun {
+    FieldTrial trial{kFieldVertexCost};
+    FilmSums film = emptyFilm(kPixels, 1);
+    RenderStats stats;
+    double mean = 0.5, guidedSpread = 0.1, unguidedSpread = 0.2;
+    std::uint64_t guidedRays = 7, unguidedRays = 5, shadowRays = 2;
+    double meanAtHalf = 0.0, meanAtEnd = 0.0;  // the film's pixel mean where the halves end
+
+    void run(std::uint32_t first, std::uint32_t end) {
+        for (std::uint32_t i = first; i < end; ++i) {
+            if (i == FieldTrial::kHalfSample) meanAtHalf = film.sum[0].x / film.sum[0].w;
+            if (i == FieldTrial::kEndSample) meanAtEnd = film.sum[0].x / film.sum[0].w;
+            if (FieldTrial::readsFilm(i)) {
+                if (std::optional<FilmSums> goOnFrom = trial.beforeSample(i, film)) film = *goOnFrom;
+            }
+            const bool guided = trial.guided(i);
+            const double spread = guided ? guidedSpread : unguidedSpread;
+            const double x = mean + ((i & 1u) ? spread : -spread);
+            const RenderStats before = stats;
+            for (std::uint32_t p = 0; p < kPixels; ++p) {
+                std::uint64_t nonFinite = 0;
+                addSample(film, p, glm::vec3(float(x)), nonFinite);
+            }
+            stats.cameraPaths += kPixels;
+            stats.rays += kPixels * (guided ? guidedRays : unguidedRays);
+            stats.shadowRays += kPixels * shadowRays;
+            trial.afterSample(i, before, stats);
+        }
+    }
+};
+
+// The bench's relative weight of a pixel at the image's mean (exposed to 0.18, the film's mean filmMean),
+// times the exposure squared, times the sample variance of 32 samples alternating mean +- spread (in
+// floats, as the film adds them).
+double expectedVariance(double filmMean, double mean, double spread) {
+    const double high = double(float(mean + spread)), low = double(float(mean - spread));
+    const double n = 32.0;
+    const double variance = (16.0 * (high * high + low * low) - (16.0 * (high + low)) * (16.0 * (high + low)) / n) / (n - 1.0);
+    const double exposure = 0.18 / filmMean;
+    return exposure * exposure * variance / (0.18 * 0.18 + 0.01);
+}
+
+TEST(FieldTrial, MeasuresBothHalvesAndKeepsTheCheaperError) {
+    TrialRun run;
+    run.run(0, FieldTrial::kEndSample + 1);
+    ASSERT_TRUE(run.trial.verdict().has_value());
+    const TrialVerdict& v = *run.trial.verdict();
+    // Within the float rounding of the luminance the exposure is taken from (shared/sampling.h).
+    EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtHalf, 0.5, 0.1), 1.0, 1e-6);
+    EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtEnd, 0.5, 0.2), 1.0, 1e-6);
+    EXPECT_DOUBLE_EQ(v.guided.cost, 7.0 * (1.0 + kFieldVertexCost) + 0.5 * 2.0);
+    EXPECT_DOUBLE_EQ(v.unguided.cost, 5.0 + 0.5 * 2.0);
+    // Guided: a quarter of the variance at 12.2 / 6 of the cost.
+    EXPECT_TRUE(v.keepsField);
+    EXPECT_TRUE(run.trial.guided(FieldTrial::kEndSample));
+
+    TrialRun costly;  // guided: 0.9 of the variance at 3.2x the cost
+    costly.guidedSpread = 0.2 * std::sqrt(0.9);
+    costly.guidedRays = 12;
+    costly.run(0, FieldTrial::kEndSample + 1);
+    ASSERT_TRUE(costly.trial.verdict().has_value());
+    EXPECT_FALSE(costly.trial.verdict()->keepsField);
+    EXPECT_FALSE(costly.trial.guided(FieldTrial::kEndSample));
+    EXPECT_FALSE(costly.trial.guided(100000));
+
+    TrialRun cut;  // guided: 0.7 of the variance, at the same 3.2x cost: a cut too large to retire on
+    cut.guidedSpread = 0.2 * std::sqrt(0.7);
+    cut.guidedRays = 12;
+    cut.run(0, FieldTrial::kEndSample + 1);
+    ASSERT_TRUE(cut.trial.verdict().has_value());
+    EXPECT_TRUE(cut.trial.verdict()->keepsField);
+}
+
+// Where the trial ends, the render goes on from the film before the unguided half: those samples only measured.
+TEST(FieldTrial, GivesBackTheFilmBeforeTheUnguidedHalf) {
+    TrialRun run;
+    run.run(0, FieldTrial::kHalfSample);
+    const FilmSums beforeUnguided = run.film;
+    run.run(FieldTrial::kHalfSample, FieldTrial::kEndSample);
+    std::optional<FilmSums> goOnFrom = run.trial.beforeSample(FieldTrial::kEndSample, run.film);
+    ASSERT_TRUE(goOnFrom.has_value());
+    EXPECT_EQ(goOnFrom->sum, beforeUnguided.sum);
+    EXPECT_EQ(goOnFrom->squares, beforeUnguided.squares);
+    EXPECT_FALSE(run.trial.beforeSample(FieldTrial::kEndSample, run.film).has_value()) << "only once";
+}
+
+TEST(FieldTrial, RendersItsSecondHalfUnguidedOnlyWhenItSawTheFirst) {
+    TrialRun run;
+    run.run(0, FieldTrial::kHalfSample + 1);
+    for (std::uint32_t i : {0u, 62u, 63u, 94u}) EXPECT_TRUE(run.trial.guided(i)) << i;
+    EXPECT_FALSE(run.trial.guided(FieldTrial::kHalfSample));
+    EXPECT_FALSE(run.trial.guided(FieldTrial::kEndSample - 1));
+
+    TrialRun shard;  // begun within the trial: never sees sample 63, so nothing to compare
+    shard.run(70, FieldTrial::kEndSample + 1);
+    EXPECT_TRUE(shard.trial.guided(FieldTrial::kHalfSample));
+    EXPECT_FALSE(shard.trial.verdict().has_value());
+    EXPECT_TRUE(shard.trial.guided(FieldTrial::kEndSample));
+}
+
+TEST(FieldTrial, GoesOnExactlyFromItsState) {
+    for (std::uint32_t stop : {64u, 95u, 100u, 127u}) {
+        TrialRun whole, first;
+        whole.guidedSpread = first.guidedSpread = 0.15;
+        whole.run(0, 140);
+        first.run(0, stop);
+        TrialRun resumed;
+        resumed.guidedSpread = 0.15;
+        resumed.film = first.film;
+        resumed.stats = first.stats;
+        resumed.trial.restore(first.trial.state());
+        resumed.run(stop, 140);
+        ASSERT_TRUE(whole.trial.verdict() && resumed.trial.verdict()) << stop;
+        EXPECT_EQ(whole.trial.verdict()->guided.variance, resumed.trial.verdict()->guided.variance) << stop;
+        EXPECT_EQ(whole.trial.verdict()->unguided.variance, resumed.trial.verdict()->unguided.variance) << stop;
+        EXPECT_EQ(whole.trial.verdict()->unguided.cost, resumed.trial.verdict()->unguided.cost) << stop;
+        EXPECT_EQ(whole.trial.state(), resumed.trial.state()) << stop;
+    }
+}
+
+TEST(FieldTrial, RefusesBytesThatAreNotItsState) {
+    TrialRun run;
+    run.run(0, 100);
+    const std::string state = run.trial.state();
+    FieldTrial trial(kFieldVertexCost);
+    EXPECT_THROW(trial.restore(state.substr(0, state.size() - 1)), std::runtime_error);
+    EXPECT_THROW(trial.restore(state + "x"), std::runtime_error);
+    EXPECT_THROW(trial.restore(std::string(1, char(9))), std::runtime_error);
+    EXPECT_FALSE(trial.verdict().has_value()) << "a refused state leaves the trial as it was";
+    trial.restore(state);
+    EXPECT_EQ(trial.state(), state);
+}
+
+}  // namespace
+}  // namespace hollow

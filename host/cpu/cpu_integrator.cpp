@@ -279,8 +279,8 @@ void CpuIntegrator::learnFromSample(std::uint32_t sampleIndex) {
             records_.clear();
         }
     }
-    if (field_ && fieldStage_ == GuideStage::Unguided && sampleIndex >= FieldTrial::kEndSample) {
-        return;  // the trial retired the field: nothing more to learn
+    if (trial_ && trial_->retired()) {
+        return;  // nothing more to learn
     }
     if (field_) {
         // One call for the whole sample, in pixel order: each call sorts its records by leaf.

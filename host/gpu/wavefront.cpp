@@ -415,7 +415,7 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     const RenderStats before = stats_;
     if (trial_) {
         const GuideStage stage = trialStage(
-            *trial_, sampleIndex, [&] { return readFilm(); }, [&](const FilmSums& film) { uploadFilm(film); });
+            *trial_, sampleIndex, [&] { return downloadFilm(); }, [&](const FilmSums& film) { uploadFilm(film); });
         if (stage != fieldStage_) {
             fieldStage_ = stage;
             uploadFrame(frameUniforms(stage));
@@ -424,7 +424,7 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     // An unguided sample leaves no records (nor resets the paths' field states: none are read), and once
     // the trial has retired the field, its passes end no more.
     const bool recordsField = field_ && fieldStage_ != GuideStage::Unguided;
-    const bool fieldLearns = field_ && !(fieldStage_ == GuideStage::Unguided && sampleIndex >= FieldTrial::kEndSample);
+    const bool fieldLearns = field_ && !(trial_ && trial_->retired());
     for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
         count = std::min(passPaths_, pixels - offset);
         auto start = std::chrono::steady_clock::now();
@@ -464,6 +464,12 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
 }
 
 FilmSums WavefrontIntegrator::readFilm() {
+    FilmSums film = downloadFilm();
+    film.learned = field_ ? fieldLearnedState(*field_, fieldTrial()) : adaptive_ ? adaptive_->learnedState() : std::string();
+    return film;
+}
+
+FilmSums WavefrontIntegrator::downloadFilm() {
     FilmSums film = emptyFilm(settings_.width, settings_.height);
     std::vector<glm::vec4> sum(film.sum.size()), squares(film.sum.size());
     vk::downloadBuffer(ctx_, filmSum_, sum.data(), sum.size() * sizeof(glm::vec4));
@@ -472,7 +478,6 @@ FilmSums WavefrontIntegrator::readFilm() {
         film.sum[i] = glm::dvec4(sum[i]);
         film.squares[i] = glm::dvec4(squares[i]);
     }
-    film.learned = field_ ? fieldLearnedState(*field_, fieldTrial()) : adaptive_ ? adaptive_->learnedState() : std::string();
     return film;
 }
 

@@ -56,6 +56,7 @@ private:
     void uploadAdaptiveFrame();
     gpu::FrameUniforms frameUniforms(GuideStage stage) const;
     void uploadFilm(const FilmSums& film);  // its sums and squares, as the device holds them
+    FilmSums downloadFilm();                // ... and back, without what the render learned (readFilm)
     void uploadFrame(const gpu::FrameUniforms& f);
     void uploadField();
     void learnFieldFromPass(std::uint32_t pathCount);

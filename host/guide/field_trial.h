@@ -5,9 +5,10 @@
 // (samples 63-126) the first half renders guided and the second unguided (the same light sampling,
 // windows included, with BSDF sampling and roulette by throughput; no lookups, no records), and from
 // sample 127 on the render keeps the one of smaller relative variance per sample times cost per
-// sample, unless guiding cut the variance by a fifth or more (field_trial.cpp says why). Variance: each half's per-pixel sample variance, from the film's sums and squares before and
-// after it, weighed as the bench's relative MSE weighs a pixel's error (1 / (exposed mean^2 + 0.01),
-// mean luminance exposed to 0.18). Cost: counted, not timed, so that the same seed gives the same
+// sample, unless guiding cut the variance by a fifth or more (field_trial.cpp says why). Variance: each
+// half's per-pixel sample variance, from the film's sums and squares before and after it, weighed as
+// the bench's relative MSE weighs a pixel's error (1 / (exposed mean^2 + 0.01), mean luminance exposed
+// to 0.18). Cost: counted, not timed, so that the same seed gives the same
 // image on any machine: closest-hit rays plus half a shadow ray, and for a guided sample its field
 // vertices (one per closest-hit ray) at the backend's field vertex cost more.
 //
@@ -75,6 +76,8 @@ public:
     void afterSample(std::uint32_t sampleIndex, const RenderStats& before, const RenderStats& after);
 
     const std::optional<TrialVerdict>& verdict() const { return verdict_; }
+    // Whether the trial retired the field: the render learns no more.
+    bool retired() const { return verdict_ && !verdict_->keepsField; }
 
     // What the trial holds, as bytes (its half measured so far, the film where a half began), for a
     // resumed render to go on exactly; restore throws std::runtime_error on bytes that are not a state.

@@ -126,8 +126,8 @@ HOLLOW_FN QuadCursor descend(QuadCursor c, uint i) {
 }
 
 // Whether the quadtree at root has any weight above the surface of normal n (else it cannot sample).
-// Where all four quadrants have flux it has: they tile the sphere, so one holds directions above the
-// surface, and its bound is positive (the bounds then need not be taken, a tenth of a guided vertex).
+// Where all four quadrants have flux it has: they tile the sphere, so one holds the normal's own
+// direction, whose bound is 1, and the bounds need not be taken.
 HOLLOW_FN bool guideQuadtreeUsable(uint root, vec3 n) {
     GuideQuadNode q = guideQuadNode(root);
     if (all(greaterThan(q.flux, vec4(0.0f)))) {

@@ -37,15 +37,32 @@ bool FieldTrial::guided(std::uint32_t sampleIndex) const {
     return sampleIndex < kHalfSample || !start_;
 }
 
+FieldTrial::Snapshot FieldTrial::halfSamples(const FilmSums& film, bool measured) const {
+    const Snapshot end{film.sum, film.squares};
+    Snapshot samples{std::vector<glm::dvec4>(film.sum.size()), std::vector<glm::dvec4>(film.sum.size())};
+    for (std::size_t p = 0; p < film.sum.size(); ++p) {
+        const Snapshot* from = &start_->at;
+        const Snapshot* to = &end;
+        if (start_->middle) {
+            const bool evenPixel = ((p % film.width) + (p / film.width)) % 2 == 0;
+            (evenPixel == measured ? to : from) = &*start_->middle;
+        }
+        samples.sum[p] = to->sum[p] - from->sum[p];
+        samples.squares[p] = to->squares[p] - from->squares[p];
+    }
+    return samples;
+}
+
 TrialHalf FieldTrial::measure(const FilmSums& film, bool guidedHalf) const {
     const double exposure = exposureOf(film);
+    const Snapshot samples = halfSamples(film, true);
     double total = 0.0;
     std::size_t terms = 0;
     for (std::size_t p = 0; p < film.sum.size(); ++p) {
-        const double n = film.sum[p].w - start_->sum[p].w;
+        const double n = samples.sum[p].w;
         if (n < 2.0) continue;  // a pixel whose samples were not finite tells nothing
-        const glm::dvec3 s = glm::dvec3(film.sum[p] - start_->sum[p]);
-        const glm::dvec3 q = glm::dvec3(film.squares[p] - start_->squares[p]);
+        const glm::dvec3 s = glm::dvec3(samples.sum[p]);
+        const glm::dvec3 q = glm::dvec3(samples.squares[p]);
         const glm::dvec3 mean = glm::dvec3(film.sum[p]) / film.sum[p].w;
         for (int c = 0; c < 3; ++c) {
             const double variance = std::max(0.0, (q[c] - s[c] * s[c] / n) / (n - 1.0));
@@ -72,27 +89,41 @@ void FieldTrial::afterSample(std::uint32_t sampleIndex, const RenderStats& befor
 
 std::optional<FilmSums> FieldTrial::beforeSample(std::uint32_t sampleIndex, const FilmSums& film) {
     if (!readsFilm(sampleIndex) || verdict_) return std::nullopt;
-    if (sampleIndex != kFirstSample) {
-        if (!start_) return std::nullopt;  // the render began within the trial (a shard, or a film resumed without it)
-        if (start_->sum.size() != film.sum.size()) throw std::runtime_error("the field trial's film changed size");
-        if (sampleIndex == kHalfSample) {
-            guidedHalf_ = measure(film, true);
-        } else if (guidedHalf_) {
-            TrialVerdict v;
-            v.guided = *guidedHalf_;
-            v.unguided = measure(film, false);
-            v.keepsField = v.guided.variance < kRetireVarianceShare * v.unguided.variance ||
-                           v.guided.variance * v.guided.cost <= v.unguided.variance * v.unguided.cost;
-            verdict_ = v;
-            FilmSums before = emptyFilm(film.width, film.height);
-            before.sum = std::move(start_->sum);
-            before.squares = std::move(start_->squares);
-            start_.reset();
-            return before;
+    if (sampleIndex == kFirstSample) {
+        start_ = Start{{film.sum, film.squares}, std::nullopt, {}};
+        return std::nullopt;
+    }
+    if (!start_) return std::nullopt;  // the render began within the trial (a shard, or a film resumed without it)
+    if (start_->at.sum.size() != film.sum.size()) throw std::runtime_error("the field trial's film changed size");
+    if (sampleIndex == kHalfSample) {
+        guidedHalf_ = measure(film, true);
+        start_ = Start{{film.sum, film.squares}, std::nullopt, {}};
+        return std::nullopt;
+    }
+    if (!guidedHalf_) return std::nullopt;
+    if (sampleIndex == kUnguidedMiddle) {
+        start_->middle = Snapshot{film.sum, film.squares};
+        return std::nullopt;
+    }
+    if (!start_->middle) return std::nullopt;
+    TrialVerdict v;
+    v.guided = *guidedHalf_;
+    v.unguided = measure(film, false);
+    v.keepsField = v.guided.variance < kRetireVarianceShare * v.unguided.variance ||
+                   v.guided.variance * v.guided.cost <= v.unguided.variance * v.unguided.cost;
+    verdict_ = v;
+    FilmSums goOnFrom = emptyFilm(film.width, film.height);
+    goOnFrom.sum = start_->at.sum;
+    goOnFrom.squares = start_->at.squares;
+    if (!v.keepsField) {
+        const Snapshot unmeasured = halfSamples(film, false);
+        for (std::size_t p = 0; p < film.sum.size(); ++p) {
+            goOnFrom.sum[p] += unmeasured.sum[p];
+            goOnFrom.squares[p] += unmeasured.squares[p];
         }
     }
-    start_ = Start{film.sum, film.squares, {}};
-    return std::nullopt;
+    start_.reset();
+    return goOnFrom;
 }
 
 template <typename Archive, typename Half>
@@ -101,21 +132,28 @@ static void transferHalf(Archive& a, Half& h) {
     a.field(h.cost);
 }
 
-// Which parts follow (bits: the half's start, the guided half, the verdict), then the parts.
+// Which parts follow (bits: the half's start, the guided half, the verdict, the unguided half's middle),
+// then the parts.
 template <typename Archive, typename Trial>
 void FieldTrial::transfer(Archive& a, Trial& t) {
-    std::uint8_t parts = (t.start_ ? 1u : 0u) | (t.guidedHalf_ ? 2u : 0u) | (t.verdict_ ? 4u : 0u);
+    const bool middle = t.start_ && t.start_->middle;
+    std::uint8_t parts = (t.start_ ? 1u : 0u) | (t.guidedHalf_ ? 2u : 0u) | (t.verdict_ ? 4u : 0u) | (middle ? 8u : 0u);
     a.field(parts);
     if constexpr (Archive::reading) {
-        if (parts > 7u) throw std::runtime_error("a field trial state with unknown parts");
+        if (parts > 15u || ((parts & 8u) && !(parts & 1u))) throw std::runtime_error("a field trial state with unknown parts");
         if (parts & 1u) t.start_.emplace();
         if (parts & 2u) t.guidedHalf_.emplace();
         if (parts & 4u) t.verdict_.emplace();
+        if (parts & 8u) t.start_->middle.emplace();
     }
     if (t.start_) {
-        a.field(t.start_->sum);
-        a.field(t.start_->squares);
+        a.field(t.start_->at.sum);
+        a.field(t.start_->at.squares);
         a.field(t.start_->counts);
+        if (t.start_->middle) {
+            a.field(t.start_->middle->sum);
+            a.field(t.start_->middle->squares);
+        }
     }
     if (t.guidedHalf_) transferHalf(a, *t.guidedHalf_);
     if (t.verdict_) {
@@ -136,7 +174,12 @@ void FieldTrial::restore(const std::string& state) {
     ArchiveReader r(state);
     transfer(r, restored);
     if (!r.atEnd()) throw std::runtime_error("a field trial state with bytes after its end");
-    if (restored.start_ && restored.start_->sum.size() != restored.start_->squares.size()) {
+    const auto consistent = [](const Start& start) {
+        const std::size_t pixels = start.at.sum.size();
+        return start.at.squares.size() == pixels &&
+               (!start.middle || (start.middle->sum.size() == pixels && start.middle->squares.size() == pixels));
+    };
+    if (restored.start_ && !consistent(*restored.start_)) {
         throw std::runtime_error("a field trial's film is inconsistent");
     }
     *this = std::move(restored);

@@ -13,9 +13,12 @@
 // vertices (one per closest-hit ray) at the backend's field vertex cost more.
 //
 // Unbiased: which way a sample renders depends only on its index and on samples before it, so each
-// sample is an unbiased estimate; the unguided half only measures and leaves the image (whatever the
-// verdict, so what enters it does not depend on the values it measured), and the film is the plain
-// average of the rest. Its 32 samples are not in the film's sample count either.
+// sample is an unbiased estimate. The unguided half is measured on half its samples, fixed in advance:
+// of pixels whose x + y is even its first 16 (samples 95-110), of the others its last 16 (111-126). Those
+// leave the image whatever the verdict; the other half of each pixel's unguided samples enters it where
+// the field retires (they then are samples of the way the render goes on) and leaves it where the field
+// stays: the verdict does not depend on their values, so whether they enter says nothing of them. The
+// film is the plain average of what entered, 16 or 32 samples fewer than were rendered.
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -56,6 +59,7 @@ class FieldTrial {
 public:
     static constexpr std::uint32_t kFirstSample = 63;  // pass 6: samples 63 .. 126
     static constexpr std::uint32_t kHalfSample = 95;
+    static constexpr std::uint32_t kUnguidedMiddle = 111;  // where the unguided half's halves meet
     static constexpr std::uint32_t kEndSample = 127;
 
     explicit FieldTrial(double fieldVertexCost) : fieldVertexCost_(fieldVertexCost) {}
@@ -64,13 +68,14 @@ public:
     bool guided(std::uint32_t sampleIndex) const;
     // Whether before sample sampleIndex the trial reads the film (beforeSample's film must be current).
     static bool readsFilm(std::uint32_t sampleIndex) {
-        return sampleIndex == kFirstSample || sampleIndex == kHalfSample || sampleIndex == kEndSample;
+        return sampleIndex == kFirstSample || sampleIndex == kHalfSample || sampleIndex == kUnguidedMiddle ||
+               sampleIndex == kEndSample;
     }
     // Before sample sampleIndex: the film of the samples before it. Where the trial ends (sample
-    // kEndSample), the film the render goes on from: the one before the unguided half, whose samples
-    // served only to measure (with them in, a corridor's image had 3x the error at 20 s, their variance
-    // among a few hundred guided samples'; kept only where the field retires, they would enter the image
-    // depending on their own values).
+    // kEndSample), the film the render goes on from: the one before the unguided half, plus, where the
+    // field retires, each pixel's unguided samples that were not measured. (All unguided samples in where
+    // the field stays gave a corridor's image 3x the error at 20 s, their variance among a few hundred
+    // guided samples'; the measured ones in only where it retires would enter depending on their values.)
     std::optional<FilmSums> beforeSample(std::uint32_t sampleIndex, const FilmSums& film);
     // After sample sampleIndex: the render's stats before and after it.
     void afterSample(std::uint32_t sampleIndex, const RenderStats& before, const RenderStats& after);
@@ -85,11 +90,19 @@ public:
     void restore(const std::string& state);
 
 private:
-    // The film where the half under way began, and what its samples counted so far.
-    struct Start {
+    struct Snapshot {
         std::vector<glm::dvec4> sum, squares;
+    };
+    // The film where the half under way began (and, in the unguided half, where its halves meet), and
+    // what its samples counted so far.
+    struct Start {
+        Snapshot at;
+        std::optional<Snapshot> middle;
         TrialCounts counts;
     };
+    // Per pixel, the samples of the half under way that are measured (measured true) or not: all of
+    // them in the guided half, and as the class comment says in the unguided one.
+    Snapshot halfSamples(const FilmSums& film, bool measured) const;
     TrialHalf measure(const FilmSums& film, bool guidedHalf) const;
     template <typename Archive, typename Trial>
     static void transfer(Archive& a, Trial& trial);

@@ -196,16 +196,19 @@ TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
 }
 
 // Through the field's trial (samples 63-126, guide/field_trial.h) the furnace stays exact on both
-// backends, whatever the render keeps after it, its unguided half left out of the image; and a render
-// resumed inside the trial's second half (from sample 100's film) goes on exactly as the uninterrupted one.
+// backends, whatever the render keeps after it, the unguided half's measured samples left out of the image
+// (and the rest too where the field stays); and a render resumed inside the trial's second half (from sample
+// 100's film, and from 115's, past the unguided half's middle) goes on exactly as the uninterrupted one.
 TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
     const std::string furnace = repoScene("furnace");
     auto f = fieldSampler(Sampler::Guide, furnace, 48);
     for (Backend backend : {Backend::Cpu, Backend::Gpu}) {
         RenderResult r = renderForTest(ctx(), furnace, 8, 8, FieldTrial::kEndSample + 13, 64, true, 41, backend, f->sampler);
         ASSERT_TRUE(r.fieldTrial.has_value()) << "the render must have gone through the trial";
-        EXPECT_EQ(r.film.sum[0].w, double(FieldTrial::kEndSample + 13 - (FieldTrial::kEndSample - FieldTrial::kHalfSample)))
-            << "the unguided half only measures: its samples are not in the image";
+        const std::uint32_t unguided = FieldTrial::kEndSample - FieldTrial::kHalfSample;
+        const std::uint32_t left = r.fieldTrial->keepsField ? unguided : unguided / 2;
+        EXPECT_EQ(r.film.sum[0].w, double(FieldTrial::kEndSample + 13 - left))
+            << "the measured unguided samples are not in the image, nor, where the field stays, the others";
         FilmStats stats = blockStats(r.film, 0, 0, 8, 8, -1);
         EXPECT_NEAR(stats.mean, 2.0, sidakZThreshold(2) * stats.standardError) << (backend == Backend::Gpu ? "GPU" : "CPU");
     }
@@ -222,12 +225,14 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
         };
         const std::uint32_t end = FieldTrial::kEndSample + 5;
         FilmSums whole = render(0, end, nullptr);
-        FilmSums firstPart = render(0, 100, nullptr);
-        FilmSums resumed = render(100, end - 100, &firstPart);
-        EXPECT_TRUE(sameSums(whole, resumed)) << (backend == Backend::Gpu ? "GPU" : "CPU");
-        FilmSums forgetting = firstPart;  // the field's state without the trial's is no state of this render
-        forgetting.learned.clear();
-        EXPECT_FALSE(sameSums(whole, render(100, end - 100, &forgetting))) << "the comparison must be able to fail";
+        for (std::uint32_t stop : {100u, 115u}) {
+            FilmSums firstPart = render(0, stop, nullptr);
+            FilmSums resumed = render(stop, end - stop, &firstPart);
+            EXPECT_TRUE(sameSums(whole, resumed)) << (backend == Backend::Gpu ? "GPU " : "CPU ") << stop;
+            FilmSums forgetting = firstPart;  // the field's state without the trial's is no state of this render
+            forgetting.learned.clear();
+            EXPECT_FALSE(sameSums(whole, render(stop, end - stop, &forgetting))) << "the comparison must be able to fail";
+        }
     }
 }
 

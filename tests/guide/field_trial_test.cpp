@@ -12,12 +12,13 @@ constexpr std::uint32_t kPixels = 16;
 constexpr double kFieldVertexCost = 0.6;
 
 // One trial driven through samples first .. end - 1: every pixel of a guided sample gets mean +- guidedSpread
-// (alternating by sample), of an unguided one mean +- unguidedSpread; each sample counts its rays.
+// (alternating by sample), of an unguided one mean +- unguidedSpread, plus lateShift from sample
+// kUnguidedMiddle on; each sample counts its rays.
 struct TrialRun {
     FieldTrial trial{kFieldVertexCost};
     FilmSums film = emptyFilm(kPixels, 1);
     RenderStats stats;
-    double mean = 0.5, guidedSpread = 0.1, unguidedSpread = 0.2;
+    double mean = 0.5, guidedSpread = 0.1, unguidedSpread = 0.2, lateShift = 0.0;
     std::uint64_t guidedRays = 7, unguidedRays = 5, shadowRays = 2;
     double meanAtHalf = 0.0, meanAtEnd = 0.0;  // the film's pixel mean where the halves end
 
@@ -30,7 +31,8 @@ struct TrialRun {
             }
             const bool guided = trial.guided(i);
             const double spread = guided ? guidedSpread : unguidedSpread;
-            const double x = mean + ((i & 1u) ? spread : -spread);
+            const double x = mean + ((i & 1u) ? spread : -spread) +
+                             (!guided && i >= FieldTrial::kUnguidedMiddle ? lateShift : 0.0);
             const RenderStats before = stats;
             for (std::uint32_t p = 0; p < kPixels; ++p) {
                 std::uint64_t nonFinite = 0;
@@ -45,12 +47,12 @@ struct TrialRun {
 };
 
 // The bench's relative weight of a pixel at the image's mean (exposed to 0.18, the film's mean filmMean),
-// times the exposure squared, times the sample variance of 32 samples alternating mean +- spread (in
+// times the exposure squared, times the sample variance of n samples alternating mean +- spread (in
 // floats, as the film adds them).
-double expectedVariance(double filmMean, double mean, double spread) {
+double expectedVariance(double filmMean, double mean, double spread, double n) {
     const double high = double(float(mean + spread)), low = double(float(mean - spread));
-    const double n = 32.0;
-    const double variance = (16.0 * (high * high + low * low) - (16.0 * (high + low)) * (16.0 * (high + low)) / n) / (n - 1.0);
+    const double half = n / 2.0;
+    const double variance = (half * (high * high + low * low) - (half * (high + low)) * (half * (high + low)) / n) / (n - 1.0);
     const double exposure = 0.18 / filmMean;
     return exposure * exposure * variance / (0.18 * 0.18 + 0.01);
 }
@@ -61,8 +63,9 @@ TEST(FieldTrial, MeasuresBothHalvesAndKeepsTheCheaperError) {
     ASSERT_TRUE(run.trial.verdict().has_value());
     const TrialVerdict& v = *run.trial.verdict();
     // Within the float rounding of the luminance the exposure is taken from (shared/sampling.h).
-    EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtHalf, 0.5, 0.1), 1.0, 1e-6);
-    EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtEnd, 0.5, 0.2), 1.0, 1e-6);
+    // The guided half: all 32 samples; the unguided one: the 16 measured of each pixel.
+    EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtHalf, 0.5, 0.1, 32.0), 1.0, 1e-6);
+    EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtEnd, 0.5, 0.2, 16.0), 1.0, 1e-6);
     EXPECT_DOUBLE_EQ(v.guided.cost, 7.0 * (1.0 + kFieldVertexCost) + 0.5 * 2.0);
     EXPECT_DOUBLE_EQ(v.unguided.cost, 5.0 + 0.5 * 2.0);
     // Guided: a quarter of the variance at 12.2 / 6 of the cost.
@@ -99,6 +102,29 @@ TEST(FieldTrial, GivesBackTheFilmBeforeTheUnguidedHalf) {
     EXPECT_FALSE(run.trial.beforeSample(FieldTrial::kEndSample, run.film).has_value()) << "only once";
 }
 
+// Where the field retires, each pixel keeps the unguided samples the trial did not measure: of pixels with
+// x + y even the last 16 (which the late shift marks), of the others the first 16.
+TEST(FieldTrial, WhereTheFieldRetiresKeepsTheUnguidedSamplesItDidNotMeasure) {
+    TrialRun run;
+    run.guidedSpread = 0.2;  // no better per sample, and dearer
+    run.guidedRays = 12;
+    run.lateShift = 0.25;
+    run.run(0, FieldTrial::kHalfSample);
+    const FilmSums beforeUnguided = run.film;
+    run.run(FieldTrial::kHalfSample, FieldTrial::kEndSample);
+    std::optional<FilmSums> goOnFrom = run.trial.beforeSample(FieldTrial::kEndSample, run.film);
+    ASSERT_TRUE(goOnFrom.has_value());
+    ASSERT_TRUE(run.trial.retired());
+    const double high = double(float(0.5 + 0.2)), low = double(float(0.5 - 0.2));
+    const double lateHigh = double(float(0.75 + 0.2)), lateLow = double(float(0.75 - 0.2));
+    for (std::uint32_t p = 0; p < kPixels; ++p) {
+        const bool even = p % 2 == 0;  // one row: x + y = p
+        const double kept = 8.0 * (even ? lateHigh + lateLow : high + low);
+        EXPECT_EQ(goOnFrom->sum[p].w, beforeUnguided.sum[p].w + 16.0) << p;
+        EXPECT_NEAR(goOnFrom->sum[p].x, beforeUnguided.sum[p].x + kept, 1e-9) << p;
+    }
+}
+
 TEST(FieldTrial, RendersItsSecondHalfUnguidedOnlyWhenItSawTheFirst) {
     TrialRun run;
     run.run(0, FieldTrial::kHalfSample + 1);
@@ -114,7 +140,7 @@ TEST(FieldTrial, RendersItsSecondHalfUnguidedOnlyWhenItSawTheFirst) {
 }
 
 TEST(FieldTrial, GoesOnExactlyFromItsState) {
-    for (std::uint32_t stop : {64u, 95u, 100u, 127u}) {
+    for (std::uint32_t stop : {64u, 95u, 100u, 111u, 115u, 127u}) {
         TrialRun whole, first;
         whole.guidedSpread = first.guidedSpread = 0.15;
         whole.run(0, 140);
@@ -140,7 +166,8 @@ TEST(FieldTrial, RefusesBytesThatAreNotItsState) {
     FieldTrial trial(kFieldVertexCost);
     EXPECT_THROW(trial.restore(state.substr(0, state.size() - 1)), std::runtime_error);
     EXPECT_THROW(trial.restore(state + "x"), std::runtime_error);
-    EXPECT_THROW(trial.restore(std::string(1, char(9))), std::runtime_error);
+    EXPECT_THROW(trial.restore(std::string(1, char(16))), std::runtime_error);
+    EXPECT_THROW(trial.restore(std::string(1, char(8))), std::runtime_error);  // a middle without a start
     EXPECT_FALSE(trial.verdict().has_value()) << "a refused state leaves the trial as it was";
     trial.restore(state);
     EXPECT_EQ(trial.state(), state);

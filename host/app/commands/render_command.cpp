@@ -232,7 +232,9 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                      "unguided %.3g x %.2f: %s\n",
                      FieldTrial::kFirstSample, FieldTrial::kEndSample - 1, v.guided.variance, v.guided.cost,
                      v.unguided.variance, v.unguided.cost,
-                     v.keepsField ? "the field stays" : "the field retired (BSDF sampling and roulette by throughput since)");
+                     v.keepsField ? "the field stays (none of the unguided samples is in the image)"
+                                  : "the field retired (BSDF sampling and roulette by throughput since; of the unguided "
+                                    "samples, the half not measured is in the image)");
     }
     if (job.settings.sampler.guidedRoulette) {
         std::fprintf(stderr, "guided roulette: %.3f copies split off and %.3f paths ended per camera path\n",

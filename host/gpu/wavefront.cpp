@@ -276,12 +276,24 @@ std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
     s[HOLLOW_SPEC_WIDE_BVH] = settings_.wideBvh;
     s[HOLLOW_SPEC_LIGHTS_AT_INFINITY] =
         scene_.lightSummary.environment != HOLLOW_INVALID_INDEX || scene_.lightSummary.sun != HOLLOW_INVALID_INDEX;
-    s[HOLLOW_SPEC_GUIDE_FIELD] = field_ != std::nullopt;
+    s[HOLLOW_SPEC_GUIDE_FIELD] = field_ && !(trial_ && trial_->retired());
     s[HOLLOW_SPEC_SKELETON_GUIDE] = !field_ && settings_.guided();
     s[HOLLOW_SPEC_GUIDE_RECORDS] = adaptive_ && adaptive_->learning();
     s[HOLLOW_SPEC_SCENE_BY_ADDRESS] = scene_.byAddress;
     s[HOLLOW_SPEC_WINDOWS] = !frameWindows(settings_, scene_.lightSummary).empty();
     return s;
+}
+
+// Once the trial has retired the field, the kernels are compiled again without it: with the field's
+// code in them and its flag off they ran the rest of the render 8.6 % slower on lavapipe (Cornell box,
+// 64x64, 385 samples: evaluate_materials +17 %). Between samples, so no command is in flight.
+void WavefrontIntegrator::respecialize() {
+    vk::PipelineSet plain = vk::createPipelineSet(ctx_, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants),
+                                                  wavefrontShaders(), specialization());
+    vk::destroyPipelineSet(ctx_, pipelines_);
+    pipelines_ = std::move(plain);
+    pipelinesHoldField_ = false;
+    bindAll();
 }
 
 void WavefrontIntegrator::bindAll() {
@@ -419,6 +431,9 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
         if (stage != fieldStage_) {
             fieldStage_ = stage;
             uploadFrame(frameUniforms(stage));
+        }
+        if (trial_->retired() && pipelinesHoldField_) {
+            respecialize();
         }
     }
     // An unguided sample leaves no records (nor resets the paths' field states: none are read), and once

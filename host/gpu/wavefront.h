@@ -68,6 +68,7 @@ private:
     void dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, int stage);
     void learnFromPass(std::uint32_t pathCount);
     std::vector<std::uint32_t> specialization() const;
+    void respecialize();
     void bindAll();
 
     vk::Context& ctx_;
@@ -77,6 +78,7 @@ private:
     std::uint32_t passPaths_;  // paths in the next pass, adapted to the device's speed
     bool learningFrame_;       // the uploaded frame may still ask for records (until learning ends)
     vk::PipelineSet pipelines_;
+    bool pipelinesHoldField_ = true;  // compiled with the field (HOLLOW_SPEC_GUIDE_FIELD), where it has one
     vk::Buffer frame_, counters_, countersReadback_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_, pathCopies_;
     vk::Buffer filmSum_, filmSquares_;
     vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;

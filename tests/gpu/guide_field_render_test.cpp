@@ -198,7 +198,9 @@ TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
 // Through the field's trial (samples 63-126, guide/field_trial.h) the furnace stays exact on both
 // backends, whatever the render keeps after it, the unguided half's measured samples left out of the image
 // (and the rest too where the field stays); and a render resumed inside the trial's second half (from sample
-// 100's film, and from 115's, past the unguided half's middle) goes on exactly as the uninterrupted one.
+// 100's film, and from 115's, past the unguided half's middle) or after it (130's: where the field retired,
+// the GPU's kernels are compiled without it from the resumed render's first sample, and from sample 127 in
+// the uninterrupted one) goes on exactly as the uninterrupted one.
 TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
     const std::string furnace = repoScene("furnace");
     auto f = fieldSampler(Sampler::Guide, furnace, 48);
@@ -225,7 +227,7 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
         };
         const std::uint32_t end = FieldTrial::kEndSample + 5;
         FilmSums whole = render(0, end, nullptr);
-        for (std::uint32_t stop : {100u, 115u}) {
+        for (std::uint32_t stop : {100u, 115u, 130u}) {
             FilmSums firstPart = render(0, stop, nullptr);
             FilmSums resumed = render(stop, end - stop, &firstPart);
             EXPECT_TRUE(sameSums(whole, resumed)) << (backend == Backend::Gpu ? "GPU " : "CPU ") << stop;

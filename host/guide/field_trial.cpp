@@ -37,32 +37,33 @@ bool FieldTrial::guided(std::uint32_t sampleIndex) const {
     return sampleIndex < kHalfSample || !start_;
 }
 
-FieldTrial::Snapshot FieldTrial::halfSamples(const FilmSums& film, bool measured) const {
-    const Snapshot end{film.sum, film.squares};
-    Snapshot samples{std::vector<glm::dvec4>(film.sum.size()), std::vector<glm::dvec4>(film.sum.size())};
-    for (std::size_t p = 0; p < film.sum.size(); ++p) {
-        const Snapshot* from = &start_->at;
-        const Snapshot* to = &end;
-        if (start_->middle) {
-            const bool evenPixel = ((p % film.width) + (p / film.width)) % 2 == 0;
-            (evenPixel == measured ? to : from) = &*start_->middle;
-        }
-        samples.sum[p] = to->sum[p] - from->sum[p];
-        samples.squares[p] = to->squares[p] - from->squares[p];
+void FieldTrial::halfSamplesAt(const FilmSums& film, std::size_t p, bool measured, glm::dvec4& sum,
+                               glm::dvec4& squares) const {
+    const std::vector<glm::dvec4>* fromSum = &start_->at.sum;
+    const std::vector<glm::dvec4>* fromSquares = &start_->at.squares;
+    const std::vector<glm::dvec4>* toSum = &film.sum;
+    const std::vector<glm::dvec4>* toSquares = &film.squares;
+    if (start_->middle) {
+        const bool evenPixel = ((p % film.width) + (p / film.width)) % 2 == 0;
+        const bool endsAtMiddle = evenPixel == measured;
+        (endsAtMiddle ? toSum : fromSum) = &start_->middle->sum;
+        (endsAtMiddle ? toSquares : fromSquares) = &start_->middle->squares;
     }
-    return samples;
+    sum = (*toSum)[p] - (*fromSum)[p];
+    squares = (*toSquares)[p] - (*fromSquares)[p];
 }
 
 TrialHalf FieldTrial::measure(const FilmSums& film, bool guidedHalf) const {
     const double exposure = exposureOf(film);
-    const Snapshot samples = halfSamples(film, true);
     double total = 0.0;
     std::size_t terms = 0;
     for (std::size_t p = 0; p < film.sum.size(); ++p) {
-        const double n = samples.sum[p].w;
+        glm::dvec4 sum, squares;
+        halfSamplesAt(film, p, true, sum, squares);
+        const double n = sum.w;
         if (n < 2.0) continue;  // a pixel whose samples were not finite tells nothing
-        const glm::dvec3 s = glm::dvec3(samples.sum[p]);
-        const glm::dvec3 q = glm::dvec3(samples.squares[p]);
+        const glm::dvec3 s = glm::dvec3(sum);
+        const glm::dvec3 q = glm::dvec3(squares);
         const glm::dvec3 mean = glm::dvec3(film.sum[p]) / film.sum[p].w;
         for (int c = 0; c < 3; ++c) {
             const double variance = std::max(0.0, (q[c] - s[c] * s[c] / n) / (n - 1.0));
@@ -116,10 +117,11 @@ std::optional<FilmSums> FieldTrial::beforeSample(std::uint32_t sampleIndex, cons
     goOnFrom.sum = start_->at.sum;
     goOnFrom.squares = start_->at.squares;
     if (!v.keepsField) {
-        const Snapshot unmeasured = halfSamples(film, false);
         for (std::size_t p = 0; p < film.sum.size(); ++p) {
-            goOnFrom.sum[p] += unmeasured.sum[p];
-            goOnFrom.squares[p] += unmeasured.squares[p];
+            glm::dvec4 sum, squares;
+            halfSamplesAt(film, p, false, sum, squares);
+            goOnFrom.sum[p] += sum;
+            goOnFrom.squares[p] += squares;
         }
     }
     start_.reset();

@@ -100,9 +100,9 @@ private:
         std::optional<Snapshot> middle;
         TrialCounts counts;
     };
-    // Per pixel, the samples of the half under way that are measured (measured true) or not: all of
-    // them in the guided half, and as the class comment says in the unguided one.
-    Snapshot halfSamples(const FilmSums& film, bool measured) const;
+    // Pixel p's samples of the half under way that are measured (measured true) or not, as their sums
+    // and squares: all of them in the guided half, and as the class comment says in the unguided one.
+    void halfSamplesAt(const FilmSums& film, std::size_t p, bool measured, glm::dvec4& sum, glm::dvec4& squares) const;
     TrialHalf measure(const FilmSums& film, bool guidedHalf) const;
     template <typename Archive, typename Trial>
     static void transfer(Archive& a, Trial& trial);

@@ -67,6 +67,43 @@ float DirectionalQuadtree::totalFlux() const {
     return f.x + f.y + f.z + f.w;
 }
 
+float DirectionalQuadtree::fluxOver(glm::vec2 squareLo, float squareSize) const {
+    const glm::vec2 middle = squareLo + 0.5f * squareSize;
+    glm::vec2 lo(0.0f);
+    float size = 1.0f;
+    std::uint32_t node = 0;
+    for (std::uint32_t level = 0; level < HOLLOW_GUIDE_MAX_QUAD_DEPTH; ++level) {
+        const std::uint32_t i = quadrantOf(middle, lo, size);
+        const float flux = nodes_[node].flux[int(i)];
+        const std::uint32_t child = nodes_[node].child[int(i)];
+        if (size <= squareSize || child == 0u) {
+            const float share = squareSize / size;  // 1 where the quadrant is the square
+            return flux * share * share;
+        }
+        node = child;
+    }
+    return 0.0f;  // unreachable: a square is at most HOLLOW_GUIDE_MAX_QUAD_DEPTH levels down
+}
+
+void DirectionalQuadtree::addFluxOf(const DirectionalQuadtree& other) {
+    struct Square {
+        std::uint32_t node;
+        glm::vec2 lo;
+        float size;
+    };
+    std::vector<Square> pending{{0u, glm::vec2(0.0f), 1.0f}};
+    while (!pending.empty()) {
+        const Square s = pending.back();
+        pending.pop_back();
+        const float h = 0.5f * s.size;
+        for (int i = 0; i < 4; ++i) {
+            const glm::vec2 lo = s.lo + glm::vec2(float(i & 1), float(i >> 1)) * h;
+            nodes_[s.node].flux[i] += other.fluxOver(lo, h);
+            if (nodes_[s.node].child[i] != 0u) pending.push_back({nodes_[s.node].child[i], lo, h});
+        }
+    }
+}
+
 DirectionalQuadtree DirectionalQuadtree::refined(float splitFraction, std::uint32_t maxDepth,
                                                  std::uint32_t maxNodes) const {
     DirectionalQuadtree out;

@@ -21,6 +21,11 @@ public:
     // Multiplies every flux by factor.
     void scale(float factor);
     float totalFlux() const;
+    // Adds other's flux over each of this tree's quadrants, whatever either tree's structure (where
+    // other is coarser, its leaf's even share of the quadrant's area).
+    void addFluxOf(const DirectionalQuadtree& other);
+    // The flux over the square of side `size` at `lo`, a quadrant of some level (size a power of 1/2).
+    float fluxOver(glm::vec2 lo, float size) const;
 
     // An empty tree whose quadrants are subdivided where this tree holds more than splitFraction of
     // its flux (quadrants deeper than this tree's leaves count an even share of their leaf), at most

@@ -134,6 +134,9 @@ void GuideField::splitLeaf(std::size_t index) {
     first.secondMoment = {};
     leafOfNode_[first.node] = HOLLOW_INVALID_INDEX;
     first.depth += 1;
+    // Each half holds half of what the leaf learned, so that its own next records weigh as much.
+    first.sampling.scale(0.5f);
+    first.learnedRecords *= 0.5;
     Leaf second = first;
     first.node = child;
     first.hi[int(axis)] = split;
@@ -163,21 +166,25 @@ void GuideField::splitWhileCrowded(std::size_t index, double records, double spl
     splitWhileCrowded(second, 0.5 * records, splitAt);
 }
 
+void GuideField::learnPassRecords(Leaf& leaf) const {
+    const float flux = leaf.collecting.totalFlux();
+    if (!(flux > 0.0f) || !(leaf.records > 0.0)) return;  // the distribution stays what it was
+    if (leaf.learnedRecords > 0.0) {
+        leaf.collecting.addFluxOf(leaf.sampling);  // the earlier passes, their prior share within
+    } else {
+        // The prior keeps the share K / (K + n) of the flux; it fades as later passes add theirs.
+        splatPrior(leaf.collecting, priorSplats_[leaf.root], flux * options_.priorCount / float(leaf.records));
+    }
+    leaf.sampling = std::move(leaf.collecting);
+    leaf.learnedRecords += leaf.records;
+}
+
 void GuideField::endPass() {
     const double splitAt = options_.spatialSplitRecords * std::sqrt(std::pow(2.0, double(passes_)));
     const std::size_t leafCount = leaves_.size();
     for (std::size_t i = 0; i < leafCount; ++i) {
         Leaf& leaf = leaves_[i];
-        const float flux = leaf.collecting.totalFlux();
-        const float k = options_.priorCount;
-        leaf.sampling = std::move(leaf.collecting);
-        if (flux > 0.0f && leaf.records > 0.0) {
-            // The prior keeps the share K / (K + n) of the flux.
-            splatPrior(leaf.sampling, priorSplats_[leaf.root], flux * k / float(leaf.records));
-        } else {
-            leaf.sampling = priorTree(priorSplats_[leaf.root], options_.quadSplitFraction, options_.maxQuadDepth,
-                                      options_.maxQuadNodes);
-        }
+        learnPassRecords(leaf);
         leaf.collecting = leaf.sampling.refined(options_.quadSplitFraction, options_.maxQuadDepth, options_.maxQuadNodes);
         learnProbability(leaf);
         if (leaf.records >= options_.minRecordsForOutgoing) {
@@ -256,6 +263,7 @@ void GuideField::transfer(Archive& a, Field& f) {
         a.field(l.outgoingRadiance);
         a.field(l.directSum);
         a.field(l.directRadiance);
+        a.field(l.learnedRecords);
         transferTree(a, l.sampling);
         transferTree(a, l.collecting);
     }

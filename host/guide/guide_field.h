@@ -3,8 +3,10 @@
 // by the kernels and the CPU backend through shared/guide_field.h.
 //
 // Passes: the field is fixed during a pass; records of the pass are collected into trees shaped by the
-// last distribution, and at the pass's end they become the next distribution, with the prior mixed in
-// by its pseudo-count K (share K / (K + records)). Leaves split in two past c * sqrt(2^pass) records, and
+// last distribution, and at the pass's end they are added to it to make the next: every record of
+// every pass counts alike (a record's L / p is unbiased whatever density drew it), so the next
+// distribution is learned from about twice a pass's records. The prior is mixed in once, by its
+// pseudo-count K (share K / (K + records)), where a leaf's first records arrive. Leaves split in two past c * sqrt(2^pass) records, and
 // their halves again while half the records are still past it (Müller et al. 2017's S-tree rule). Each leaf also learns the mean of what its vertices sent back (L_o),
 // which guided roulette weighs paths by (shared/guided_roulette.h). Every pass's samples are unbiased: the field a sample is drawn
 // from depends only on earlier passes, and the estimator divides by the density it was drawn with.
@@ -27,7 +29,12 @@ inline constexpr std::uint32_t kMaxSpatialDepth = 48;
 
 struct GuideFieldOptions {
     float priorCount = 32.0f;          // K: the prior counts as this many records
-    float quadSplitFraction = 0.01f;   // a quadrant with more of its cell's flux is subdivided
+    // A quadrant with more of its cell's flux is subdivided. Not Müller et al.'s 1 %: a leaf's
+    // distribution serves every point of its box and is learned from a few thousand records, and at 1 %
+    // its fine quadrants followed a few bright records and the parallax of one corner (CPU bench, 64x64,
+    // 4 s x 2, with passes accumulated: corridor-1 2.42 -> 8.61x of pt+nee, corridor-2 4.85 -> 9.20x,
+    // door-ajar 2.28 -> 3.19x, Sponza 0.90 -> 0.93x, sponza-sky 0.65 -> 0.75x, the rest within 4 %).
+    float quadSplitFraction = 0.05f;
     std::uint32_t maxQuadDepth = HOLLOW_GUIDE_MAX_QUAD_DEPTH;
     std::uint32_t maxQuadNodes = 1024; // per leaf
     float spatialSplitRecords = 2000.0f;  // c of the S-tree rule
@@ -122,10 +129,13 @@ private:
         float outgoingRadiance = 0.0f;  // L_o as the kernels read it: the mean of the last pass with enough
         double directSum = 0.0;         // of the records' light samples, this pass
         float directRadiance = 0.0f;    // the part of L_o the light samples brought, from the same pass
+        double learnedRecords = 0.0;    // the records `sampling` holds, all passes so far (0: the prior alone)
     };
     template <typename Archive, typename Field>
     static void transfer(Archive& a, Field& field);
     void learnProbability(Leaf& leaf) const;
+    // The pass's records (`collecting`) added to what the leaf learned before, as the next `sampling`.
+    void learnPassRecords(Leaf& leaf) const;
     // The portal shares q a leaf tries: all of kPortalShareCandidates where its root has a portal, else q = 0.
     std::size_t portalShareCount(const Leaf& leaf) const {
         return roots_[leaf.root].portal.share > 0.0f ? kPortalShareCandidates.size() : 1;

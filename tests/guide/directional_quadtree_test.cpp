@@ -59,5 +59,28 @@ TEST(DirectionalQuadtree, NodeBudgetCutsTheFinestLevels) {
     EXPECT_EQ(tree.depth(), 5u) << "breadth first: levels 1 to 4 complete (85 nodes), the rest on level 5";
 }
 
+// How a pass's records are added to what the field learned before (guide_field.h): each quadrant of
+// the receiving tree gains the other tree's flux over it, whether the other is finer there (its
+// quadrants summed) or coarser (its leaf's share by area), so the total adds and nothing moves.
+TEST(DirectionalQuadtree, AddingAnotherTreesFluxKeepsWhereItLies) {
+    auto point = [](DirectionalQuadtree& t) { t.splat(glm::vec2(0.123f, 0.456f), 1.0f); };
+    DirectionalQuadtree fine = settled(point, 0.01f, 7, 4096);  // a path 7 levels deep to the point
+    DirectionalQuadtree coarse;  // one node: four quadrants of flux 1
+    coarse.splatUniform(4.0f);
+    DirectionalQuadtree sum = fine;
+    sum.addFluxOf(coarse);
+    EXPECT_NEAR(sum.totalFlux(), 1.0f + 4.0f, 1e-5f);
+    // The point's leaf quadrant, 7 levels down (side 2^-7), gains the coarse tree's even share.
+    const float side = 1.0f / 128.0f;
+    const glm::vec2 lo = glm::floor(glm::vec2(0.123f, 0.456f) / side) * side;
+    EXPECT_NEAR(sum.fluxOver(lo, side), 1.0f + 4.0f * side * side, 1e-5f);
+    EXPECT_NEAR(sum.fluxOver(glm::vec2(0.5f, 0.5f), 0.5f), 1.0f, 1e-6f) << "a quadrant without the point";
+    // Into the coarse tree, the fine one's flux lands in the quadrant holding the point.
+    DirectionalQuadtree other = coarse;
+    other.addFluxOf(fine);
+    EXPECT_NEAR(other.fluxOver(glm::vec2(0.0f, 0.0f), 0.5f), 1.0f + 1.0f, 1e-5f);
+    EXPECT_NEAR(other.fluxOver(glm::vec2(0.5f, 0.0f), 0.5f), 1.0f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace hollow

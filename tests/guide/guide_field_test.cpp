@@ -73,6 +73,42 @@ TEST(GuideField, SameFieldWhateverTheThreadCount) {
                           one.spatialNodes().size() * sizeof(gpu::GuideSpatialNode)), 0);
 }
 
+// A pass of records all at the centre, each from within 15 degrees of one of `axes` in turn, drawn
+// uniformly.
+void learnPassFrom(GuideField& field, const std::vector<glm::vec3>& axes, int count, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    std::vector<gpu::GuideFieldRecord> records;
+    for (int i = 0; i < count; ++i) {
+        gpu::GuideFieldRecord r{};
+        r.leaf = field.leafAt(0, glm::vec3(0.5f));
+        r.direction = directionInCone(axes[std::size_t(i) % axes.size()], std::cos(glm::radians(15.0f)), unit(rng), unit(rng));
+        r.radiance = 1.0f;
+        r.mixturePdf = r.guidePdf = r.bsdfPdf = 0.25f * HOLLOW_INV_PI;
+        r.bsdfCosine = 1.0f;
+        records.push_back(r);
+    }
+    field.add(records.data(), records.size());
+    field.endPass();
+}
+
+// Each pass's records are added to what the field learned before: once its quadtree resolves two
+// cones of light, a pass lit from one and then a pass lit from the other leave it guiding to both
+// alike (had the last pass replaced the distribution, the first cone would keep only the prior's
+// uniform share).
+TEST(GuideField, EveryPassesRecordsCountAlike) {
+    const glm::vec3 a = glm::normalize(glm::vec3(0.3f, 0.5f, 0.8f)), b = glm::normalize(glm::vec3(-0.6f, 0.2f, 0.7f));
+    GuideField field(unitCubeRoot(), {});
+    for (unsigned pass = 0; pass < 4; ++pass) learnPassFrom(field, {a, b}, 4000, pass);
+    learnPassFrom(field, {a}, 4000, 10);
+    learnPassFrom(field, {b}, 4000, 11);
+    const glm::vec3 n = glm::normalize(a + b), p(0.5f);  // both cones at the same cosine
+    const float pa = fieldPdf(field, p, n, a), pb = fieldPdf(field, p, n, b);
+    EXPECT_GT(pa, 0.67f * pb);
+    EXPECT_LT(pa, 1.5f * pb);
+    EXPECT_GT(pa, 10.0f * fieldPdf(field, p, n, n)) << "between the cones: the prior's share alone";
+}
+
 // Records of an integrand that is 1 + background inside a cone around `light` and background elsewhere,
 // drawn with c = 0.5 from a guide uniform over a cone around `guided` and a uniform "BSDF"; the c the
 // leaf learns with `options`.

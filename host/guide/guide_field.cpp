@@ -136,7 +136,6 @@ void GuideField::splitLeaf(std::size_t index) {
     first.depth += 1;
     // Each half holds half of what the leaf learned, so that its own next records weigh as much.
     first.sampling.scale(0.5f);
-    first.learnedRecords *= 0.5;
     Leaf second = first;
     first.node = child;
     first.hi[int(axis)] = split;
@@ -169,14 +168,14 @@ void GuideField::splitWhileCrowded(std::size_t index, double records, double spl
 void GuideField::learnPassRecords(Leaf& leaf) const {
     const float flux = leaf.collecting.totalFlux();
     if (!(flux > 0.0f) || !(leaf.records > 0.0)) return;  // the distribution stays what it was
-    if (leaf.learnedRecords > 0.0) {
+    if (leaf.learned) {
         leaf.collecting.addFluxOf(leaf.sampling);  // the earlier passes, their prior share within
     } else {
         // The prior keeps the share K / (K + n) of the flux; it fades as later passes add theirs.
         splatPrior(leaf.collecting, priorSplats_[leaf.root], flux * options_.priorCount / float(leaf.records));
     }
     leaf.sampling = std::move(leaf.collecting);
-    leaf.learnedRecords += leaf.records;
+    leaf.learned = true;
 }
 
 void GuideField::endPass() {
@@ -263,7 +262,7 @@ void GuideField::transfer(Archive& a, Field& f) {
         a.field(l.outgoingRadiance);
         a.field(l.directSum);
         a.field(l.directRadiance);
-        a.field(l.learnedRecords);
+        a.field(l.learned);
         transferTree(a, l.sampling);
         transferTree(a, l.collecting);
     }

@@ -32,8 +32,8 @@ struct GuideFieldOptions {
     // A quadrant with more of its cell's flux is subdivided. Not Müller et al.'s 1 %: a leaf's
     // distribution serves every point of its box and is learned from a few thousand records, and at 1 %
     // its fine quadrants followed a few bright records and the parallax of one corner (CPU bench, 64x64,
-    // 4 s x 2, with passes accumulated: corridor-1 2.42 -> 8.61x of pt+nee, corridor-2 4.85 -> 9.20x,
-    // door-ajar 2.28 -> 3.19x, Sponza 0.90 -> 0.93x, sponza-sky 0.65 -> 0.75x, the rest within 4 %).
+    // 4 s x 2, with passes accumulated: corridor-1 2.42 -> 8.60x of pt+nee, corridor-2 4.85 -> 8.96x,
+    // door-ajar 2.28 -> 3.39x, Sponza 0.90 -> 0.93x, sponza-sky 0.65 -> 0.75x, the rest within 2 %).
     float quadSplitFraction = 0.05f;
     std::uint32_t maxQuadDepth = HOLLOW_GUIDE_MAX_QUAD_DEPTH;
     std::uint32_t maxQuadNodes = 1024; // per leaf
@@ -129,7 +129,7 @@ private:
         float outgoingRadiance = 0.0f;  // L_o as the kernels read it: the mean of the last pass with enough
         double directSum = 0.0;         // of the records' light samples, this pass
         float directRadiance = 0.0f;    // the part of L_o the light samples brought, from the same pass
-        double learnedRecords = 0.0;    // the records `sampling` holds, all passes so far (0: the prior alone)
+        bool learned = false;           // `sampling` holds records (else the prior alone)
     };
     template <typename Archive, typename Field>
     static void transfer(Archive& a, Field& field);

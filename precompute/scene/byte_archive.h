@@ -1,8 +1,9 @@
 // Plain-bytes archives for the formats Hollow writes itself (skeleton cache, a film's learned state).
 // ArchiveWriter and ArchiveReader take the same field() calls, so one field list, a template over the
 // archive, defines a format for both directions. Values and vectors of trivially copyable types and
-// strings are stored as their bytes, vectors and strings after a 64-bit count. A reader that would run
-// past its end throws std::runtime_error; callers name the file.
+// strings are stored as their bytes, vectors and strings after a 64-bit count; a bool as one byte, 0 or
+// 1 (another byte read into a bool would be undefined). A reader that would run past its end, or read a
+// bool of another byte, throws std::runtime_error; callers name the file.
 #pragma once
 #include <cstdint>
 #include <cstring>
@@ -28,6 +29,7 @@ public:
         field(std::uint64_t(v.size()));
         raw(v.data(), v.size() * sizeof(T));
     }
+    void field(bool v) { field(std::uint8_t(v ? 1u : 0u)); }
     void field(const std::string& s) {
         field(std::uint64_t(s.size()));
         raw(s.data(), s.size());
@@ -60,6 +62,12 @@ public:
         static_assert(std::is_trivially_copyable_v<T>);
         v.resize(elements(sizeof(T)));
         raw(v.data(), v.size() * sizeof(T));
+    }
+    void field(bool& v) {
+        std::uint8_t byte = 0;
+        field(byte);
+        if (byte > 1u) throw std::runtime_error("a flag that is neither 0 nor 1");
+        v = byte != 0u;
     }
     void field(std::string& s) {
         s.resize(elements(1));

@@ -16,9 +16,10 @@ const std::vector<SamplerInfo>& samplers() {
          kProbabilityFromSpec},
         {Sampler::Guide, "guide",
          "a guide field learned from the render's own paths in passes of doubling length, one cell tree per "
-         "skeleton node region, starting from the skeleton's prior; mixed with the BSDF. Samples 63-126 try "
-         "it: their second half renders without the field (BSDF sampling, roulette by throughput), and from "
-         "sample 127 the render keeps whichever had the smaller relative variance times rays per sample",
+         "skeleton node region, starting from the skeleton's prior; mixed with the BSDF. Samples 63-94 render "
+         "with the field and the next 4 to 32 without it (BSDF sampling, roulette by throughput; 32 on films "
+         "of up to 2048 pixels, 16 at 64x64, 4 from 128x128 up), and from there the render keeps whichever had "
+         "the smaller relative variance times rays per sample",
          true, 0.0f},
         {Sampler::Ppg, "ppg",
          "practical path guiding (Mueller 2017) as a baseline: the same learning on one spatial tree over the "

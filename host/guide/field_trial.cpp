@@ -31,8 +31,13 @@ double exposureOf(const FilmSums& film) {
 
 }  // namespace
 
+std::uint32_t FieldTrial::measuredPerPixel(std::uint64_t pixels) {
+    const std::uint64_t perPixel = pixels ? (kMeasuredSamples + pixels - 1) / pixels : kMeasuredSamples;
+    return std::uint32_t(std::clamp<std::uint64_t>(perPixel, 2, 16));
+}
+
 bool FieldTrial::guided(std::uint32_t sampleIndex) const {
-    if (sampleIndex >= kEndSample) return !verdict_ || verdict_->keepsField;
+    if (sampleIndex >= endSample()) return !verdict_ || verdict_->keepsField;
     // The second half renders unguided only where the trial is under way (not in a shard begun within it).
     return sampleIndex < kHalfSample || !start_;
 }
@@ -82,7 +87,7 @@ TrialHalf FieldTrial::measure(const FilmSums& film, bool guidedHalf) const {
 }
 
 void FieldTrial::afterSample(std::uint32_t sampleIndex, const RenderStats& before, const RenderStats& after) {
-    if (!start_ || sampleIndex < kFirstSample || sampleIndex >= kEndSample) return;
+    if (!start_ || sampleIndex < kFirstSample || sampleIndex >= endSample()) return;
     start_->counts.cameraPaths += after.cameraPaths - before.cameraPaths;
     start_->counts.rays += after.rays - before.rays;
     start_->counts.shadowRays += after.shadowRays - before.shadowRays;
@@ -102,7 +107,7 @@ std::optional<FilmSums> FieldTrial::beforeSample(std::uint32_t sampleIndex, cons
         return std::nullopt;
     }
     if (!guidedHalf_) return std::nullopt;
-    if (sampleIndex == kUnguidedMiddle) {
+    if (sampleIndex == unguidedMiddle()) {
         start_->middle = Snapshot{film.sum, film.squares};
         return std::nullopt;
     }
@@ -172,7 +177,8 @@ std::string FieldTrial::state() const {
 }
 
 void FieldTrial::restore(const std::string& state) {
-    FieldTrial restored(fieldVertexCost_);
+    FieldTrial restored(fieldVertexCost_, 0);
+    restored.measured_ = measured_;
     ArchiveReader r(state);
     transfer(r, restored);
     if (!r.atEnd()) throw std::runtime_error("a field trial state with bytes after its end");

@@ -1,24 +1,31 @@
 // Whether the guide field pays for itself in this render (--sampler guide). A leaf turns guiding off
 // where its records say it does not pay, but the field still costs every vertex its lookup and guided
 // roulette its decisions: on the Cornell box a guide+nee sample was 1.15x better than a pt+nee one and
-// cost 1.4x its time. So the render measures both ways once, on its own samples: in the field's pass 6
-// (samples 63-126) the first half renders guided and the second unguided (the same light sampling,
+// cost 1.4x its time. So the render measures both ways once, on its own samples, in the field's pass 6
+// (samples 63-126): samples 63-94 render guided, the next 2 m unguided (the same light sampling,
 // windows included, with BSDF sampling and roulette by throughput; no lookups, no records), and from
-// sample 127 on the render keeps the one of smaller relative variance per sample times cost per
+// sample 95 + 2 m on the render keeps the one of smaller relative variance per sample times cost per
 // sample, unless guiding cut the variance by a fifth or more (field_trial.cpp says why). Variance: each
 // half's per-pixel sample variance, from the film's sums and squares before and after it, weighed as
 // the bench's relative MSE weighs a pixel's error (1 / (exposed mean^2 + 0.01), mean luminance exposed
-// to 0.18). Cost: counted, not timed, so that the same seed gives the same
-// image on any machine: closest-hit rays plus half a shadow ray, and for a guided sample its field
-// vertices (one per closest-hit ray) at the backend's field vertex cost more.
+// to 0.18). Cost: counted, not timed, so that the same seed gives the same image on any machine:
+// closest-hit rays plus half a shadow ray, and for a guided sample its field vertices (one per
+// closest-hit ray) at the backend's field vertex cost more.
 //
 // Unbiased: which way a sample renders depends only on its index and on samples before it, so each
 // sample is an unbiased estimate. The unguided half is measured on half its samples, fixed in advance:
-// of pixels whose x + y is even its first 16 (samples 95-110), of the others its last 16 (111-126). Those
-// leave the image whatever the verdict; the other half of each pixel's unguided samples enters it where
-// the field retires (they then are samples of the way the render goes on) and leaves it where the field
-// stays: the verdict does not depend on their values, so whether they enter says nothing of them. The
-// film is the plain average of what entered, 16 or 32 samples fewer than were rendered.
+// of pixels whose x + y is even its first m, of the others its last m. Those leave the image whatever
+// the verdict; the other half of each pixel's unguided samples enters it where the field retires (they
+// then are samples of the way the render goes on) and leaves it where the field stays: the verdict does
+// not depend on their values, so whether they enter says nothing of them. The film is the plain average
+// of what entered, m or 2 m samples fewer than were rendered.
+//
+// m depends on the film's size alone (so shards and resumed renders share it): every measured sample is
+// lost, and what the verdict needs is about 32768 of them in all, 2 to 16 per pixel. Where light comes by
+// rare paths the unguided half's tail is seen only in enough samples: 32x32 films, 8 seeds each of
+// corridor-1, corridor-2 and door-ajar, retired the field in 3 of 24 renders with 8 per pixel (8192 in
+// all), in none with 16; 64x64 films with 8 (32768) in none of 24, the guided half's variance at most
+// 0.45 of the unguided one's there (the rule retires above 0.8).
 #pragma once
 #include <cstdint>
 #include <optional>
@@ -57,22 +64,30 @@ struct TrialCounts {
 
 class FieldTrial {
 public:
-    static constexpr std::uint32_t kFirstSample = 63;  // pass 6: samples 63 .. 126
+    static constexpr std::uint32_t kFirstSample = 63;  // in pass 6: samples 63 .. 126
     static constexpr std::uint32_t kHalfSample = 95;
-    static constexpr std::uint32_t kUnguidedMiddle = 111;  // where the unguided half's halves meet
-    static constexpr std::uint32_t kEndSample = 127;
+    static constexpr std::uint64_t kMeasuredSamples = 32768;  // unguided samples measured, over the film
 
-    explicit FieldTrial(double fieldVertexCost) : fieldVertexCost_(fieldVertexCost) {}
+    // The unguided samples measured per pixel of a film of `pixels` pixels (m above), and the sample at
+    // which the trial ends there.
+    static std::uint32_t measuredPerPixel(std::uint64_t pixels);
+    static std::uint32_t endSample(std::uint64_t pixels) { return kHalfSample + 2u * measuredPerPixel(pixels); }
 
+    FieldTrial(double fieldVertexCost, std::uint64_t filmPixels)
+        : fieldVertexCost_(fieldVertexCost), measured_(measuredPerPixel(filmPixels)) {}
+
+    // Where the unguided half's halves meet, and where the trial ends.
+    std::uint32_t unguidedMiddle() const { return kHalfSample + measured_; }
+    std::uint32_t endSample() const { return kHalfSample + 2u * measured_; }
     // Whether sample sampleIndex renders with the field (beforeSample has seen it).
     bool guided(std::uint32_t sampleIndex) const;
     // Whether before sample sampleIndex the trial reads the film (beforeSample's film must be current).
-    static bool readsFilm(std::uint32_t sampleIndex) {
-        return sampleIndex == kFirstSample || sampleIndex == kHalfSample || sampleIndex == kUnguidedMiddle ||
-               sampleIndex == kEndSample;
+    bool readsFilm(std::uint32_t sampleIndex) const {
+        return sampleIndex == kFirstSample || sampleIndex == kHalfSample || sampleIndex == unguidedMiddle() ||
+               sampleIndex == endSample();
     }
     // Before sample sampleIndex: the film of the samples before it. Where the trial ends (sample
-    // kEndSample), the film the render goes on from: the one before the unguided half, plus, where the
+    // endSample()), the film the render goes on from: the one before the unguided half, plus, where the
     // field retires, each pixel's unguided samples that were not measured. (All unguided samples in where
     // the field stays gave a corridor's image 3x the error at 20 s, their variance among a few hundred
     // guided samples'; the measured ones in only where it retires would enter depending on their values.)
@@ -108,6 +123,7 @@ private:
     static void transfer(Archive& a, Trial& trial);
 
     double fieldVertexCost_;
+    std::uint32_t measured_;  // unguided samples measured per pixel
     std::optional<Start> start_;
     std::optional<TrialHalf> guidedHalf_;  // the first half, once measured
     std::optional<TrialVerdict> verdict_;

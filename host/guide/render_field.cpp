@@ -42,7 +42,7 @@ std::optional<FieldTrial> renderTrial(const IntegratorSettings& settings, double
     if (!settings.guided() || settings.sampler.sampler != Sampler::Guide) {
         return std::nullopt;
     }
-    return FieldTrial(fieldVertexCost);
+    return FieldTrial(fieldVertexCost, std::uint64_t(settings.width) * settings.height);
 }
 
 std::string fieldLearnedState(const GuideField& field, const FieldTrial* trial) {

@@ -49,7 +49,7 @@ void restoreFieldLearned(GuideField& field, FieldTrial* trial, const std::string
 // from (loadFilm); then the stage the sample renders at (unguided where the trial says so, else fixed).
 template <typename ReadFilm, typename LoadFilm>
 GuideStage trialStage(FieldTrial& trial, std::uint32_t sampleIndex, ReadFilm readFilm, LoadFilm loadFilm) {
-    if (FieldTrial::readsFilm(sampleIndex)) {
+    if (trial.readsFilm(sampleIndex)) {
         if (std::optional<FilmSums> goOnFrom = trial.beforeSample(sampleIndex, readFilm())) loadFilm(*goOnFrom);
     }
     return trial.guided(sampleIndex) ? GuideStage::Fixed : GuideStage::Unguided;

@@ -195,24 +195,29 @@ TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
         << "the comparison must be able to fail";
 }
 
-// Through the field's trial (samples 63-126, guide/field_trial.h) the furnace stays exact on both
-// backends, whatever the render keeps after it, the unguided half's measured samples left out of the image
-// (and the rest too where the field stays); and a render resumed inside the trial's second half (from sample
-// 100's film, and from 115's, past the unguided half's middle) or after it (130's: where the field retired,
-// the GPU's kernels are compiled without it from the resumed render's first sample, and from sample 127 in
-// the uninterrupted one) goes on exactly as the uninterrupted one.
+// Through the field's trial (guide/field_trial.h) the furnace stays exact on both backends, whatever the
+// render keeps after it, the unguided half's measured samples left out of the image (and the rest too where
+// the field stays): on a film of 8x8 pixels (unguided samples 95-126, 16 of them measured) and of 64x64 (95-110,
+// 8 measured). A render resumed inside the trial's second half (16x16: from sample 100's film, and from 115's,
+// past the unguided half's middle) or after it (130's: where the field retired, the GPU's kernels are
+// compiled without it from the resumed render's first sample, and from sample 127 in the uninterrupted one)
+// goes on exactly as the uninterrupted one.
 TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
     const std::string furnace = repoScene("furnace");
     auto f = fieldSampler(Sampler::Guide, furnace, 48);
     for (Backend backend : {Backend::Cpu, Backend::Gpu}) {
-        RenderResult r = renderForTest(ctx(), furnace, 8, 8, FieldTrial::kEndSample + 13, 64, true, 41, backend, f->sampler);
-        ASSERT_TRUE(r.fieldTrial.has_value()) << "the render must have gone through the trial";
-        const std::uint32_t unguided = FieldTrial::kEndSample - FieldTrial::kHalfSample;
-        const std::uint32_t left = r.fieldTrial->keepsField ? unguided : unguided / 2;
-        EXPECT_EQ(r.film.sum[0].w, double(FieldTrial::kEndSample + 13 - left))
-            << "the measured unguided samples are not in the image, nor, where the field stays, the others";
-        FilmStats stats = blockStats(r.film, 0, 0, 8, 8, -1);
-        EXPECT_NEAR(stats.mean, 2.0, sidakZThreshold(2) * stats.standardError) << (backend == Backend::Gpu ? "GPU" : "CPU");
+        for (std::uint32_t side : {8u, 64u}) {
+            const std::uint32_t end = FieldTrial::endSample(side * side);
+            RenderResult r = renderForTest(ctx(), furnace, side, side, end + 13, 64, true, 41, backend, f->sampler);
+            ASSERT_TRUE(r.fieldTrial.has_value()) << "the render must have gone through the trial";
+            const std::uint32_t unguided = end - FieldTrial::kHalfSample;
+            const std::uint32_t left = r.fieldTrial->keepsField ? unguided : unguided / 2;
+            EXPECT_EQ(r.film.sum[0].w, double(end + 13 - left))
+                << "the measured unguided samples are not in the image, nor, where the field stays, the others";
+            FilmStats stats = blockStats(r.film, 0, 0, side, side, -1);
+            EXPECT_NEAR(stats.mean, 2.0, sidakZThreshold(4) * stats.standardError)
+                << (backend == Backend::Gpu ? "GPU " : "CPU ") << side;
+        }
     }
     const LoadedScene cornell = loadTestScene(repoScene("cornell-box"));
     auto c = fieldSampler(Sampler::Guide, repoScene("cornell-box"), 48);
@@ -225,7 +230,7 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
                 s.guide = c->sampler.guide;
             }, backend);
         };
-        const std::uint32_t end = FieldTrial::kEndSample + 5;
+        const std::uint32_t end = FieldTrial::endSample(16 * 16) + 5;
         FilmSums whole = render(0, end, nullptr);
         for (std::uint32_t stop : {100u, 115u, 130u}) {
             FilmSums firstPart = render(0, stop, nullptr);

@@ -8,15 +8,18 @@
 namespace hollow {
 namespace {
 
-constexpr std::uint32_t kPixels = 16;
+constexpr std::uint32_t kPixels = 16;     // a film of one row: 16 unguided samples measured per pixel
+constexpr std::uint32_t kWidePixels = 4096;  // 8 per pixel
 constexpr double kFieldVertexCost = 0.6;
 
 // One trial driven through samples first .. end - 1: every pixel of a guided sample gets mean +- guidedSpread
-// (alternating by sample), of an unguided one mean +- unguidedSpread, plus lateShift from sample
-// kUnguidedMiddle on; each sample counts its rays.
+// (alternating by sample), of an unguided one mean +- unguidedSpread, plus lateShift from the unguided
+// half's middle on; each sample counts its rays.
 struct TrialRun {
-    FieldTrial trial{kFieldVertexCost};
-    FilmSums film = emptyFilm(kPixels, 1);
+    explicit TrialRun(std::uint32_t pixels = kPixels) : trial(kFieldVertexCost, pixels), film(emptyFilm(pixels, 1)) {}
+
+    FieldTrial trial;
+    FilmSums film;
     RenderStats stats;
     double mean = 0.5, guidedSpread = 0.1, unguidedSpread = 0.2, lateShift = 0.0;
     std::uint64_t guidedRays = 7, unguidedRays = 5, shadowRays = 2;
@@ -25,22 +28,23 @@ struct TrialRun {
     void run(std::uint32_t first, std::uint32_t end) {
         for (std::uint32_t i = first; i < end; ++i) {
             if (i == FieldTrial::kHalfSample) meanAtHalf = film.sum[0].x / film.sum[0].w;
-            if (i == FieldTrial::kEndSample) meanAtEnd = film.sum[0].x / film.sum[0].w;
-            if (FieldTrial::readsFilm(i)) {
+            if (i == trial.endSample()) meanAtEnd = film.sum[0].x / film.sum[0].w;
+            if (trial.readsFilm(i)) {
                 if (std::optional<FilmSums> goOnFrom = trial.beforeSample(i, film)) film = *goOnFrom;
             }
             const bool guided = trial.guided(i);
             const double spread = guided ? guidedSpread : unguidedSpread;
             const double x = mean + ((i & 1u) ? spread : -spread) +
-                             (!guided && i >= FieldTrial::kUnguidedMiddle ? lateShift : 0.0);
+                             (!guided && i >= trial.unguidedMiddle() ? lateShift : 0.0);
             const RenderStats before = stats;
-            for (std::uint32_t p = 0; p < kPixels; ++p) {
+            const std::uint64_t pixels = film.sum.size();
+            for (std::uint32_t p = 0; p < pixels; ++p) {
                 std::uint64_t nonFinite = 0;
                 addSample(film, p, glm::vec3(float(x)), nonFinite);
             }
-            stats.cameraPaths += kPixels;
-            stats.rays += kPixels * (guided ? guidedRays : unguidedRays);
-            stats.shadowRays += kPixels * shadowRays;
+            stats.cameraPaths += pixels;
+            stats.rays += pixels * (guided ? guidedRays : unguidedRays);
+            stats.shadowRays += pixels * shadowRays;
             trial.afterSample(i, before, stats);
         }
     }
@@ -57,36 +61,52 @@ double expectedVariance(double filmMean, double mean, double spread, double n) {
     return exposure * exposure * variance / (0.18 * 0.18 + 0.01);
 }
 
+// About 32768 unguided samples measured over the film, 2 to 16 per pixel, fixed by its size.
+TEST(FieldTrial, MeasuresMoreSamplesPerPixelOnSmallerFilms) {
+    EXPECT_EQ(FieldTrial::measuredPerPixel(1), 16u);
+    EXPECT_EQ(FieldTrial::measuredPerPixel(2048), 16u);
+    EXPECT_EQ(FieldTrial::measuredPerPixel(3000), 11u);  // 10.9, rounded up
+    EXPECT_EQ(FieldTrial::measuredPerPixel(64 * 64), 8u);
+    EXPECT_EQ(FieldTrial::measuredPerPixel(128 * 128), 2u);
+    EXPECT_EQ(FieldTrial::measuredPerPixel(3840 * 2160), 2u);
+    EXPECT_EQ(FieldTrial::endSample(64 * 64), FieldTrial::kHalfSample + 16u);
+    EXPECT_EQ(FieldTrial(kFieldVertexCost, 64 * 64).unguidedMiddle(), FieldTrial::kHalfSample + 8u);
+}
+
 TEST(FieldTrial, MeasuresBothHalvesAndKeepsTheCheaperError) {
-    TrialRun run;
-    run.run(0, FieldTrial::kEndSample + 1);
-    ASSERT_TRUE(run.trial.verdict().has_value());
-    const TrialVerdict& v = *run.trial.verdict();
-    // Within the float rounding of the luminance the exposure is taken from (shared/sampling.h).
-    // The guided half: all 32 samples; the unguided one: the 16 measured of each pixel.
-    EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtHalf, 0.5, 0.1, 32.0), 1.0, 1e-6);
-    EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtEnd, 0.5, 0.2, 16.0), 1.0, 1e-6);
-    EXPECT_DOUBLE_EQ(v.guided.cost, 7.0 * (1.0 + kFieldVertexCost) + 0.5 * 2.0);
-    EXPECT_DOUBLE_EQ(v.unguided.cost, 5.0 + 0.5 * 2.0);
-    // Guided: a quarter of the variance at 12.2 / 6 of the cost.
-    EXPECT_TRUE(v.keepsField);
-    EXPECT_TRUE(run.trial.guided(FieldTrial::kEndSample));
+    for (std::uint32_t pixels : {kPixels, kWidePixels}) {
+        TrialRun run(pixels);
+        const std::uint32_t end = run.trial.endSample();
+        run.run(0, end + 1);
+        ASSERT_TRUE(run.trial.verdict().has_value());
+        const TrialVerdict& v = *run.trial.verdict();
+        // Within the float rounding of the luminance the exposure is taken from (shared/sampling.h).
+        // The guided half: all its 32 samples; the unguided one: those measured of each pixel.
+        const double measured = FieldTrial::measuredPerPixel(pixels);
+        EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtHalf, 0.5, 0.1, 32.0), 1.0, 1e-6) << pixels;
+        EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtEnd, 0.5, 0.2, measured), 1.0, 1e-6) << pixels;
+        EXPECT_DOUBLE_EQ(v.guided.cost, 7.0 * (1.0 + kFieldVertexCost) + 0.5 * 2.0);
+        EXPECT_DOUBLE_EQ(v.unguided.cost, 5.0 + 0.5 * 2.0);
+        // Guided: a quarter of the variance at 12.2 / 6 of the cost.
+        EXPECT_TRUE(v.keepsField);
+        EXPECT_TRUE(run.trial.guided(end));
 
-    TrialRun costly;  // guided: 0.9 of the variance at 3.2x the cost
-    costly.guidedSpread = 0.2 * std::sqrt(0.9);
-    costly.guidedRays = 12;
-    costly.run(0, FieldTrial::kEndSample + 1);
-    ASSERT_TRUE(costly.trial.verdict().has_value());
-    EXPECT_FALSE(costly.trial.verdict()->keepsField);
-    EXPECT_FALSE(costly.trial.guided(FieldTrial::kEndSample));
-    EXPECT_FALSE(costly.trial.guided(100000));
+        TrialRun costly(pixels);  // guided: 0.9 of the variance at 3.2x the cost
+        costly.guidedSpread = 0.2 * std::sqrt(0.9);
+        costly.guidedRays = 12;
+        costly.run(0, end + 1);
+        ASSERT_TRUE(costly.trial.verdict().has_value());
+        EXPECT_FALSE(costly.trial.verdict()->keepsField);
+        EXPECT_FALSE(costly.trial.guided(end));
+        EXPECT_FALSE(costly.trial.guided(100000));
 
-    TrialRun cut;  // guided: 0.7 of the variance, at the same 3.2x cost: a cut too large to retire on
-    cut.guidedSpread = 0.2 * std::sqrt(0.7);
-    cut.guidedRays = 12;
-    cut.run(0, FieldTrial::kEndSample + 1);
-    ASSERT_TRUE(cut.trial.verdict().has_value());
-    EXPECT_TRUE(cut.trial.verdict()->keepsField);
+        TrialRun cut(pixels);  // guided: 0.7 of the variance, at the same 3.2x cost: a cut too large to retire on
+        cut.guidedSpread = 0.2 * std::sqrt(0.7);
+        cut.guidedRays = 12;
+        cut.run(0, end + 1);
+        ASSERT_TRUE(cut.trial.verdict().has_value());
+        EXPECT_TRUE(cut.trial.verdict()->keepsField);
+    }
 }
 
 // Where the trial ends, the render goes on from the film before the unguided half: those samples only measured.
@@ -94,34 +114,37 @@ TEST(FieldTrial, GivesBackTheFilmBeforeTheUnguidedHalf) {
     TrialRun run;
     run.run(0, FieldTrial::kHalfSample);
     const FilmSums beforeUnguided = run.film;
-    run.run(FieldTrial::kHalfSample, FieldTrial::kEndSample);
-    std::optional<FilmSums> goOnFrom = run.trial.beforeSample(FieldTrial::kEndSample, run.film);
+    run.run(FieldTrial::kHalfSample, run.trial.endSample());
+    std::optional<FilmSums> goOnFrom = run.trial.beforeSample(run.trial.endSample(), run.film);
     ASSERT_TRUE(goOnFrom.has_value());
     EXPECT_EQ(goOnFrom->sum, beforeUnguided.sum);
     EXPECT_EQ(goOnFrom->squares, beforeUnguided.squares);
-    EXPECT_FALSE(run.trial.beforeSample(FieldTrial::kEndSample, run.film).has_value()) << "only once";
+    EXPECT_FALSE(run.trial.beforeSample(run.trial.endSample(), run.film).has_value()) << "only once";
 }
 
 // Where the field retires, each pixel keeps the unguided samples the trial did not measure: of pixels with
-// x + y even the last 16 (which the late shift marks), of the others the first 16.
+// x + y even the later ones (which the late shift marks), of the others the earlier ones.
 TEST(FieldTrial, WhereTheFieldRetiresKeepsTheUnguidedSamplesItDidNotMeasure) {
-    TrialRun run;
-    run.guidedSpread = 0.2;  // no better per sample, and dearer
-    run.guidedRays = 12;
-    run.lateShift = 0.25;
-    run.run(0, FieldTrial::kHalfSample);
-    const FilmSums beforeUnguided = run.film;
-    run.run(FieldTrial::kHalfSample, FieldTrial::kEndSample);
-    std::optional<FilmSums> goOnFrom = run.trial.beforeSample(FieldTrial::kEndSample, run.film);
-    ASSERT_TRUE(goOnFrom.has_value());
-    ASSERT_TRUE(run.trial.retired());
-    const double high = double(float(0.5 + 0.2)), low = double(float(0.5 - 0.2));
-    const double lateHigh = double(float(0.75 + 0.2)), lateLow = double(float(0.75 - 0.2));
-    for (std::uint32_t p = 0; p < kPixels; ++p) {
-        const bool even = p % 2 == 0;  // one row: x + y = p
-        const double kept = 8.0 * (even ? lateHigh + lateLow : high + low);
-        EXPECT_EQ(goOnFrom->sum[p].w, beforeUnguided.sum[p].w + 16.0) << p;
-        EXPECT_NEAR(goOnFrom->sum[p].x, beforeUnguided.sum[p].x + kept, 1e-9) << p;
+    for (std::uint32_t pixels : {kPixels, kWidePixels}) {
+        TrialRun run(pixels);
+        run.guidedSpread = 0.2;  // no better per sample, and dearer
+        run.guidedRays = 12;
+        run.lateShift = 0.25;
+        run.run(0, FieldTrial::kHalfSample);
+        const FilmSums beforeUnguided = run.film;
+        run.run(FieldTrial::kHalfSample, run.trial.endSample());
+        std::optional<FilmSums> goOnFrom = run.trial.beforeSample(run.trial.endSample(), run.film);
+        ASSERT_TRUE(goOnFrom.has_value());
+        ASSERT_TRUE(run.trial.retired());
+        const double high = double(float(0.5 + 0.2)), low = double(float(0.5 - 0.2));
+        const double lateHigh = double(float(0.75 + 0.2)), lateLow = double(float(0.75 - 0.2));
+        const double kept = FieldTrial::measuredPerPixel(pixels);  // as many as were measured
+        for (std::uint32_t p = 0; p < pixels; ++p) {
+            const bool even = p % 2 == 0;  // one row: x + y = p
+            const double keptSum = kept / 2.0 * (even ? lateHigh + lateLow : high + low);
+            ASSERT_EQ(goOnFrom->sum[p].w, beforeUnguided.sum[p].w + kept) << pixels << " " << p;
+            ASSERT_NEAR(goOnFrom->sum[p].x, beforeUnguided.sum[p].x + keptSum, 1e-9) << pixels << " " << p;
+        }
     }
 }
 
@@ -130,18 +153,21 @@ TEST(FieldTrial, RendersItsSecondHalfUnguidedOnlyWhenItSawTheFirst) {
     run.run(0, FieldTrial::kHalfSample + 1);
     for (std::uint32_t i : {0u, 62u, 63u, 94u}) EXPECT_TRUE(run.trial.guided(i)) << i;
     EXPECT_FALSE(run.trial.guided(FieldTrial::kHalfSample));
-    EXPECT_FALSE(run.trial.guided(FieldTrial::kEndSample - 1));
+    EXPECT_FALSE(run.trial.guided(run.trial.endSample() - 1));
 
     TrialRun shard;  // begun within the trial: never sees sample 63, so nothing to compare
-    shard.run(70, FieldTrial::kEndSample + 1);
+    shard.run(70, shard.trial.endSample() + 1);
     EXPECT_TRUE(shard.trial.guided(FieldTrial::kHalfSample));
     EXPECT_FALSE(shard.trial.verdict().has_value());
-    EXPECT_TRUE(shard.trial.guided(FieldTrial::kEndSample));
+    EXPECT_TRUE(shard.trial.guided(shard.trial.endSample()));
 }
 
+// Stops before, inside and after each half (the film is 16 pixels: unguided samples 95-126, their halves
+// meeting at 111).
 TEST(FieldTrial, GoesOnExactlyFromItsState) {
     for (std::uint32_t stop : {64u, 95u, 100u, 111u, 115u, 127u}) {
         TrialRun whole, first;
+        ASSERT_EQ(whole.trial.unguidedMiddle(), 111u);
         whole.guidedSpread = first.guidedSpread = 0.15;
         whole.run(0, 140);
         first.run(0, stop);
@@ -163,7 +189,7 @@ TEST(FieldTrial, RefusesBytesThatAreNotItsState) {
     TrialRun run;
     run.run(0, 100);
     const std::string state = run.trial.state();
-    FieldTrial trial(kFieldVertexCost);
+    FieldTrial trial(kFieldVertexCost, kPixels);
     EXPECT_THROW(trial.restore(state.substr(0, state.size() - 1)), std::runtime_error);
     EXPECT_THROW(trial.restore(state + "x"), std::runtime_error);
     EXPECT_THROW(trial.restore(std::string(1, char(16))), std::runtime_error);

@@ -227,11 +227,13 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
     }
     if (r.fieldTrial) {
         const TrialVerdict& v = *r.fieldTrial;
+        const std::uint64_t pixels = std::uint64_t(job.settings.width) * job.settings.height;
         std::fprintf(stderr,
-                     "guide field trial (samples %u-%u): guided %.3g relative variance x %.2f rays per sample, "
-                     "unguided %.3g x %.2f: %s\n",
-                     FieldTrial::kFirstSample, FieldTrial::kEndSample - 1, v.guided.variance, v.guided.cost,
-                     v.unguided.variance, v.unguided.cost,
+                     "guide field trial (samples %u-%u guided, %u-%u not, %u of those measured per pixel): guided "
+                     "%.3g relative variance x %.2f rays per sample, unguided %.3g x %.2f: %s\n",
+                     FieldTrial::kFirstSample, FieldTrial::kHalfSample - 1, FieldTrial::kHalfSample,
+                     FieldTrial::endSample(pixels) - 1, FieldTrial::measuredPerPixel(pixels), v.guided.variance,
+                     v.guided.cost, v.unguided.variance, v.unguided.cost,
                      v.keepsField ? "the field stays (none of the unguided samples is in the image)"
                                   : "the field retired (BSDF sampling and roulette by throughput since; of the unguided "
                                     "samples, the half not measured is in the image)");

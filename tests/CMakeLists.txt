@@ -107,6 +107,8 @@ hollow_cli_failure(aov_needs_skeleton "--aov and --guide-ply show the skeleton g
 hollow_cli_failure(guide_at_needs_field "--guide-at shows the learned guide field: it needs --sampler guide or ppg" render --spp 1 --res 8x8 --sampler bsdf --guide-at 0,0,0 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(bad_guide_at "--guide-at 1,2: expected X,Y,Z" render --spp 1 --res 8x8 --sampler ppg --guide-at 1,2 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(auto_needs_mis "--c-skel auto needs --sampler mis" render --spp 1 --res 8x8 --sampler skeleton --c-skel auto ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(c_skel_needs_mis "--c-skel 0.3 needs --sampler mis" render --spp 1 --res 8x8 --sampler guide --c-skel 0.3 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
+hollow_cli_failure(s_needs_lobe "--s needs --sampler mis or skeleton" render --spp 1 --res 8x8 --sampler bsdf --s 4 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(bad_c_skel "--c-skel 1.5: expected a number in \\[0, 1\\] or auto" render --spp 1 --res 8x8 --c-skel 1.5 ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 hollow_cli_failure(bad_output_extension "output must end in .exr or .png" render --spp 1 --res 8x8 --out x.jpg ${PROJECT_SOURCE_DIR}/scenes/furnace/furnace.json)
 if(EXISTS ${ASSIMP_GLTF})

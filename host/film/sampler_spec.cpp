@@ -76,8 +76,13 @@ SamplerSpec resolveSamplerSpec(const SamplerArgs& a, const RenderSettings& descr
     // film, so resumed renders and shards stay exact, and it retires where the lobe does not pay.
     const bool defaultAuto = a.cSkel.empty() && spec.sampler == Sampler::Mis && !descriptor.skeletonProbability;
     spec.adaptive = a.cSkel == "auto" || defaultAuto;
-    if (spec.adaptive && spec.sampler != Sampler::Mis) {
-        throw std::invalid_argument("--c-skel auto needs --sampler mis");
+    // Only mis mixes the lobe with a probability, and only the lobe's samplers have an exponent: given to
+    // another sampler, the flag would change nothing.
+    if (!a.cSkel.empty() && spec.sampler != Sampler::Mis) {
+        throw std::invalid_argument("--c-skel " + a.cSkel + " needs --sampler mis");
+    }
+    if (a.exponent >= 0.0f && spec.sampler != Sampler::Mis && spec.sampler != Sampler::Skeleton) {
+        throw std::invalid_argument("--s needs --sampler mis or skeleton (the exponent of their lobe)");
     }
     if (!spec.adaptive) {
         std::string error = a.cSkel.empty() ? std::string() : checkSkeletonProbability(a.cSkel);

@@ -75,9 +75,9 @@ struct SamplerArgs {
     std::string windows;     // "on", "off" or empty (on)
 };
 
-// Command line over the descriptor's render block over the defaults (nee on; mis: c and s learned per
-// node, --c-skel auto, unless a c is given; s 8). Throws
-// std::invalid_argument naming the flag for combinations that mean nothing (--c-skel auto without mis).
+// Command line over the descriptor's render block over the defaults (sampler mis, nee on; mis: c and s
+// learned per node, --c-skel auto, unless a c is given; s 8). Throws std::invalid_argument naming the
+// flag for combinations that mean nothing (--c-skel without mis, --s without a lobe).
 SamplerSpec resolveSamplerSpec(const SamplerArgs& args, const RenderSettings& descriptor);
 
 // "--c-skel C" validation for the command line: empty when `text` is a number in [0, 1] or auto.

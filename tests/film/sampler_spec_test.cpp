@@ -32,8 +32,9 @@ TEST(SamplerSpec, CommandLineOverDescriptorOverDefaults) {
 
 TEST(SamplerSpec, EachSamplerSetsTheLobeProbabilityTheKernelsUse) {
     RenderSettings descriptor;
-    EXPECT_FLOAT_EQ(resolveSamplerSpec({"bsdf", "0.5"}, descriptor).lobeProbability(), 0.0f);
-    EXPECT_FLOAT_EQ(resolveSamplerSpec({"skeleton", "0.5"}, descriptor).lobeProbability(), 1.0f);
+    EXPECT_FLOAT_EQ(resolveSamplerSpec({"bsdf"}, descriptor).lobeProbability(), 0.0f);
+    EXPECT_FLOAT_EQ(resolveSamplerSpec({"skeleton"}, descriptor).lobeProbability(), 1.0f);
+    EXPECT_FLOAT_EQ(resolveSamplerSpec({"guide"}, descriptor).lobeProbability(), 0.0f) << "no lobe: a field";
     SamplerSpec adaptive = resolveSamplerSpec({"mis", "auto"}, descriptor);
     EXPECT_TRUE(adaptive.adaptive);
     EXPECT_TRUE(adaptive.guided()) << "c = 0 everywhere at first, but per node it is learned";
@@ -48,6 +49,10 @@ TEST(SamplerSpec, EachSamplerSetsTheLobeProbabilityTheKernelsUse) {
 TEST(SamplerSpec, RefusesWhatMeansNothing) {
     RenderSettings descriptor;
     EXPECT_THROW(resolveSamplerSpec({"skeleton", "auto"}, descriptor), std::invalid_argument);
+    EXPECT_THROW(resolveSamplerSpec({"skeleton", "0.5"}, descriptor), std::invalid_argument) << "c is mis's";
+    EXPECT_THROW(resolveSamplerSpec({"guide", "0.5"}, descriptor), std::invalid_argument);
+    EXPECT_THROW(resolveSamplerSpec({"guide", "", 4.0f}, descriptor), std::invalid_argument) << "no lobe, no s";
+    EXPECT_FLOAT_EQ(resolveSamplerSpec({"skeleton", "", 4.0f}, descriptor).exponent, 4.0f);
     EXPECT_THROW(resolveSamplerSpec({"mis", "1.5"}, descriptor), std::invalid_argument);
     EXPECT_THROW(resolveSamplerSpec({"cosine"}, descriptor), std::invalid_argument);
     EXPECT_THROW(resolveSamplerSpec({"mis", "", -1.0f, "", "guided"}, descriptor), std::invalid_argument)

@@ -44,13 +44,18 @@ std::uint32_t frameFlags(const IntegratorSettings& s, GuideStage stage) {
 
 std::vector<gpu::Window> frameWindows(const IntegratorSettings& s, const gpu::SceneLights& lights) {
     std::vector<gpu::Window> windows;
-    if (!s.guided() || !s.sampler.windows || lights.environment == HOLLOW_INVALID_INDEX) return windows;
+    if (!s.guided() || !s.sampler.windows || lights.environment == HOLLOW_INVALID_INDEX ||
+        !windowsCoverEnough(*s.guide.skeleton)) {
+        return windows;
+    }
     for (const SkeletonPortal& w : s.guide.skeleton->windows) {
         if (windows.size() == HOLLOW_MAX_WINDOWS) break;
         windows.push_back(gpu::makeWindow(w.corner, w.edgeU, w.edgeV));
     }
     return windows;
 }
+
+bool windowsCoverEnough(const SkeletonPrecompute& skeleton) { return skeleton.windowCoverage >= kMinWindowCoverage; }
 
 gpu::FrameBlock frameBlock(const gpu::FrameUniforms& frame, const std::vector<gpu::Window>& windows) {
     gpu::FrameBlock b{};

@@ -70,9 +70,16 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& settings, const g
                                      GuideStage stage);
 
 // The windows the render's environment light samples go through (shared/window_sampling.h): the
-// skeleton's, where it has one, the sampler takes them (--windows) and there is an environment map;
-// makeFrameUniforms counts them in the frame's lights.
+// skeleton's, where it has one, they cover enough of the sky (windowsCoverEnough), the sampler takes
+// them (--windows) and there is an environment map; makeFrameUniforms counts them in the frame's lights.
 std::vector<gpu::Window> frameWindows(const IntegratorSettings& settings, const gpu::SceneLights& lights);
+
+// Whether the skeleton's windows cover enough of the sky seen from inside to sample it through them:
+// every light sample and every ray that leaves the scene tests each window, which only pays where they
+// are most of the way out. Under Sponza's atrium, open above, its eight windows cover 2 %, and with them
+// sponza-sky's guide+nee drew 0.85x the samples of --windows off in equal time, no better each.
+inline constexpr float kMinWindowCoverage = 0.5f;
+bool windowsCoverEnough(const SkeletonPrecompute& skeleton);
 
 // The frame's storage buffer as the kernels read it: the frame and its windows.
 gpu::FrameBlock frameBlock(const gpu::FrameUniforms& frame, const std::vector<gpu::Window>& windows);

@@ -23,12 +23,10 @@ HOLLOW_BEGIN
 #define HOLLOW_LIGHT_GROUP_SUN 2u
 
 // The least share of its weight by power that the environment or the sun keeps at a point inside where
-// the windows say it does not reach: what window sampling leaves to the map (window_sampling.h), or
-// more where the skeleton measured more of the sky beside the windows (SceneLights.skyBesideWindows:
-// sky-room 0 %, hotel-room 16 %, Sponza's atrium, open to the sky above, 98 %).
-#define HOLLOW_UNSEEN_SKY_SHARE (1.0f - HOLLOW_WINDOW_SAMPLE_SHARE)
-
-HOLLOW_FN float unseenSkyShare(SceneLights lights) { return max(HOLLOW_UNSEEN_SKY_SHARE, lights.skyBesideWindows); }
+// the windows say it does not reach: what window sampling leaves to the map (window_sampling.h), which
+// is at least the sky the skeleton measured beside the windows (SceneLights.skyBesideWindows: sky-room
+// 0 %, hotel-room 16 %, Sponza's atrium, open to the sky above, 98 %).
+HOLLOW_FN float unseenSkyShare(SceneLights lights) { return 1.0f - windowSampleShare(lights); }
 
 // Lights at the head of the list that are the scene's own: those before the first light at infinity.
 HOLLOW_FN uint localLightCount(SceneLights lights) {

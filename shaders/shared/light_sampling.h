@@ -84,8 +84,9 @@ HOLLOW_FN LightSample sampleEnvironmentLight(SceneLights lights, Light light, ve
     ls.isDelta = false;
     ls.distance = HOLLOW_INFINITE_DISTANCE;
     float mapPdf;
-    bool throughWindow = HOLLOW_WINDOWS_COMPILED && v < HOLLOW_WINDOW_SAMPLE_SHARE && lights.windowCount > 0u &&
-                         sampleWindows(lights, origin, v / HOLLOW_WINDOW_SAMPLE_SHARE, u, ls.direction);
+    float share = windowSampleShare(lights);
+    bool throughWindow = HOLLOW_WINDOWS_COMPILED && v < share && lights.windowCount > 0u &&
+                         sampleWindows(lights, origin, v / share, u, ls.direction);
     if (throughWindow) {
         vec2 uv = environmentUv(lights, ls.direction);
         uvec2 t = environmentTexel(lights, uv);

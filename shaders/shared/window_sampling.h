@@ -29,6 +29,14 @@ HOLLOW_BEGIN
 // the openings the skeleton missed.
 #define HOLLOW_WINDOW_SAMPLE_SHARE 0.75f
 
+// ... and no more than the share of the sky seen from inside that the windows cover (1 -
+// SceneLights.skyBesideWindows): sky-room's window covers all of it and hotel-room's 84 %, but under
+// Sponza's atrium, open to the sky above, its eight windows cover 2 %, and with three samples in four
+// through them sponza-sky's guide+nee had 1.3x the relative MSE of --windows off at equal time.
+HOLLOW_FN float windowSampleShare(SceneLights lights) {
+    return min(HOLLOW_WINDOW_SAMPLE_SHARE, 1.0f - lights.skyBesideWindows);
+}
+
 HOLLOW_FN float windowWeightSum(SceneLights lights, vec3 x) {
     float sum = 0.0f;
     for (uint k = 0u; k < lights.windowCount; ++k) {
@@ -96,7 +104,8 @@ HOLLOW_FN float environmentLightPdf(SceneLights lights, vec3 x, vec3 d, float ma
     if (!(w.weightSum > 0.0f)) {
         return mapPdf;
     }
-    return HOLLOW_WINDOW_SAMPLE_SHARE * w.pdf + (1.0f - HOLLOW_WINDOW_SAMPLE_SHARE) * mapPdf;
+    float share = windowSampleShare(lights);
+    return share * w.pdf + (1.0f - share) * mapPdf;
 }
 
 HOLLOW_END

@@ -70,6 +70,29 @@ TEST(SamplerSpec, FrameFlagsFollowTheSpec) {
     EXPECT_EQ(makeFrameUniforms(settings, finiteLights(1)).flags, HOLLOW_FLAG_NEE);
 }
 
+// The skeleton's windows serve the sky's light samples only where they cover at least half of the sky seen
+// from inside (integrator_settings.h); else the frame has none and the map alone is sampled.
+TEST(SamplerSpec, WindowsOnlyWhereTheyCoverEnoughOfTheSky) {
+    SkeletonPrecompute skeleton;
+    skeleton.windows = {SkeletonPortal{glm::vec3(0.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f)}};
+    IntegratorSettings settings;
+    settings.sampler = resolveSamplerSpec({"guide"}, RenderSettings{});
+    settings.guide.skeleton = &skeleton;
+    gpu::SceneLights lights = finiteLights(1);
+    lights.environment = 0;
+    for (float coverage : {0.02f, 0.49f, 0.5f, 0.84f, 1.0f}) {
+        skeleton.windowCoverage = coverage;
+        const bool sampled = coverage >= kMinWindowCoverage;
+        EXPECT_EQ(windowsCoverEnough(skeleton), sampled) << coverage;
+        EXPECT_EQ(frameWindows(settings, lights).size(), sampled ? 1u : 0u) << coverage;
+        const gpu::FrameUniforms f = makeFrameUniforms(settings, lights);
+        EXPECT_EQ(f.lights.windowCount, sampled ? 1u : 0u) << coverage;
+        EXPECT_FLOAT_EQ(f.lights.skyBesideWindows, sampled ? 1.0f - coverage : 1.0f) << coverage;
+    }
+    settings.sampler.windows = false;  // --windows off
+    EXPECT_TRUE(frameWindows(settings, lights).empty());
+}
+
 TEST(SamplerSpec, GuidedRouletteWhereAFieldIsLearned) {
     RenderSettings descriptor;
     EXPECT_TRUE(resolveSamplerSpec({"ppg"}, descriptor).guidedRoulette) << "the default of the field samplers";

@@ -84,17 +84,28 @@ TEST(WindowSampling, SamplesAndDensityAgreeOnIntegrals) {
     }
 }
 
-// Uniform directions over the sphere: the mean of 4 pi pdf is the integral, 1, within 5 standard errors.
+// Uniform directions over the sphere: the mean of 4 pi pdf is the integral, 1, within 5 standard errors,
+// for windows that cover all of the sky seen from inside (taking three light samples in four) and for
+// windows that cover 60 % of it (taking that share).
 TEST(WindowSampling, EnvironmentDensityIntegratesToOne) {
-    const SceneLights lights = windowedLights();
-    std::mt19937 rng(42);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    const float mapPdf = 0.25f * HOLLOW_INV_PI;  // a uniform map
-    glm::dvec2 integral = meanAndError(2000000, [&] {
-        vec3 w = sampleUniformCone(vec2(unit(rng), unit(rng)), -1.0f);
-        return 4.0 * HOLLOW_PI * double(environmentLightPdf(lights, vec3(0.0f), w, mapPdf));
-    });
-    EXPECT_NEAR(integral.x, 1.0, 5.0 * integral.y) << "standard error " << integral.y;
+    for (float skyBeside : {0.0f, 0.4f}) {
+        SceneLights lights = windowedLights();
+        lights.skyBesideWindows = skyBeside;
+        EXPECT_FLOAT_EQ(windowSampleShare(lights), skyBeside > 0.0f ? 0.6f : HOLLOW_WINDOW_SAMPLE_SHARE);
+        std::mt19937 rng(42);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        const float mapPdf = 0.25f * HOLLOW_INV_PI;  // a uniform map
+        glm::dvec2 integral = meanAndError(2000000, [&] {
+            vec3 w = sampleUniformCone(vec2(unit(rng), unit(rng)), -1.0f);
+            return 4.0 * HOLLOW_PI * double(environmentLightPdf(lights, vec3(0.0f), w, mapPdf));
+        });
+        EXPECT_NEAR(integral.x, 1.0, 5.0 * integral.y) << "standard error " << integral.y << ", sky beside " << skyBeside;
+        // Straight ahead, through the first window: the windows' density at their share, the map's at the rest.
+        const vec3 ahead(0.0f, 0.0f, 1.0f);
+        const float share = windowSampleShare(lights);
+        EXPECT_FLOAT_EQ(environmentLightPdf(lights, vec3(0.0f), ahead, mapPdf),
+                        share * windowDensity(lights, vec3(0.0f), ahead).pdf + (1.0f - share) * mapPdf);
+    }
 }
 
 TEST(WindowSampling, FromOutsideEveryWindowTheMapAlone) {

@@ -287,11 +287,12 @@ void attachSkeleton(const RenderArgs& a, const Scene& scene, RenderJob& job, std
         if (!a.quiet) std::fprintf(stderr, "skeleton: %s\n", status.c_str());
         // As frameWindows decides: the windows serve the environment map's light samples.
         if (!a.quiet && !holder->windows.empty() && job.settings.sampler.windows && scene.environment) {
-            std::fprintf(stderr,
-                         "skeleton: %zu window%s, which the sky's light samples go through (--windows); %.0f %% "
-                         "of the sky seen from inside is seen through them\n",
+            const bool sampled = windowsCoverEnough(*holder);
+            std::fprintf(stderr, "skeleton: %zu window%s, covering %.0f %% of the sky seen from inside: %s\n",
                          holder->windows.size(), holder->windows.size() == 1 ? "" : "s",
-                         100.0 * double(holder->windowCoverage));
+                         100.0 * double(holder->windowCoverage),
+                         sampled ? "the sky's light samples go through them (--windows)"
+                                 : "too little to sample the sky through them (under half), the map alone does");
         }
         if (!holder->grid.note.empty()) std::fprintf(stderr, "note: skeleton %s\n", holder->grid.note.c_str());
         warnIfCameraCutOff(*holder, "--skeleton-grid");

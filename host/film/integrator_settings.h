@@ -77,7 +77,8 @@ std::vector<gpu::Window> frameWindows(const IntegratorSettings& settings, const 
 // Whether the skeleton's windows cover enough of the sky seen from inside to sample it through them:
 // every light sample and every ray that leaves the scene tests each window, which only pays where they
 // are most of the way out. Under Sponza's atrium, open above, its eight windows cover 2 %, and with them
-// sponza-sky's guide+nee drew 0.85x the samples of --windows off in equal time, no better each.
+// sponza-sky's guide+nee drew 0.87x the samples of --windows off in equal time (334 against 384 at
+// 64x64 in 4 s, CPU), each no better.
 inline constexpr float kMinWindowCoverage = 0.5f;
 bool windowsCoverEnough(const SkeletonPrecompute& skeleton);
 

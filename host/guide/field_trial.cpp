@@ -177,7 +177,7 @@ std::string FieldTrial::state() const {
 }
 
 void FieldTrial::restore(const std::string& state) {
-    FieldTrial restored(fieldVertexCost_, 0);
+    FieldTrial restored(fieldVertexCost_, 0);  // nothing measured yet, and this trial's schedule:
     restored.measured_ = measured_;
     ArchiveReader r(state);
     transfer(r, restored);

@@ -30,9 +30,11 @@ HOLLOW_BEGIN
 #define HOLLOW_WINDOW_SAMPLE_SHARE 0.75f
 
 // ... and no more than the share of the sky seen from inside that the windows cover (1 -
-// SceneLights.skyBesideWindows): sky-room's window covers all of it and hotel-room's 84 %, but under
-// Sponza's atrium, open to the sky above, its eight windows cover 2 %, and with three samples in four
-// through them sponza-sky's guide+nee had 1.3x the relative MSE of --windows off at equal time.
+// SceneLights.skyBesideWindows; sky-room's window covers all of it, hotel-room's 84 %). Windows that
+// cover less than half are not sampled at all (windowsCoverEnough, film/integrator_settings.h), so this
+// takes fewer than three in four only between a half and three quarters. Under Sponza's atrium, whose
+// eight windows cover 2 %, this share alone (windows still sampled) took sponza-sky's guide+nee from
+// 0.76x to 0.78x of pt+nee at equal time; dropping the windows, to 0.93x.
 HOLLOW_FN float windowSampleShare(SceneLights lights) {
     return min(HOLLOW_WINDOW_SAMPLE_SHARE, 1.0f - lights.skyBesideWindows);
 }

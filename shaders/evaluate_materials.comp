@@ -8,6 +8,7 @@
 #include "lib/scene_access.glsl"
 #include "lib/copy_slots.glsl"
 #include "lib/field_vertices.glsl"
+#include "lib/pass_paths.glsl"
 #include "shared/guide_record.h"
 #include "shared/vertex_guide.h"
 
@@ -76,8 +77,8 @@ void main() {
     hit.mixturePdf = ray.mixturePdf;
     hit.throughput = pathThroughput[slot];
     hit.depth = push.depth;
-    hit.pixel = push.pixelOffset + path;
-    hit.sampleIndex = push.sampleIndex;
+    hit.pixel = pixelOfPath(path);
+    hit.sampleIndex = sampleOfPath(path);
     hit.branch = copy.branch;
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
     GuideWorkItem guide = noGuide(frame, vec3(0.0, 0.0, 1.0));

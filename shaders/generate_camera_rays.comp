@@ -1,20 +1,20 @@
 #version 460
-// One camera ray per pixel of the pass, jittered over the pixel (box filter); resets the path state.
+// One camera ray per camera path of the pass (a pixel's sample), jittered over the pixel (box filter); resets the path state.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/copy_slots.glsl"
+#include "lib/pass_paths.glsl"
 #include "shared/camera.h"
 #include "shared/guide_record.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
-    if (i >= push.pixelCount) {
+    if (i >= push.pathCount) {
         return;
     }
-    uint pixel = push.pixelOffset + i;
     RayWorkItem ray;
     ray.origin = frame.cameraPosition;
-    ray.direction = cameraRayDirection(frame, pixel, push.sampleIndex);
+    ray.direction = cameraRayDirection(frame, pixelOfPath(i), sampleOfPath(i));
     uint slot = copySlot(i, 0u);  // the camera path's first copy
     ray.pixel = slot;
     ray.mixturePdf = 0.0;
@@ -32,6 +32,6 @@ void main() {
         pathFieldStates[i].usedSlots = 1u;  // the copies splitting adds mark theirs
     }
     if (i == 0u) {
-        counters.rayCount[0] = push.pixelCount;
+        counters.rayCount[0] = push.pathCount;
     }
 }

@@ -1,6 +1,7 @@
 #version 460
-// Adds each finished camera path (its copies' slots, summed in slot order: the same bits whatever the
-// schedule) to its pixel's running sums; non-finite samples are counted, never added.
+// Adds each finished camera path (its copies' slots, summed in slot order) to its pixel's running sums;
+// non-finite samples are counted, never added. One invocation per pixel of the pass adds the pass's
+// samples of it in sample order: the same bits as one pass per sample, whatever the schedule.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/copy_slots.glsl"
@@ -8,31 +9,26 @@
 #include "shared/guide_record.h"
 #include "shared/guided_roulette.h"
 
-void main() {
-    uint i = gl_GlobalInvocationID.x;
-    if (i >= push.pixelCount) {
-        return;
-    }
+void addPath(uint path, uint pixel) {
     // through[k]: what copy slots 0 .. k gathered, what a field vertex of spare k finishes with, up to
     // the last slot a copy took (slot 0 always): past it, through[k] is the whole path's. Most paths
     // never split, and the array lives in memory on lavapipe: one slot, not all 17, costs a pass over it.
     vec3 through[HOLLOW_MAX_PATH_SPLITS + 1u];
-    uint used = (fieldLearning() ? pathFieldStates[i].usedSlots : 0u) | 1u;
+    uint used = (fieldLearning() ? pathFieldStates[path].usedSlots : 0u) | 1u;
     uint lastUsed = uint(findMSB(used));
     vec3 radiance = vec3(0.0);
     for (uint c = 0u; c <= lastUsed; ++c) {
         if (((used >> c) & 1u) != 0u) {
-            radiance += pathRadiance[copySlot(i, c)];
+            radiance += pathRadiance[copySlot(path, c)];
         }
         through[c] = radiance;
     }
-    uint pixel = push.pixelOffset + i;
     // Non-finite records are skipped by the learner, as non-finite samples are here.
     if (guideLearning()) {
-        finishGuideRecord(guideRecords[i], radiance, pixelMeanLuminance(filmSum[pixel]));
+        finishGuideRecord(guideRecords[path], radiance, pixelMeanLuminance(filmSum[pixel]));
     }
     if (fieldLearning()) {
-        finishFieldVertices(i, through, lastUsed);
+        finishFieldVertices(path, through, lastUsed);
     }
     if (any(isnan(radiance)) || any(isinf(radiance))) {
         atomicAdd(counters.nonFiniteCount, 1u);
@@ -40,4 +36,14 @@ void main() {
     }
     filmSum[pixel] += vec4(radiance, 1.0);
     filmSquares[pixel] += vec4(radiance * radiance, 0.0);
+}
+
+void main() {
+    uint i = gl_GlobalInvocationID.x;
+    if (i >= push.pixelCount) {
+        return;
+    }
+    for (uint path = i; path < push.pathCount; path += push.pixelCount) {
+        addPath(path, push.pixelOffset + i);
+    }
 }

@@ -24,6 +24,7 @@ add_executable(hollow_gpu_tests
   gpu/guide_field_render_test.cpp
   gpu/environment_light_test.cpp
   gpu/large_scene_test.cpp
+  gpu/sample_passes_test.cpp
   support/gltf_fixtures.cpp)
 target_include_directories(hollow_gpu_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hollow_gpu_tests PRIVATE hollow_app hollow_test_shaders hollow_warnings GTest::gtest_main)

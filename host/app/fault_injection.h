@@ -9,4 +9,8 @@ namespace hollow {
 // Throws vk::VulkanError(VK_ERROR_DEVICE_LOST) when the environment asks for a loss at this sample.
 void injectFaultsBeforeSample(std::uint32_t sampleNumber);
 
+// How many samples from sampleNumber on may render in one go before the injected loss (all of them
+// where none is asked for).
+std::uint32_t samplesBeforeInjectedFault(std::uint32_t sampleNumber);
+
 }  // namespace hollow

@@ -4,6 +4,7 @@
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 
@@ -37,6 +38,10 @@ public:
         next_ = std::min(next_, std::bit_ceil(samples + 1));
     }
     double paused() const { return paused_; }
+    // Samples that may render before the next checkpoint is due, after `samples`.
+    std::uint32_t samplesToNext(std::uint32_t samples) const {
+        return job_.checkpoint ? next_ - samples : std::numeric_limits<std::uint32_t>::max();
+    }
 
 private:
     const RenderJob& job_;
@@ -95,6 +100,14 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
     const double pixels = double(job.settings.width) * job.settings.height;
     auto rendering = [&] { return progress.elapsed() - checkpoints.paused() - safety.paused(); };
     auto done = [&] { return job.seconds > 0.0 ? rendering() >= job.seconds : result.samples >= job.spp; };
+    // The samples still to render: the count's rest, or as many as the time left holds at the pace so far
+    // (one to begin with), so that a pass of several samples does not run far past the budget.
+    auto samplesLeft = [&]() -> std::uint32_t {
+        if (job.seconds <= 0.0) return job.spp - result.samples;
+        if (result.samples == 0) return 1;
+        double perSample = rendering() / result.samples;
+        return std::uint32_t(std::clamp((job.seconds - rendering()) / perSample, 1.0, 1e6));
+    };
     if (job.startFilm) {
         integrator.loadFilm(*job.startFilm);
     }
@@ -104,11 +117,12 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
                 break;
             }
             injectFaultsBeforeSample(result.samples + 1);
-            integrator.renderSample(job.firstSample + result.samples, [&](double fraction) {
-                double samples = result.samples + fraction;  // the bar moves with every pass
+            const std::uint32_t most = std::min({samplesLeft(), checkpoints.samplesToNext(result.samples),
+                                                 samplesBeforeInjectedFault(result.samples + 1)});
+            result.samples += integrator.renderSamples(job.firstSample + result.samples, most, [&](double rendered) {
+                double samples = result.samples + rendered;  // the bar moves with every pass
                 progress.update(samples, pixels * samples / rendering() * 1e-6);
             });
-            result.samples++;
             checkpoints.after(integrator, result.samples, rendering(), done());
             safety.after(integrator, result.samples, rendering());
         }

@@ -35,6 +35,11 @@ public:
 
     // onPass(1.0) when the sample is done (one pass: a CPU sample is short).
     void renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass = {});
+    // One sample at a time (WavefrontIntegrator's, whose passes may hold several): renders sample first.
+    std::uint32_t renderSamples(std::uint32_t first, std::uint32_t, const std::function<void(double)>& onPass = {}) {
+        renderSample(first, onPass);
+        return 1;
+    }
     // The film, with what the guide field learned (FilmSums::learned).
     FilmSums readFilm() const;
     // Continues a film: with its learned state, the field goes on as it was (else it learns again).

@@ -31,6 +31,8 @@ struct RenderStats {
     std::uint64_t nonFiniteSamples = 0;
     std::uint64_t splitCopies = 0;     // paths guided roulette added by splitting
     std::uint64_t rouletteEnded = 0;   // ... and paths it ended at a vertex
+    std::uint64_t wavefrontPasses = 0; // GPU: passes from camera rays to the film (several samples each
+                                       // on a small film, a share of a sample's pixels each on a large one)
     std::vector<double> kernelSeconds;  // GPU only, indexed by Kernel
     // CPU with IntegratorSettings::timeTraversal: seconds spent in Embree's closest-hit and occlusion
     // calls, summed over the threads.

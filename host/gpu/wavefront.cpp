@@ -26,10 +26,14 @@ constexpr std::uint32_t kMinPassPaths = 65536;
 // storage buffer range.
 constexpr std::uint32_t kFieldPassPaths = 65536;
 
+// A pass holds at most this many samples of each pixel (where the film is small enough for several).
+constexpr std::uint32_t kMaxPassSamples = 64;
+
 // Camera paths per pass: the queues and path state hold maxPathsPerPass copy slots, copySlots per path.
 std::uint32_t passCapacity(const IntegratorSettings& s) {
     std::uint32_t paths = std::max(1u, s.maxPathsPerPass / copySlots(s));
-    return std::min({s.width * s.height, paths, s.sampler.learnsField() ? kFieldPassPaths : paths});
+    std::uint64_t samplesOfFilm = std::uint64_t(s.width) * s.height * kMaxPassSamples;
+    return std::uint32_t(std::min<std::uint64_t>({samplesOfFilm, paths, s.sampler.learnsField() ? kFieldPassPaths : paths}));
 }
 
 // Bounces recorded per submission; between submissions the pass checks whether any path is left.
@@ -381,12 +385,14 @@ void WavefrontIntegrator::submit(const std::function<void(VkCommandBuffer)>& rec
     timer_.collect();
 }
 
-// One pass: camera rays, the bounces, the film update. The bounces go in submissions of kDepthsPerSubmit,
+// One pass: camera rays, the bounces, the film update, for pixels pixelOffset .. + pixelCount - 1 and
+// samples sampleIndex .. + samples - 1. The bounces go in submissions of kDepthsPerSubmit,
 // and after each the next ray queue's size is read back: once no path is left, the empty depths up to
 // --max-depth are not recorded at all (with 64 bounces their fixed cost was most of a pass's).
-gpu::QueueCounters WavefrontIntegrator::tracePass(std::uint32_t sampleIndex, std::uint32_t pixelOffset,
-                                                  std::uint32_t pixelCount) {
-    const gpu::PushConstants push{sampleIndex, 0, pixelOffset, pixelCount, 0};
+gpu::QueueCounters WavefrontIntegrator::tracePass(std::uint32_t sampleIndex, std::uint32_t samples,
+                                                  std::uint32_t pixelOffset, std::uint32_t pixelCount) {
+    const std::uint32_t pathCount = pixelCount * samples;
+    const gpu::PushConstants push{sampleIndex, 0, pixelOffset, pixelCount, 0, pathCount};
     gpu::QueueCounters counters{};
     bool filmUpdated = false;
     for (std::uint32_t first = 0; first <= settings_.maxDepth && !filmUpdated; first += kDepthsPerSubmit) {
@@ -396,7 +402,7 @@ gpu::QueueCounters WavefrontIntegrator::tracePass(std::uint32_t sampleIndex, std
             if (first == 0) {
                 vkCmdFillBuffer(cmd, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
                 vk::computeBarrier(cmd);
-                dispatch(cmd, kGenerateCameraRays, push, pixelCount);
+                dispatch(cmd, kGenerateCameraRays, push, pathCount);
             }
             for (std::uint32_t depth = first; depth < end; ++depth) {
                 gpu::PushConstants p = push;
@@ -419,15 +425,34 @@ gpu::QueueCounters WavefrontIntegrator::tracePass(std::uint32_t sampleIndex, std
     return counters;
 }
 
-void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass) {
-    // Random numbers depend on (pixel, sample) only and every pixel's path is traced within one pass,
-    // so how the pixels are split into passes changes nothing in the image.
+// How many of samples first .. first + most - 1 the next pass can hold: those between which nothing
+// happens on the host (adaptive guiding's learning step, a field pass's end, the field trial reading the
+// film or changing how samples render), as many as take about a pass's time (passPaths_); 1 where one
+// sample takes several passes.
+std::uint32_t WavefrontIntegrator::samplesInPass(std::uint32_t first, std::uint32_t most) const {
+    if (adaptive_ && adaptive_->learning()) return 1;
+    const std::uint32_t pixels = settings_.width * settings_.height;
+    const std::uint32_t fit = std::min(most, passPaths_ / pixels);
+    const bool fieldLearns = field_ && !(trial_ && trial_->retired());
+    std::uint32_t samples = 1;
+    while (samples < fit && !(fieldLearns && endsFieldPass(first + samples - 1)) &&
+           !(trial_ && trial_->readsFilm(first + samples))) {
+        ++samples;
+    }
+    return samples;
+}
+
+std::uint32_t WavefrontIntegrator::renderSamples(std::uint32_t first, std::uint32_t most,
+                                                 const std::function<void(double)>& onPass) {
+    // Random numbers depend on (pixel, sample) only, every pixel's path is traced within one pass and
+    // the film adds a pixel's samples in order, so how the samples and pixels are split into passes
+    // changes nothing in the image.
     constexpr double kTargetPassSeconds = 0.25;
     const std::uint32_t pixels = settings_.width * settings_.height;
     const RenderStats before = stats_;
     if (trial_) {
         const GuideStage stage = trialStage(
-            *trial_, sampleIndex, [&] { return downloadFilm(); }, [&](const FilmSums& film) { uploadFilm(film); });
+            *trial_, first, [&] { return downloadFilm(); }, [&](const FilmSums& film) { uploadFilm(film); });
         if (stage != fieldStage_) {
             fieldStage_ = stage;
             uploadFrame(frameUniforms(stage));
@@ -436,37 +461,42 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
             respecialize();
         }
     }
+    const std::uint32_t samples = samplesInPass(first, std::max(1u, most));
     // An unguided sample leaves no records (nor resets the paths' field states: none are read), and once
     // the trial has retired the field, its passes end no more.
     const bool recordsField = field_ && fieldStage_ != GuideStage::Unguided;
     const bool fieldLearns = field_ && !(trial_ && trial_->retired());
     for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
-        count = std::min(passPaths_, pixels - offset);
+        count = samples > 1 ? pixels : std::min(passPaths_, pixels - offset);
+        const std::uint32_t paths = count * samples;
         auto start = std::chrono::steady_clock::now();
-        const gpu::QueueCounters counters = tracePass(sampleIndex, offset, count);
-        stats_.cameraPaths += count;
+        const gpu::QueueCounters counters = tracePass(first, samples, offset, count);
+        stats_.cameraPaths += paths;
+        stats_.wavefrontPasses++;
         stats_.rays += counters.totalRays;
         stats_.shadowRays += counters.totalShadowRays;
         stats_.nonFiniteSamples += counters.nonFiniteCount;
         stats_.rouletteEnded += counters.rouletteEnded;
         stats_.splitCopies += counters.splitCopies;
-        learnFromPass(count);
+        learnFromPass(paths);
         if (recordsField) {
-            learnFieldFromPass(count);
+            learnFieldFromPass(paths);
         }
         double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (seconds > 0.0) {
-            double paths = double(count) * kTargetPassSeconds / seconds;
-            passPaths_ = std::uint32_t(std::clamp(paths, double(std::min(kMinPassPaths, passCapacity_)), double(passCapacity_)));
+            double fit = double(paths) * kTargetPassSeconds / seconds;
+            passPaths_ = std::uint32_t(std::clamp(fit, double(std::min(kMinPassPaths, passCapacity_)), double(passCapacity_)));
         }
-        if (onPass) onPass(double(offset + count) / double(pixels));
+        if (onPass) onPass(double(samples) * double(offset + count) / double(pixels));
     }
     // Between samples, never during one: each sample's estimator has fixed parameters.
-    if (adaptive_ && adaptive_->endSample()) {
-        uploadNodeGuides();
+    for (std::uint32_t i = 0; i < samples; ++i) {
+        if (adaptive_ && adaptive_->endSample()) {
+            uploadNodeGuides();
+        }
     }
-    if (trial_) trial_->afterSample(sampleIndex, before, stats_);
-    if (fieldLearns && endsFieldPass(sampleIndex)) {
+    if (trial_) trial_->afterSample(first, before, stats_);  // the pass's samples are all on one side of it
+    if (fieldLearns && endsFieldPass(first + samples - 1)) {
         field_->endPass();
         uploadField();
     }
@@ -476,6 +506,7 @@ void WavefrontIntegrator::renderSample(std::uint32_t sampleIndex, const std::fun
     for (const auto& [kernel, seconds] : timer_.secondsPerKernel()) {
         stats_.kernelSeconds[kernel] = seconds;
     }
+    return samples;
 }
 
 FilmSums WavefrontIntegrator::readFilm() {

@@ -28,10 +28,12 @@ public:
     WavefrontIntegrator(const WavefrontIntegrator&) = delete;
     WavefrontIntegrator& operator=(const WavefrontIntegrator&) = delete;
 
-    // Traces one path through every pixel with sample index `sampleIndex`, in passes of at most
-    // maxPathsPerPass paths sized to take about a quarter second each; onPass(fraction of the sample
-    // done) after each. The image does not depend on the pass sizes.
-    void renderSample(std::uint32_t sampleIndex, const std::function<void(double)>& onPass = {});
+    // Traces one path through every pixel for each of samples first .. first + n - 1, n from 1 to
+    // `most` (samplesInPass), in passes of at most maxPathsPerPass paths sized to take about a quarter
+    // second each: several samples in one pass where the film is small, else one sample in one or more
+    // passes. onPass(samples done so far, a fraction within a sample) after each; returns n. The image
+    // does not depend on the pass sizes.
+    std::uint32_t renderSamples(std::uint32_t first, std::uint32_t most, const std::function<void(double)>& onPass = {});
     // The film, with what the guide field learned (FilmSums::learned).
     FilmSums readFilm();
     // Continues from these sums (a resumed render; in float on the device), and the field from what it
@@ -61,7 +63,9 @@ private:
     void uploadField();
     void learnFieldFromPass(std::uint32_t pathCount);
     void destroyBuffers();
-    gpu::QueueCounters tracePass(std::uint32_t sampleIndex, std::uint32_t pixelOffset, std::uint32_t pixelCount);
+    std::uint32_t samplesInPass(std::uint32_t first, std::uint32_t most) const;
+    gpu::QueueCounters tracePass(std::uint32_t sampleIndex, std::uint32_t samples, std::uint32_t pixelOffset,
+                                 std::uint32_t pixelCount);
     void submit(const std::function<void(VkCommandBuffer)>& record);
     void recordDepth(VkCommandBuffer cmd, gpu::PushConstants push);
     void dispatch(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, std::uint32_t threads);

@@ -4,8 +4,8 @@
 #define HOLLOW_COPY_SLOTS_GLSL
 #include "lib/bindings.glsl"
 
-uint copySlot(uint path, uint copyIndex) { return copyIndex * push.pixelCount + path; }
-uint cameraPathOf(uint slot) { return slot % push.pixelCount; }
-uint copyIndexOf(uint slot) { return slot / push.pixelCount; }
+uint copySlot(uint path, uint copyIndex) { return copyIndex * push.pathCount + path; }
+uint cameraPathOf(uint slot) { return slot % push.pathCount; }
+uint copyIndexOf(uint slot) { return slot / push.pathCount; }
 
 #endif

@@ -8,7 +8,7 @@
 #include "shared/field_record.h"
 #include "shared/guided_roulette.h"
 
-uint fieldVertexIndex(uint depth, uint path) { return depth * push.pixelCount + path; }
+uint fieldVertexIndex(uint depth, uint path) { return depth * push.pathCount + path; }
 
 bool holdsFieldVertex(uint depth, uint path) {
     return depth < HOLLOW_FIELD_RECORDED_DEPTHS && ((pathFieldStates[path].recordedDepths >> depth) & 1u) != 0u;

@@ -269,15 +269,18 @@ struct FrameBlock {
 };
 HOLLOW_STATIC_ASSERT_SIZE(FrameBlock, 716);
 
-// Per-dispatch values.
+// Per-dispatch values. A pass traces pixels pixelOffset .. pixelOffset + pixelCount - 1 for one sample, or
+// for several where the film is small (pathCount / pixelCount samples from sampleIndex on): its camera
+// path i is pixel pixelOffset + i % pixelCount's sample sampleIndex + i / pixelCount (lib/pass_paths.glsl).
 struct PushConstants {
     uint sampleIndex;
     uint depth;
     uint pixelOffset;
     uint pixelCount;
-    uint stage; // prepare_dispatch: which stage comes next (HOLLOW_DISPATCH_*)
+    uint stage;      // prepare_dispatch: which stage comes next (HOLLOW_DISPATCH_*)
+    uint pathCount;  // camera paths in the pass: pixelCount times its samples
 };
-HOLLOW_STATIC_ASSERT_SIZE(PushConstants, 20);
+HOLLOW_STATIC_ASSERT_SIZE(PushConstants, 24);
 
 struct DispatchArgs {
     uint x;

@@ -156,7 +156,8 @@ TEST_F(GuideFieldRender, WindowsKeepTheSkyLitRoomsImage) {
 }
 
 // The field learns the pass's records path by path whatever the passes' sizes, and split copies' slots
-// are summed in slot order: the same field and the same image, to the bit.
+// are summed in slot order: the same field and the same image, to the bit, from passes of several
+// samples (the default on a film this small) and from passes of a share of one sample's pixels.
 TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
     const std::string scene = repoScene("corridor-1");
     auto s = fieldSampler(Sampler::Guide, scene, 96);
@@ -168,6 +169,9 @@ TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
     ASSERT_TRUE(whole.guideField && split.guideField);
     EXPECT_EQ(whole.guideField->passes, 4u);
     EXPECT_EQ(whole.guideField->leaves, split.guideField->leaves);
+    // Samples 0, 1-2, 3-6, 7-14 (a field pass each: the field changes only between them) and 15.
+    EXPECT_EQ(whole.stats.wavefrontPasses, 5u);
+    EXPECT_EQ(split.stats.wavefrontPasses, 16u * 7u);  // 1600 pixels, 240 per pass
     EXPECT_TRUE(sameSums(whole.film, split.film));
 }
 

@@ -251,7 +251,7 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                                               : "bound as storage buffers");
     }
     if (kernelTotal > 0.0) {
-        std::fprintf(stderr, "kernel time:");
+        std::fprintf(stderr, "kernel time (%llu passes):", static_cast<unsigned long long>(r.stats.wavefrontPasses));
         std::vector<vk::ShaderCode> shaders = wavefrontShaders();
         for (std::size_t k = 0; k < r.stats.kernelSeconds.size(); ++k) {
             double seconds = r.stats.kernelSeconds[k];

@@ -40,6 +40,11 @@ namespace hollow {
 // 64-spp renders at 128x128 of the guided and the unguided way alone, their times and ray counts, on the
 // Cornell box, sky-room, hotel-room and corridor-1: CPU 0.26-0.76 (mean 0.47), lavapipe 0.18-0.55 (0.41).
 // Hotel-room's is the least: its textures and windows cost both ways alike, and rays do not see them.
+// Since lavapipe's passes hold several samples of a small film its measured cost is about 1 (63 samples
+// of guide against bsdf: 64x64 Cornell box 1.02-1.19, corridor-1 0.99-1.05, door-ajar 1.06-1.09). It
+// stays 0.4: the trial sees the field at samples 63-94 while it goes on learning, and at 1 sky-room's
+// field retires at 64x64 (guide+nee 1.15x of pt+nee in the bench's 8 s against 1.33x kept; hotel-room
+// 1.01x against 0.97x, the rest within the rounds' spread).
 inline constexpr double kCpuFieldVertexCost = 0.5;
 inline constexpr double kGpuFieldVertexCost = 0.4;
 

@@ -577,7 +577,9 @@ Action addRenderCommand(CLI::App& app) {
         ->each([args](const std::string&) { args->deviceGiven = true; });
     cmd->add_option("--max-paths-per-pass", args->maxPathsPerPass,
                     "Paths in flight per pass, copies guided roulette may split off included (17 slots per "
-                    "camera path); bounds the queue buffers (default 1048576)")
+                    "camera path); bounds the queue buffers. A pass takes about a quarter second: part of a "
+                    "sample's pixels on a large film, up to 64 samples of every pixel on a small one; the "
+                    "image is the same either way (default 1048576)")
         ->check(CLI::Range(1024u, 1u << 24));
     cmd->add_option("--samples", args->samples,
                     "Render only the sample indices A to B - 1 (A:B), e.g. one shard of a render split across "

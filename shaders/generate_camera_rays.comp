@@ -1,5 +1,6 @@
 #version 460
-// One camera ray per camera path of the pass (a pixel's sample), jittered over the pixel (box filter); resets the path state.
+// One camera ray per camera path of the pass (a pixel's sample), jittered over the pixel (box filter);
+// resets the path state.
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/copy_slots.glsl"

@@ -425,6 +425,9 @@ gpu::QueueCounters WavefrontIntegrator::tracePass(std::uint32_t sampleIndex, std
     return counters;
 }
 
+// Whether the field still learns: it has one that the trial has not retired.
+bool WavefrontIntegrator::fieldLearns() const { return field_ && !(trial_ && trial_->retired()); }
+
 // How many of samples first .. first + most - 1 the next pass can hold: those between which nothing
 // happens on the host (adaptive guiding's learning step, a field pass's end, the field trial reading the
 // film or changing how samples render), as many as take about a pass's time (passPaths_); 1 where one
@@ -433,9 +436,8 @@ std::uint32_t WavefrontIntegrator::samplesInPass(std::uint32_t first, std::uint3
     if (adaptive_ && adaptive_->learning()) return 1;
     const std::uint32_t pixels = settings_.width * settings_.height;
     const std::uint32_t fit = std::min(most, passPaths_ / pixels);
-    const bool fieldLearns = field_ && !(trial_ && trial_->retired());
     std::uint32_t samples = 1;
-    while (samples < fit && !(fieldLearns && endsFieldPass(first + samples - 1)) &&
+    while (samples < fit && !(fieldLearns() && endsFieldPass(first + samples - 1)) &&
            !(trial_ && trial_->readsFilm(first + samples))) {
         ++samples;
     }
@@ -465,9 +467,9 @@ std::uint32_t WavefrontIntegrator::renderSamples(std::uint32_t first, std::uint3
     // An unguided sample leaves no records (nor resets the paths' field states: none are read), and once
     // the trial has retired the field, its passes end no more.
     const bool recordsField = field_ && fieldStage_ != GuideStage::Unguided;
-    const bool fieldLearns = field_ && !(trial_ && trial_->retired());
+    const bool learns = fieldLearns();
     for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
-        count = samples > 1 ? pixels : std::min(passPaths_, pixels - offset);
+        count = std::min(passPaths_, pixels - offset);  // all of them where the pass holds several samples
         const std::uint32_t paths = count * samples;
         auto start = std::chrono::steady_clock::now();
         const gpu::QueueCounters counters = tracePass(first, samples, offset, count);
@@ -496,7 +498,7 @@ std::uint32_t WavefrontIntegrator::renderSamples(std::uint32_t first, std::uint3
         }
     }
     if (trial_) trial_->afterSample(first, before, stats_);  // the pass's samples are all on one side of it
-    if (fieldLearns && endsFieldPass(first + samples - 1)) {
+    if (learns && endsFieldPass(first + samples - 1)) {
         field_->endPass();
         uploadField();
     }

@@ -63,6 +63,7 @@ private:
     void uploadField();
     void learnFieldFromPass(std::uint32_t pathCount);
     void destroyBuffers();
+    bool fieldLearns() const;
     std::uint32_t samplesInPass(std::uint32_t first, std::uint32_t most) const;
     gpu::QueueCounters tracePass(std::uint32_t sampleIndex, std::uint32_t samples, std::uint32_t pixelOffset,
                                  std::uint32_t pixelCount);

@@ -27,4 +27,5 @@ void main() {
     setArgs(HOLLOW_DISPATCH_INTERSECT, rays);
     setArgs(HOLLOW_DISPATCH_SHADE, counters.hitCount);
     setArgs(HOLLOW_DISPATCH_SHADOW, counters.shadowCount);
+    setArgs(HOLLOW_DISPATCH_SPLIT, counters.splitCount);
 }

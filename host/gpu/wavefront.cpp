@@ -39,7 +39,9 @@ std::uint32_t passCapacity(const IntegratorSettings& s) {
 // Bounces recorded per submission; between submissions the pass checks whether any path is left.
 constexpr std::uint32_t kDepthsPerSubmit = 8;
 
-// Enough queries for every dispatch of one submission: camera + film + 8 per depth, two timestamps each.
+// Enough queries for every dispatch of one submission: camera + film + 8 per depth (a prepare_dispatch
+// before each of intersect, shade, shadow and the skeleton lobe's guide rays or the field's split
+// copies), two timestamps each.
 constexpr std::uint32_t kTimestampCapacity = 2 * (2 + 8 * kDepthsPerSubmit) + 8;
 
 // Buffers of at least `bytes`, grown by doubling: the descriptor set is rewritten only when one grows.
@@ -135,12 +137,17 @@ void WavefrontIntegrator::createBuffers() {
 }
 
 // Importance points and the nearest-node grid (as bricks, see nearest_node_lookup.h), plus one guide
-// per hit where the skeleton or the field guides; 16-byte placeholders otherwise.
+// per hit where the skeleton lobe guides, or the queue of copies guided roulette splits off where the
+// field does (one binding: layout.h BINDING_SPLIT_QUEUE); 16-byte placeholders otherwise.
 void WavefrontIntegrator::createSkeletonBuffers() {
     createAdaptiveGuideBuffers();
-    guides_ = settings_.guided() || field_
-                  ? vk::createBuffer(ctx_, "guides", copySlotCapacity() * sizeof(gpu::GuideWorkItem))
-                  : vk::createBuffer(ctx_, "guides (unused)", 16);
+    if (field_) {
+        guidesOrSplitCopies_ = vk::createBuffer(ctx_, "split copies", copySlotCapacity() * sizeof(gpu::SplitCopyWorkItem));
+    } else if (settings_.guided()) {
+        guidesOrSplitCopies_ = vk::createBuffer(ctx_, "guides", copySlotCapacity() * sizeof(gpu::GuideWorkItem));
+    } else {
+        guidesOrSplitCopies_ = vk::createBuffer(ctx_, "guides (unused)", 16);
+    }
     if (!settings_.guided()) {
         importancePoints_ = vk::createBuffer(ctx_, "importance points (unused)", 16);
         nearestNodeGrid_ = vk::createBuffer(ctx_, "nearest-node grid (unused)", 16);
@@ -268,7 +275,7 @@ void WavefrontIntegrator::uploadAdaptiveFrame() {
 void WavefrontIntegrator::destroyBuffers() {
     for (vk::Buffer* b : {&frame_, &counters_, &countersReadback_, &rayQueue_[0], &rayQueue_[1], &hitQueue_, &shadowQueue_,
                           &throughput_, &radiance_, &filmSum_, &filmSquares_, &importancePoints_,
-                          &nearestNodeGrid_, &guides_, &nodeGuideBuffer_, &guideRecords_, &guideSpatialNodes_, &guideRootGrid_,
+                          &nearestNodeGrid_, &guidesOrSplitCopies_, &nodeGuideBuffer_, &guideRecords_, &guideSpatialNodes_, &guideRootGrid_,
                           &guideQuadNodes_, &fieldVertices_, &pathFieldStates_, &pathCopies_}) {
         vk::destroyBuffer(ctx_, *b);
     }
@@ -315,7 +322,7 @@ void WavefrontIntegrator::bindAll() {
     b[BINDING_FILM_SQUARES] = &filmSquares_;
     b[BINDING_IMPORTANCE_POINTS] = &importancePoints_;
     b[BINDING_NEAREST_NODE_GRID] = &nearestNodeGrid_;
-    b[BINDING_GUIDES] = &guides_;
+    b[BINDING_GUIDES] = &guidesOrSplitCopies_;
     b[BINDING_NODE_GUIDES] = &nodeGuideBuffer_;
     b[BINDING_GUIDE_RECORDS] = &guideRecords_;
     b[BINDING_GUIDE_SPATIAL_NODES] = &guideSpatialNodes_;
@@ -355,7 +362,7 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     std::uint32_t next = (push.depth + 1) & 1u;
     // The next ray queue was the input of the previous depth, which is finished: reuse it.
     vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, rayCount) + 4 * next, 4, 0);
-    vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 8, 0);
+    vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 12, 0);  // hits, shadows, splits
     vk::computeBarrier(cmd);
     dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
     // The skeleton lobe's occlusion rays, off once adaptive guiding retires; the field traces none, and
@@ -364,6 +371,10 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
         dispatchIndirect(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
     }
     dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
+    // Guided roulette's split copies (only while the field learns), before the shadow rays they add to.
+    if (fieldLearns() && fieldStage_ != GuideStage::Unguided) {
+        dispatchIndirect(cmd, kScatterSplitCopies, push, HOLLOW_DISPATCH_SPLIT);
+    }
     dispatchIndirect(cmd, kTraceShadowRays, push, HOLLOW_DISPATCH_SHADOW);
 }
 

@@ -86,7 +86,7 @@ private:
     bool pipelinesHoldField_ = true;  // compiled with the field (HOLLOW_SPEC_GUIDE_FIELD), where it has one
     vk::Buffer frame_, counters_, countersReadback_, rayQueue_[2], hitQueue_, shadowQueue_, throughput_, radiance_, pathCopies_;
     vk::Buffer filmSum_, filmSquares_;
-    vk::Buffer importancePoints_, nearestNodeGrid_, guides_, nodeGuideBuffer_, guideRecords_;
+    vk::Buffer importancePoints_, nearestNodeGrid_, guidesOrSplitCopies_, nodeGuideBuffer_, guideRecords_;
     vk::Buffer guideSpatialNodes_, guideQuadNodes_, guideRootGrid_, fieldVertices_, pathFieldStates_;
     std::optional<AdaptiveGuide> adaptive_;
     std::optional<GuideField> field_;

@@ -28,6 +28,7 @@ layout(scalar, binding = BINDING_IMPORTANCE_POINTS) readonly buffer ImportancePo
 layout(scalar, binding = BINDING_NEAREST_NODE_GRID) readonly buffer NearestNodeGrid { uint nearestNodeWords[]; };
 layout(scalar, binding = BINDING_GUIDE_ROOT_GRID) readonly buffer GuideRootGrid { uint fieldRootWords[]; };
 layout(scalar, binding = BINDING_GUIDES) buffer Guides { GuideWorkItem guides[]; };
+layout(scalar, binding = BINDING_SPLIT_QUEUE) buffer SplitQueue { SplitCopyWorkItem splitQueue[]; };  // aliases guides
 layout(scalar, binding = BINDING_NODE_GUIDES) readonly buffer NodeGuides { NodeGuide nodeGuides[]; };
 layout(scalar, binding = BINDING_GUIDE_RECORDS) buffer GuideRecords { GuideRecord guideRecords[]; };
 layout(scalar, binding = BINDING_GUIDE_SPATIAL_NODES) readonly buffer GuideSpatialNodes { GuideSpatialNode guideSpatialNodes[]; };

@@ -48,6 +48,9 @@ HOLLOW_BEGIN
 #define BINDING_PATH_FIELD_STATES 29
 #define BINDING_PATH_COPIES 30
 #define BINDING_GUIDE_ROOT_GRID 31 // cell -> field root (nearest_node_lookup.h)
+// The skeleton lobe's guides and guided roulette's split copies never meet in one render (the field
+// traces no lobe), and lavapipe binds at most 32 storage buffers per stage: they share a binding.
+#define BINDING_SPLIT_QUEUE BINDING_GUIDES
 #define HOLLOW_BINDING_COUNT 32
 
 // Device addresses (low word, high word) of the scene's arrays that grow with its input, for scenes where
@@ -291,20 +294,22 @@ struct DispatchArgs {
 #define HOLLOW_DISPATCH_INTERSECT 0
 #define HOLLOW_DISPATCH_SHADE 1
 #define HOLLOW_DISPATCH_SHADOW 2
+#define HOLLOW_DISPATCH_SPLIT 3
 
 // Queue sizes, turned into indirect dispatch arguments by prepare_dispatch between stages.
 struct QueueCounters {
     uint rayCount[2];
     uint hitCount;
     uint shadowCount;
+    uint splitCount;      // copies the shade stage split off at this depth (SplitCopyWorkItem)
     uint nonFiniteCount;
     uint totalRays;       // closest-hit rays traced in this pass
     uint totalShadowRays; // shadow rays traced in this pass
     uint rouletteEnded;   // paths guided roulette ended at a vertex in this pass
-    DispatchArgs dispatch[3];
+    DispatchArgs dispatch[4];
     uint splitCopies;     // copies guided roulette added by splitting in this pass
 };
-HOLLOW_STATIC_ASSERT_SIZE(QueueCounters, 72);
+HOLLOW_STATIC_ASSERT_SIZE(QueueCounters, 88);
 
 struct RayWorkItem {
     vec3 origin;
@@ -322,6 +327,22 @@ struct HitWorkItem {
     float t;
 };
 HOLLOW_STATIC_ASSERT_SIZE(HitWorkItem, 20);
+
+// A copy guided roulette split off at a vertex (guided_roulette.h), other than the vertex's first: the
+// shade stage queues it and scatter_split_copies scatters it. On SIMD hardware a loop over a vertex's
+// copies runs as often as its row's largest count, so one splitting lane had its whole row scatter
+// twice: on corridor-1 about 7 % of vertices split, and the shade stage took 16 % longer per vertex.
+struct SplitCopyWorkItem {
+    uint hit;           // the vertex, in the hit queue (whose ray is still in the current ray queue)
+    uint copy;          // which copy, 1 .. copies - 1
+    uint branch;        // the arriving copy's random-number branch and spare slots (PathCopy), which
+    uint spare;         // the vertex's first copy overwrites with its own continuation's
+    vec3 throughput;    // the throughput that reached the vertex (likewise overwritten)
+    uint copies;        // the roulette decision (guided_roulette.h RouletteDecision)
+    float weight;
+    float survival;
+};
+HOLLOW_STATIC_ASSERT_SIZE(SplitCopyWorkItem, 40);
 
 // A shadow ray carries the contribution it adds to its pixel if unoccluded.
 struct ShadowWorkItem {

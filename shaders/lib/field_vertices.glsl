@@ -35,13 +35,11 @@ void addOwnLight(uint depth, uint path, vec3 radiance) {
 // through[k]: the radiance of the path's copy slots 0 .. k, for k up to lastUsed (the path's last used
 // slot; beyond it, the same as at it).
 void finishFieldVertices(uint path, vec3 through[HOLLOW_MAX_PATH_SPLITS + 1u], uint lastUsed) {
-    uint depths = pathFieldStates[path].recordedDepths;
-    for (uint d = 0u; d < HOLLOW_FIELD_RECORDED_DEPTHS; ++d) {
-        if (((depths >> d) & 1u) != 0u) {
-            uint i = fieldVertexIndex(d, path);
-            FieldVertex v = fieldVertices[i];
-            fieldVertices[i].record = finishFieldVertex(v, through[min(v.spare, lastUsed)]);
-        }
+    // Only the recorded depths: a row of lanes loops as often as its lane with the most of them.
+    for (uint depths = pathFieldStates[path].recordedDepths; depths != 0u; depths &= depths - 1u) {
+        uint i = fieldVertexIndex(uint(findLSB(depths)), path);
+        FieldVertex v = fieldVertices[i];
+        fieldVertices[i].record = finishFieldVertex(v, through[min(v.spare, lastUsed)]);
     }
 }
 

@@ -106,7 +106,7 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, const gpu::Sce
     f.rouletteDepth = s.rouletteDepth;
     f.rouletteFloor = s.rouletteFloor;
     f.rouletteFloorDepth = s.rouletteFloorDepth;
-    f.copySlots = copySlots(s);
+    f.copySlots = stage == GuideStage::Unguided ? 1u : copySlots(s);  // unguided samples never split
     // The skeleton's fields stay set when adaptive guiding retires: only the flags say it is off.
     if (s.guided()) {
         const SkeletonPrecompute& k = *s.guide.skeleton;

@@ -44,6 +44,16 @@ constexpr std::uint32_t kDepthsPerSubmit = 8;
 // copies), two timestamps each.
 constexpr std::uint32_t kTimestampCapacity = 2 * (2 + 8 * kDepthsPerSubmit) + 8;
 
+// The kernels a render with pipeline constants `spec` may dispatch: the skeleton lobe's guide rays only
+// where the lobe guides, the split copies only where the field learns (on lavapipe each of the two
+// took 0.03-0.1 s to compile, in renders that never ran it).
+std::vector<bool> kernelsDispatched(const std::vector<std::uint32_t>& spec) {
+    std::vector<bool> used(kKernelCount, true);
+    used[kTraceGuideRays] = spec[HOLLOW_SPEC_SKELETON_GUIDE] != 0;
+    used[kScatterSplitCopies] = spec[HOLLOW_SPEC_GUIDE_FIELD] != 0;
+    return used;
+}
+
 // Buffers of at least `bytes`, grown by doubling: the descriptor set is rewritten only when one grows.
 bool ensureCapacity(vk::Context& ctx, vk::Buffer& buffer, const char* name, VkDeviceSize bytes) {
     if (buffer.buffer && buffer.size >= bytes) {
@@ -72,8 +82,9 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const SceneTables& ta
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
     try {
         createBuffers();
+        const std::vector<std::uint32_t> spec = specialization();
         pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders(),
-                                           specialization());
+                                           spec, kernelsDispatched(spec));
         bindAll();
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         alloc.commandPool = ctx.commandPool;
@@ -299,8 +310,9 @@ std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
 // code in them and its flag off they ran the rest of the render 8.6 % slower on lavapipe (Cornell box,
 // 64x64, 385 samples: evaluate_materials +17 %). Between samples, so no command is in flight.
 void WavefrontIntegrator::respecialize() {
+    const std::vector<std::uint32_t> spec = specialization();
     vk::PipelineSet plain = vk::createPipelineSet(ctx_, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants),
-                                                  wavefrontShaders(), specialization());
+                                                  wavefrontShaders(), spec, kernelsDispatched(spec));
     vk::destroyPipelineSet(ctx_, pipelines_);
     pipelines_ = std::move(plain);
     pipelinesHoldField_ = false;
@@ -439,6 +451,17 @@ gpu::QueueCounters WavefrontIntegrator::tracePass(std::uint32_t sampleIndex, std
 // Whether the field still learns: it has one that the trial has not retired.
 bool WavefrontIntegrator::fieldLearns() const { return field_ && !(trial_ && trial_->retired()); }
 
+// Camera paths a pass may hold now. A field render's passes hold at most passCapacity_ (its field
+// vertices, and every path's copy slots), but a sample without the field (the trial's unguided half,
+// and every sample once the trial retired it) stores no field vertex and never splits: it takes one
+// copy slot, so its passes may use them all. (A retired Cornell box at 64x64 ran 16 samples per pass
+// against a bsdf render's 32, 23 % slower per sample.)
+std::uint32_t WavefrontIntegrator::pathCapacity() const {
+    if (!field_ || fieldStage_ != GuideStage::Unguided) return passCapacity_;
+    const std::uint64_t samplesOfFilm = std::uint64_t(settings_.width) * settings_.height * kMaxPassSamples;
+    return std::uint32_t(std::min<std::uint64_t>(copySlotCapacity(), samplesOfFilm));
+}
+
 // How many of samples first .. first + most - 1 the next pass can hold: those between which nothing
 // happens on the host (adaptive guiding's learning step, a field pass's end, the field trial reading the
 // film or changing how samples render), as many as take about a pass's time (passPaths_); 1 where one
@@ -446,7 +469,7 @@ bool WavefrontIntegrator::fieldLearns() const { return field_ && !(trial_ && tri
 std::uint32_t WavefrontIntegrator::samplesInPass(std::uint32_t first, std::uint32_t most) const {
     if (adaptive_ && adaptive_->learning()) return 1;
     const std::uint32_t pixels = settings_.width * settings_.height;
-    const std::uint32_t fit = std::min(most, passPaths_ / pixels);
+    const std::uint32_t fit = std::min(most, nextPassPaths() / pixels);
     std::uint32_t samples = 1;
     while (samples < fit && !(fieldLearns() && endsFieldPass(first + samples - 1)) &&
            !(trial_ && trial_->readsFilm(first + samples))) {
@@ -480,7 +503,7 @@ std::uint32_t WavefrontIntegrator::renderSamples(std::uint32_t first, std::uint3
     const bool recordsField = field_ && fieldStage_ != GuideStage::Unguided;
     const bool learns = fieldLearns();
     for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
-        count = std::min(passPaths_, pixels - offset);  // all of them where the pass holds several samples
+        count = std::min(nextPassPaths(), pixels - offset);  // all of them where the pass holds several samples
         const std::uint32_t paths = count * samples;
         auto start = std::chrono::steady_clock::now();
         const gpu::QueueCounters counters = tracePass(first, samples, offset, count);
@@ -498,7 +521,8 @@ std::uint32_t WavefrontIntegrator::renderSamples(std::uint32_t first, std::uint3
         double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (seconds > 0.0) {
             double fit = double(paths) * kTargetPassSeconds / seconds;
-            passPaths_ = std::uint32_t(std::clamp(fit, double(std::min(kMinPassPaths, passCapacity_)), double(passCapacity_)));
+            const std::uint32_t capacity = pathCapacity();
+            passPaths_ = std::uint32_t(std::clamp(fit, double(std::min(kMinPassPaths, capacity)), double(capacity)));
         }
         if (onPass) onPass(double(samples) * double(offset + count) / double(pixels));
     }

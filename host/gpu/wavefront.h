@@ -65,6 +65,8 @@ private:
     void destroyBuffers();
     bool fieldLearns() const;
     std::uint32_t samplesInPass(std::uint32_t first, std::uint32_t most) const;
+    std::uint32_t pathCapacity() const;
+    std::uint32_t nextPassPaths() const { return std::min(passPaths_, pathCapacity()); }
     gpu::QueueCounters tracePass(std::uint32_t sampleIndex, std::uint32_t samples, std::uint32_t pixelOffset,
                                  std::uint32_t pixelCount);
     void submit(const std::function<void(VkCommandBuffer)>& record);

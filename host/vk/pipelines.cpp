@@ -1,5 +1,7 @@
 #include "vk/pipelines.h"
 
+#include <stdexcept>
+
 #include "vk/check.h"
 
 namespace hollow::vk {
@@ -35,7 +37,11 @@ VkPipeline createPipeline(Context& ctx, VkPipelineLayout layout, const ShaderCod
 }  // namespace
 
 PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uint32_t pushConstantBytes,
-                              const std::vector<ShaderCode>& shaders, const std::vector<std::uint32_t>& specialization) {
+                              const std::vector<ShaderCode>& shaders, const std::vector<std::uint32_t>& specialization,
+                              const std::vector<bool>& compiled) {
+    if (!compiled.empty() && compiled.size() != shaders.size()) {
+        throw std::logic_error("createPipelineSet: one compiled flag per shader");
+    }
     PipelineSet set;
     std::vector<VkDescriptorSetLayoutBinding> bindings(bindingCount);
     for (std::uint32_t i = 0; i < bindingCount; ++i) {
@@ -63,9 +69,10 @@ PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uin
     alloc.descriptorSetCount = 1;
     alloc.pSetLayouts = &set.setLayout;
     HOLLOW_VK_CHECK(vkAllocateDescriptorSets(ctx.device, &alloc, &set.set));
-    for (const ShaderCode& code : shaders) {
-        set.pipelines.push_back(createPipeline(ctx, set.layout, code, specialization));
-        set.names.push_back(code.name);
+    for (std::size_t i = 0; i < shaders.size(); ++i) {
+        const bool compile = compiled.empty() || compiled[i];
+        set.pipelines.push_back(compile ? createPipeline(ctx, set.layout, shaders[i], specialization) : VK_NULL_HANDLE);
+        set.names.push_back(shaders[i].name);
     }
     return set;
 }
@@ -105,6 +112,9 @@ void bindBuffers(Context& ctx, PipelineSet& set, const std::vector<const Buffer*
 }
 
 void bindPipeline(VkCommandBuffer cmd, const PipelineSet& set, std::size_t pipeline) {
+    if (set.pipelines.at(pipeline) == VK_NULL_HANDLE) {
+        throw std::logic_error("kernel " + set.names[pipeline] + " was not compiled for this render");
+    }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set.pipelines.at(pipeline));
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, set.layout, 0, 1, &set.set, 0, nullptr);
 }

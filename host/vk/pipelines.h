@@ -25,9 +25,12 @@ struct PipelineSet {
 };
 
 // specialization[i] is the value of every shader's constant_id i (32-bit: uint, or 0/1 for bool).
+// compiled[i] false leaves shader i's pipeline VK_NULL_HANDLE (one its user never binds: compiling
+// costs lavapipe up to a fifth of a second a kernel); empty compiles them all.
 PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uint32_t pushConstantBytes,
                               const std::vector<ShaderCode>& shaders,
-                              const std::vector<std::uint32_t>& specialization = {});
+                              const std::vector<std::uint32_t>& specialization = {},
+                              const std::vector<bool>& compiled = {});
 void destroyPipelineSet(Context& ctx, PipelineSet& set);
 
 // bindings[i] is bound at binding i; every binding must have a buffer.

@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include "guide/field_roots.h"
+#include "shared/guided_roulette.h"
 #include "skeleton/skeleton_precompute.h"
 #include "support/gpu_test.h"
 
@@ -173,6 +174,27 @@ TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
     EXPECT_EQ(whole.stats.wavefrontPasses, 5u);
     EXPECT_EQ(split.stats.wavefrontPasses, 16u * 7u);  // 1600 pixels, 240 per pass
     EXPECT_TRUE(sameSums(whole.film, split.film));
+}
+
+// Where the trial retires the field (the Cornell box), the samples after it store no field vertex and
+// never split, so their passes may hold more camera paths than a field pass (65536 at most: 40 samples
+// of a 40x40 film, against the 64 a pass may hold): the image is the same bits as with one sample per
+// pass. The trial ends at 127 here; of the 128 samples after it, lavapipe on 2 cores takes about 50 in
+// a pass once the pass size has grown to the device's speed (13 passes in all before, 12 now; the
+// size follows the device, so the test does not count them).
+TEST_F(GuideFieldRender, RetiredFieldPassesGiveTheSameImage) {
+    const std::string scene = repoScene("cornell-box");
+    auto s = fieldSampler(Sampler::Guide, scene, 48);
+    const std::uint32_t spp = FieldTrial::endSample(40 * 40) + 128;
+    auto renderWith = [&](std::uint32_t maxPathsPerPass) {
+        return renderForTest(ctx(), scene, 40, 40, spp, 64, true, 43, Backend::Gpu, s->sampler, maxPathsPerPass);
+    };
+    RenderResult large = renderWith(0);
+    RenderResult small = renderWith(40 * 40 * (HOLLOW_MAX_PATH_SPLITS + 1));  // one sample per pass
+    ASSERT_TRUE(large.fieldTrial.has_value());
+    EXPECT_FALSE(large.fieldTrial->keepsField) << "the Cornell box's field must retire for this test";
+    EXPECT_GT(small.stats.wavefrontPasses, large.stats.wavefrontPasses);
+    EXPECT_TRUE(sameSums(large.film, small.film));
 }
 
 // Resumed mid-pass (after sample 4 of pass 2, samples 3 to 6) from the film, the GPU's field goes on as

@@ -166,12 +166,13 @@ HOLLOW_FN QuadtreeWalk walkGuideQuadtree(uint root, vec3 n, bool draw, vec3 u, v
         }
         uint i = 0u;
         if (draw) {
+            // The first quadrant whose running sum passes the target, with no loop (SIMD lanes would run
+            // it as often as the row's largest count): the sums only grow, so that is the number of sums
+            // at or below it; a quadrant of no weight adds nothing to the sum before it, so it is skipped.
             float target = r * total;
-            float below = 0.0f;
-            while (i < 3u && (target >= below + weights[i] || !(weights[i] > 0.0f))) {
-                below += weights[i];
-                ++i;
-            }
+            vec3 sums = vec3(weights.x, weights.x + weights.y, weights.x + weights.y + weights.z);
+            i = (target >= sums.x ? 1u : 0u) + (target >= sums.y ? 1u : 0u) + (target >= sums.z ? 1u : 0u);
+            float below = i == 0u ? 0.0f : sums[i - 1u];
             r = clamp((target - below) / weights[i], 0.0f, 0.99999994f);
         } else {
             float h = 0.5f * c.size;

@@ -29,11 +29,13 @@ constexpr std::uint32_t kFieldPassPaths = 65536;
 // A pass holds at most this many samples of each pixel (where the film is small enough for several).
 constexpr std::uint32_t kMaxPassSamples = 64;
 
+// The camera paths of as many samples of the whole film as a pass may hold.
+std::uint64_t filmPassPaths(const IntegratorSettings& s) { return std::uint64_t(s.width) * s.height * kMaxPassSamples; }
+
 // Camera paths per pass: the queues and path state hold maxPathsPerPass copy slots, copySlots per path.
 std::uint32_t passCapacity(const IntegratorSettings& s) {
     std::uint32_t paths = std::max(1u, s.maxPathsPerPass / copySlots(s));
-    std::uint64_t samplesOfFilm = std::uint64_t(s.width) * s.height * kMaxPassSamples;
-    return std::uint32_t(std::min<std::uint64_t>({samplesOfFilm, paths, s.sampler.learnsField() ? kFieldPassPaths : paths}));
+    return std::uint32_t(std::min<std::uint64_t>({filmPassPaths(s), paths, s.sampler.learnsField() ? kFieldPassPaths : paths}));
 }
 
 // Bounces recorded per submission; between submissions the pass checks whether any path is left.
@@ -458,8 +460,7 @@ bool WavefrontIntegrator::fieldLearns() const { return field_ && !(trial_ && tri
 // against a bsdf render's 32, 23 % slower per sample.)
 std::uint32_t WavefrontIntegrator::pathCapacity() const {
     if (!field_ || fieldStage_ != GuideStage::Unguided) return passCapacity_;
-    const std::uint64_t samplesOfFilm = std::uint64_t(settings_.width) * settings_.height * kMaxPassSamples;
-    return std::uint32_t(std::min<std::uint64_t>(copySlotCapacity(), samplesOfFilm));
+    return std::uint32_t(std::min<std::uint64_t>(copySlotCapacity(), filmPassPaths(settings_)));
 }
 
 // How many of samples first .. first + most - 1 the next pass can hold: those between which nothing

@@ -8,17 +8,17 @@
 
 // Copies 1 .. d.copies - 1 of the vertex at hit queue entry i, for scatter_split_copies.
 void queueSplitCopies(uint i, PathHit hit, PathCopy copy, RouletteDecision d) {
+    SplitCopyWorkItem split;
+    split.hit = i;
+    split.arrived = copy;
+    split.throughput = hit.throughput;
+    split.copies = d.copies;
+    split.weight = d.weight;
+    split.survival = d.survival;
+    uint first = atomicAdd(counters.splitCount, d.copies - 1u);  // one slot per copy after the first
     for (uint c = 1u; c < d.copies; ++c) {
-        SplitCopyWorkItem split;
-        split.hit = i;
         split.copy = c;
-        split.branch = copy.branch;
-        split.spare = copy.spare;
-        split.throughput = hit.throughput;
-        split.copies = d.copies;
-        split.weight = d.weight;
-        split.survival = d.survival;
-        splitQueue[atomicAdd(counters.splitCount, 1u)] = split;
+        splitQueue[first + c - 1u] = split;
     }
 }
 

@@ -13,14 +13,12 @@ void main() {
     SplitCopyWorkItem split = splitQueue[i];
     HitWorkItem item = hitQueue[split.hit];
     RayWorkItem ray = readRay(push.depth & 1u, item.ray);
-    PathCopy copy;
-    copy.branch = split.branch;
-    copy.spare = split.spare;
-    PathHit hit = pathHitOf(item, ray, split.throughput, copy);
+    PathHit hit = pathHitOf(item, ray, split.throughput, split.arrived);
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
     RouletteDecision d;
     d.copies = split.copies;
     d.weight = split.weight;
     d.survival = split.survival;
-    scatterCopyOfDecision(hit, surf, guideOfHit(split.hit, surf), d, ray.pixel, copy.spare, split.copy, vec3(0.0));
+    scatterCopyOfDecision(hit, surf, guideOfHit(split.hit, surf), d, ray.pixel, split.arrived.spare, split.copy,
+                          vec3(0.0));
 }

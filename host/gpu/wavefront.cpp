@@ -386,7 +386,7 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     }
     dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
     // Guided roulette's split copies (only while the field learns), before the shadow rays they add to.
-    if (fieldLearns() && fieldStage_ != GuideStage::Unguided) {
+    if (samplesUseField()) {
         dispatchIndirect(cmd, kScatterSplitCopies, push, HOLLOW_DISPATCH_SPLIT);
     }
     dispatchIndirect(cmd, kTraceShadowRays, push, HOLLOW_DISPATCH_SHADOW);
@@ -453,13 +453,17 @@ gpu::QueueCounters WavefrontIntegrator::tracePass(std::uint32_t sampleIndex, std
 // Whether the field still learns: it has one that the trial has not retired.
 bool WavefrontIntegrator::fieldLearns() const { return field_ && !(trial_ && trial_->retired()); }
 
+// Whether the samples now rendering use the field (look it up, record, split): not the trial's unguided
+// half, nor any sample once it retired the field (those render unguided too).
+bool WavefrontIntegrator::samplesUseField() const { return field_ && fieldStage_ != GuideStage::Unguided; }
+
 // Camera paths a pass may hold now. A field render's passes hold at most passCapacity_ (its field
 // vertices, and every path's copy slots), but a sample without the field (the trial's unguided half,
 // and every sample once the trial retired it) stores no field vertex and never splits: it takes one
 // copy slot, so its passes may use them all. (A retired Cornell box at 64x64 ran 16 samples per pass
 // against a bsdf render's 32, 23 % slower per sample.)
 std::uint32_t WavefrontIntegrator::pathCapacity() const {
-    if (!field_ || fieldStage_ != GuideStage::Unguided) return passCapacity_;
+    if (!field_ || samplesUseField()) return passCapacity_;
     return std::uint32_t(std::min<std::uint64_t>(copySlotCapacity(), filmPassPaths(settings_)));
 }
 
@@ -501,7 +505,7 @@ std::uint32_t WavefrontIntegrator::renderSamples(std::uint32_t first, std::uint3
     const std::uint32_t samples = samplesInPass(first, std::max(1u, most));
     // An unguided sample leaves no records (nor resets the paths' field states: none are read), and once
     // the trial has retired the field, its passes end no more.
-    const bool recordsField = field_ && fieldStage_ != GuideStage::Unguided;
+    const bool recordsField = samplesUseField();
     const bool learns = fieldLearns();
     for (std::uint32_t offset = 0, count = 0; offset < pixels; offset += count) {
         count = std::min(nextPassPaths(), pixels - offset);  // all of them where the pass holds several samples

@@ -64,6 +64,7 @@ private:
     void learnFieldFromPass(std::uint32_t pathCount);
     void destroyBuffers();
     bool fieldLearns() const;
+    bool samplesUseField() const;
     std::uint32_t samplesInPass(std::uint32_t first, std::uint32_t most) const;
     std::uint32_t pathCapacity() const;
     std::uint32_t nextPassPaths() const { return std::min(passPaths_, pathCapacity()); }

@@ -328,22 +328,6 @@ struct HitWorkItem {
 };
 HOLLOW_STATIC_ASSERT_SIZE(HitWorkItem, 20);
 
-// A copy guided roulette split off at a vertex (guided_roulette.h), other than the vertex's first: the
-// shade stage queues it and scatter_split_copies scatters it. On SIMD hardware a loop over a vertex's
-// copies runs as often as its row's largest count, so one splitting lane had its whole row scatter
-// twice: on corridor-1 about 7 % of vertices split, and the shade stage took 16 % longer per vertex.
-struct SplitCopyWorkItem {
-    uint hit;           // the vertex, in the hit queue (whose ray is still in the current ray queue)
-    uint copy;          // which copy, 1 .. copies - 1
-    uint branch;        // the arriving copy's random-number branch and spare slots (PathCopy), which
-    uint spare;         // the vertex's first copy overwrites with its own continuation's
-    vec3 throughput;    // the throughput that reached the vertex (likewise overwritten)
-    uint copies;        // the roulette decision (guided_roulette.h RouletteDecision)
-    float weight;
-    float survival;
-};
-HOLLOW_STATIC_ASSERT_SIZE(SplitCopyWorkItem, 40);
-
 // A shadow ray carries the contribution it adds to its pixel if unoccluded.
 struct ShadowWorkItem {
     vec3 origin;
@@ -482,6 +466,22 @@ struct PathCopy {
     uint spare;
 };
 HOLLOW_STATIC_ASSERT_SIZE(PathCopy, 8);
+
+// A copy guided roulette split off at a vertex (guided_roulette.h), other than the vertex's first: the
+// shade stage queues it and scatter_split_copies scatters it. On SIMD hardware a loop over a vertex's
+// copies runs as often as its row's largest count, so one splitting lane had its whole row scatter
+// twice: on corridor-1 about 7 % of vertices split, and the shade stage took 18 % longer per vertex.
+struct SplitCopyWorkItem {
+    uint hit;           // the vertex, in the hit queue (whose ray is still in the current ray queue)
+    uint copy;          // which copy, 1 .. copies - 1
+    PathCopy arrived;   // the arriving copy's state, which the vertex's first copy overwrites with its
+                        // continuation's
+    vec3 throughput;    // the throughput that reached the vertex (likewise overwritten)
+    uint copies;        // the roulette decision (guided_roulette.h RouletteDecision)
+    float weight;
+    float survival;
+};
+HOLLOW_STATIC_ASSERT_SIZE(SplitCopyWorkItem, 40);
 
 HOLLOW_END
 #endif

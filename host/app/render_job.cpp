@@ -153,12 +153,15 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
 }
 
 RenderResult renderGpu(vk::Context& ctx, const SceneTables& tables, const RenderJob& job) {
-    GpuScene scene = uploadScene(ctx, tables, job.settings.sceneByAddress ? SceneReach::ByAddress : SceneReach::Fitting);
+    const SceneReach reach = job.settings.sceneByAddress    ? SceneReach::ByAddress
+                             : job.settings.sceneInUniforms ? SceneReach::Fitting
+                                                            : SceneReach::Bound;
+    GpuScene scene = uploadScene(ctx, tables, reach);
     RenderResult result;
     try {
         WavefrontIntegrator integrator(ctx, tables, scene, job.settings);
         result = runSamples(integrator, job);
-        result.deviceScene = RenderResult::DeviceScene{scene.bytes, scene.byAddress};
+        result.deviceScene = RenderResult::DeviceScene{scene.bytes, scene.byAddress, scene.inUniforms};
     } catch (...) {
         destroyScene(ctx, scene);
         throw;

@@ -1,6 +1,8 @@
 #include "gpu/gpu_scene.h"
 
+#include <algorithm>
 #include <array>
+#include <cstring>
 #include <vector>
 
 namespace hollow {
@@ -29,8 +31,34 @@ std::array<vk::Buffer*, 7> largeArraysOf(GpuScene& g) {
 std::vector<vk::Buffer*> buffersOf(GpuScene& g) {
     const std::array<vk::Buffer*, 7> large = largeArraysOf(g);
     std::vector<vk::Buffer*> all(large.begin(), large.end());
-    all.insert(all.end(), {&g.arrays, &g.materials, &g.lights, &g.textures});
+    all.insert(all.end(),
+               {&g.arrays, &g.materials, &g.lights, &g.textures, &g.uniformBvhNodes, &g.uniformTriangles});
     return all;
+}
+
+template <typename T>
+std::vector<T> oneZeroed() {
+    T zero;
+    std::memset(&zero, 0, sizeof(T));
+    return {zero};
+}
+
+// A uniform buffer holding `data` (at least one element).
+template <typename T>
+vk::Buffer createUniformBufferWith(vk::Context& ctx, const std::string& name, const std::vector<T>& data) {
+    return vk::createFilled(ctx, name, data, [](vk::Context& c, const std::string& n, VkDeviceSize size) {
+        return vk::createBuffer(c, n, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
+    });
+}
+
+// Whether the kernels read the two-wide BVH and the triangles from uniform copies: on a CPU device, where
+// each fits a uniform buffer (within HOLLOW_UNIFORM_ARRAY_BYTES, a GPU's least range, so that a scene
+// takes the same path on any CPU device).
+bool readsUniformCopies(const vk::Context& ctx, const SceneTables& t, SceneReach reach) {
+    const VkDeviceSize most =
+        std::min<VkDeviceSize>(HOLLOW_UNIFORM_ARRAY_BYTES, ctx.properties.limits.maxUniformBufferRange);
+    return reach == SceneReach::Fitting && ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
+           t.bvhNodes.size() * sizeof(gpu::BvhNode) <= most && t.triangles.size() * sizeof(gpu::Triangle) <= most;
 }
 
 bool needsAddresses(const vk::Context& ctx, GpuScene& g) {
@@ -58,6 +86,15 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t, SceneReach reach) {
         g.materials = vk::createBufferWith(ctx, "materials", t.materials);
         g.lights = vk::createBufferWith(ctx, "lights", t.lights);
         g.textures = vk::createBufferWith(ctx, "texture table", t.textures);
+        g.inUniforms = readsUniformCopies(ctx, t, reach) && !needsAddresses(ctx, g);
+        g.uniformBvhNodes =
+            createUniformBufferWith(ctx, "BVH nodes (uniform)", g.inUniforms ? t.bvhNodes : oneZeroed<gpu::BvhNode>());
+        g.uniformTriangles = createUniformBufferWith(ctx, "triangles (uniform)",
+                                                     g.inUniforms ? t.triangles : oneZeroed<gpu::Triangle>());
+        if (g.inUniforms) {
+            g.uniformBvhNodeCount = std::uint32_t(std::max<std::size_t>(1, t.bvhNodes.size()));
+            g.uniformTriangleCount = std::uint32_t(std::max<std::size_t>(1, t.triangles.size()));
+        }
     } catch (...) {
         destroyScene(ctx, g);
         throw;
@@ -82,6 +119,15 @@ void bindSceneBuffers(const GpuScene& g, std::vector<const vk::Buffer*>& b) {
     b[BINDING_MATERIALS] = &g.materials;
     b[BINDING_LIGHTS] = &g.lights;
     b[BINDING_TEXTURES] = &g.textures;
+    b[BINDING_UNIFORM_BVH_NODES] = &g.uniformBvhNodes;
+    b[BINDING_UNIFORM_TRIANGLES] = &g.uniformTriangles;
+}
+
+void specializeForScene(const GpuScene& g, std::vector<std::uint32_t>& s) {
+    s[HOLLOW_SPEC_SCENE_BY_ADDRESS] = g.byAddress;
+    s[HOLLOW_SPEC_SCENE_IN_UNIFORMS] = g.inUniforms;
+    s[HOLLOW_SPEC_UNIFORM_BVH_NODES] = g.uniformBvhNodeCount;
+    s[HOLLOW_SPEC_UNIFORM_TRIANGLES] = g.uniformTriangleCount;
 }
 
 void destroyScene(vk::Context& ctx, GpuScene& g) {

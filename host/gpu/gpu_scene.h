@@ -1,6 +1,8 @@
 // The scene tables uploaded to the device as storage buffers, each checked against the device's limits.
 // The large arrays are bound where each fits maxStorageBufferRange; else the kernels read them through
-// their device addresses (listed in the `arrays` buffer, shared/layout.h SceneArrays).
+// their device addresses (listed in the `arrays` buffer, shared/layout.h SceneArrays). On a CPU device
+// (lavapipe), a scene whose two-wide BVH and triangles each fit a uniform buffer is read from uniform
+// copies of them (layout.h says why).
 #pragma once
 #include "scene/scene_tables.h"
 #include "vk/buffer.h"
@@ -12,19 +14,30 @@ struct GpuScene {
     vk::Buffer bvhNodes, wideBvhNodes, triangles, shading, texels, environmentRadiance, environmentCdf;
     vk::Buffer arrays;  // gpu::SceneArrays: where the ones above are, bound at BINDING_SCENE_ARRAYS
     vk::Buffer materials, lights, textures;
+    // Uniform copies of bvhNodes and triangles where inUniforms, else one zero element each.
+    vk::Buffer uniformBvhNodes, uniformTriangles;
     gpu::SceneLights lightSummary{};
-    bool byAddress = false;  // the kernels' HOLLOW_SPEC_SCENE_BY_ADDRESS
+    bool byAddress = false;   // the kernels' HOLLOW_SPEC_SCENE_BY_ADDRESS
+    bool inUniforms = false;  // ... HOLLOW_SPEC_SCENE_IN_UNIFORMS
+    std::uint32_t uniformBvhNodeCount = 1, uniformTriangleCount = 1;  // ... and the counts (at least 1)
     VkDeviceSize bytes = 0;  // all of it
 };
 
 enum class SceneReach {
-    Fitting,    // by address only where an array is larger than maxStorageBufferRange
+    Fitting,    // by address only where an array is larger than maxStorageBufferRange; uniform copies
+                // where the device is a CPU and they fit
+    Bound,      // the same, but never the uniform copies (tests of the storage buffers' path)
     ByAddress,  // always by address (tests of that path on small scenes)
 };
 
 GpuScene uploadScene(vk::Context& ctx, const SceneTables& tables, SceneReach reach = SceneReach::Fitting);
-// The scene's buffers at their BINDING_* numbers (bindings[BINDING_SCENE_ARRAYS .. BINDING_TEXTURES]).
+// The scene's buffers at their BINDING_* numbers (bindings[BINDING_SCENE_ARRAYS .. BINDING_TEXTURES], and
+// the uniform ones at BINDING_UNIFORM_BVH_NODES and BINDING_UNIFORM_TRIANGLES: `bindings` holds
+// HOLLOW_BINDING_COUNT + HOLLOW_UNIFORM_BINDING_COUNT).
 void bindSceneBuffers(const GpuScene& scene, std::vector<const vk::Buffer*>& bindings);
 void destroyScene(vk::Context& ctx, GpuScene& scene);
+// The pipeline constants that say how the kernels reach the scene (HOLLOW_SPEC_SCENE_BY_ADDRESS, and the
+// uniform copies'), set in a specialization of HOLLOW_SPEC_COUNT values.
+void specializeForScene(const GpuScene& scene, std::vector<std::uint32_t>& specialization);
 
 }  // namespace hollow

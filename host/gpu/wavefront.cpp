@@ -20,6 +20,8 @@ constexpr VkDeviceSize dispatchOffset(int stage) {
 // Passes start at, and never shrink below, this many paths: fewer would pay each bounce's fixed cost
 // several times per sample.
 constexpr std::uint32_t kMinPassPaths = 65536;
+// The kernels' descriptor set (shared/layout.h's bindings).
+constexpr vk::Bindings kBindings{HOLLOW_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, HOLLOW_UNIFORM_BINDING_COUNT};
 
 // Passes of a render that learns a guide field hold at most this many camera paths: each keeps up to
 // HOLLOW_FIELD_RECORDED_DEPTHS field vertices (104 bytes each, 82 MB in all), under lavapipe's 128 MiB
@@ -85,7 +87,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const SceneTables& ta
     try {
         createBuffers();
         const std::vector<std::uint32_t> spec = specialization();
-        pipelines_ = vk::createPipelineSet(ctx, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants), wavefrontShaders(),
+        pipelines_ = vk::createPipelineSet(ctx, kBindings, sizeof(gpu::PushConstants), wavefrontShaders(),
                                            spec, kernelsDispatched(spec));
         bindAll();
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -303,7 +305,7 @@ std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
     s[HOLLOW_SPEC_GUIDE_FIELD] = field_ && !(trial_ && trial_->retired());
     s[HOLLOW_SPEC_SKELETON_GUIDE] = !field_ && settings_.guided();
     s[HOLLOW_SPEC_GUIDE_RECORDS] = adaptive_ && adaptive_->learning();
-    s[HOLLOW_SPEC_SCENE_BY_ADDRESS] = scene_.byAddress;
+    specializeForScene(scene_, s);
     s[HOLLOW_SPEC_WINDOWS] = !frameWindows(settings_, scene_.lightSummary).empty();
     return s;
 }
@@ -313,7 +315,7 @@ std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
 // 64x64, 385 samples: evaluate_materials +17 %). Between samples, so no command is in flight.
 void WavefrontIntegrator::respecialize() {
     const std::vector<std::uint32_t> spec = specialization();
-    vk::PipelineSet plain = vk::createPipelineSet(ctx_, HOLLOW_BINDING_COUNT, sizeof(gpu::PushConstants),
+    vk::PipelineSet plain = vk::createPipelineSet(ctx_, kBindings, sizeof(gpu::PushConstants),
                                                   wavefrontShaders(), spec, kernelsDispatched(spec));
     vk::destroyPipelineSet(ctx_, pipelines_);
     pipelines_ = std::move(plain);
@@ -322,7 +324,7 @@ void WavefrontIntegrator::respecialize() {
 }
 
 void WavefrontIntegrator::bindAll() {
-    std::vector<const vk::Buffer*> b(HOLLOW_BINDING_COUNT, nullptr);
+    std::vector<const vk::Buffer*> b(kBindings.end(), nullptr);
     bindSceneBuffers(scene_, b);
     b[BINDING_FRAME] = &frame_;
     b[BINDING_COUNTERS] = &counters_;

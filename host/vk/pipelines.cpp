@@ -34,21 +34,37 @@ VkPipeline createPipeline(Context& ctx, VkPipelineLayout layout, const ShaderCod
     return pipeline;
 }
 
+// The set's binding numbers: its storage buffers', then its uniform buffers'.
+std::vector<std::uint32_t> bindingNumbers(const Bindings& b) {
+    std::vector<std::uint32_t> numbers;
+    for (std::uint32_t i = 0; i < b.storage; ++i) numbers.push_back(i);
+    for (std::uint32_t i = 0; i < b.uniform; ++i) numbers.push_back(b.uniformFirst + i);
+    return numbers;
+}
+
+VkDescriptorType descriptorType(const Bindings& b, std::uint32_t binding) {
+    return binding < b.storage ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+}
+
 }  // namespace
 
-PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uint32_t pushConstantBytes,
+PipelineSet createPipelineSet(Context& ctx, Bindings bindingCounts, std::uint32_t pushConstantBytes,
                               const std::vector<ShaderCode>& shaders, const std::vector<std::uint32_t>& specialization,
                               const std::vector<bool>& compiled) {
     if (!compiled.empty() && compiled.size() != shaders.size()) {
         throw std::logic_error("createPipelineSet: one compiled flag per shader");
     }
+    if (bindingCounts.uniform > 0 && bindingCounts.uniformFirst < bindingCounts.storage) {
+        throw std::logic_error("createPipelineSet: uniform bindings among the storage ones");
+    }
     PipelineSet set;
-    std::vector<VkDescriptorSetLayoutBinding> bindings(bindingCount);
-    for (std::uint32_t i = 0; i < bindingCount; ++i) {
-        bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    set.bindings = bindingCounts;
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (std::uint32_t i : bindingNumbers(bindingCounts)) {
+        bindings.push_back({i, descriptorType(bindingCounts, i), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     }
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = bindingCount;
+    setInfo.bindingCount = std::uint32_t(bindings.size());
     setInfo.pBindings = bindings.data();
     HOLLOW_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &set.setLayout));
     VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
@@ -58,11 +74,12 @@ PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uin
     layoutInfo.pushConstantRangeCount = 1;
     layoutInfo.pPushConstantRanges = &range;
     HOLLOW_VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &set.layout));
-    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingCount};
+    std::vector<VkDescriptorPoolSize> poolSizes{{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingCounts.storage}};
+    if (bindingCounts.uniform > 0) poolSizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, bindingCounts.uniform});
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
+    poolInfo.poolSizeCount = std::uint32_t(poolSizes.size());
+    poolInfo.pPoolSizes = poolSizes.data();
     HOLLOW_VK_CHECK(vkCreateDescriptorPool(ctx.device, &poolInfo, nullptr, &set.pool));
     VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     alloc.descriptorPool = set.pool;
@@ -88,25 +105,36 @@ void destroyPipelineSet(Context& ctx, PipelineSet& set) {
 }
 
 void bindBuffers(Context& ctx, PipelineSet& set, const std::vector<const Buffer*>& bindings) {
-    std::vector<VkDescriptorBufferInfo> infos(bindings.size());
-    std::vector<VkWriteDescriptorSet> writes(bindings.size());
-    for (std::size_t i = 0; i < bindings.size(); ++i) {
+    if (bindings.size() != set.bindings.end()) {
+        throw std::logic_error("bindBuffers: " + std::to_string(bindings.size()) + " bindings for a set of " +
+                               std::to_string(set.bindings.end()));
+    }
+    const std::vector<std::uint32_t> numbers = bindingNumbers(set.bindings);
+    std::vector<VkDescriptorBufferInfo> infos(numbers.size());
+    std::vector<VkWriteDescriptorSet> writes(numbers.size());
+    for (std::size_t k = 0; k < numbers.size(); ++k) {
+        const std::uint32_t i = numbers[k];
         if (!bindings[i] || !bindings[i]->buffer) {
             throw std::logic_error("binding " + std::to_string(i) + " has no buffer");
         }
         // A buffer past maxStorageBufferRange is one the kernels read through its device address
         // (createAddressedBuffer) and never through this binding, which only has to be valid.
         VkDeviceSize range = bindings[i]->size;
-        if (range > ctx.properties.limits.maxStorageBufferRange && bindings[i]->address != 0) {
+        const VkDescriptorType type = descriptorType(set.bindings, i);
+        if (type == VK_DESCRIPTOR_TYPE_STORAGE_BUFFER && range > ctx.properties.limits.maxStorageBufferRange &&
+            bindings[i]->address != 0) {
             range = ctx.properties.limits.maxStorageBufferRange;
         }
-        infos[i] = {bindings[i]->buffer, 0, range};
-        writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        writes[i].dstSet = set.set;
-        writes[i].dstBinding = std::uint32_t(i);
-        writes[i].descriptorCount = 1;
-        writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-        writes[i].pBufferInfo = &infos[i];
+        if (type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER && range > ctx.properties.limits.maxUniformBufferRange) {
+            throw std::logic_error("uniform binding " + std::to_string(i) + " is past maxUniformBufferRange");
+        }
+        infos[k] = {bindings[i]->buffer, 0, range};
+        writes[k] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        writes[k].dstSet = set.set;
+        writes[k].dstBinding = i;
+        writes[k].descriptorCount = 1;
+        writes[k].descriptorType = type;
+        writes[k].pBufferInfo = &infos[k];
     }
     vkUpdateDescriptorSets(ctx.device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
 }

@@ -1,5 +1,6 @@
-// Compute pipelines sharing one descriptor set of storage buffers (binding numbers from layout.h) and
-// one push-constant block, plus the dispatch and barrier helpers every stage uses.
+// Compute pipelines sharing one descriptor set of buffers (binding numbers from layout.h: storage buffers,
+// then uniform buffers) and one push-constant block, plus the dispatch and barrier helpers every stage
+// uses.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -15,7 +16,17 @@ struct ShaderCode {
     std::size_t bytes;
 };
 
+// Bindings 0 .. storage - 1 are storage buffers, uniformFirst .. uniformFirst + uniform - 1 uniform
+// buffers (uniformFirst at least storage).
+struct Bindings {
+    std::uint32_t storage = 0;
+    std::uint32_t uniformFirst = 0;
+    std::uint32_t uniform = 0;
+    std::uint32_t end() const { return uniform > 0 ? uniformFirst + uniform : storage; }  // past the last
+};
+
 struct PipelineSet {
+    Bindings bindings;
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
     VkPipelineLayout layout = VK_NULL_HANDLE;
     VkDescriptorPool pool = VK_NULL_HANDLE;
@@ -27,13 +38,15 @@ struct PipelineSet {
 // specialization[i] is the value of every shader's constant_id i (32-bit: uint, or 0/1 for bool).
 // compiled[i] false leaves shader i's pipeline VK_NULL_HANDLE (one its user never binds: compiling
 // costs lavapipe up to a fifth of a second a kernel); empty compiles them all.
-PipelineSet createPipelineSet(Context& ctx, std::uint32_t bindingCount, std::uint32_t pushConstantBytes,
+PipelineSet createPipelineSet(Context& ctx, Bindings bindingCounts, std::uint32_t pushConstantBytes,
                               const std::vector<ShaderCode>& shaders,
                               const std::vector<std::uint32_t>& specialization = {},
                               const std::vector<bool>& compiled = {});
 void destroyPipelineSet(Context& ctx, PipelineSet& set);
 
-// bindings[i] is bound at binding i; every binding must have a buffer.
+// bindings[i] is bound at binding i (bindings.size() == the set's Bindings::end()); every binding of the
+// set must have a buffer (a uniform one within maxUniformBufferRange), the numbers between its storage and
+// uniform ones none.
 void bindBuffers(Context& ctx, PipelineSet& set, const std::vector<const Buffer*>& bindings);
 
 void bindPipeline(VkCommandBuffer cmd, const PipelineSet& set, std::size_t pipeline);

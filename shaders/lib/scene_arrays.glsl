@@ -1,7 +1,9 @@
 // The scene's large arrays: bound storage buffers, or, where the pipeline constant kSceneByAddress says
 // so (a scene with an array past maxStorageBufferRange), buffer references to the device addresses in
-// SceneArrays (shared/layout.h), whose size only device memory limits. Used by the kernels and by the
-// test-only traversal kernel, at the same binding numbers.
+// SceneArrays (shared/layout.h), whose size only device memory limits; the two-wide BVH and the
+// triangles of a small scene on a CPU device from uniform buffers (layout.h says why), where the pipeline
+// constants give their counts. Used by the kernels and by the test-only traversal kernel, at the same
+// binding numbers.
 #ifndef HOLLOW_SCENE_ARRAYS_GLSL
 #define HOLLOW_SCENE_ARRAYS_GLSL
 #extension GL_EXT_scalar_block_layout : require
@@ -10,6 +12,16 @@
 #include "shared/layout.h"
 
 layout(constant_id = HOLLOW_SPEC_SCENE_BY_ADDRESS) const bool kSceneByAddress = false;
+layout(constant_id = HOLLOW_SPEC_SCENE_IN_UNIFORMS) const bool kSceneInUniforms = false;
+layout(constant_id = HOLLOW_SPEC_UNIFORM_BVH_NODES) const uint kUniformBvhNodes = 1u;
+layout(constant_id = HOLLOW_SPEC_UNIFORM_TRIANGLES) const uint kUniformTriangles = 1u;
+// Sized by the constants, so that each block is what its buffer holds (one element where unused).
+layout(scalar, binding = BINDING_UNIFORM_BVH_NODES) uniform UniformBvhNodes {
+    BvhNode uniformBvhNodes[kUniformBvhNodes];
+};
+layout(scalar, binding = BINDING_UNIFORM_TRIANGLES) uniform UniformTriangles {
+    Triangle uniformTriangles[kUniformTriangles];
+};
 
 layout(scalar, binding = BINDING_SCENE_ARRAYS) readonly buffer SceneArrayAddresses { SceneArrays sceneArrays; };
 layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };
@@ -38,9 +50,21 @@ layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer Flo
         return bound[i];                                              \
     }
 
-HOLLOW_SCENE_ARRAY_READ(BvhNode, sceneBvhNode, BvhNodeArray, bvhNodes, bvhNodes)
+// Where the array is in a uniform buffer too, it is read from there.
+#define HOLLOW_SMALL_SCENE_ARRAY_READ(Type, name, Reference, address, bound, uniform) \
+    Type name(uint i) {                                                          \
+        if (kSceneInUniforms) {                                                  \
+            return uniform[i];                                                   \
+        }                                                                        \
+        if (kSceneByAddress) {                                                   \
+            return Reference(sceneArrays.address).v[i];                          \
+        }                                                                        \
+        return bound[i];                                                         \
+    }
+
+HOLLOW_SMALL_SCENE_ARRAY_READ(BvhNode, sceneBvhNode, BvhNodeArray, bvhNodes, bvhNodes, uniformBvhNodes)
 HOLLOW_SCENE_ARRAY_READ(WideBvhNode, sceneWideBvhNode, WideBvhNodeArray, wideBvhNodes, wideBvhNodes)
-HOLLOW_SCENE_ARRAY_READ(Triangle, sceneTriangle, TriangleArray, triangles, triangles)
+HOLLOW_SMALL_SCENE_ARRAY_READ(Triangle, sceneTriangle, TriangleArray, triangles, triangles, uniformTriangles)
 HOLLOW_SCENE_ARRAY_READ(TriangleShading, sceneShading, ShadingArray, shading, shading)
 HOLLOW_SCENE_ARRAY_READ(uint, sceneTexel, UintArray, texels, texels)
 HOLLOW_SCENE_ARRAY_READ(vec3, sceneEnvironmentRadiance, Vec3Array, environmentRadiance, environmentTexels)

@@ -51,7 +51,16 @@ HOLLOW_BEGIN
 // The skeleton lobe's guides and guided roulette's split copies never meet in one render (the field
 // traces no lobe), and lavapipe binds at most 32 storage buffers per stage: they share a binding.
 #define BINDING_SPLIT_QUEUE BINDING_GUIDES
-#define HOLLOW_BINDING_COUNT 32
+#define HOLLOW_BINDING_COUNT 32 // storage buffers, bindings 0 .. 31
+
+// Uniform buffers, after the storage buffers: the two-wide BVH and the triangles again, for a scene small
+// enough for them (lib/scene_arrays.glsl). Mesa 22.3's llvmpipe reads a storage buffer one SIMD lane at a
+// time, in a loop that tests each lane's execution bit and the buffer's bound, but gathers a uniform
+// buffer's words without a branch: a Cornell box render's traversal kernels took 17 % less time from them.
+#define BINDING_UNIFORM_BVH_NODES 32
+#define BINDING_UNIFORM_TRIANGLES 33
+#define HOLLOW_UNIFORM_BINDING_COUNT 2
+#define HOLLOW_UNIFORM_ARRAY_BYTES 65536u  // each at most: the least maxUniformBufferRange of desktop GPUs
 
 // Device addresses (low word, high word) of the scene's arrays that grow with its input, for scenes where
 // one of them is larger than maxStorageBufferRange (128 MiB on lavapipe: about 2M triangles' shading):
@@ -85,7 +94,10 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 #define HOLLOW_SPEC_GUIDE_RECORDS 4      // adaptive guiding may record (HOLLOW_FLAG_GUIDE_LEARNING may be set)
 #define HOLLOW_SPEC_SCENE_BY_ADDRESS 5   // the scene's large arrays are read through SceneArrays' addresses
 #define HOLLOW_SPEC_WINDOWS 6            // environment light samples may go through windows (window_sampling.h)
-#define HOLLOW_SPEC_COUNT 7
+#define HOLLOW_SPEC_SCENE_IN_UNIFORMS 7  // the two-wide BVH and the triangles are read from uniform buffers
+#define HOLLOW_SPEC_UNIFORM_BVH_NODES 8  // ... of this many nodes (at least 1: the blocks' array sizes)
+#define HOLLOW_SPEC_UNIFORM_TRIANGLES 9  // ... and triangles
+#define HOLLOW_SPEC_COUNT 10
 
 // Four-wide BVH node, collapsed from the two-wide tree (wide_bvh.h): each slot holds a child's box and
 // either an inner node's index (count 0) or a leaf's triangle range (count > 0); unused slots have

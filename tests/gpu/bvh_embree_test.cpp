@@ -73,12 +73,39 @@ constexpr double kMaxMismatchFraction = 1e-4;
 
 const char* layoutName(bool wide) { return wide ? "four-wide" : "two-wide"; }
 
-const char* reachName(SceneReach reach) { return reach == SceneReach::ByAddress ? "by address" : "bound"; }
+const char* reachName(SceneReach reach) {
+    return reach == SceneReach::ByAddress ? "by address" : reach == SceneReach::Bound ? "bound" : "fitting";
+}
 
 TEST_F(BvhVsEmbree, RandomTriangleSoup) {
     for (bool wide : {false, true}) {
         for (SceneReach reach : {SceneReach::Fitting, SceneReach::ByAddress}) {
             Comparison c = compareWithEmbree(ctx(), randomTriangleScene(5000, 11), 40000, 12, wide, reach);
+            EXPECT_GT(c.hits, c.rays / 10) << "too few hits for the comparison to mean anything";
+            EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays))
+                << layoutName(wide) << ", " << reachName(reach) << ": " << c.mismatches << " mismatches";
+        }
+    }
+}
+
+// 800 triangles: their BVH and triangles fit the uniform copies a CPU device reads them from
+// (gpu_scene.h), which must find what the storage buffers find.
+bool readFromUniformCopies(vk::Context& ctx, const Scene& scene) {
+    std::vector<std::string> warnings;
+    GpuScene uploaded = uploadScene(ctx, buildSceneTables(scene, warnings));
+    const bool inUniforms = uploaded.inUniforms;
+    destroyScene(ctx, uploaded);
+    return inUniforms;
+}
+
+TEST_F(BvhVsEmbree, SmallTriangleSoupFromTheUniformCopiesOrTheStorageBuffers) {
+    const Scene scene = randomTriangleScene(800, 17);
+    const bool cpuDevice = ctx().properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    EXPECT_EQ(readFromUniformCopies(ctx(), scene), cpuDevice);
+    EXPECT_FALSE(readFromUniformCopies(ctx(), randomTriangleScene(2000, 19))) << "2000 triangles are past 64 KiB";
+    for (bool wide : {false, true}) {
+        for (SceneReach reach : {SceneReach::Fitting, SceneReach::Bound}) {
+            Comparison c = compareWithEmbree(ctx(), scene, 40000, 18, wide, reach);
             EXPECT_GT(c.hits, c.rays / 10) << "too few hits for the comparison to mean anything";
             EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays))
                 << layoutName(wide) << ", " << reachName(reach) << ": " << c.mismatches << " mismatches";

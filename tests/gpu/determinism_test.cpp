@@ -2,6 +2,8 @@
 // another image. Also renders a textured real scene through the whole pipeline.
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <utility>
 
 #include "support/gpu_test.h"
 
@@ -71,19 +73,30 @@ TEST_F(Determinism, SameImageThroughEitherBvh) {
     EXPECT_GT(blockStats(wide.film, 0, 0, 32, 32, -1).mean, 0.0);
 }
 
+// A GPU render of `scene` (32x32, 16 spp, through the wide BVH or not) reaching the scene one way or the
+// other: `reach(settings, true)` sets the one, `reach(settings, false)` the other.
+std::pair<RenderResult, RenderResult> renderBothWays(vk::Context& ctx, const std::string& scene, bool wide,
+                                                     const std::function<void(IntegratorSettings&, bool)>& reach) {
+    auto render = [&](bool one) {
+        return renderForTest(ctx, scene, 32, 32, 4, 16, true, 9, Backend::Gpu, {}, 0, [&](IntegratorSettings& s) {
+            s.wideBvh = wide;
+            reach(s, one);
+        });
+    };
+    return {render(true), render(false)};
+}
+
+void expectSameImages(const std::pair<RenderResult, RenderResult>& r, const std::string& scene, bool wide) {
+    EXPECT_TRUE(sameSums(r.first.film, r.second.film)) << scene << (wide ? ", four-wide BVH" : "");
+    EXPECT_GT(blockStats(r.first.film, 0, 0, 32, 32, -1).mean, 0.0) << scene;
+}
+
 // Scenes past maxStorageBufferRange read their large arrays through device addresses: the same data, so
 // the same image to the bit as through bindings (geometry and both BVHs: Cornell; the environment's
 // texels and tables: sky-room; textures: the helmet, when ../shared/scenes is present).
 void expectSameImageBoundOrByAddress(vk::Context& ctx, const std::string& scene, bool wide) {
-    auto render = [&](bool byAddress) {
-        return renderForTest(ctx, scene, 32, 32, 4, 16, true, 9, Backend::Gpu, {}, 0, [&](IntegratorSettings& s) {
-            s.wideBvh = wide;
-            s.sceneByAddress = byAddress;
-        });
-    };
-    RenderResult bound = render(false), byAddress = render(true);
-    EXPECT_TRUE(sameSums(bound.film, byAddress.film)) << scene << (wide ? ", four-wide BVH" : "");
-    EXPECT_GT(blockStats(byAddress.film, 0, 0, 32, 32, -1).mean, 0.0) << scene;
+    auto byAddressOrNot = [](IntegratorSettings& s, bool byAddress) { s.sceneByAddress = byAddress; };
+    expectSameImages(renderBothWays(ctx, scene, wide, byAddressOrNot), scene, wide);
 }
 
 TEST_F(Determinism, SameImageWithTheSceneBoundOrByAddress) {
@@ -94,6 +107,25 @@ TEST_F(Determinism, SameImageWithTheSceneBoundOrByAddress) {
     if (!helmet.empty()) {
         expectSameImageBoundOrByAddress(ctx(), helmet, false);
     }
+}
+
+// On a CPU device a small scene's BVH and triangles are read from uniform copies (gpu_scene.h): the same
+// data, so the same image to the bit as from the storage buffers, through either BVH (Cornell box, 32
+// triangles; corridor-1, 1414, near the copies' bound; sky-room, where misses see the sky).
+void expectSameImageWithUniformCopiesOrNot(vk::Context& ctx, const std::string& scene, bool wide) {
+    auto r = renderBothWays(ctx, scene, wide, [](IntegratorSettings& s, bool copies) { s.sceneInUniforms = copies; });
+    const bool cpuDevice = ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    ASSERT_TRUE(r.first.deviceScene && r.second.deviceScene);
+    EXPECT_EQ(r.first.deviceScene->inUniforms, cpuDevice) << scene << ": small enough for the copies";
+    EXPECT_FALSE(r.second.deviceScene->inUniforms) << scene;
+    expectSameImages(r, scene, wide);
+}
+
+TEST_F(Determinism, SameImageFromTheUniformCopiesOrTheStorageBuffers) {
+    expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("cornell-box"), false);
+    expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("cornell-box"), true);
+    expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("corridor-1"), false);
+    expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("sky-room"), false);
 }
 
 }  // namespace

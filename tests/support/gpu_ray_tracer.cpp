@@ -12,9 +12,11 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
     const std::uint32_t push[2] = {std::uint32_t(rays.size()), wide ? 1u : 0u};
     const std::uint32_t count = push[0];
     std::vector<std::uint32_t> specialization(HOLLOW_SPEC_COUNT, 0u);
-    specialization[HOLLOW_SPEC_SCENE_BY_ADDRESS] = scene.byAddress;
+    specializeForScene(scene, specialization);
+    // The scene's uniform bindings after the test's storage ones, at the kernels' numbers.
+    const vk::Bindings bindingCounts{TEST_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, HOLLOW_UNIFORM_BINDING_COUNT};
     vk::PipelineSet pipelines =
-        vk::createPipelineSet(ctx, TEST_BINDING_COUNT, sizeof(push),
+        vk::createPipelineSet(ctx, bindingCounts, sizeof(push),
                               {{"trace_test_rays", trace_test_rays_spv, sizeof(trace_test_rays_spv)}}, specialization);
     vk::Buffer rayBuffer = vk::createBufferWith(ctx, "test rays", rays);
     vk::Buffer hitBuffer = vk::createBuffer(ctx, "test hits", sizeof(gpu::TestHit) * std::max<std::size_t>(1, rays.size()));
@@ -25,13 +27,15 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
         vk::destroyPipelineSet(ctx, pipelines);
     };
     try {
-        std::vector<const vk::Buffer*> bindings(TEST_BINDING_COUNT, nullptr);
+        std::vector<const vk::Buffer*> bindings(bindingCounts.end(), nullptr);
         bindings[BINDING_SCENE_ARRAYS] = &scene.arrays;
         bindings[BINDING_BVH_NODES] = &scene.bvhNodes;
         bindings[BINDING_WIDE_BVH_NODES] = &scene.wideBvhNodes;
         bindings[BINDING_TRIANGLES] = &scene.triangles;
         bindings[TEST_BINDING_RAYS] = &rayBuffer;
         bindings[TEST_BINDING_HITS] = &hitBuffer;
+        bindings[BINDING_UNIFORM_BVH_NODES] = &scene.uniformBvhNodes;
+        bindings[BINDING_UNIFORM_TRIANGLES] = &scene.uniformTriangles;
         vk::bindBuffers(ctx, pipelines, bindings);
         vk::submitAndWait(ctx, [&](VkCommandBuffer cmd) {
             vk::bindPipeline(cmd, pipelines, 0);

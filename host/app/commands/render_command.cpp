@@ -247,8 +247,9 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                  tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());
     if (r.deviceScene) {
         std::fprintf(stderr, "scene on the device: %.1f MiB, %s\n", double(r.deviceScene->bytes) / double(1 << 20),
-                     r.deviceScene->byAddress ? "large arrays read by address (one is past maxStorageBufferRange)"
-                                              : "bound as storage buffers");
+                     r.deviceScene->byAddress    ? "large arrays read by address (one is past maxStorageBufferRange)"
+                     : r.deviceScene->inUniforms ? "bound as storage buffers, BVH and triangles also as uniform buffers"
+                                                 : "bound as storage buffers");
     }
     if (kernelTotal > 0.0) {
         std::fprintf(stderr, "kernel time (%llu passes):", static_cast<unsigned long long>(r.stats.wavefrontPasses));

@@ -161,7 +161,8 @@ RenderResult renderGpu(vk::Context& ctx, const SceneTables& tables, const Render
     try {
         WavefrontIntegrator integrator(ctx, tables, scene, job.settings);
         result = runSamples(integrator, job);
-        result.deviceScene = RenderResult::DeviceScene{scene.bytes, scene.byAddress, scene.inUniforms};
+        result.deviceScene =
+            RenderResult::DeviceScene{scene.bytes, scene.byAddress, scene.inUniforms, scene.tablesInUniforms};
     } catch (...) {
         destroyScene(ctx, scene);
         throw;

@@ -53,7 +53,8 @@ struct RenderResult {
     struct DeviceScene {
         std::uint64_t bytes = 0;  // the scene's buffers on the device
         bool byAddress = false;   // its large arrays read through device addresses (gpu_scene.h)
-        bool inUniforms = false;  // its BVH and triangles read from uniform copies (gpu_scene.h)
+        bool inUniforms = false;        // its BVH and triangles read from uniform copies (gpu_scene.h)
+        bool tablesInUniforms = false;  // its materials and lights read from uniform copies
     };
     std::optional<DeviceScene> deviceScene;  // GPU only
     std::uint32_t samples = 0;  // rendered by this job (startFilm's not included)

@@ -31,8 +31,8 @@ std::array<vk::Buffer*, 7> largeArraysOf(GpuScene& g) {
 std::vector<vk::Buffer*> buffersOf(GpuScene& g) {
     const std::array<vk::Buffer*, 7> large = largeArraysOf(g);
     std::vector<vk::Buffer*> all(large.begin(), large.end());
-    all.insert(all.end(),
-               {&g.arrays, &g.materials, &g.lights, &g.textures, &g.uniformBvhNodes, &g.uniformTriangles});
+    all.insert(all.end(), {&g.arrays, &g.materials, &g.lights, &g.textures, &g.uniformBvhNodes, &g.uniformTriangles,
+                           &g.uniformMaterials, &g.uniformLights});
     return all;
 }
 
@@ -51,15 +51,22 @@ vk::Buffer createUniformBufferWith(vk::Context& ctx, const std::string& name, co
     });
 }
 
-// Whether the kernels read the two-wide BVH and the triangles from uniform copies: on a CPU device, where
-// each fits a uniform buffer (within HOLLOW_UNIFORM_ARRAY_BYTES, a GPU's least range, so that a scene
-// takes the same path on any CPU device).
-bool readsUniformCopies(const vk::Context& ctx, const SceneTables& t, SceneReach reach) {
+// Whether the kernels may read uniform copies: on a CPU device, unless the test of the storage buffers'
+// path says no.
+bool takesUniformCopies(const vk::Context& ctx, SceneReach reach) {
+    return reach != SceneReach::Bound && ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+}
+
+// Whether these arrays each fit a uniform copy (within HOLLOW_UNIFORM_ARRAY_BYTES, a GPU's least range, so
+// that a scene takes the same path on any CPU device).
+template <typename... Arrays>
+bool fitUniformCopies(const vk::Context& ctx, const Arrays&... arrays) {
     const VkDeviceSize most =
         std::min<VkDeviceSize>(HOLLOW_UNIFORM_ARRAY_BYTES, ctx.properties.limits.maxUniformBufferRange);
-    return reach == SceneReach::Fitting && ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
-           t.bvhNodes.size() * sizeof(gpu::BvhNode) <= most && t.triangles.size() * sizeof(gpu::Triangle) <= most;
+    return ((arrays.size() * sizeof(typename Arrays::value_type) <= most) && ...);
 }
+
+std::uint32_t uniformCount(std::size_t elements) { return std::uint32_t(std::max<std::size_t>(1, elements)); }
 
 bool needsAddresses(const vk::Context& ctx, GpuScene& g) {
     for (const vk::Buffer* b : largeArraysOf(g)) {
@@ -86,14 +93,25 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t, SceneReach reach) {
         g.materials = vk::createBufferWith(ctx, "materials", t.materials);
         g.lights = vk::createBufferWith(ctx, "lights", t.lights);
         g.textures = vk::createBufferWith(ctx, "texture table", t.textures);
-        g.inUniforms = readsUniformCopies(ctx, t, reach) && !needsAddresses(ctx, g);
+        const bool copies = takesUniformCopies(ctx, reach);
+        g.inUniforms = copies && reach == SceneReach::Fitting && !needsAddresses(ctx, g) &&
+                       fitUniformCopies(ctx, t.bvhNodes, t.triangles);
+        g.tablesInUniforms = copies && fitUniformCopies(ctx, t.materials, t.lights);
         g.uniformBvhNodes =
             createUniformBufferWith(ctx, "BVH nodes (uniform)", g.inUniforms ? t.bvhNodes : oneZeroed<gpu::BvhNode>());
         g.uniformTriangles = createUniformBufferWith(ctx, "triangles (uniform)",
                                                      g.inUniforms ? t.triangles : oneZeroed<gpu::Triangle>());
+        g.uniformMaterials = createUniformBufferWith(ctx, "materials (uniform)",
+                                                     g.tablesInUniforms ? t.materials : oneZeroed<gpu::Material>());
+        g.uniformLights =
+            createUniformBufferWith(ctx, "lights (uniform)", g.tablesInUniforms ? t.lights : oneZeroed<gpu::Light>());
         if (g.inUniforms) {
-            g.uniformBvhNodeCount = std::uint32_t(std::max<std::size_t>(1, t.bvhNodes.size()));
-            g.uniformTriangleCount = std::uint32_t(std::max<std::size_t>(1, t.triangles.size()));
+            g.uniformBvhNodeCount = uniformCount(t.bvhNodes.size());
+            g.uniformTriangleCount = uniformCount(t.triangles.size());
+        }
+        if (g.tablesInUniforms) {
+            g.uniformMaterialCount = uniformCount(t.materials.size());
+            g.uniformLightCount = uniformCount(t.lights.size());
         }
     } catch (...) {
         destroyScene(ctx, g);
@@ -121,6 +139,8 @@ void bindSceneBuffers(const GpuScene& g, std::vector<const vk::Buffer*>& b) {
     b[BINDING_TEXTURES] = &g.textures;
     b[BINDING_UNIFORM_BVH_NODES] = &g.uniformBvhNodes;
     b[BINDING_UNIFORM_TRIANGLES] = &g.uniformTriangles;
+    b[BINDING_UNIFORM_MATERIALS] = &g.uniformMaterials;
+    b[BINDING_UNIFORM_LIGHTS] = &g.uniformLights;
 }
 
 void specializeForScene(const GpuScene& g, std::vector<std::uint32_t>& s) {
@@ -128,6 +148,9 @@ void specializeForScene(const GpuScene& g, std::vector<std::uint32_t>& s) {
     s[HOLLOW_SPEC_SCENE_IN_UNIFORMS] = g.inUniforms;
     s[HOLLOW_SPEC_UNIFORM_BVH_NODES] = g.uniformBvhNodeCount;
     s[HOLLOW_SPEC_UNIFORM_TRIANGLES] = g.uniformTriangleCount;
+    s[HOLLOW_SPEC_TABLES_IN_UNIFORMS] = g.tablesInUniforms;
+    s[HOLLOW_SPEC_UNIFORM_MATERIALS] = g.uniformMaterialCount;
+    s[HOLLOW_SPEC_UNIFORM_LIGHTS] = g.uniformLightCount;
 }
 
 void destroyScene(vk::Context& ctx, GpuScene& g) {

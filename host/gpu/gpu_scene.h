@@ -2,7 +2,7 @@
 // The large arrays are bound where each fits maxStorageBufferRange; else the kernels read them through
 // their device addresses (listed in the `arrays` buffer, shared/layout.h SceneArrays). On a CPU device
 // (lavapipe), a scene whose two-wide BVH and triangles each fit a uniform buffer is read from uniform
-// copies of them (layout.h says why).
+// copies of them, and so are its materials and lights where they fit one (layout.h says why).
 #pragma once
 #include "scene/scene_tables.h"
 #include "vk/buffer.h"
@@ -14,12 +14,15 @@ struct GpuScene {
     vk::Buffer bvhNodes, wideBvhNodes, triangles, shading, texels, environmentRadiance, environmentCdf;
     vk::Buffer arrays;  // gpu::SceneArrays: where the ones above are, bound at BINDING_SCENE_ARRAYS
     vk::Buffer materials, lights, textures;
-    // Uniform copies of bvhNodes and triangles where inUniforms, else one zero element each.
-    vk::Buffer uniformBvhNodes, uniformTriangles;
+    // Uniform copies of bvhNodes and triangles where inUniforms, of materials and lights where
+    // tablesInUniforms; else one zero element each.
+    vk::Buffer uniformBvhNodes, uniformTriangles, uniformMaterials, uniformLights;
     gpu::SceneLights lightSummary{};
     bool byAddress = false;   // the kernels' HOLLOW_SPEC_SCENE_BY_ADDRESS
     bool inUniforms = false;  // ... HOLLOW_SPEC_SCENE_IN_UNIFORMS
     std::uint32_t uniformBvhNodeCount = 1, uniformTriangleCount = 1;  // ... and the counts (at least 1)
+    bool tablesInUniforms = false;  // ... HOLLOW_SPEC_TABLES_IN_UNIFORMS
+    std::uint32_t uniformMaterialCount = 1, uniformLightCount = 1;  // ... and the counts (at least 1)
     VkDeviceSize bytes = 0;  // all of it
 };
 
@@ -32,7 +35,7 @@ enum class SceneReach {
 
 GpuScene uploadScene(vk::Context& ctx, const SceneTables& tables, SceneReach reach = SceneReach::Fitting);
 // The scene's buffers at their BINDING_* numbers (bindings[BINDING_SCENE_ARRAYS .. BINDING_TEXTURES], and
-// the uniform ones at BINDING_UNIFORM_BVH_NODES and BINDING_UNIFORM_TRIANGLES: `bindings` holds
+// the uniform ones at BINDING_UNIFORM_BVH_NODES .. BINDING_UNIFORM_LIGHTS: `bindings` holds
 // HOLLOW_BINDING_COUNT + HOLLOW_UNIFORM_BINDING_COUNT).
 void bindSceneBuffers(const GpuScene& scene, std::vector<const vk::Buffer*>& bindings);
 void destroyScene(vk::Context& ctx, GpuScene& scene);

@@ -7,6 +7,16 @@
 
 layout(scalar, binding = BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
 layout(scalar, binding = BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
+// Their uniform copies (layout.h), sized by the pipeline constants as lib/scene_arrays.glsl's are.
+layout(constant_id = HOLLOW_SPEC_TABLES_IN_UNIFORMS) const bool kTablesInUniforms = false;
+layout(constant_id = HOLLOW_SPEC_UNIFORM_MATERIALS) const uint kUniformMaterials = 1u;
+layout(constant_id = HOLLOW_SPEC_UNIFORM_LIGHTS) const uint kUniformLights = 1u;
+layout(scalar, binding = BINDING_UNIFORM_MATERIALS) uniform UniformMaterials {
+    Material uniformMaterials[kUniformMaterials];
+};
+layout(scalar, binding = BINDING_UNIFORM_LIGHTS) uniform UniformLights {
+    Light uniformLights[kUniformLights];
+};
 layout(scalar, binding = BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
 layout(scalar, binding = BINDING_FRAME) readonly buffer Frame {  // FrameBlock
     FrameUniforms frame;

@@ -53,13 +53,17 @@ HOLLOW_BEGIN
 #define BINDING_SPLIT_QUEUE BINDING_GUIDES
 #define HOLLOW_BINDING_COUNT 32 // storage buffers, bindings 0 .. 31
 
-// Uniform buffers, after the storage buffers: the two-wide BVH and the triangles again, for a scene small
-// enough for them (lib/scene_arrays.glsl). Mesa 22.3's llvmpipe reads a storage buffer one SIMD lane at a
-// time, in a loop that tests each lane's execution bit and the buffer's bound, but gathers a uniform
-// buffer's words without a branch: a Cornell box render's traversal kernels took 17 % less time from them.
+// Uniform buffers, after the storage buffers, on CPU devices (host/gpu/gpu_scene.h): the two-wide BVH and
+// the triangles again, for a scene small enough for them (lib/scene_arrays.glsl), and the materials and
+// lights, where they fit (lib/scene_access.glsl). Mesa 22.3's llvmpipe reads a storage buffer one SIMD lane
+// at a time, in a loop that tests each lane's execution bit and the buffer's bound, but gathers a uniform
+// buffer's words without a branch: a Cornell box render's traversal kernels took 17 % less time from them,
+// its shade stage 9-14 % less from the materials and lights there.
 #define BINDING_UNIFORM_BVH_NODES 32
 #define BINDING_UNIFORM_TRIANGLES 33
-#define HOLLOW_UNIFORM_BINDING_COUNT 2
+#define BINDING_UNIFORM_MATERIALS 34
+#define BINDING_UNIFORM_LIGHTS 35
+#define HOLLOW_UNIFORM_BINDING_COUNT 4
 #define HOLLOW_UNIFORM_ARRAY_BYTES 65536u  // each at most: the least maxUniformBufferRange of desktop GPUs
 
 // Device addresses (low word, high word) of the scene's arrays that grow with its input, for scenes where
@@ -97,7 +101,10 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 #define HOLLOW_SPEC_SCENE_IN_UNIFORMS 7  // the two-wide BVH and the triangles are read from uniform buffers
 #define HOLLOW_SPEC_UNIFORM_BVH_NODES 8  // ... of this many nodes (at least 1: the blocks' array sizes)
 #define HOLLOW_SPEC_UNIFORM_TRIANGLES 9  // ... and triangles
-#define HOLLOW_SPEC_COUNT 10
+#define HOLLOW_SPEC_TABLES_IN_UNIFORMS 10 // the materials and the lights are read from uniform buffers
+#define HOLLOW_SPEC_UNIFORM_MATERIALS 11  // ... of this many materials (at least 1)
+#define HOLLOW_SPEC_UNIFORM_LIGHTS 12     // ... and lights
+#define HOLLOW_SPEC_COUNT 13
 
 // Four-wide BVH node, collapsed from the two-wide tree (wide_bvh.h): each slot holds a child's box and
 // either an inner node's index (count 0) or a leaf's triangle range (count > 0); unused slots have

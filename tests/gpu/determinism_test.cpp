@@ -109,15 +109,17 @@ TEST_F(Determinism, SameImageWithTheSceneBoundOrByAddress) {
     }
 }
 
-// On a CPU device a small scene's BVH and triangles are read from uniform copies (gpu_scene.h): the same
-// data, so the same image to the bit as from the storage buffers, through either BVH (Cornell box, 32
-// triangles; corridor-1, 1414, near the copies' bound; sky-room, where misses see the sky).
+// On a CPU device a small scene's BVH and triangles, and its materials and lights, are read from uniform
+// copies (gpu_scene.h): the same data, so the same image to the bit as from the storage buffers, through
+// either BVH (Cornell box, 32 triangles; corridor-1, 1414, near the copies' bound; sky-room, whose sun and
+// sky are lights; Sponza, whose BVH is past them but whose materials and lights are not).
 void expectSameImageWithUniformCopiesOrNot(vk::Context& ctx, const std::string& scene, bool wide) {
     auto r = renderBothWays(ctx, scene, wide, [](IntegratorSettings& s, bool copies) { s.sceneInUniforms = copies; });
     const bool cpuDevice = ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
     ASSERT_TRUE(r.first.deviceScene && r.second.deviceScene);
     EXPECT_EQ(r.first.deviceScene->inUniforms, cpuDevice) << scene << ": small enough for the copies";
-    EXPECT_FALSE(r.second.deviceScene->inUniforms) << scene;
+    EXPECT_EQ(r.first.deviceScene->tablesInUniforms, cpuDevice) << scene << ": materials and lights too";
+    EXPECT_FALSE(r.second.deviceScene->inUniforms || r.second.deviceScene->tablesInUniforms) << scene;
     expectSameImages(r, scene, wide);
 }
 
@@ -126,6 +128,17 @@ TEST_F(Determinism, SameImageFromTheUniformCopiesOrTheStorageBuffers) {
     expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("cornell-box"), true);
     expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("corridor-1"), false);
     expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("sky-room"), false);
+}
+
+TEST_F(Determinism, SameImageFromTheUniformTablesOrTheStorageBuffers) {
+    const std::string sponza = sharedScene("sponza_lod4_decimated/sponza_s_lod4.glb");
+    if (sponza.empty()) GTEST_SKIP() << "../shared/scenes is absent";
+    auto r = renderBothWays(ctx(), repoScene("sponza"), false,
+                            [](IntegratorSettings& s, bool copies) { s.sceneInUniforms = copies; });
+    ASSERT_TRUE(r.first.deviceScene && r.second.deviceScene);
+    EXPECT_FALSE(r.first.deviceScene->inUniforms) << "Sponza's BVH is past 64 KiB";
+    EXPECT_EQ(r.first.deviceScene->tablesInUniforms, ctx().properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU);
+    expectSameImages(r, "sponza", false);
 }
 
 }  // namespace

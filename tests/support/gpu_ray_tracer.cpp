@@ -13,8 +13,10 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
     const std::uint32_t count = push[0];
     std::vector<std::uint32_t> specialization(HOLLOW_SPEC_COUNT, 0u);
     specializeForScene(scene, specialization);
-    // The scene's uniform bindings after the test's storage ones, at the kernels' numbers.
-    const vk::Bindings bindingCounts{TEST_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, HOLLOW_UNIFORM_BINDING_COUNT};
+    // The BVH's and the triangles' uniform bindings after the test's storage ones, at the kernels' numbers
+    // (the kernel reads no material nor light).
+    static_assert(BINDING_UNIFORM_TRIANGLES == BINDING_UNIFORM_BVH_NODES + 1);
+    const vk::Bindings bindingCounts{TEST_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, 2};
     vk::PipelineSet pipelines =
         vk::createPipelineSet(ctx, bindingCounts, sizeof(push),
                               {{"trace_test_rays", trace_test_rays_spv, sizeof(trace_test_rays_spv)}}, specialization);

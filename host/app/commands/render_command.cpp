@@ -246,10 +246,16 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
     std::fprintf(stderr, "scene: %zu triangles, %u BVH nodes (built in %.3f s), %zu lights\n",
                  tables.triangles.size(), tables.bvhStats.nodeCount, tables.bvhStats.seconds, tables.lights.size());
     if (r.deviceScene) {
-        std::fprintf(stderr, "scene on the device: %.1f MiB, %s\n", double(r.deviceScene->bytes) / double(1 << 20),
-                     r.deviceScene->byAddress    ? "large arrays read by address (one is past maxStorageBufferRange)"
-                     : r.deviceScene->inUniforms ? "bound as storage buffers, BVH and triangles also as uniform buffers"
-                                                 : "bound as storage buffers");
+        const RenderResult::DeviceScene& d = *r.deviceScene;
+        const char* copies = d.inUniforms && d.tablesInUniforms
+                                 ? "; BVH, triangles, materials and lights also as uniform buffers"
+                             : d.inUniforms       ? "; BVH and triangles also as uniform buffers"
+                             : d.tablesInUniforms ? "; materials and lights also as uniform buffers"
+                                                  : "";
+        std::fprintf(stderr, "scene on the device: %.1f MiB, %s%s\n", double(d.bytes) / double(1 << 20),
+                     d.byAddress ? "large arrays read by address (one is past maxStorageBufferRange)"
+                                 : "bound as storage buffers",
+                     copies);
     }
     if (kernelTotal > 0.0) {
         std::fprintf(stderr, "kernel time (%llu passes):", static_cast<unsigned long long>(r.stats.wavefrontPasses));

@@ -7,16 +7,12 @@
 
 layout(scalar, binding = BINDING_MATERIALS) readonly buffer Materials { Material materials[]; };
 layout(scalar, binding = BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
-// Their uniform copies (layout.h), sized by the pipeline constants as lib/scene_arrays.glsl's are.
+// Their uniform copies (layout.h), where kTablesInUniforms.
 layout(constant_id = HOLLOW_SPEC_TABLES_IN_UNIFORMS) const bool kTablesInUniforms = false;
-layout(constant_id = HOLLOW_SPEC_UNIFORM_MATERIALS) const uint kUniformMaterials = 1u;
-layout(constant_id = HOLLOW_SPEC_UNIFORM_LIGHTS) const uint kUniformLights = 1u;
-layout(scalar, binding = BINDING_UNIFORM_MATERIALS) uniform UniformMaterials {
-    Material uniformMaterials[kUniformMaterials];
-};
-layout(scalar, binding = BINDING_UNIFORM_LIGHTS) uniform UniformLights {
-    Light uniformLights[kUniformLights];
-};
+HOLLOW_UNIFORM_COPY(Material, uniformMaterials, UniformMaterials, BINDING_UNIFORM_MATERIALS,
+                    HOLLOW_SPEC_UNIFORM_MATERIALS, kUniformMaterials)
+HOLLOW_UNIFORM_COPY(Light, uniformLights, UniformLights, BINDING_UNIFORM_LIGHTS, HOLLOW_SPEC_UNIFORM_LIGHTS,
+                    kUniformLights)
 layout(scalar, binding = BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
 layout(scalar, binding = BINDING_FRAME) readonly buffer Frame {  // FrameBlock
     FrameUniforms frame;

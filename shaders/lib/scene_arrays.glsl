@@ -13,15 +13,19 @@
 
 layout(constant_id = HOLLOW_SPEC_SCENE_BY_ADDRESS) const bool kSceneByAddress = false;
 layout(constant_id = HOLLOW_SPEC_SCENE_IN_UNIFORMS) const bool kSceneInUniforms = false;
-layout(constant_id = HOLLOW_SPEC_UNIFORM_BVH_NODES) const uint kUniformBvhNodes = 1u;
-layout(constant_id = HOLLOW_SPEC_UNIFORM_TRIANGLES) const uint kUniformTriangles = 1u;
-// Sized by the constants, so that each block is what its buffer holds (one element where unused).
-layout(scalar, binding = BINDING_UNIFORM_BVH_NODES) uniform UniformBvhNodes {
-    BvhNode uniformBvhNodes[kUniformBvhNodes];
-};
-layout(scalar, binding = BINDING_UNIFORM_TRIANGLES) uniform UniformTriangles {
-    Triangle uniformTriangles[kUniformTriangles];
-};
+
+// A uniform copy of an array (layout.h): its element count, the pipeline constant countId (at least 1),
+// sizes the block, so that the block is what its buffer holds (one element where unused).
+#define HOLLOW_UNIFORM_COPY(Type, array, Block, bindingNumber, countId, count) \
+    layout(constant_id = countId) const uint count = 1u;                      \
+    layout(scalar, binding = bindingNumber) uniform Block {                   \
+        Type array[count];                                                    \
+    };
+
+HOLLOW_UNIFORM_COPY(BvhNode, uniformBvhNodes, UniformBvhNodes, BINDING_UNIFORM_BVH_NODES, HOLLOW_SPEC_UNIFORM_BVH_NODES,
+                    kUniformBvhNodes)
+HOLLOW_UNIFORM_COPY(Triangle, uniformTriangles, UniformTriangles, BINDING_UNIFORM_TRIANGLES,
+                    HOLLOW_SPEC_UNIFORM_TRIANGLES, kUniformTriangles)
 
 layout(scalar, binding = BINDING_SCENE_ARRAYS) readonly buffer SceneArrayAddresses { SceneArrays sceneArrays; };
 layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };

@@ -36,37 +36,31 @@ std::vector<vk::Buffer*> buffersOf(GpuScene& g) {
     return all;
 }
 
-template <typename T>
-std::vector<T> oneZeroed() {
-    T zero;
-    std::memset(&zero, 0, sizeof(T));
-    return {zero};
-}
+static_assert(sizeof(gpu::BvhNode) * HOLLOW_UNIFORM_BVH_NODES <= HOLLOW_UNIFORM_ARRAY_BYTES);
+static_assert(sizeof(gpu::Triangle) * HOLLOW_UNIFORM_TRIANGLES <= HOLLOW_UNIFORM_ARRAY_BYTES);
+static_assert(sizeof(gpu::Material) * HOLLOW_UNIFORM_MATERIALS <= HOLLOW_UNIFORM_ARRAY_BYTES);
+static_assert(sizeof(gpu::Light) * HOLLOW_UNIFORM_LIGHTS <= HOLLOW_UNIFORM_ARRAY_BYTES);
 
-// A uniform buffer holding `data` (at least one element).
+// A uniform buffer of the copy's block size (elements of T), holding `data` where `used` and zeros
+// after it (only `data` when unused: the kernels never read it then, and a GPU's uniform range may be
+// below the block's; data.size() <= elements where used).
 template <typename T>
-vk::Buffer createUniformBufferWith(vk::Context& ctx, const std::string& name, const std::vector<T>& data) {
-    return vk::createFilled(ctx, name, data, [](vk::Context& c, const std::string& n, VkDeviceSize size) {
+vk::Buffer createUniformCopy(vk::Context& ctx, const std::string& name, const std::vector<T>& data, bool used,
+                             std::uint32_t elements) {
+    std::vector<T> padded(used ? elements : 1);
+    std::memset(static_cast<void*>(padded.data()), 0, padded.size() * sizeof(T));
+    if (used) std::copy(data.begin(), data.end(), padded.begin());
+    return vk::createFilled(ctx, name, padded, [](vk::Context& c, const std::string& n, VkDeviceSize size) {
         return vk::createBuffer(c, n, size, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     });
 }
 
-// Whether the kernels may read uniform copies: on a CPU device, unless the test of the storage buffers'
-// path says no.
+// On a CPU device whose uniform buffers hold HOLLOW_UNIFORM_ARRAY_BYTES, unless the test of the storage
+// buffers' path says no.
 bool takesUniformCopies(const vk::Context& ctx, SceneReach reach) {
-    return reach != SceneReach::Bound && ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    return reach != SceneReach::Bound && ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
+           ctx.properties.limits.maxUniformBufferRange >= HOLLOW_UNIFORM_ARRAY_BYTES;
 }
-
-// Whether these arrays each fit a uniform copy (within HOLLOW_UNIFORM_ARRAY_BYTES, a GPU's least range, so
-// that a scene takes the same path on any CPU device).
-template <typename... Arrays>
-bool fitUniformCopies(const vk::Context& ctx, const Arrays&... arrays) {
-    const VkDeviceSize most =
-        std::min<VkDeviceSize>(HOLLOW_UNIFORM_ARRAY_BYTES, ctx.properties.limits.maxUniformBufferRange);
-    return ((arrays.size() * sizeof(typename Arrays::value_type) <= most) && ...);
-}
-
-std::uint32_t uniformCount(std::size_t elements) { return std::uint32_t(std::max<std::size_t>(1, elements)); }
 
 bool needsAddresses(const vk::Context& ctx, GpuScene& g) {
     for (const vk::Buffer* b : largeArraysOf(g)) {
@@ -95,24 +89,16 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t, SceneReach reach) {
         g.textures = vk::createBufferWith(ctx, "texture table", t.textures);
         const bool copies = takesUniformCopies(ctx, reach);
         g.inUniforms = copies && reach == SceneReach::Fitting && !needsAddresses(ctx, g) &&
-                       fitUniformCopies(ctx, t.bvhNodes, t.triangles);
-        g.tablesInUniforms = copies && fitUniformCopies(ctx, t.materials, t.lights);
+                       t.bvhNodes.size() <= HOLLOW_UNIFORM_BVH_NODES && t.triangles.size() <= HOLLOW_UNIFORM_TRIANGLES;
+        g.tablesInUniforms =
+            copies && t.materials.size() <= HOLLOW_UNIFORM_MATERIALS && t.lights.size() <= HOLLOW_UNIFORM_LIGHTS;
         g.uniformBvhNodes =
-            createUniformBufferWith(ctx, "BVH nodes (uniform)", g.inUniforms ? t.bvhNodes : oneZeroed<gpu::BvhNode>());
-        g.uniformTriangles = createUniformBufferWith(ctx, "triangles (uniform)",
-                                                     g.inUniforms ? t.triangles : oneZeroed<gpu::Triangle>());
-        g.uniformMaterials = createUniformBufferWith(ctx, "materials (uniform)",
-                                                     g.tablesInUniforms ? t.materials : oneZeroed<gpu::Material>());
-        g.uniformLights =
-            createUniformBufferWith(ctx, "lights (uniform)", g.tablesInUniforms ? t.lights : oneZeroed<gpu::Light>());
-        if (g.inUniforms) {
-            g.uniformBvhNodeCount = uniformCount(t.bvhNodes.size());
-            g.uniformTriangleCount = uniformCount(t.triangles.size());
-        }
-        if (g.tablesInUniforms) {
-            g.uniformMaterialCount = uniformCount(t.materials.size());
-            g.uniformLightCount = uniformCount(t.lights.size());
-        }
+            createUniformCopy(ctx, "BVH nodes (uniform)", t.bvhNodes, g.inUniforms, HOLLOW_UNIFORM_BVH_NODES);
+        g.uniformTriangles =
+            createUniformCopy(ctx, "triangles (uniform)", t.triangles, g.inUniforms, HOLLOW_UNIFORM_TRIANGLES);
+        g.uniformMaterials =
+            createUniformCopy(ctx, "materials (uniform)", t.materials, g.tablesInUniforms, HOLLOW_UNIFORM_MATERIALS);
+        g.uniformLights = createUniformCopy(ctx, "lights (uniform)", t.lights, g.tablesInUniforms, HOLLOW_UNIFORM_LIGHTS);
     } catch (...) {
         destroyScene(ctx, g);
         throw;
@@ -146,11 +132,7 @@ void bindSceneBuffers(const GpuScene& g, std::vector<const vk::Buffer*>& b) {
 void specializeForScene(const GpuScene& g, std::vector<std::uint32_t>& s) {
     s[HOLLOW_SPEC_SCENE_BY_ADDRESS] = g.byAddress;
     s[HOLLOW_SPEC_SCENE_IN_UNIFORMS] = g.inUniforms;
-    s[HOLLOW_SPEC_UNIFORM_BVH_NODES] = g.uniformBvhNodeCount;
-    s[HOLLOW_SPEC_UNIFORM_TRIANGLES] = g.uniformTriangleCount;
     s[HOLLOW_SPEC_TABLES_IN_UNIFORMS] = g.tablesInUniforms;
-    s[HOLLOW_SPEC_UNIFORM_MATERIALS] = g.uniformMaterialCount;
-    s[HOLLOW_SPEC_UNIFORM_LIGHTS] = g.uniformLightCount;
 }
 
 void destroyScene(vk::Context& ctx, GpuScene& g) {

@@ -15,14 +15,12 @@ struct GpuScene {
     vk::Buffer arrays;  // gpu::SceneArrays: where the ones above are, bound at BINDING_SCENE_ARRAYS
     vk::Buffer materials, lights, textures;
     // Uniform copies of bvhNodes and triangles where inUniforms, of materials and lights where
-    // tablesInUniforms; else one zero element each.
+    // tablesInUniforms, each padded with zeros to its block's size (layout.h HOLLOW_UNIFORM_*); else zeros.
     vk::Buffer uniformBvhNodes, uniformTriangles, uniformMaterials, uniformLights;
     gpu::SceneLights lightSummary{};
-    bool byAddress = false;   // the kernels' HOLLOW_SPEC_SCENE_BY_ADDRESS
-    bool inUniforms = false;  // ... HOLLOW_SPEC_SCENE_IN_UNIFORMS
-    std::uint32_t uniformBvhNodeCount = 1, uniformTriangleCount = 1;  // ... and the counts (at least 1)
+    bool byAddress = false;         // the kernels' HOLLOW_SPEC_SCENE_BY_ADDRESS
+    bool inUniforms = false;        // ... HOLLOW_SPEC_SCENE_IN_UNIFORMS
     bool tablesInUniforms = false;  // ... HOLLOW_SPEC_TABLES_IN_UNIFORMS
-    std::uint32_t uniformMaterialCount = 1, uniformLightCount = 1;  // ... and the counts (at least 1)
     VkDeviceSize bytes = 0;  // all of it
 };
 
@@ -39,8 +37,8 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& tables, SceneReach rea
 // HOLLOW_BINDING_COUNT + HOLLOW_UNIFORM_BINDING_COUNT).
 void bindSceneBuffers(const GpuScene& scene, std::vector<const vk::Buffer*>& bindings);
 void destroyScene(vk::Context& ctx, GpuScene& scene);
-// The pipeline constants that say how the kernels reach the scene (HOLLOW_SPEC_SCENE_BY_ADDRESS, and the
-// uniform copies'), set in a specialization of HOLLOW_SPEC_COUNT values.
+// The pipeline constants that say how the kernels reach the scene (HOLLOW_SPEC_SCENE_BY_ADDRESS, and
+// whether they read the uniform copies), set in a specialization of HOLLOW_SPEC_COUNT values.
 void specializeForScene(const GpuScene& scene, std::vector<std::uint32_t>& specialization);
 
 }  // namespace hollow

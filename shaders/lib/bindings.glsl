@@ -9,10 +9,12 @@ layout(scalar, binding = BINDING_MATERIALS) readonly buffer Materials { Material
 layout(scalar, binding = BINDING_LIGHTS) readonly buffer Lights { Light lights[]; };
 // Their uniform copies (layout.h), where kTablesInUniforms.
 layout(constant_id = HOLLOW_SPEC_TABLES_IN_UNIFORMS) const bool kTablesInUniforms = false;
-HOLLOW_UNIFORM_COPY(Material, uniformMaterials, UniformMaterials, BINDING_UNIFORM_MATERIALS,
-                    HOLLOW_SPEC_UNIFORM_MATERIALS, kUniformMaterials)
-HOLLOW_UNIFORM_COPY(Light, uniformLights, UniformLights, BINDING_UNIFORM_LIGHTS, HOLLOW_SPEC_UNIFORM_LIGHTS,
-                    kUniformLights)
+layout(scalar, binding = BINDING_UNIFORM_MATERIALS) uniform UniformMaterials {
+    Material uniformMaterials[HOLLOW_UNIFORM_MATERIALS];
+};
+layout(scalar, binding = BINDING_UNIFORM_LIGHTS) uniform UniformLights {
+    Light uniformLights[HOLLOW_UNIFORM_LIGHTS];
+};
 layout(scalar, binding = BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
 layout(scalar, binding = BINDING_FRAME) readonly buffer Frame {  // FrameBlock
     FrameUniforms frame;

@@ -1,9 +1,8 @@
 // The scene's large arrays: bound storage buffers, or, where the pipeline constant kSceneByAddress says
 // so (a scene with an array past maxStorageBufferRange), buffer references to the device addresses in
 // SceneArrays (shared/layout.h), whose size only device memory limits; the two-wide BVH and the
-// triangles of a small scene on a CPU device from uniform buffers (layout.h says why), where the pipeline
-// constants give their counts. Used by the kernels and by the test-only traversal kernel, at the same
-// binding numbers.
+// triangles of a small scene on a CPU device from uniform buffers (layout.h says why). Used by the
+// kernels and by the test-only traversal kernel, at the same binding numbers.
 #ifndef HOLLOW_SCENE_ARRAYS_GLSL
 #define HOLLOW_SCENE_ARRAYS_GLSL
 #extension GL_EXT_scalar_block_layout : require
@@ -14,18 +13,12 @@
 layout(constant_id = HOLLOW_SPEC_SCENE_BY_ADDRESS) const bool kSceneByAddress = false;
 layout(constant_id = HOLLOW_SPEC_SCENE_IN_UNIFORMS) const bool kSceneInUniforms = false;
 
-// A uniform copy of an array (layout.h): its element count, the pipeline constant countId (at least 1),
-// sizes the block, so that the block is what its buffer holds (one element where unused).
-#define HOLLOW_UNIFORM_COPY(Type, array, Block, bindingNumber, countId, count) \
-    layout(constant_id = countId) const uint count = 1u;                      \
-    layout(scalar, binding = bindingNumber) uniform Block {                   \
-        Type array[count];                                                    \
-    };
-
-HOLLOW_UNIFORM_COPY(BvhNode, uniformBvhNodes, UniformBvhNodes, BINDING_UNIFORM_BVH_NODES, HOLLOW_SPEC_UNIFORM_BVH_NODES,
-                    kUniformBvhNodes)
-HOLLOW_UNIFORM_COPY(Triangle, uniformTriangles, UniformTriangles, BINDING_UNIFORM_TRIANGLES,
-                    HOLLOW_SPEC_UNIFORM_TRIANGLES, kUniformTriangles)
+layout(scalar, binding = BINDING_UNIFORM_BVH_NODES) uniform UniformBvhNodes {
+    BvhNode uniformBvhNodes[HOLLOW_UNIFORM_BVH_NODES];
+};
+layout(scalar, binding = BINDING_UNIFORM_TRIANGLES) uniform UniformTriangles {
+    Triangle uniformTriangles[HOLLOW_UNIFORM_TRIANGLES];
+};
 
 layout(scalar, binding = BINDING_SCENE_ARRAYS) readonly buffer SceneArrayAddresses { SceneArrays sceneArrays; };
 layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };

@@ -65,6 +65,13 @@ HOLLOW_BEGIN
 #define BINDING_UNIFORM_LIGHTS 35
 #define HOLLOW_UNIFORM_BINDING_COUNT 4
 #define HOLLOW_UNIFORM_ARRAY_BYTES 65536u  // each at most: the least maxUniformBufferRange of desktop GPUs
+// Each copy's element count, fixed (not a pipeline constant, so that every scene shares the compiled
+// kernels): its buffer is padded to it. Elements of 32, 36, 64 and 64 bytes (static_asserts in
+// host/gpu/gpu_scene.cpp).
+#define HOLLOW_UNIFORM_BVH_NODES 2048u
+#define HOLLOW_UNIFORM_TRIANGLES 1820u
+#define HOLLOW_UNIFORM_MATERIALS 1024u
+#define HOLLOW_UNIFORM_LIGHTS 1024u
 
 // Device addresses (low word, high word) of the scene's arrays that grow with its input, for scenes where
 // one of them is larger than maxStorageBufferRange (128 MiB on lavapipe: about 2M triangles' shading):
@@ -99,12 +106,8 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 #define HOLLOW_SPEC_SCENE_BY_ADDRESS 5   // the scene's large arrays are read through SceneArrays' addresses
 #define HOLLOW_SPEC_WINDOWS 6            // environment light samples may go through windows (window_sampling.h)
 #define HOLLOW_SPEC_SCENE_IN_UNIFORMS 7  // the two-wide BVH and the triangles are read from uniform buffers
-#define HOLLOW_SPEC_UNIFORM_BVH_NODES 8  // ... of this many nodes (at least 1: the blocks' array sizes)
-#define HOLLOW_SPEC_UNIFORM_TRIANGLES 9  // ... and triangles
-#define HOLLOW_SPEC_TABLES_IN_UNIFORMS 10 // the materials and the lights are read from uniform buffers
-#define HOLLOW_SPEC_UNIFORM_MATERIALS 11  // ... of this many materials (at least 1)
-#define HOLLOW_SPEC_UNIFORM_LIGHTS 12     // ... and lights
-#define HOLLOW_SPEC_COUNT 13
+#define HOLLOW_SPEC_TABLES_IN_UNIFORMS 8 // the materials and the lights are read from uniform buffers
+#define HOLLOW_SPEC_COUNT 9
 
 // Four-wide BVH node, collapsed from the two-wide tree (wide_bvh.h): each slot holds a child's box and
 // either an inner node's index (count 0) or a leaf's triangle range (count > 0); unused slots have

@@ -47,8 +47,8 @@ struct IntegratorSettings {
     // GPU: read the scene's large arrays through device addresses even where they fit a binding (tests of
     // the path a scene past maxStorageBufferRange takes).
     bool sceneByAddress = false;
-    // GPU: on a CPU device, read a small scene's BVH and triangles from uniform copies (gpu_scene.h); false
-    // for tests of the storage buffers' path.
+    // GPU: on a CPU device, read a small scene's BVH and triangles, and the materials and lights, from
+    // uniform copies where they fit (gpu_scene.h); false for tests of the storage buffers' path.
     bool sceneInUniforms = true;
     Camera camera;
     SamplerSpec sampler;

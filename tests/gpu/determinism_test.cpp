@@ -113,11 +113,13 @@ TEST_F(Determinism, SameImageWithTheSceneBoundOrByAddress) {
 // copies (gpu_scene.h): the same data, so the same image to the bit as from the storage buffers, through
 // either BVH (Cornell box, 32 triangles; corridor-1, 1414, near the copies' bound; sky-room, whose sun and
 // sky are lights; Sponza, whose BVH is past them but whose materials and lights are not).
-void expectSameImageWithUniformCopiesOrNot(vk::Context& ctx, const std::string& scene, bool wide) {
+// bvhFits: whether the scene's BVH and triangles fit their copies (its materials and lights always do here).
+void expectSameImageWithUniformCopiesOrNot(vk::Context& ctx, const std::string& scene, bool wide,
+                                           bool bvhFits = true) {
     auto r = renderBothWays(ctx, scene, wide, [](IntegratorSettings& s, bool copies) { s.sceneInUniforms = copies; });
     const bool cpuDevice = ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
     ASSERT_TRUE(r.first.deviceScene && r.second.deviceScene);
-    EXPECT_EQ(r.first.deviceScene->inUniforms, cpuDevice) << scene << ": small enough for the copies";
+    EXPECT_EQ(r.first.deviceScene->inUniforms, bvhFits && cpuDevice) << scene << ": the BVH's and triangles' copies";
     EXPECT_EQ(r.first.deviceScene->tablesInUniforms, cpuDevice) << scene << ": materials and lights too";
     EXPECT_FALSE(r.second.deviceScene->inUniforms || r.second.deviceScene->tablesInUniforms) << scene;
     expectSameImages(r, scene, wide);
@@ -131,14 +133,8 @@ TEST_F(Determinism, SameImageFromTheUniformCopiesOrTheStorageBuffers) {
 }
 
 TEST_F(Determinism, SameImageFromTheUniformTablesOrTheStorageBuffers) {
-    const std::string sponza = sharedScene("sponza_lod4_decimated/sponza_s_lod4.glb");
-    if (sponza.empty()) GTEST_SKIP() << "../shared/scenes is absent";
-    auto r = renderBothWays(ctx(), repoScene("sponza"), false,
-                            [](IntegratorSettings& s, bool copies) { s.sceneInUniforms = copies; });
-    ASSERT_TRUE(r.first.deviceScene && r.second.deviceScene);
-    EXPECT_FALSE(r.first.deviceScene->inUniforms) << "Sponza's BVH is past 64 KiB";
-    EXPECT_EQ(r.first.deviceScene->tablesInUniforms, ctx().properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU);
-    expectSameImages(r, "sponza", false);
+    if (sharedScene("sponza_lod4_decimated/sponza_s_lod4.glb").empty()) GTEST_SKIP() << "../shared/scenes is absent";
+    expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("sponza"), false, false);
 }
 
 }  // namespace

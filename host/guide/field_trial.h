@@ -2,9 +2,9 @@
 // where its records say it does not pay, but the field still costs every vertex its lookup and guided
 // roulette its decisions: on the Cornell box a guide+nee sample was 1.15x better than a pt+nee one and
 // cost 1.4x its time. So the render measures both ways once, on its own samples, in the field's pass 6
-// (samples 63-126): samples 63-94 render guided, the next 2 m unguided (the same light sampling,
+// (samples 63-126): samples 63-78 render guided, the next 2 m unguided (the same light sampling,
 // windows included, with BSDF sampling and roulette by throughput; no lookups, no records), and from
-// sample 95 + 2 m on the render keeps the one of smaller relative variance per sample times cost per
+// sample 79 + 2 m on the render keeps the one of smaller relative variance per sample times cost per
 // sample, unless guiding cut the variance by a fifth or more (field_trial.cpp says why). Variance: each
 // half's per-pixel sample variance, from the film's sums and squares before and after it, weighed as
 // the bench's relative MSE weighs a pixel's error (1 / (exposed mean^2 + 0.01), mean luminance exposed
@@ -42,7 +42,7 @@ namespace hollow {
 // Hotel-room's is the least: its textures and windows cost both ways alike, and rays do not see them.
 // Since lavapipe's passes hold several samples of a small film its measured cost is about 1 (63 samples
 // of guide against bsdf: 64x64 Cornell box 1.02-1.19, corridor-1 0.99-1.05, door-ajar 1.06-1.09). It
-// stays 0.4: the trial sees the field at samples 63-94 while it goes on learning, and at 1 sky-room's
+// stays 0.4: the trial sees the field at samples 63-78 while it goes on learning, and at 1 sky-room's
 // field retires at 64x64 (guide+nee 1.15x of pt+nee in the bench's 8 s against 1.33x kept; hotel-room
 // 1.01x against 0.97x, the rest within the rounds' spread).
 inline constexpr double kCpuFieldVertexCost = 0.5;
@@ -70,7 +70,12 @@ struct TrialCounts {
 class FieldTrial {
 public:
     static constexpr std::uint32_t kFirstSample = 63;  // in pass 6: samples 63 .. 126
-    static constexpr std::uint32_t kHalfSample = 95;
+    // 16 guided samples, the field as learned from samples 0-62: a guided sample costs lavapipe about
+    // 1.6x an unguided one, and where the field retires these are most of what guiding cost the render
+    // (32 of them until stop 42: Cornell box 0.91x of pt+nee in the lavapipe bench, 16: see the README).
+    // An earlier trial (samples 31-46, the field from 0-30) retired corridor-2's field in 3 of 8 renders
+    // at 64x64 and 3 of 4 at 128x128: two bends take longer to learn.
+    static constexpr std::uint32_t kHalfSample = 79;
     static constexpr std::uint64_t kMeasuredSamples = 32768;  // unguided samples measured, over the film
 
     // The unguided samples measured per pixel of a film of `pixels` pixels (m above), and the sample at

@@ -179,7 +179,7 @@ TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
 // Where the trial retires the field (the Cornell box), the samples after it store no field vertex and
 // never split, so their passes may hold more camera paths than a field pass (65536 at most: 40 samples
 // of a 40x40 film, against the 64 a pass may hold): the image is the same bits as with one sample per
-// pass. The trial ends at 127 here; of the 128 samples after it, lavapipe on 2 cores takes about 50 in
+// pass. The trial ends at 111 here; of the 128 samples after it, lavapipe on 2 cores takes about 50 in
 // a pass once the pass size has grown to the device's speed (13 passes in all before, 12 now; the
 // size follows the device, so the test does not count them).
 TEST_F(GuideFieldRender, RetiredFieldPassesGiveTheSameImage) {
@@ -223,11 +223,11 @@ TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
 
 // Through the field's trial (guide/field_trial.h) the furnace stays exact on both backends, whatever the
 // render keeps after it, the unguided half's measured samples left out of the image (and the rest too where
-// the field stays): on a film of 8x8 pixels (unguided samples 95-126, 16 of them measured) and of 64x64 (95-110,
-// 8 measured). A render resumed inside the trial's second half (16x16: from sample 100's film, and from 115's,
-// past the unguided half's middle) or after it (130's: where the field retired, the GPU's kernels are
-// compiled without it from the resumed render's first sample, and from sample 127 in the uninterrupted one)
-// goes on exactly as the uninterrupted one.
+// the field stays): on a film of 8x8 pixels (unguided samples 79-110, 16 of them measured) and of 64x64 (79-94,
+// 8 measured). A render resumed inside the trial's second half (16x16: from the film 5 samples into it, and
+// from 4 past the unguided half's middle) or after it (3 past its end: where the field retired, the GPU's
+// kernels are compiled without it from the resumed render's first sample, and from the trial's end in the
+// uninterrupted one) goes on exactly as the uninterrupted one.
 TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
     const std::string furnace = repoScene("furnace");
     auto f = fieldSampler(Sampler::Guide, furnace, 48);
@@ -256,9 +256,11 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
                 s.guide = c->sampler.guide;
             }, backend);
         };
-        const std::uint32_t end = FieldTrial::endSample(16 * 16) + 5;
+        const std::uint32_t trialEnd = FieldTrial::endSample(16 * 16);
+        const std::uint32_t middle = FieldTrial::kHalfSample + FieldTrial::measuredPerPixel(16 * 16);
+        const std::uint32_t end = trialEnd + 5;
         FilmSums whole = render(0, end, nullptr);
-        for (std::uint32_t stop : {100u, 115u, 130u}) {
+        for (std::uint32_t stop : {FieldTrial::kHalfSample + 5, middle + 4, trialEnd + 3}) {
             FilmSums firstPart = render(0, stop, nullptr);
             FilmSums resumed = render(stop, end - stop, &firstPart);
             EXPECT_TRUE(sameSums(whole, resumed)) << (backend == Backend::Gpu ? "GPU " : "CPU ") << stop;

@@ -81,9 +81,10 @@ TEST(FieldTrial, MeasuresBothHalvesAndKeepsTheCheaperError) {
         ASSERT_TRUE(run.trial.verdict().has_value());
         const TrialVerdict& v = *run.trial.verdict();
         // Within the float rounding of the luminance the exposure is taken from (shared/sampling.h).
-        // The guided half: all its 32 samples; the unguided one: those measured of each pixel.
+        // The guided half: all its samples; the unguided one: those measured of each pixel.
+        const double guided = FieldTrial::kHalfSample - FieldTrial::kFirstSample;
         const double measured = FieldTrial::measuredPerPixel(pixels);
-        EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtHalf, 0.5, 0.1, 32.0), 1.0, 1e-6) << pixels;
+        EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtHalf, 0.5, 0.1, guided), 1.0, 1e-6) << pixels;
         EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtEnd, 0.5, 0.2, measured), 1.0, 1e-6) << pixels;
         EXPECT_DOUBLE_EQ(v.guided.cost, 7.0 * (1.0 + kFieldVertexCost) + 0.5 * 2.0);
         EXPECT_DOUBLE_EQ(v.unguided.cost, 5.0 + 0.5 * 2.0);
@@ -151,7 +152,9 @@ TEST(FieldTrial, WhereTheFieldRetiresKeepsTheUnguidedSamplesItDidNotMeasure) {
 TEST(FieldTrial, RendersItsSecondHalfUnguidedOnlyWhenItSawTheFirst) {
     TrialRun run;
     run.run(0, FieldTrial::kHalfSample + 1);
-    for (std::uint32_t i : {0u, 62u, 63u, 94u}) EXPECT_TRUE(run.trial.guided(i)) << i;
+    for (std::uint32_t i : {0u, 62u, FieldTrial::kFirstSample, FieldTrial::kHalfSample - 1}) {
+        EXPECT_TRUE(run.trial.guided(i)) << i;
+    }
     EXPECT_FALSE(run.trial.guided(FieldTrial::kHalfSample));
     EXPECT_FALSE(run.trial.guided(run.trial.endSample() - 1));
 
@@ -162,21 +165,23 @@ TEST(FieldTrial, RendersItsSecondHalfUnguidedOnlyWhenItSawTheFirst) {
     EXPECT_TRUE(shard.trial.guided(shard.trial.endSample()));
 }
 
-// Stops before, inside and after each half (the film is 16 pixels: unguided samples 95-126, their halves
-// meeting at 111).
+// Stops before, inside and after each half (the film is 16 pixels: 2 x 16 unguided samples).
 TEST(FieldTrial, GoesOnExactlyFromItsState) {
-    for (std::uint32_t stop : {64u, 95u, 100u, 111u, 115u, 127u}) {
+    const FieldTrial trial(kFieldVertexCost, kPixels);
+    const std::uint32_t middle = trial.unguidedMiddle(), end = trial.endSample();
+    ASSERT_EQ(middle, FieldTrial::kHalfSample + 16u);
+    for (std::uint32_t stop : {FieldTrial::kFirstSample + 1, FieldTrial::kHalfSample, FieldTrial::kHalfSample + 5,
+                               middle, middle + 4, end}) {
         TrialRun whole, first;
-        ASSERT_EQ(whole.trial.unguidedMiddle(), 111u);
         whole.guidedSpread = first.guidedSpread = 0.15;
-        whole.run(0, 140);
+        whole.run(0, end + 13);
         first.run(0, stop);
         TrialRun resumed;
         resumed.guidedSpread = 0.15;
         resumed.film = first.film;
         resumed.stats = first.stats;
         resumed.trial.restore(first.trial.state());
-        resumed.run(stop, 140);
+        resumed.run(stop, end + 13);
         ASSERT_TRUE(whole.trial.verdict() && resumed.trial.verdict()) << stop;
         EXPECT_EQ(whole.trial.verdict()->guided.variance, resumed.trial.verdict()->guided.variance) << stop;
         EXPECT_EQ(whole.trial.verdict()->unguided.variance, resumed.trial.verdict()->unguided.variance) << stop;

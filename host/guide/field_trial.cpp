@@ -13,12 +13,15 @@ namespace {
 // luminance is 0.18 (app/bench/image_metrics.h).
 constexpr double kRelativeOffset = 0.01;
 constexpr double kMeanExposed = 0.18;
-// The field retires only where guiding cut the measured variance per sample by less than a fifth. Where
+// The field retires only where guiding cut the measured variance per sample by less than 30 %. Where
 // the light comes by rare paths, the unguided half's sample variance falls far short of its variance
 // (corridor-1, 128x128: 14 against pt+nee's 126 per sample at equal time, the guided half's 3.8 against
-// 7), so a large cut there says more than its size; where guiding hardly changes the variance (the
-// Cornell box 0.94 of the unguided half's, sky-room 1.05, hotel-room 0.94), the costs decide.
-constexpr double kRetireVarianceShare = 0.8;
+// 7), so a large cut there says more than its size (corridor-1, corridor-2 and door-ajar: the guided
+// half's variance at most 0.63 of the unguided one's, in 60 renders from 32x32 to 128x128); where guiding
+// cuts the variance less, the costs decide: sky-room 1.1-1.3, Sponza about 1, the Cornell box 0.76-0.83
+// at 128x128 on lavapipe (until stop 42 the share was 0.8, and the Cornell box kept its field in 4 of 8
+// renders there: 0.73x of pt+nee in the bench's 30 s, against 0.96x retired).
+constexpr double kRetireVarianceShare = 0.7;
 
 double exposureOf(const FilmSums& film) {
     double sum = 0.0;

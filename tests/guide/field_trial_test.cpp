@@ -101,12 +101,19 @@ TEST(FieldTrial, MeasuresBothHalvesAndKeepsTheCheaperError) {
         EXPECT_FALSE(costly.trial.guided(end));
         EXPECT_FALSE(costly.trial.guided(100000));
 
-        TrialRun cut(pixels);  // guided: 0.7 of the variance, at the same 3.2x cost: a cut too large to retire on
-        cut.guidedSpread = 0.2 * std::sqrt(0.7);
+        TrialRun cut(pixels);  // guided: 0.65 of the variance, at the same 3.2x cost: a cut too large to retire on
+        cut.guidedSpread = 0.2 * std::sqrt(0.65);
         cut.guidedRays = 12;
         cut.run(0, end + 1);
         ASSERT_TRUE(cut.trial.verdict().has_value());
         EXPECT_TRUE(cut.trial.verdict()->keepsField);
+
+        TrialRun smallCut(pixels);  // 0.75 of the variance at 3.2x the cost (the Cornell box's case): retires
+        smallCut.guidedSpread = 0.2 * std::sqrt(0.75);
+        smallCut.guidedRays = 12;
+        smallCut.run(0, end + 1);
+        ASSERT_TRUE(smallCut.trial.verdict().has_value());
+        EXPECT_FALSE(smallCut.trial.verdict()->keepsField);
     }
 }
 

@@ -19,7 +19,8 @@ const std::vector<SamplerInfo>& samplers() {
          "skeleton node region, starting from the skeleton's prior; mixed with the BSDF. Samples 63-78 render "
          "with the field and the next 4 to 32 without it (BSDF sampling, roulette by throughput; 32 on films "
          "of up to 2048 pixels, 16 at 64x64, 4 from 128x128 up), and from there the render keeps whichever had "
-         "the smaller relative variance times rays per sample",
+         "the smaller relative variance times rays per sample, and the field wherever it cut the variance "
+         "per sample by 30 % or more",
          true, 0.0f},
         {Sampler::Ppg, "ppg",
          "practical path guiding (Mueller 2017) as a baseline: the same learning on one spatial tree over the "

@@ -5,7 +5,7 @@
 // (samples 63-126): samples 63-78 render guided, the next 2 m unguided (the same light sampling,
 // windows included, with BSDF sampling and roulette by throughput; no lookups, no records), and from
 // sample 79 + 2 m on the render keeps the one of smaller relative variance per sample times cost per
-// sample, unless guiding cut the variance by a fifth or more (field_trial.cpp says why). Variance: each
+// sample, unless guiding cut the variance by 30 % or more (field_trial.cpp says why). Variance: each
 // half's per-pixel sample variance, from the film's sums and squares before and after it, weighed as
 // the bench's relative MSE weighs a pixel's error (1 / (exposed mean^2 + 0.01), mean luminance exposed
 // to 0.18). Cost: counted, not timed, so that the same seed gives the same image on any machine:

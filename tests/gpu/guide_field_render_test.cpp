@@ -257,7 +257,7 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
             }, backend);
         };
         const std::uint32_t trialEnd = FieldTrial::endSample(16 * 16);
-        const std::uint32_t middle = FieldTrial::kHalfSample + FieldTrial::measuredPerPixel(16 * 16);
+        const std::uint32_t middle = FieldTrial(kGpuFieldVertexCost, 16 * 16).unguidedMiddle();
         const std::uint32_t end = trialEnd + 5;
         FilmSums whole = render(0, end, nullptr);
         for (std::uint32_t stop : {FieldTrial::kHalfSample + 5, middle + 4, trialEnd + 3}) {

@@ -92,26 +92,25 @@ TEST(FieldTrial, MeasuresBothHalvesAndKeepsTheCheaperError) {
         EXPECT_TRUE(v.keepsField);
         EXPECT_TRUE(run.trial.guided(end));
 
-        TrialRun costly(pixels);  // guided: 0.9 of the variance at 3.2x the cost
-        costly.guidedSpread = 0.2 * std::sqrt(0.9);
-        costly.guidedRays = 12;
-        costly.run(0, end + 1);
+        // Guided at 3.2x the cost (12 rays a sample against 5) and this share of the unguided variance.
+        auto costlyAt = [&](double varianceShare) {
+            TrialRun r(pixels);
+            r.guidedSpread = 0.2 * std::sqrt(varianceShare);
+            r.guidedRays = 12;
+            r.run(0, end + 1);
+            return r;
+        };
+        TrialRun costly = costlyAt(0.9);
         ASSERT_TRUE(costly.trial.verdict().has_value());
         EXPECT_FALSE(costly.trial.verdict()->keepsField);
         EXPECT_FALSE(costly.trial.guided(end));
         EXPECT_FALSE(costly.trial.guided(100000));
 
-        TrialRun cut(pixels);  // guided: 0.65 of the variance, at the same 3.2x cost: a cut too large to retire on
-        cut.guidedSpread = 0.2 * std::sqrt(0.65);
-        cut.guidedRays = 12;
-        cut.run(0, end + 1);
+        TrialRun cut = costlyAt(0.65);  // a cut too large to retire on
         ASSERT_TRUE(cut.trial.verdict().has_value());
         EXPECT_TRUE(cut.trial.verdict()->keepsField);
 
-        TrialRun smallCut(pixels);  // 0.75 of the variance at 3.2x the cost (the Cornell box's case): retires
-        smallCut.guidedSpread = 0.2 * std::sqrt(0.75);
-        smallCut.guidedRays = 12;
-        smallCut.run(0, end + 1);
+        TrialRun smallCut = costlyAt(0.75);  // the Cornell box's case: retires
         ASSERT_TRUE(smallCut.trial.verdict().has_value());
         EXPECT_FALSE(smallCut.trial.verdict()->keepsField);
     }

@@ -154,15 +154,16 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
 
 RenderResult renderGpu(vk::Context& ctx, const SceneTables& tables, const RenderJob& job) {
     const SceneReach reach = job.settings.sceneByAddress    ? SceneReach::ByAddress
-                             : job.settings.sceneInUniforms ? SceneReach::Fitting
+                             : job.settings.cpuDeviceReads ? SceneReach::Fitting
                                                             : SceneReach::Bound;
     GpuScene scene = uploadScene(ctx, tables, reach);
     RenderResult result;
     try {
         WavefrontIntegrator integrator(ctx, tables, scene, job.settings);
         result = runSamples(integrator, job);
-        result.deviceScene =
-            RenderResult::DeviceScene{scene.bytes, scene.byAddress, scene.inUniforms, scene.tablesInUniforms};
+        result.deviceScene = RenderResult::DeviceScene{scene.bytes,         scene.byAddress,
+                                                       scene.inUniforms,    scene.tablesInUniforms,
+                                                       scene.inTexels,      integrator.traversesWideBvh()};
     } catch (...) {
         destroyScene(ctx, scene);
         throw;

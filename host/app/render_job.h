@@ -55,6 +55,8 @@ struct RenderResult {
         bool byAddress = false;   // its large arrays read through device addresses (gpu_scene.h)
         bool inUniforms = false;        // its BVH and triangles read from uniform copies (gpu_scene.h)
         bool tablesInUniforms = false;  // its materials and lights read from uniform copies
+        bool inTexels = false;          // its BVHs read through texel buffers
+        bool wideBvh = false;           // the kernels traversed the four-wide BVH
     };
     std::optional<DeviceScene> deviceScene;  // GPU only
     std::uint32_t samples = 0;  // rendered by this job (startFilm's not included)

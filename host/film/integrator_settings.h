@@ -20,6 +20,10 @@ inline constexpr std::uint32_t kDefaultMaxDepth = 64;
 inline constexpr float kDefaultRouletteFloor = 0.8f;
 inline constexpr std::uint32_t kDefaultRouletteFloorDepth = 16;
 
+// Which BVH the GPU kernels traverse. Auto: the four-wide one where its nodes are read through texel
+// buffers (a CPU device: gpu_scene.h), else the two-wide one.
+enum class BvhWidth { Auto, Two, Four };
+
 // The skeleton data a guided sampler reads.
 struct SkeletonGuide {
     const SkeletonPrecompute* skeleton = nullptr;
@@ -43,13 +47,14 @@ struct IntegratorSettings {
     std::uint32_t rouletteFloorDepth = kDefaultRouletteFloorDepth;  // ... at bounces before this one
     std::uint32_t maxPathsPerPass = 1u << 20;  // GPU: bounds the queue buffers
     bool timeTraversal = false;  // CPU: time every Embree call (RenderStats::traversalThreadSeconds)
-    bool wideBvh = false;        // GPU: traverse the four-wide BVH (--bvh 4), else the two-wide one
+    BvhWidth bvh = BvhWidth::Auto;  // GPU: the BVH the kernels traverse (--bvh)
     // GPU: read the scene's large arrays through device addresses even where they fit a binding (tests of
     // the path a scene past maxStorageBufferRange takes).
     bool sceneByAddress = false;
     // GPU: on a CPU device, read a small scene's BVH and triangles, and the materials and lights, from
-    // uniform copies where they fit (gpu_scene.h); false for tests of the storage buffers' path.
-    bool sceneInUniforms = true;
+    // uniform copies where they fit, and the BVHs of the rest through texel buffers (gpu_scene.h); false
+    // for tests of the storage buffers' path.
+    bool cpuDeviceReads = true;
     Camera camera;
     SamplerSpec sampler;
     SkeletonGuide guide;

@@ -99,6 +99,10 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t, SceneReach reach) {
         g.uniformMaterials =
             createUniformCopy(ctx, "materials (uniform)", t.materials, g.tablesInUniforms, HOLLOW_UNIFORM_MATERIALS);
         g.uniformLights = createUniformCopy(ctx, "lights (uniform)", t.lights, g.tablesInUniforms, HOLLOW_UNIFORM_LIGHTS);
+        // Every device gets the views (their bindings must be valid); a CPU device reads through them.
+        const bool viewed = vk::createTexelView(ctx, g.bvhNodes, VK_FORMAT_R32G32B32A32_UINT, 16) &
+                            vk::createTexelView(ctx, g.wideBvhNodes, VK_FORMAT_R32G32B32A32_UINT, 16);
+        g.inTexels = copies && reach == SceneReach::Fitting && !needsAddresses(ctx, g) && viewed;
     } catch (...) {
         destroyScene(ctx, g);
         throw;
@@ -127,12 +131,15 @@ void bindSceneBuffers(const GpuScene& g, std::vector<const vk::Buffer*>& b) {
     b[BINDING_UNIFORM_TRIANGLES] = &g.uniformTriangles;
     b[BINDING_UNIFORM_MATERIALS] = &g.uniformMaterials;
     b[BINDING_UNIFORM_LIGHTS] = &g.uniformLights;
+    b[BINDING_TEXEL_BVH_NODES] = &g.bvhNodes;
+    b[BINDING_TEXEL_WIDE_BVH_NODES] = &g.wideBvhNodes;
 }
 
 void specializeForScene(const GpuScene& g, std::vector<std::uint32_t>& s) {
     s[HOLLOW_SPEC_SCENE_BY_ADDRESS] = g.byAddress;
     s[HOLLOW_SPEC_SCENE_IN_UNIFORMS] = g.inUniforms;
     s[HOLLOW_SPEC_TABLES_IN_UNIFORMS] = g.tablesInUniforms;
+    s[HOLLOW_SPEC_SCENE_IN_TEXELS] = g.inTexels;
 }
 
 void destroyScene(vk::Context& ctx, GpuScene& g) {

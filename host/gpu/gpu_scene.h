@@ -2,7 +2,8 @@
 // The large arrays are bound where each fits maxStorageBufferRange; else the kernels read them through
 // their device addresses (listed in the `arrays` buffer, shared/layout.h SceneArrays). On a CPU device
 // (lavapipe), a scene whose two-wide BVH and triangles each fit a uniform buffer is read from uniform
-// copies of them, and so are its materials and lights where they fit one (layout.h says why).
+// copies of them, and so are its materials and lights where they fit one; both BVHs are read through
+// uniform texel views of their buffers (layout.h says why).
 #pragma once
 #include "scene/scene_tables.h"
 #include "vk/buffer.h"
@@ -21,6 +22,7 @@ struct GpuScene {
     bool byAddress = false;         // the kernels' HOLLOW_SPEC_SCENE_BY_ADDRESS
     bool inUniforms = false;        // ... HOLLOW_SPEC_SCENE_IN_UNIFORMS
     bool tablesInUniforms = false;  // ... HOLLOW_SPEC_TABLES_IN_UNIFORMS
+    bool inTexels = false;          // ... HOLLOW_SPEC_SCENE_IN_TEXELS
     VkDeviceSize bytes = 0;  // all of it
 };
 
@@ -32,9 +34,9 @@ enum class SceneReach {
 };
 
 GpuScene uploadScene(vk::Context& ctx, const SceneTables& tables, SceneReach reach = SceneReach::Fitting);
-// The scene's buffers at their BINDING_* numbers (bindings[BINDING_SCENE_ARRAYS .. BINDING_TEXTURES], and
-// the uniform ones at BINDING_UNIFORM_BVH_NODES .. BINDING_UNIFORM_LIGHTS: `bindings` holds
-// HOLLOW_BINDING_COUNT + HOLLOW_UNIFORM_BINDING_COUNT).
+// The scene's buffers at their BINDING_* numbers (bindings[BINDING_SCENE_ARRAYS .. BINDING_TEXTURES], the
+// uniform ones at BINDING_UNIFORM_BVH_NODES .. BINDING_UNIFORM_LIGHTS and the texel ones at
+// BINDING_TEXEL_BVH_NODES .. BINDING_TEXEL_TRIANGLES: `bindings` holds all of them).
 void bindSceneBuffers(const GpuScene& scene, std::vector<const vk::Buffer*>& bindings);
 void destroyScene(vk::Context& ctx, GpuScene& scene);
 // The pipeline constants that say how the kernels reach the scene (HOLLOW_SPEC_SCENE_BY_ADDRESS, and

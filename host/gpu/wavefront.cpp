@@ -21,7 +21,8 @@ constexpr VkDeviceSize dispatchOffset(int stage) {
 // several times per sample.
 constexpr std::uint32_t kMinPassPaths = 65536;
 // The kernels' descriptor set (shared/layout.h's bindings).
-constexpr vk::Bindings kBindings{HOLLOW_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, HOLLOW_UNIFORM_BINDING_COUNT};
+constexpr vk::Bindings kBindings{HOLLOW_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, HOLLOW_UNIFORM_BINDING_COUNT,
+                                 BINDING_TEXEL_BVH_NODES, HOLLOW_TEXEL_BINDING_COUNT};
 
 // Passes of a render that learns a guide field hold at most this many camera paths: each keeps up to
 // HOLLOW_FIELD_RECORDED_DEPTHS field vertices (104 bytes each, 82 MB in all), under lavapipe's 128 MiB
@@ -296,10 +297,17 @@ void WavefrontIntegrator::destroyBuffers() {
     }
 }
 
+// On lavapipe the four-wide tree read through texel buffers traverses 1.2-1.7x faster than either tree
+// read as storage buffers, or than the two-wide one from uniform buffers (closest-hit kernel, every scene
+// of scenes/: README's performance section). GPUs keep the two-wide one until it is measured there.
+bool WavefrontIntegrator::traversesWideBvh() const {
+    return settings_.bvh == BvhWidth::Four || (settings_.bvh == BvhWidth::Auto && scene_.inTexels);
+}
+
 // What the render may use (lib/bindings.glsl's pipeline constants): its kernels hold nothing else.
 std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
     std::vector<std::uint32_t> s(HOLLOW_SPEC_COUNT);
-    s[HOLLOW_SPEC_WIDE_BVH] = settings_.wideBvh;
+    s[HOLLOW_SPEC_WIDE_BVH] = traversesWideBvh();
     s[HOLLOW_SPEC_LIGHTS_AT_INFINITY] =
         scene_.lightSummary.environment != HOLLOW_INVALID_INDEX || scene_.lightSummary.sun != HOLLOW_INVALID_INDEX;
     s[HOLLOW_SPEC_GUIDE_FIELD] = field_ && !(trial_ && trial_->retired());

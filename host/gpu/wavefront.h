@@ -46,6 +46,8 @@ public:
     const GuideField* guideField() const { return field_ ? &*field_ : nullptr; }
     // The field's trial (guide/field_trial.h); null without one.
     const FieldTrial* fieldTrial() const { return trial_ ? &*trial_ : nullptr; }
+    // The kernels traverse the four-wide BVH (settings' BvhWidth, Auto resolved for the scene).
+    bool traversesWideBvh() const;
 
 private:
     void release();

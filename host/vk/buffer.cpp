@@ -1,5 +1,6 @@
 #include "vk/buffer.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "vk/check.h"
@@ -110,7 +111,22 @@ Buffer createBuffer(Context& ctx, const std::string& name, VkDeviceSize size, Vk
 
 Buffer createAddressedBuffer(Context& ctx, const std::string& name, VkDeviceSize size) {
     checkLimit(ctx, name, size, ctx.maxMemoryAllocationSize, "per allocation (maxMemoryAllocationSize)");
-    return allocate(ctx, name, size, kStorageUsage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT, false);
+    return allocate(ctx, name, size,
+                    kStorageUsage | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT | VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT,
+                    false);
+}
+
+bool createTexelView(Context& ctx, Buffer& buffer, VkFormat format, VkDeviceSize texelBytes) {
+    const VkDeviceSize texels = buffer.size / texelBytes;
+    const VkDeviceSize viewed = std::max<VkDeviceSize>(
+        1, std::min<VkDeviceSize>(texels, ctx.properties.limits.maxTexelBufferElements));
+    VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+    info.buffer = buffer.buffer;
+    info.format = format;
+    info.offset = 0;
+    info.range = viewed * texelBytes;
+    HOLLOW_VK_CHECK(vkCreateBufferView(ctx.device, &info, nullptr, &buffer.texelView));
+    return viewed == texels;
 }
 
 Buffer createReadbackBuffer(Context& ctx, const std::string& name, VkDeviceSize size) {
@@ -118,6 +134,9 @@ Buffer createReadbackBuffer(Context& ctx, const std::string& name, VkDeviceSize 
 }
 
 void destroyBuffer(Context& ctx, Buffer& buffer) {
+    if (buffer.texelView) {
+        vkDestroyBufferView(ctx.device, buffer.texelView, nullptr);
+    }
     if (buffer.memory) {
         if (buffer.mapped) {
             vkUnmapMemory(ctx.device, buffer.memory);

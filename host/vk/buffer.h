@@ -15,14 +15,20 @@ struct Buffer {
     VkDeviceSize size = 0;
     std::string name;
     VkDeviceAddress address = 0;  // where the kernels reach it; createAddressedBuffer's only
+    VkBufferView texelView = VK_NULL_HANDLE;  // the kernels' uniform texel buffer of it (createTexelView)
 };
 
 // Throws DeviceLimitError when size exceeds maxStorageBufferRange or maxMemoryAllocationSize (names the
 // buffer and both numbers). Extra usage bits (indirect, transfer) can be added.
 Buffer createBuffer(Context& ctx, const std::string& name, VkDeviceSize size, VkBufferUsageFlags extraUsage = 0);
 // A buffer the kernels read through its device address (shared/layout.h SceneArrays), not a binding: its
-// size is bounded by maxMemoryAllocationSize (DeviceLimitError names both) and device memory alone.
+// size is bounded by maxMemoryAllocationSize (DeviceLimitError names both) and device memory alone. It
+// may also be read as a storage buffer, or through a texel view (createTexelView).
 Buffer createAddressedBuffer(Context& ctx, const std::string& name, VkDeviceSize size);
+// Gives an addressed buffer a uniform texel view in `format` (texelBytes each, a format every device
+// supports for uniform texel buffers), of as much of it as maxTexelBufferElements allows; true where
+// that is all of it.
+bool createTexelView(Context& ctx, Buffer& buffer, VkFormat format, VkDeviceSize texelBytes);
 // Host-visible memory that copies land in (vk/pipelines.h recordReadback), read through `mapped` once the
 // commands have completed: no staging buffer or extra submission per read.
 Buffer createReadbackBuffer(Context& ctx, const std::string& name, VkDeviceSize size);

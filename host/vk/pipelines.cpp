@@ -1,5 +1,6 @@
 #include "vk/pipelines.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "vk/check.h"
@@ -34,16 +35,19 @@ VkPipeline createPipeline(Context& ctx, VkPipelineLayout layout, const ShaderCod
     return pipeline;
 }
 
-// The set's binding numbers: its storage buffers', then its uniform buffers'.
+// The set's binding numbers: its storage buffers', then its uniform buffers', then its texel buffers'.
 std::vector<std::uint32_t> bindingNumbers(const Bindings& b) {
     std::vector<std::uint32_t> numbers;
     for (std::uint32_t i = 0; i < b.storage; ++i) numbers.push_back(i);
     for (std::uint32_t i = 0; i < b.uniform; ++i) numbers.push_back(b.uniformFirst + i);
+    for (std::uint32_t i = 0; i < b.texel; ++i) numbers.push_back(b.texelFirst + i);
     return numbers;
 }
 
 VkDescriptorType descriptorType(const Bindings& b, std::uint32_t binding) {
-    return binding < b.storage ? VK_DESCRIPTOR_TYPE_STORAGE_BUFFER : VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    if (binding < b.storage) return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    if (b.texel > 0 && binding >= b.texelFirst) return VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER;
+    return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
 }
 
 }  // namespace
@@ -56,6 +60,10 @@ PipelineSet createPipelineSet(Context& ctx, Bindings bindingCounts, std::uint32_
     }
     if (bindingCounts.uniform > 0 && bindingCounts.uniformFirst < bindingCounts.storage) {
         throw std::logic_error("createPipelineSet: uniform bindings among the storage ones");
+    }
+    if (bindingCounts.texel > 0 && bindingCounts.texelFirst < std::max(bindingCounts.storage,
+                                                                         bindingCounts.uniformFirst + bindingCounts.uniform)) {
+        throw std::logic_error("createPipelineSet: texel bindings among the buffer ones");
     }
     PipelineSet set;
     set.bindings = bindingCounts;
@@ -76,6 +84,7 @@ PipelineSet createPipelineSet(Context& ctx, Bindings bindingCounts, std::uint32_
     HOLLOW_VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &set.layout));
     std::vector<VkDescriptorPoolSize> poolSizes{{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingCounts.storage}};
     if (bindingCounts.uniform > 0) poolSizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, bindingCounts.uniform});
+    if (bindingCounts.texel > 0) poolSizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, bindingCounts.texel});
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = 1;
     poolInfo.poolSizeCount = std::uint32_t(poolSizes.size());
@@ -128,13 +137,20 @@ void bindBuffers(Context& ctx, PipelineSet& set, const std::vector<const Buffer*
         if (type == VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER && range > ctx.properties.limits.maxUniformBufferRange) {
             throw std::logic_error("uniform binding " + std::to_string(i) + " is past maxUniformBufferRange");
         }
+        if (type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER && !bindings[i]->texelView) {
+            throw std::logic_error("texel binding " + std::to_string(i) + " has no texel view");
+        }
         infos[k] = {bindings[i]->buffer, 0, range};
         writes[k] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
         writes[k].dstSet = set.set;
         writes[k].dstBinding = i;
         writes[k].descriptorCount = 1;
         writes[k].descriptorType = type;
-        writes[k].pBufferInfo = &infos[k];
+        if (type == VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER) {
+            writes[k].pTexelBufferView = &bindings[i]->texelView;
+        } else {
+            writes[k].pBufferInfo = &infos[k];
+        }
     }
     vkUpdateDescriptorSets(ctx.device, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
 }

@@ -17,12 +17,17 @@ struct ShaderCode {
 };
 
 // Bindings 0 .. storage - 1 are storage buffers, uniformFirst .. uniformFirst + uniform - 1 uniform
-// buffers (uniformFirst at least storage).
+// buffers (uniformFirst at least storage), and texelFirst .. texelFirst + texel - 1 uniform texel buffers
+// (texelFirst past the uniform ones), each read through its Buffer's texelView.
 struct Bindings {
     std::uint32_t storage = 0;
     std::uint32_t uniformFirst = 0;
     std::uint32_t uniform = 0;
-    std::uint32_t end() const { return uniform > 0 ? uniformFirst + uniform : storage; }  // past the last
+    std::uint32_t texelFirst = 0;
+    std::uint32_t texel = 0;
+    std::uint32_t end() const {  // past the last
+        return texel > 0 ? texelFirst + texel : uniform > 0 ? uniformFirst + uniform : storage;
+    }
 };
 
 struct PipelineSet {

@@ -12,6 +12,7 @@
 
 layout(constant_id = HOLLOW_SPEC_SCENE_BY_ADDRESS) const bool kSceneByAddress = false;
 layout(constant_id = HOLLOW_SPEC_SCENE_IN_UNIFORMS) const bool kSceneInUniforms = false;
+layout(constant_id = HOLLOW_SPEC_SCENE_IN_TEXELS) const bool kSceneInTexels = false;
 
 layout(scalar, binding = BINDING_UNIFORM_BVH_NODES) uniform UniformBvhNodes {
     BvhNode uniformBvhNodes[HOLLOW_UNIFORM_BVH_NODES];
@@ -19,6 +20,9 @@ layout(scalar, binding = BINDING_UNIFORM_BVH_NODES) uniform UniformBvhNodes {
 layout(scalar, binding = BINDING_UNIFORM_TRIANGLES) uniform UniformTriangles {
     Triangle uniformTriangles[HOLLOW_UNIFORM_TRIANGLES];
 };
+
+layout(binding = BINDING_TEXEL_BVH_NODES) uniform usamplerBuffer texelBvhNodes;
+layout(binding = BINDING_TEXEL_WIDE_BVH_NODES) uniform usamplerBuffer texelWideBvhNodes;
 
 layout(scalar, binding = BINDING_SCENE_ARRAYS) readonly buffer SceneArrayAddresses { SceneArrays sceneArrays; };
 layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };
@@ -37,6 +41,39 @@ layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer Sha
 layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer UintArray { uint v[]; };
 layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer Vec3Array { vec3 v[]; };
 layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer FloatArray { float v[]; };
+
+// The texel buffers' elements, put together from their texels (layout.h's texel bindings).
+BvhNode texelBvhNode(uint i) {
+    uvec4 a = texelFetch(texelBvhNodes, int(2u * i));
+    uvec4 b = texelFetch(texelBvhNodes, int(2u * i + 1u));
+    BvhNode n;
+    n.boundsMin = uintBitsToFloat(a.xyz);
+    n.firstChildOrTriangle = a.w;
+    n.boundsMax = uintBitsToFloat(b.xyz);
+    n.triangleCount = b.w;
+    return n;
+}
+
+// Words 0-11 the four children's minima, 12-23 their maxima, 24-27 children, 28-31 counts.
+WideBvhNode texelWideBvhNode(uint i) {
+    int base = int(8u * i);
+    uvec4 t[8];
+    for (int k = 0; k < 8; ++k) {
+        t[k] = texelFetch(texelWideBvhNodes, base + k);
+    }
+    WideBvhNode n;
+    n.childMin[0] = uintBitsToFloat(t[0].xyz);
+    n.childMin[1] = uintBitsToFloat(uvec3(t[0].w, t[1].xy));
+    n.childMin[2] = uintBitsToFloat(uvec3(t[1].zw, t[2].x));
+    n.childMin[3] = uintBitsToFloat(t[2].yzw);
+    n.childMax[0] = uintBitsToFloat(t[3].xyz);
+    n.childMax[1] = uintBitsToFloat(uvec3(t[3].w, t[4].xy));
+    n.childMax[2] = uintBitsToFloat(uvec3(t[4].zw, t[5].x));
+    n.childMax[3] = uintBitsToFloat(t[5].yzw);
+    n.child = uint[4](t[6].x, t[6].y, t[6].z, t[6].w);
+    n.count = uint[4](t[7].x, t[7].y, t[7].z, t[7].w);
+    return n;
+}
 
 // if/else, not ?:, which glslang 12 miscompiles for buffer structs.
 #define HOLLOW_SCENE_ARRAY_READ(Type, name, Reference, address, bound) \
@@ -59,8 +96,31 @@ layout(buffer_reference, scalar, buffer_reference_align = 4) readonly buffer Flo
         return bound[i];                                                         \
     }
 
-HOLLOW_SMALL_SCENE_ARRAY_READ(BvhNode, sceneBvhNode, BvhNodeArray, bvhNodes, bvhNodes, uniformBvhNodes)
-HOLLOW_SCENE_ARRAY_READ(WideBvhNode, sceneWideBvhNode, WideBvhNodeArray, wideBvhNodes, wideBvhNodes)
+// A BVH's nodes: from the uniform copy of a small scene's two-wide tree, else from their texel buffer on
+// a CPU device, else as the other arrays.
+BvhNode sceneBvhNode(uint i) {
+    if (kSceneInUniforms) {
+        return uniformBvhNodes[i];
+    }
+    if (kSceneInTexels) {
+        return texelBvhNode(i);
+    }
+    if (kSceneByAddress) {
+        return BvhNodeArray(sceneArrays.bvhNodes).v[i];
+    }
+    return bvhNodes[i];
+}
+
+WideBvhNode sceneWideBvhNode(uint i) {
+    if (kSceneInTexels) {
+        return texelWideBvhNode(i);
+    }
+    if (kSceneByAddress) {
+        return WideBvhNodeArray(sceneArrays.wideBvhNodes).v[i];
+    }
+    return wideBvhNodes[i];
+}
+
 HOLLOW_SMALL_SCENE_ARRAY_READ(Triangle, sceneTriangle, TriangleArray, triangles, triangles, uniformTriangles)
 HOLLOW_SCENE_ARRAY_READ(TriangleShading, sceneShading, ShadingArray, shading, shading)
 HOLLOW_SCENE_ARRAY_READ(uint, sceneTexel, UintArray, texels, texels)

@@ -73,6 +73,16 @@ HOLLOW_BEGIN
 #define HOLLOW_UNIFORM_MATERIALS 1024u
 #define HOLLOW_UNIFORM_LIGHTS 1024u
 
+// Uniform texel buffers, after the uniform ones, on CPU devices: both BVHs (the two-wide one where it is
+// not in its uniform copy), through texel views of their storage buffers (lib/scene_arrays.glsl).
+// llvmpipe fetches a 16-byte texel per lane with one gather, where it reads a storage buffer word by word
+// and lane by lane: on Sponza the four-wide tree's closest-hit kernel took 0.52-0.61 s instead of
+// 1.04 s (the two-wide tree's from storage 0.87-0.89 s). Triangles read as texels were slower than as
+// storage (9 one-word or 3 three-word texels each), so they stay storage buffers.
+#define BINDING_TEXEL_BVH_NODES 36      // two 32-bit uvec4 texels a BvhNode
+#define BINDING_TEXEL_WIDE_BVH_NODES 37 // eight a WideBvhNode
+#define HOLLOW_TEXEL_BINDING_COUNT 2
+
 // Device addresses (low word, high word) of the scene's arrays that grow with its input, for scenes where
 // one of them is larger than maxStorageBufferRange (128 MiB on lavapipe: about 2M triangles' shading):
 // read through buffer references (lib/scene_arrays.glsl), no array is bounded by it. Bound buffers are
@@ -107,7 +117,8 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 #define HOLLOW_SPEC_WINDOWS 6            // environment light samples may go through windows (window_sampling.h)
 #define HOLLOW_SPEC_SCENE_IN_UNIFORMS 7  // the two-wide BVH and the triangles are read from uniform buffers
 #define HOLLOW_SPEC_TABLES_IN_UNIFORMS 8 // the materials and the lights are read from uniform buffers
-#define HOLLOW_SPEC_COUNT 9
+#define HOLLOW_SPEC_SCENE_IN_TEXELS 9  // both BVHs are read from uniform texel buffers
+#define HOLLOW_SPEC_COUNT 10
 
 // Four-wide BVH node, collapsed from the two-wide tree (wide_bvh.h): each slot holds a child's box and
 // either an inner node's index (count 0) or a leaf's triangle range (count > 0); unused slots have

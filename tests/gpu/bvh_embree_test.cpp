@@ -77,10 +77,25 @@ const char* reachName(SceneReach reach) {
     return reach == SceneReach::ByAddress ? "by address" : reach == SceneReach::Bound ? "bound" : "fitting";
 }
 
+// How a CPU device reads the scene uploaded as renders upload it (gpu_scene.h): {BVH and triangles from
+// uniform copies, BVHs through texel buffers}.
+std::pair<bool, bool> cpuDeviceReads(vk::Context& ctx, const Scene& scene) {
+    std::vector<std::string> warnings;
+    GpuScene uploaded = uploadScene(ctx, buildSceneTables(scene, warnings));
+    const std::pair<bool, bool> reads{uploaded.inUniforms, uploaded.inTexels};
+    destroyScene(ctx, uploaded);
+    return reads;
+}
+
+// 5000 triangles, past the uniform copies: on a CPU device the BVHs are read through texel buffers where
+// the scene fits (gpu_scene.h), which must find what the storage buffers and the device addresses find.
 TEST_F(BvhVsEmbree, RandomTriangleSoup) {
+    const Scene scene = randomTriangleScene(5000, 11);
+    const bool cpuDevice = ctx().properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+    EXPECT_EQ(cpuDeviceReads(ctx(), scene), std::make_pair(false, cpuDevice));
     for (bool wide : {false, true}) {
-        for (SceneReach reach : {SceneReach::Fitting, SceneReach::ByAddress}) {
-            Comparison c = compareWithEmbree(ctx(), randomTriangleScene(5000, 11), 40000, 12, wide, reach);
+        for (SceneReach reach : {SceneReach::Fitting, SceneReach::Bound, SceneReach::ByAddress}) {
+            Comparison c = compareWithEmbree(ctx(), scene, 40000, 12, wide, reach);
             EXPECT_GT(c.hits, c.rays / 10) << "too few hits for the comparison to mean anything";
             EXPECT_LE(double(c.mismatches), kMaxMismatchFraction * double(c.rays))
                 << layoutName(wide) << ", " << reachName(reach) << ": " << c.mismatches << " mismatches";
@@ -88,21 +103,13 @@ TEST_F(BvhVsEmbree, RandomTriangleSoup) {
     }
 }
 
-// 800 triangles: their BVH and triangles fit the uniform copies a CPU device reads them from
-// (gpu_scene.h), which must find what the storage buffers find.
-bool readFromUniformCopies(vk::Context& ctx, const Scene& scene) {
-    std::vector<std::string> warnings;
-    GpuScene uploaded = uploadScene(ctx, buildSceneTables(scene, warnings));
-    const bool inUniforms = uploaded.inUniforms;
-    destroyScene(ctx, uploaded);
-    return inUniforms;
-}
-
+// 800 triangles: their BVH and triangles fit the uniform copies a CPU device reads them from, which
+// must find what the storage buffers find.
 TEST_F(BvhVsEmbree, SmallTriangleSoupFromTheUniformCopiesOrTheStorageBuffers) {
     const Scene scene = randomTriangleScene(800, 17);
     const bool cpuDevice = ctx().properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
-    EXPECT_EQ(readFromUniformCopies(ctx(), scene), cpuDevice);
-    EXPECT_FALSE(readFromUniformCopies(ctx(), randomTriangleScene(2000, 19))) << "2000 triangles are past 64 KiB";
+    EXPECT_EQ(cpuDeviceReads(ctx(), scene).first, cpuDevice);
+    EXPECT_FALSE(cpuDeviceReads(ctx(), randomTriangleScene(2000, 19)).first) << "2000 triangles are past 64 KiB";
     for (bool wide : {false, true}) {
         for (SceneReach reach : {SceneReach::Fitting, SceneReach::Bound}) {
             Comparison c = compareWithEmbree(ctx(), scene, 40000, 18, wide, reach);

@@ -65,7 +65,7 @@ TEST_F(Determinism, TexturedHelmetRendersFinite) {
 TEST_F(Determinism, SameImageThroughEitherBvh) {
     auto render = [&](bool wide) {
         return renderForTest(ctx(), repoScene("corridor-1"), 32, 32, 4, 16, true, 3, Backend::Gpu, {}, 0,
-                             [wide](IntegratorSettings& s) { s.wideBvh = wide; });
+                             [wide](IntegratorSettings& s) { s.bvh = wide ? BvhWidth::Four : BvhWidth::Two; });
     };
     RenderResult binary = render(false), wide = render(true);
     EXPECT_TRUE(sameSums(binary.film, wide.film));
@@ -79,7 +79,7 @@ std::pair<RenderResult, RenderResult> renderBothWays(vk::Context& ctx, const std
                                                      const std::function<void(IntegratorSettings&, bool)>& reach) {
     auto render = [&](bool one) {
         return renderForTest(ctx, scene, 32, 32, 4, 16, true, 9, Backend::Gpu, {}, 0, [&](IntegratorSettings& s) {
-            s.wideBvh = wide;
+            s.bvh = wide ? BvhWidth::Four : BvhWidth::Two;
             reach(s, one);
         });
     };
@@ -110,18 +110,22 @@ TEST_F(Determinism, SameImageWithTheSceneBoundOrByAddress) {
 }
 
 // On a CPU device a small scene's BVH and triangles, and its materials and lights, are read from uniform
-// copies (gpu_scene.h): the same data, so the same image to the bit as from the storage buffers, through
-// either BVH (Cornell box, 32 triangles; corridor-1, 1414, near the copies' bound; sky-room, whose sun and
-// sky are lights; Sponza, whose BVH is past them but whose materials and lights are not).
+// copies, and the BVHs through texel buffers (gpu_scene.h): the same data, so the same image to the bit
+// as from the storage buffers, through either BVH (Cornell box, 32 triangles; corridor-1, 1414, near the
+// copies' bound; sky-room, whose sun and sky are lights; Sponza, whose BVH is past them but whose
+// materials and lights are not, and whose two-wide BVH is read through a texel buffer).
 // bvhFits: whether the scene's BVH and triangles fit their copies (its materials and lights always do here).
 void expectSameImageWithUniformCopiesOrNot(vk::Context& ctx, const std::string& scene, bool wide,
                                            bool bvhFits = true) {
-    auto r = renderBothWays(ctx, scene, wide, [](IntegratorSettings& s, bool copies) { s.sceneInUniforms = copies; });
+    auto r = renderBothWays(ctx, scene, wide, [](IntegratorSettings& s, bool copies) { s.cpuDeviceReads = copies; });
     const bool cpuDevice = ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
     ASSERT_TRUE(r.first.deviceScene && r.second.deviceScene);
     EXPECT_EQ(r.first.deviceScene->inUniforms, bvhFits && cpuDevice) << scene << ": the BVH's and triangles' copies";
     EXPECT_EQ(r.first.deviceScene->tablesInUniforms, cpuDevice) << scene << ": materials and lights too";
-    EXPECT_FALSE(r.second.deviceScene->inUniforms || r.second.deviceScene->tablesInUniforms) << scene;
+    EXPECT_EQ(r.first.deviceScene->inTexels, cpuDevice) << scene << ": the BVHs through texel buffers";
+    EXPECT_FALSE(r.second.deviceScene->inUniforms || r.second.deviceScene->tablesInUniforms ||
+                 r.second.deviceScene->inTexels)
+        << scene;
     expectSameImages(r, scene, wide);
 }
 
@@ -135,6 +139,7 @@ TEST_F(Determinism, SameImageFromTheUniformCopiesOrTheStorageBuffers) {
 TEST_F(Determinism, SameImageFromTheUniformTablesOrTheStorageBuffers) {
     if (sharedScene("sponza_lod4_decimated/sponza_s_lod4.glb").empty()) GTEST_SKIP() << "../shared/scenes is absent";
     expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("sponza"), false, false);
+    expectSameImageWithUniformCopiesOrNot(ctx(), repoScene("sponza"), true, false);
 }
 
 }  // namespace

@@ -16,7 +16,8 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
     // The BVH's and the triangles' uniform bindings after the test's storage ones, at the kernels' numbers
     // (the kernel reads no material nor light).
     static_assert(BINDING_UNIFORM_TRIANGLES == BINDING_UNIFORM_BVH_NODES + 1);
-    const vk::Bindings bindingCounts{TEST_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, 2};
+    const vk::Bindings bindingCounts{TEST_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, 2, BINDING_TEXEL_BVH_NODES,
+                                     HOLLOW_TEXEL_BINDING_COUNT};
     vk::PipelineSet pipelines =
         vk::createPipelineSet(ctx, bindingCounts, sizeof(push),
                               {{"trace_test_rays", trace_test_rays_spv, sizeof(trace_test_rays_spv)}}, specialization);
@@ -38,6 +39,8 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
         bindings[TEST_BINDING_HITS] = &hitBuffer;
         bindings[BINDING_UNIFORM_BVH_NODES] = &scene.uniformBvhNodes;
         bindings[BINDING_UNIFORM_TRIANGLES] = &scene.uniformTriangles;
+        bindings[BINDING_TEXEL_BVH_NODES] = &scene.bvhNodes;
+        bindings[BINDING_TEXEL_WIDE_BVH_NODES] = &scene.wideBvhNodes;
         vk::bindBuffers(ctx, pipelines, bindings);
         vk::submitAndWait(ctx, [&](VkCommandBuffer cmd) {
             vk::bindPipeline(cmd, pipelines, 0);

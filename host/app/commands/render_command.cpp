@@ -54,7 +54,7 @@ struct RenderArgs {
     bool seedGiven = false;
     std::uint32_t maxDepth = 0;
     std::string backend = "gpu";
-    unsigned bvhWidth = 2;
+    std::string bvhWidth = "auto";
     SamplerArgs sampler;
     int skeletonGrid = 250;
     std::vector<std::string> outputs;
@@ -179,7 +179,7 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     w.camera = scene.camera.value_or(defaultCamera(scene));
     job.quiet = a.quiet;
     job.backend = a.backend == "cpu" ? Backend::Cpu : Backend::Gpu;
-    job.settings.wideBvh = a.bvhWidth == 4;
+    job.settings.bvh = a.bvhWidth == "4" ? BvhWidth::Four : a.bvhWidth == "2" ? BvhWidth::Two : BvhWidth::Auto;
     return job;
 }
 
@@ -252,10 +252,12 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                              : d.inUniforms       ? "; BVH and triangles also as uniform buffers"
                              : d.tablesInUniforms ? "; materials and lights also as uniform buffers"
                                                   : "";
-        std::fprintf(stderr, "scene on the device: %.1f MiB, %s%s\n", double(d.bytes) / double(1 << 20),
+        std::fprintf(stderr, "scene on the device: %.1f MiB, %s%s; traversing the %s BVH%s\n",
+                     double(d.bytes) / double(1 << 20),
                      d.byAddress ? "large arrays read by address (one is past maxStorageBufferRange)"
                                  : "bound as storage buffers",
-                     copies);
+                     copies, d.wideBvh ? "four-wide" : "two-wide",
+                     d.inTexels && (d.wideBvh || !d.inUniforms) ? " (its nodes through texel buffers)" : "");
     }
     if (kernelTotal > 0.0) {
         std::fprintf(stderr, "kernel time (%llu passes):", static_cast<unsigned long long>(r.stats.wavefrontPasses));
@@ -565,9 +567,11 @@ Action addRenderCommand(CLI::App& app) {
                     "random numbers (default gpu)")
         ->check(CLI::IsMember({"gpu", "cpu"}));
     cmd->add_option("--bvh", args->bvhWidth,
-                    "GPU backend: traverse the two-wide BVH (default) or the four-wide one collapsed from it; the "
-                    "same hits, and `hollow throughput` compares their speed (on lavapipe the four-wide is 0.8-1.0x)")
-        ->check(CLI::IsMember({2u, 4u}));
+                    "GPU backend: traverse the two-wide BVH (2), the four-wide one collapsed from it (4), or auto: "
+                    "the four-wide one on a CPU device such as lavapipe, which reads its nodes through texel "
+                    "buffers (1.2-1.7x faster there), the two-wide one on GPUs. The same hits and image either "
+                    "way; `hollow throughput` compares their speed (default auto)")
+        ->check(CLI::IsMember({"auto", "2", "4"}));
     cmd->add_option("--sampler", args->sampler.sampler, samplerHelp())->check(CLI::IsMember(samplerNames()));
     cmd->add_option("--c-skel", args->sampler.cSkel,
                     "Probability c of sampling the skeleton lobe with --sampler mis, in [0, 1], or auto: c and s "

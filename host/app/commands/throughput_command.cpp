@@ -3,8 +3,9 @@
 // shading); rays/s are closest-hit and shadow rays per second of traversal alone: the intersect_closest
 // and trace_shadow_rays kernels' time on the GPU, the time in Embree's calls on the CPU (summed over its
 // threads, divided by their count). Both backends trace the same estimator's rays from the same random
-// numbers, so the ray sets are alike (their counts are printed). The GPU renders twice, through the
-// two-wide BVH (the default) and the four-wide one (--bvh 4), and the last columns compare their traversal.
+// numbers, so the ray sets are alike (their counts are printed). The GPU renders twice, through the BVH
+// `hollow render` traverses by default (four-wide on a CPU device, two-wide on GPUs) and through the
+// other one, and the last columns compare their traversal.
 // A second table compares the host's BVH build with Embree's rtcBuildBVH on the same triangles: seconds
 // and the trees' SAH costs (embree_bvh_build.h).
 #include <algorithm>
@@ -68,9 +69,9 @@ int runThroughput(const ThroughputArgs& a) {
     options.validation = a.validate;
     vk::ScopedContext context(options);
     const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-    std::printf("%-20s %9s %5s %11s %11s %7s %9s %9s %11s %11s %7s %13s %11s\n", "scene", "triangles", "spp",
+    std::printf("%-20s %9s %5s %11s %11s %7s %9s %9s %11s %11s %7s %4s %12s %11s\n", "scene", "triangles", "spp",
                 "gpu Mpath/s", "cpu Mpath/s", "gpu/cpu", "gpu Mray", "cpu Mray", "gpu Mray/s", "cpu Mray/s", "gpu/cpu",
-                "4-wide Mray/s", "4-wide/2");
+                "bvh", "other Mray/s", "other/bvh");
     for (const std::string& path : a.scenes) {
         Scene scene = loadSceneFile(path);
         std::vector<std::string> warnings;
@@ -87,27 +88,28 @@ int runThroughput(const ThroughputArgs& a) {
         warmup.spp = 1;
         renderScene(&context.get(), tables, warmup);
         RenderResult gpu = renderScene(&context.get(), tables, job);
-        RenderJob wide = job;
-        wide.settings.wideBvh = true;
-        warmup.settings.wideBvh = true;
+        const bool wide = gpu.deviceScene && gpu.deviceScene->wideBvh;
+        RenderJob other = job;
+        other.settings.bvh = warmup.settings.bvh = wide ? BvhWidth::Two : BvhWidth::Four;
         renderScene(&context.get(), tables, warmup);
-        const double wideRays = gpuTraversalMrays(renderScene(&context.get(), tables, wide));
+        const double otherRays = gpuTraversalMrays(renderScene(&context.get(), tables, other));
         job.backend = Backend::Cpu;
         RenderResult cpu = renderScene(nullptr, tables, job);
         job.settings.timeTraversal = true;  // apart: the clock calls would slow the render measured above
         RenderResult cpuTimed = renderScene(nullptr, tables, job);
         const double gpuRays = gpuTraversalMrays(gpu), cpuRays = cpuTraversalMrays(cpuTimed, threads);
-        std::printf("%-20s %9zu %5u %11.3f %11.3f %7.2f %9.4f %9.4f %11.2f %11.2f %7.2f %13.2f %11.2f\n",
+        std::printf("%-20s %9zu %5u %11.3f %11.3f %7.2f %9.4f %9.4f %11.2f %11.2f %7.2f %4u %12.2f %11.2f\n",
                     std::filesystem::path(path).stem().c_str(), tables.triangles.size(), a.spp, mpaths(gpu),
                     mpaths(cpu), mpaths(gpu) / mpaths(cpu), traceRays(gpu) * 1e-6, traceRays(cpuTimed) * 1e-6,
-                    gpuRays, cpuRays, cpuRays > 0.0 ? gpuRays / cpuRays : 0.0, wideRays,
-                    gpuRays > 0.0 ? wideRays / gpuRays : 0.0);
+                    gpuRays, cpuRays, cpuRays > 0.0 ? gpuRays / cpuRays : 0.0, wide ? 4u : 2u, otherRays,
+                    gpuRays > 0.0 ? otherRays / gpuRays : 0.0);
         std::fflush(stdout);
     }
     std::printf("GPU: %s; CPU: Embree + TBB on %u threads; %ux%u, max depth %u, NEE on. Mpath/s: whole renders; "
                 "Mray: closest-hit + shadow rays traced; Mray/s: those rays per second of traversal alone "
                 "(GPU: intersect_closest + trace_shadow_rays kernel time; CPU: time in Embree calls / threads); "
-                "gpu columns: the two-wide BVH, 4-wide: the same render through the four-wide one\n",
+                "gpu columns: the BVH hollow render traverses by default (bvh: its width), other: the same "
+                "render through the other one\n",
                 context.get().info.name.c_str(), threads, a.width, a.height, a.maxDepth);
     printBuildComparison(a.scenes, threads);
     return context.get().validationMessages.load() ? 3 : 0;

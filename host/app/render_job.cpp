@@ -161,9 +161,13 @@ RenderResult renderGpu(vk::Context& ctx, const SceneTables& tables, const Render
     try {
         WavefrontIntegrator integrator(ctx, tables, scene, job.settings);
         result = runSamples(integrator, job);
-        result.deviceScene = RenderResult::DeviceScene{scene.bytes,         scene.byAddress,
-                                                       scene.inUniforms,    scene.tablesInUniforms,
-                                                       scene.inTexels,      integrator.traversesWideBvh()};
+        result.deviceScene = RenderResult::DeviceScene{scene.bytes,
+                                                       scene.byAddress,
+                                                       scene.inUniforms,
+                                                       scene.tablesInUniforms,
+                                                       scene.inTexels,
+                                                       integrator.traversesWideBvh(),
+                                                       integrator.readsFieldThroughTexels()};
     } catch (...) {
         destroyScene(ctx, scene);
         throw;

@@ -57,6 +57,7 @@ struct RenderResult {
         bool tablesInUniforms = false;  // its materials and lights read from uniform copies
         bool inTexels = false;          // its BVHs read through texel buffers
         bool wideBvh = false;           // the kernels traversed the four-wide BVH
+        bool fieldInTexels = false;     // they read the guide field's nodes through texel buffers
     };
     std::optional<DeviceScene> deviceScene;  // GPU only
     std::uint32_t samples = 0;  // rendered by this job (startFilm's not included)

@@ -60,6 +60,19 @@ std::vector<bool> kernelsDispatched(const std::vector<std::uint32_t>& spec) {
 }
 
 // Buffers of at least `bytes`, grown by doubling: the descriptor set is rewritten only when one grows.
+// A storage buffer the kernels may also read through a uniform texel view of 16-byte texels (the guide
+// field's nodes: kFieldInTexels).
+vk::Buffer createTexelReadBuffer(vk::Context& ctx, const char* name, VkDeviceSize size) {
+    vk::Buffer b = vk::createBuffer(ctx, name, size, VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT);
+    try {
+        vk::createTexelView(ctx, b, VK_FORMAT_R32G32B32A32_UINT, 16);
+    } catch (...) {
+        vk::destroyBuffer(ctx, b);
+        throw;
+    }
+    return b;
+}
+
 bool ensureCapacity(vk::Context& ctx, vk::Buffer& buffer, const char* name, VkDeviceSize bytes) {
     if (buffer.buffer && buffer.size >= bytes) {
         return false;
@@ -67,7 +80,7 @@ bool ensureCapacity(vk::Context& ctx, vk::Buffer& buffer, const char* name, VkDe
     VkDeviceSize size = buffer.buffer ? buffer.size : VkDeviceSize(4096);
     while (size < bytes) size *= 2;
     vk::destroyBuffer(ctx, buffer);
-    buffer = vk::createBuffer(ctx, name, size);
+    buffer = createTexelReadBuffer(ctx, name, size);
     return true;
 }
 
@@ -183,8 +196,8 @@ void WavefrontIntegrator::createFieldBuffers() {
         guideRootGrid_ = vk::createBufferWith(ctx_, "guide field root grid", field_->rootGridWords());
     }
     if (!field_) {
-        guideSpatialNodes_ = vk::createBuffer(ctx_, "guide field spatial nodes (unused)", 16);
-        guideQuadNodes_ = vk::createBuffer(ctx_, "guide field quadtree nodes (unused)", 32);
+        guideSpatialNodes_ = createTexelReadBuffer(ctx_, "guide field spatial nodes (unused)", 16);
+        guideQuadNodes_ = createTexelReadBuffer(ctx_, "guide field quadtree nodes (unused)", 32);
         fieldVertices_ = vk::createBuffer(ctx_, "field vertices (unused)", sizeof(gpu::FieldVertex));
         pathFieldStates_ = vk::createBuffer(ctx_, "path field states (unused)", sizeof(gpu::PathFieldState));
         return;
@@ -297,6 +310,15 @@ void WavefrontIntegrator::destroyBuffers() {
     }
 }
 
+// On a CPU device the field's nodes are read through texel views of their buffers (layout.h's texel
+// bindings), wherever a view can hold all of a storage buffer: the guided vertex's quadtree walk and leaf
+// lookup then gather a texel per lane instead of reading word by word, lane by lane.
+bool WavefrontIntegrator::readsFieldThroughTexels() const {
+    const VkPhysicalDeviceLimits& limits = ctx_.properties.limits;
+    return field_ && settings_.cpuDeviceReads && ctx_.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
+           VkDeviceSize(limits.maxTexelBufferElements) * 16 >= limits.maxStorageBufferRange;
+}
+
 // On lavapipe the four-wide tree read through texel buffers traverses 1.2-1.7x faster than either tree
 // read as storage buffers, or than the two-wide one from uniform buffers (closest-hit kernel, every scene
 // of scenes/: README's performance section). GPUs keep the two-wide one until it is measured there.
@@ -314,6 +336,7 @@ std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
     s[HOLLOW_SPEC_SKELETON_GUIDE] = !field_ && settings_.guided();
     s[HOLLOW_SPEC_GUIDE_RECORDS] = adaptive_ && adaptive_->learning();
     specializeForScene(scene_, s);
+    s[HOLLOW_SPEC_FIELD_IN_TEXELS] = readsFieldThroughTexels();
     s[HOLLOW_SPEC_WINDOWS] = !frameWindows(settings_, scene_.lightSummary).empty();
     return s;
 }
@@ -355,6 +378,8 @@ void WavefrontIntegrator::bindAll() {
     b[BINDING_PATH_FIELD_STATES] = &pathFieldStates_;
     b[BINDING_PATH_COPIES] = &pathCopies_;
     b[BINDING_GUIDE_ROOT_GRID] = &guideRootGrid_;
+    b[BINDING_TEXEL_GUIDE_SPATIAL_NODES] = &guideSpatialNodes_;
+    b[BINDING_TEXEL_GUIDE_QUAD_NODES] = &guideQuadNodes_;
     vk::bindBuffers(ctx_, pipelines_, b);
 }
 

@@ -48,6 +48,8 @@ public:
     const FieldTrial* fieldTrial() const { return trial_ ? &*trial_ : nullptr; }
     // The kernels traverse the four-wide BVH (settings' BvhWidth, Auto resolved for the scene).
     bool traversesWideBvh() const;
+    // The kernels read the guide field's nodes through texel buffers.
+    bool readsFieldThroughTexels() const;
 
 private:
     void release();

@@ -28,7 +28,46 @@ NodeGuide skeletonNodeGuide(uint node) { return nodeGuides[node]; }
 
 uint packedGridWord(uint g, uint i) { return g == HOLLOW_GRID_FIELD_ROOT ? fieldRootWords[i] : nearestNodeWords[i]; }
 
-GuideSpatialNode guideSpatialNode(uint i) { return guideSpatialNodes[i]; }
-GuideQuadNode guideQuadNode(uint i) { return guideQuadNodes[i]; }
+layout(constant_id = HOLLOW_SPEC_FIELD_IN_TEXELS) const bool kFieldInTexels = false;
+layout(binding = BINDING_TEXEL_GUIDE_SPATIAL_NODES) uniform usamplerBuffer texelGuideSpatialNodes;
+layout(binding = BINDING_TEXEL_GUIDE_QUAD_NODES) uniform usamplerBuffer texelGuideQuadNodes;
+
+// Words 0-5 the node's own, 6-15 its portal's.
+GuideSpatialNode texelGuideSpatialNode(uint i) {
+    int base = int(4u * i);
+    uvec4 t0 = texelFetch(texelGuideSpatialNodes, base);
+    uvec4 t1 = texelFetch(texelGuideSpatialNodes, base + 1);
+    uvec4 t2 = texelFetch(texelGuideSpatialNodes, base + 2);
+    uvec4 t3 = texelFetch(texelGuideSpatialNodes, base + 3);
+    GuideSpatialNode n;
+    n.axis = t0.x;
+    n.split = uintBitsToFloat(t0.y);
+    n.child = t0.z;
+    n.guideProbability = uintBitsToFloat(t0.w);
+    n.outgoingRadiance = uintBitsToFloat(t1.x);
+    n.directRadiance = uintBitsToFloat(t1.y);
+    n.portal.corner = uintBitsToFloat(uvec3(t1.zw, t2.x));
+    n.portal.share = uintBitsToFloat(t2.y);
+    n.portal.edgeU = uintBitsToFloat(uvec3(t2.zw, t3.x));
+    n.portal.edgeV = uintBitsToFloat(t3.yzw);
+    return n;
+}
+
+GuideSpatialNode guideSpatialNode(uint i) {
+    if (kFieldInTexels) {
+        return texelGuideSpatialNode(i);
+    }
+    return guideSpatialNodes[i];
+}
+
+GuideQuadNode guideQuadNode(uint i) {
+    if (kFieldInTexels) {
+        GuideQuadNode n;
+        n.flux = uintBitsToFloat(texelFetch(texelGuideQuadNodes, int(2u * i)));
+        n.child = texelFetch(texelGuideQuadNodes, int(2u * i + 1u));
+        return n;
+    }
+    return guideQuadNodes[i];
+}
 
 #endif

@@ -81,7 +81,11 @@ HOLLOW_BEGIN
 // storage (9 one-word or 3 three-word texels each), so they stay storage buffers.
 #define BINDING_TEXEL_BVH_NODES 36      // two 32-bit uvec4 texels a BvhNode
 #define BINDING_TEXEL_WIDE_BVH_NODES 37 // eight a WideBvhNode
-#define HOLLOW_TEXEL_BINDING_COUNT 2
+#define HOLLOW_SCENE_TEXEL_BINDING_COUNT 2
+// And the guide field's nodes, on a CPU device (lib/scene_access.glsl).
+#define BINDING_TEXEL_GUIDE_SPATIAL_NODES 38 // four texels a GuideSpatialNode
+#define BINDING_TEXEL_GUIDE_QUAD_NODES 39    // two a GuideQuadNode
+#define HOLLOW_TEXEL_BINDING_COUNT 4
 
 // Device addresses (low word, high word) of the scene's arrays that grow with its input, for scenes where
 // one of them is larger than maxStorageBufferRange (128 MiB on lavapipe: about 2M triangles' shading):
@@ -118,7 +122,8 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 #define HOLLOW_SPEC_SCENE_IN_UNIFORMS 7  // the two-wide BVH and the triangles are read from uniform buffers
 #define HOLLOW_SPEC_TABLES_IN_UNIFORMS 8 // the materials and the lights are read from uniform buffers
 #define HOLLOW_SPEC_SCENE_IN_TEXELS 9  // both BVHs are read from uniform texel buffers
-#define HOLLOW_SPEC_COUNT 10
+#define HOLLOW_SPEC_FIELD_IN_TEXELS 10 // the guide field's nodes are read from uniform texel buffers
+#define HOLLOW_SPEC_COUNT 11
 
 // Four-wide BVH node, collapsed from the two-wide tree (wide_bvh.h): each slot holds a child's box and
 // either an inner node's index (count 0) or a leaf's triangle range (count > 0); unused slots have

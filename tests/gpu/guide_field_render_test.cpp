@@ -119,6 +119,25 @@ TEST_F(GuideFieldRender, GpuMatchesCpuOnTheCorridor) {
     }
 }
 
+// On a CPU device the kernels read the field's nodes through texel buffers (layout.h): the same nodes, so
+// the same image to the bit as from the storage buffers (corridor-1, guide, its field learned over six
+// passes and sampled by every pass after the first).
+TEST_F(GuideFieldRender, SameImageWithTheFieldReadThroughTexelsOrStorage) {
+    const std::string scene = repoScene("corridor-1");
+    auto s = fieldSampler(Sampler::Guide, scene, 96);
+    auto render = [&](bool cpuDeviceReads) {
+        return renderForTest(ctx(), scene, 32, 32, 64, 64, true, 37, Backend::Gpu, s->sampler, 0,
+                             [&](IntegratorSettings& settings) { settings.cpuDeviceReads = cpuDeviceReads; });
+    };
+    RenderResult texels = render(true), storage = render(false);
+    ASSERT_TRUE(texels.deviceScene && storage.deviceScene);
+    EXPECT_EQ(texels.deviceScene->fieldInTexels, ctx().properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU);
+    EXPECT_FALSE(storage.deviceScene->fieldInTexels);
+    ASSERT_TRUE(texels.guideField.has_value());
+    EXPECT_GT(texels.guideField->leaves, texels.guideField->passes) << "the field must have grown";
+    EXPECT_TRUE(sameSums(texels.film, storage.film));
+}
+
 // Sky-room, lit only from outside through its window by a sun and Preetham's sky: the guide field on the
 // outside's skeleton (its uniform-prior cells, environment MIS, the kernels specialized for lights at
 // infinity) gives the CPU's image on the GPU, per block. On the render's own grid its nodes are more than

@@ -17,7 +17,7 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
     // (the kernel reads no material nor light).
     static_assert(BINDING_UNIFORM_TRIANGLES == BINDING_UNIFORM_BVH_NODES + 1);
     const vk::Bindings bindingCounts{TEST_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, 2, BINDING_TEXEL_BVH_NODES,
-                                     HOLLOW_TEXEL_BINDING_COUNT};
+                                     HOLLOW_SCENE_TEXEL_BINDING_COUNT};
     vk::PipelineSet pipelines =
         vk::createPipelineSet(ctx, bindingCounts, sizeof(push),
                               {{"trace_test_rays", trace_test_rays_spv, sizeof(trace_test_rays_spv)}}, specialization);

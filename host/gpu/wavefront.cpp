@@ -319,7 +319,7 @@ bool WavefrontIntegrator::readsFieldThroughTexels() const {
            VkDeviceSize(limits.maxTexelBufferElements) * 16 >= limits.maxStorageBufferRange;
 }
 
-// On lavapipe the four-wide tree read through texel buffers traverses 1.2-1.7x faster than either tree
+// On lavapipe the four-wide tree read through texel buffers traverses 1.1-1.7x faster than either tree
 // read as storage buffers, or than the two-wide one from uniform buffers (closest-hit kernel, every scene
 // of scenes/: README's performance section). GPUs keep the two-wide one until it is measured there.
 bool WavefrontIntegrator::traversesWideBvh() const {

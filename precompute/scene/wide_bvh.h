@@ -1,8 +1,8 @@
-// The four-wide BVH the kernels traverse with --bvh 4: the binned-SAH binary tree collapsed so that every
-// node holds up to four children's boxes (each step of a ray reads one node and tests four boxes, where
-// the binary tree reads three nodes to test two). On lavapipe, whose lanes each run one ray, it traces
-// at 0.8-1.0x of the binary tree (`hollow throughput`), so the binary tree stays the default until it
-// wins on a real GPU.
+// The four-wide BVH the kernels traverse with --bvh 4, and by default on a CPU device: the binned-SAH
+// binary tree collapsed so that every node holds up to four children's boxes (each step of a ray reads
+// one node and tests four boxes, where the binary tree reads three nodes to test two). On lavapipe it
+// traces 1.1-1.7x faster than the binary tree with its nodes read through texel buffers (layout.h), and
+// at 0.8-0.9x of it from storage buffers, so GPUs keep the binary tree until it is measured there.
 #pragma once
 #include <vector>
 

@@ -569,7 +569,7 @@ Action addRenderCommand(CLI::App& app) {
     cmd->add_option("--bvh", args->bvhWidth,
                     "GPU backend: traverse the two-wide BVH (2), the four-wide one collapsed from it (4), or auto: "
                     "the four-wide one on a CPU device such as lavapipe, which reads its nodes through texel "
-                    "buffers (1.2-1.7x faster there), the two-wide one on GPUs. The same hits and image either "
+                    "buffers (1.1-1.7x faster there), the two-wide one on GPUs. The same hits and image either "
                     "way; `hollow throughput` compares their speed (default auto)")
         ->check(CLI::IsMember({"auto", "2", "4"}));
     cmd->add_option("--sampler", args->sampler.sampler, samplerHelp())->check(CLI::IsMember(samplerNames()));

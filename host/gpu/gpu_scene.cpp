@@ -99,7 +99,8 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t, SceneReach reach) {
         g.uniformMaterials =
             createUniformCopy(ctx, "materials (uniform)", t.materials, g.tablesInUniforms, HOLLOW_UNIFORM_MATERIALS);
         g.uniformLights = createUniformCopy(ctx, "lights (uniform)", t.lights, g.tablesInUniforms, HOLLOW_UNIFORM_LIGHTS);
-        // Every device gets the views (their bindings must be valid); a CPU device reads through them.
+        // Every device gets both views (their bindings must be valid: `&`, not `&&`); a CPU device reads
+        // through them.
         const bool viewed = vk::createTexelView(ctx, g.bvhNodes, VK_FORMAT_R32G32B32A32_UINT, 16) &
                             vk::createTexelView(ctx, g.wideBvhNodes, VK_FORMAT_R32G32B32A32_UINT, 16);
         g.inTexels = copies && reach == SceneReach::Fitting && !needsAddresses(ctx, g) && viewed;

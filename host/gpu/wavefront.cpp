@@ -59,7 +59,6 @@ std::vector<bool> kernelsDispatched(const std::vector<std::uint32_t>& spec) {
     return used;
 }
 
-// Buffers of at least `bytes`, grown by doubling: the descriptor set is rewritten only when one grows.
 // A storage buffer the kernels may also read through a uniform texel view of 16-byte texels (the guide
 // field's nodes: kFieldInTexels).
 vk::Buffer createTexelReadBuffer(vk::Context& ctx, const char* name, VkDeviceSize size) {
@@ -73,6 +72,7 @@ vk::Buffer createTexelReadBuffer(vk::Context& ctx, const char* name, VkDeviceSiz
     return b;
 }
 
+// Buffers of at least `bytes`, grown by doubling: the descriptor set is rewritten only when one grows.
 bool ensureCapacity(vk::Context& ctx, vk::Buffer& buffer, const char* name, VkDeviceSize bytes) {
     if (buffer.buffer && buffer.size >= bytes) {
         return false;

@@ -118,8 +118,11 @@ Buffer createAddressedBuffer(Context& ctx, const std::string& name, VkDeviceSize
 
 bool createTexelView(Context& ctx, Buffer& buffer, VkFormat format, VkDeviceSize texelBytes) {
     const VkDeviceSize texels = buffer.size / texelBytes;
-    const VkDeviceSize viewed = std::max<VkDeviceSize>(
-        1, std::min<VkDeviceSize>(texels, ctx.properties.limits.maxTexelBufferElements));
+    if (texels == 0) {
+        throw std::logic_error("buffer '" + buffer.name + "' holds no whole texel of " + std::to_string(texelBytes) +
+                               " bytes");
+    }
+    const VkDeviceSize viewed = std::min<VkDeviceSize>(texels, ctx.properties.limits.maxTexelBufferElements);
     VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
     info.buffer = buffer.buffer;
     info.format = format;

@@ -50,8 +50,8 @@ PipelineSet createPipelineSet(Context& ctx, Bindings bindingCounts, std::uint32_
 void destroyPipelineSet(Context& ctx, PipelineSet& set);
 
 // bindings[i] is bound at binding i (bindings.size() == the set's Bindings::end()); every binding of the
-// set must have a buffer (a uniform one within maxUniformBufferRange), the numbers between its storage and
-// uniform ones none.
+// set must have a buffer (a uniform one within maxUniformBufferRange, a texel one with its texelView), the
+// numbers between its storage, uniform and texel ones none.
 void bindBuffers(Context& ctx, PipelineSet& set, const std::vector<const Buffer*>& bindings);
 
 void bindPipeline(VkCommandBuffer cmd, const PipelineSet& set, std::size_t pipeline);

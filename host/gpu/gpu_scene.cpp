@@ -55,11 +55,15 @@ vk::Buffer createUniformCopy(vk::Context& ctx, const std::string& name, const st
     });
 }
 
-// On a CPU device whose uniform buffers hold HOLLOW_UNIFORM_ARRAY_BYTES, unless the test of the storage
-// buffers' path says no.
+// On a CPU device, unless the test of the storage buffers' path says no: the uniform copies and the
+// texel views are read there.
+bool readsAsCpuDevice(const vk::Context& ctx, SceneReach reach) {
+    return reach != SceneReach::Bound && ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
+}
+
+// ... and where its uniform buffers hold HOLLOW_UNIFORM_ARRAY_BYTES.
 bool takesUniformCopies(const vk::Context& ctx, SceneReach reach) {
-    return reach != SceneReach::Bound && ctx.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU &&
-           ctx.properties.limits.maxUniformBufferRange >= HOLLOW_UNIFORM_ARRAY_BYTES;
+    return readsAsCpuDevice(ctx, reach) && ctx.properties.limits.maxUniformBufferRange >= HOLLOW_UNIFORM_ARRAY_BYTES;
 }
 
 bool needsAddresses(const vk::Context& ctx, GpuScene& g) {
@@ -83,13 +87,14 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t, SceneReach reach) {
         g.texels = vk::createAddressedBufferWith(ctx, "texels", t.texels);
         g.environmentRadiance = vk::createAddressedBufferWith(ctx, "environment map", t.environmentRadiance);
         g.environmentCdf = vk::createAddressedBufferWith(ctx, "environment sampling tables", t.environmentCdf);
+        g.byAddress = reach == SceneReach::ByAddress || needsAddresses(ctx, g);
         g.arrays = vk::createBufferWith(ctx, "scene array addresses", std::vector<gpu::SceneArrays>{arraysOf(g)});
         g.materials = vk::createBufferWith(ctx, "materials", t.materials);
         g.lights = vk::createBufferWith(ctx, "lights", t.lights);
         g.textures = vk::createBufferWith(ctx, "texture table", t.textures);
         const bool copies = takesUniformCopies(ctx, reach);
-        g.inUniforms = copies && reach == SceneReach::Fitting && !needsAddresses(ctx, g) &&
-                       t.bvhNodes.size() <= HOLLOW_UNIFORM_BVH_NODES && t.triangles.size() <= HOLLOW_UNIFORM_TRIANGLES;
+        g.inUniforms = copies && !g.byAddress && t.bvhNodes.size() <= HOLLOW_UNIFORM_BVH_NODES &&
+                       t.triangles.size() <= HOLLOW_UNIFORM_TRIANGLES;
         g.tablesInUniforms =
             copies && t.materials.size() <= HOLLOW_UNIFORM_MATERIALS && t.lights.size() <= HOLLOW_UNIFORM_LIGHTS;
         g.uniformBvhNodes =
@@ -103,12 +108,11 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t, SceneReach reach) {
         // through them.
         const bool viewed = vk::createTexelView(ctx, g.bvhNodes, VK_FORMAT_R32G32B32A32_UINT, 16) &
                             vk::createTexelView(ctx, g.wideBvhNodes, VK_FORMAT_R32G32B32A32_UINT, 16);
-        g.inTexels = copies && reach == SceneReach::Fitting && !needsAddresses(ctx, g) && viewed;
+        g.inTexels = readsAsCpuDevice(ctx, reach) && !g.byAddress && viewed;
     } catch (...) {
         destroyScene(ctx, g);
         throw;
     }
-    g.byAddress = reach == SceneReach::ByAddress || needsAddresses(ctx, g);
     for (vk::Buffer* b : buffersOf(g)) {
         g.bytes += b->size;
     }

@@ -2,11 +2,14 @@
 
 #include <cmath>
 
+#include "guide/field_trial.h"
+
 namespace hollow {
 
-SamplerRun runConvergence(const ConvergenceSetup& setup, const BenchSampler& sampler) {
-    SamplerRun run;
-    run.sampler = sampler;
+namespace {
+
+// The render of the sampler as the setup runs it, but for its length.
+RenderJob samplerJob(const ConvergenceSetup& setup, const BenchSampler& sampler) {
     RenderJob job;
     job.settings = setup.settings;
     job.settings.sampler = sampler.spec;
@@ -14,8 +17,27 @@ SamplerRun runConvergence(const ConvergenceSetup& setup, const BenchSampler& sam
         job.settings.guide = skeletonGuide(*setup.skeleton);
     }
     job.backend = setup.backend;
-    job.seconds = setup.seconds;
     job.quiet = true;
+    return job;
+}
+
+}  // namespace
+
+void warmUpSampler(const ConvergenceSetup& setup, const BenchSampler& sampler) {
+    if (setup.backend != Backend::Gpu) return;  // nothing is compiled at run time
+    RenderJob job = samplerJob(setup, sampler);
+    job.settings.width = job.settings.height = kWarmUpFilmSide;
+    // The trial's end is where a guide render's kernels are compiled again, without the field.
+    const bool tries = sampler.spec.sampler == Sampler::Guide;
+    job.spp = tries ? FieldTrial::endSample(std::uint64_t(kWarmUpFilmSide) * kWarmUpFilmSide) + 1u : 1u;
+    renderScene(setup.ctx, *setup.tables, job);
+}
+
+SamplerRun runConvergence(const ConvergenceSetup& setup, const BenchSampler& sampler) {
+    SamplerRun run;
+    run.sampler = sampler;
+    RenderJob job = samplerJob(setup, sampler);
+    job.seconds = setup.seconds;
     job.checkpoint = [&](std::uint32_t samples, double seconds, const FilmSums& film) {
         Image mean = filmMean(film);
         run.curve.push_back({samples, seconds, mse8Bit(mean, *setup.reference, setup.tonemap),

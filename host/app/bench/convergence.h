@@ -44,6 +44,15 @@ struct ConvergenceSetup {
 
 SamplerRun runConvergence(const ConvergenceSetup& setup, const BenchSampler& sampler);
 
+// An untimed render of the sampler on a film of kWarmUpFilmSide^2 pixels (one sample, or for guide past
+// the field's trial), so that every kernel specialization its timed runs dispatch is compiled before
+// their clocks start: lavapipe compiles a pipeline at its first dispatch, and with Mesa's shader cache
+// cold (a fresh machine, a new build) that took seconds of the first round's time (the Cornell box at
+// 64x64 in 8 s: guide+nee drew 692 samples in the first round against 1027 in the second, 0.63x of
+// pt+nee against 0.93x). The GPU backend's alone: the CPU backend compiles nothing at run time.
+inline constexpr std::uint32_t kWarmUpFilmSide = 8;
+void warmUpSampler(const ConvergenceSetup& setup, const BenchSampler& sampler);
+
 // Rendering seconds when the curve first reaches `mse` (8-bit), interpolated log-log between checkpoints;
 // negative when it never does within the run.
 double secondsToReach(const std::vector<ConvergencePoint>& curve, double mse);

@@ -196,16 +196,10 @@ SceneBench benchScene(const BenchContext& b, const std::string& path) {
                  result.name.c_str(), result.reference.spp, result.reference.fromCache ? "cached" : "rendered",
                  result.reference.tonemap.exposure, result.reference.floor.mse8Bit, result.reference.floor.relativeMse);
 
-    // The first dispatches of a device compile its pipelines: not part of any sampler's time.
-    RenderJob warmup;
-    warmup.settings = setup.settings;
-    warmup.settings.width = warmup.settings.height = 8;
-    warmup.backend = setup.backend;
-    warmup.spp = 1;
-    warmup.quiet = true;
-    renderScene(b.ctx, tables, warmup);
     // Rounds of every sampler, one seed each: a slow spell of a shared machine hits a round, not a sampler.
+    // Compiling a sampler's kernels is not part of its time.
     const std::vector<BenchSampler> samplers = selectedSamplers(samplersFor(scene, b.args->sweep), *b.args);
+    for (const BenchSampler& sampler : samplers) warmUpSampler(setup, sampler);
     for (std::uint32_t round = 0; round < b.args->repeat; ++round) {
         setup.settings.seed = round;
         for (std::size_t i = 0; i < samplers.size(); ++i) {

@@ -40,7 +40,7 @@ CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings
       settings_(settings),
       embree_(std::make_unique<EmbreeScene>(tablePositions(tables))),
       adaptive_(adaptiveGuideFor(settings)),
-      field_(renderField(settings, tables, kCpuGuidedVertexCost)),
+      field_(renderField(settings, tables)),
       trial_(renderTrial(settings, kCpuFieldVertexCost)),
       frame_(frameUniforms(initialGuideStage(settings_))),
       windows_(frameWindows(settings_, tables.lightSummary)) {
@@ -68,8 +68,7 @@ FilmSums CpuIntegrator::readFilm() const {
 
 // The frame at adaptive guiding's stage, as this backend renders the field (render_field.h).
 gpu::FrameUniforms CpuIntegrator::frameUniforms(GuideStage stage) const {
-    return withField(makeFrameUniforms(settings_, tables_.lightSummary, stage), guideField(),
-                     kCpuGuidedVertexCost);
+    return withField(makeFrameUniforms(settings_, tables_.lightSummary, stage), guideField(), kCpuOffLeavesExplore);
 }
 
 void CpuIntegrator::loadFilm(const FilmSums& film) {

@@ -94,7 +94,7 @@ WavefrontIntegrator::WavefrontIntegrator(vk::Context& ctx, const SceneTables& ta
       passCapacity_(passCapacity(settings)),
       passPaths_(std::min(passCapacity_, kMinPassPaths)),  // grows to the device's speed
       learningFrame_(true),
-      field_(renderField(settings, tables, kGpuGuidedVertexCost)),
+      field_(renderField(settings, tables)),
       trial_(renderTrial(settings, kGpuFieldVertexCost)),
       timer_(ctx, kTimestampCapacity) {
     stats_.kernelSeconds.assign(kKernelCount, 0.0);
@@ -285,8 +285,7 @@ void WavefrontIntegrator::uploadNodeGuides() {
 
 // The frame at adaptive guiding's stage, as this backend renders the field (render_field.h).
 gpu::FrameUniforms WavefrontIntegrator::frameUniforms(GuideStage stage) const {
-    return withField(makeFrameUniforms(settings_, scene_.lightSummary, stage), guideField(),
-                     kGpuGuidedVertexCost);
+    return withField(makeFrameUniforms(settings_, scene_.lightSummary, stage), guideField(), kGpuOffLeavesExplore);
 }
 
 // The frame and its windows (FrameBlock).

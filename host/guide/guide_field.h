@@ -45,7 +45,7 @@ struct GuideFieldOptions {
     // What a vertex whose leaf samples the field (c > 0) costs, relative to one whose leaf is off: its
     // quadtree walks and its record (where off leaves explore, HOLLOW_FLAG_FIELD_EXPLORE, an off leaf
     // takes records from HOLLOW_GUIDE_OFF_RECORD_SHARE of its vertices). A leaf turns guiding on only
-    // where that buys a larger cut of the second moment. Each backend sets its own (render_field.h).
+    // where that buys a larger cut of the second moment. Renders leave it at 1 (render_field.h says why).
     float guidedVertexCost = 1.0f;
     bool directional = true;  // false: leaves learn only L_o, for guided roulette where nothing samples them
 };

@@ -6,14 +6,12 @@
 
 namespace hollow {
 
-std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables,
-                                      float guidedVertexCost) {
+std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables) {
     if (!settings.sampler.learnsField()) {
         return std::nullopt;
     }
     GuideFieldOptions options;
     options.directional = settings.sampler.samplesField();
-    options.guidedVertexCost = guidedVertexCost;
     if (!settings.guided()) {
         return GuideField(sceneFieldRoot(tables), options);
     }
@@ -28,8 +26,8 @@ std::optional<GuideField> renderField(const IntegratorSettings& settings, const 
     return GuideField(std::move(roots), options);
 }
 
-gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, float guidedVertexCost) {
-    if ((f.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u && guidedVertexCost > 1.0f) {
+gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, bool offLeavesExplore) {
+    if ((f.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u && offLeavesExplore) {
         f.flags |= HOLLOW_FLAG_FIELD_EXPLORE;
     }
     if (field && !field->rootGridWords().empty()) {

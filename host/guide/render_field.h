@@ -14,26 +14,29 @@
 
 namespace hollow {
 
-// What a guided vertex costs relative to one whose field leaf is off, per backend
-// (GuideFieldOptions::guidedVertexCost). Measured on the Cornell box at 64x64, guide+nee: on the CPU
-// backend the field's walks and records are a third of the render (0.70 Mpaths/s with every leaf on,
-// 1.03 with every leaf off); in lavapipe's wavefront they hide behind the kernels' fixed costs
-// (guide+nee's samples per second hardly change when leaves turn off), so there a leaf turns off only
-// where guiding does not cut the second moment at all.
-inline constexpr float kCpuGuidedVertexCost = 1.25f;
-inline constexpr float kGpuGuidedVertexCost = 1.0f;
+// Whether a backend's off leaves explore (HOLLOW_FLAG_FIELD_EXPLORE): on the CPU backend the field's
+// walks and records are a third of a guided render (the Cornell box at 64x64, guide+nee: 0.70 Mpaths/s
+// with every leaf on, 1.03 with every leaf off), so an off leaf's vertices skip them, but for a share
+// that explore so that the leaf can learn to turn on again (corridor-1, CPU: 2.18x of pt+nee without,
+// 2.68x with; without it, door-ajar drew a firefly in one of two rounds: 2.21x (1.28-3.82) against
+// 4.07x). In lavapipe's wavefront the walks hide behind the kernels' fixed costs, so there an off
+// leaf's vertices all walk and give records, and exploring would only add variance (door-ajar: 0.96x
+// without, 0.54x with).
+inline constexpr bool kCpuOffLeavesExplore = true;
+inline constexpr bool kGpuOffLeavesExplore = false;
 
-// The frame f as a backend of that cost renders the field (none: null): where it has a root grid, vertices
-// read it (HOLLOW_FLAG_FIELD_ROOT_GRID); where the cost can turn off leaves that
-// guiding helps a little, off leaves explore (HOLLOW_FLAG_FIELD_EXPLORE), so that they can learn to turn
-// on again (corridor-1, CPU: 2.18x of pt+nee without, 2.68x with); at cost 1 a leaf is off only where
-// guiding measurably hurts, and exploring there only adds variance (door-ajar, lavapipe: 0.96x without,
-// 0.54x with).
-gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, float guidedVertexCost);
+// The frame f as a backend renders the field (none: null): where it has a root grid, vertices read it
+// (HOLLOW_FLAG_FIELD_ROOT_GRID); where the backend's off leaves explore, HOLLOW_FLAG_FIELD_EXPLORE.
+gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, bool offLeavesExplore);
 
-// The render's field, or none where its sampler learns none; guidedVertexCost: the backend's.
-std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables,
-                                      float guidedVertexCost);
+// The render's field, or none where its sampler learns none. Its leaves charge a guided vertex no more
+// than an unguided one (GuideFieldOptions::guidedVertexCost 1) on either backend: on the CPU backend a
+// charge of 1.25 (until stop 44) kept most of sky-room's leaves off although guiding cut their second
+// moment by 10-20 % (64x64, 256 spp, the trial off: relative MSE 0.0051 against 0.0040 with leaves
+// charged 1), and the CPU bench (64x64, 4 s, 2 rounds, guide+nee against pt+nee) went corridor-1
+// 8.58x -> 10.26x, door-ajar 3.76x -> 4.07x, sky-room 1.86x -> 1.95x, hotel-room 1.23x -> 1.22x, the
+// Cornell box 0.98x -> 0.98x. The field trial still weighs what a guided sample costs.
+std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables);
 
 // The render's trial of its field (--sampler guide on the skeleton), or none; fieldVertexCost: the backend's
 // (field_trial.h).

@@ -152,7 +152,7 @@ TEST(GuideFieldSampling, ChiSquareAfterTraining) {
 }
 
 // A vertex of a leaf that is on keeps its c, its number and its record; of a leaf that is off, where the
-// backend's cost makes leaves explore, a share explore (path_vertex.h's vertexStrategy): they sample the
+// backend's off leaves explore (the CPU's), a share explore (path_vertex.h's vertexStrategy): they sample the
 // field with the exploring c, by a number rescaled to stay uniform, and alone give records. Stratified
 // numbers make the counts exact.
 TEST(GuideFieldSampling, AnOffLeafExploresAShareOfItsVertices) {
@@ -160,7 +160,7 @@ TEST(GuideFieldSampling, AnOffLeafExploresAShareOfItsVertices) {
     BoundField bound(prior);
     gpu::FrameUniforms frame{};
     frame.flags = HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_FIELD_SAMPLING;
-    frame = withField(frame, &prior, 1.25f);
+    frame = withField(frame, &prior, true);
     ASSERT_NE(frame.flags & HOLLOW_FLAG_FIELD_EXPLORE, 0u);
     gpu::GuideWorkItem guide{};
     guide.axis = kNormals[0];
@@ -193,10 +193,10 @@ TEST(GuideFieldSampling, AnOffLeafExploresAShareOfItsVertices) {
     EXPECT_NEAR(double(guided) / recorded, HOLLOW_GUIDE_EXPLORE_PROBABILITY, 1.0 / recorded + 1e-6);
     EXPECT_NEAR(uSum / recorded, 0.5, 1e-3);
 
-    // At cost 1 an off leaf's vertices sample the BSDF and all give records.
+    // Where they do not (the GPU's), an off leaf's vertices sample the BSDF and all give records.
     gpu::FrameUniforms plain{};
     plain.flags = HOLLOW_FLAG_GUIDE_FIELD | HOLLOW_FLAG_FIELD_SAMPLING;
-    plain = withField(plain, &prior, 1.0f);
+    plain = withField(plain, &prior, false);
     EXPECT_EQ(plain.flags & HOLLOW_FLAG_FIELD_EXPLORE, 0u);
     for (float u : {0.1f, 0.6f}) {
         gpu::VertexStrategy s = gpu::vertexStrategy(plain, guide, u);

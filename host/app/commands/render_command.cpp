@@ -381,9 +381,8 @@ void writeGuidePicture(const RenderArgs& args, const SceneTables& tables, const 
                      args.guideAt.c_str());
         return;
     }
-    // The cost only steers learning; the picture shows what the film's field learned.
-    const float cost = job.backend == Backend::Cpu ? kCpuGuidedVertexCost : kGpuGuidedVertexCost;
-    const std::optional<GuideField> prior = renderField(job.settings, tables, cost);
+    // The picture shows what the film's field learned, from the prior it started from.
+    const std::optional<GuideField> prior = renderField(job.settings, tables);
     std::optional<GuideField> learned = prior;
     std::optional<FieldTrial> trial = renderTrial(job.settings, kCpuFieldVertexCost);  // what the film holds beside it
     restoreFieldLearned(*learned, trial ? &*trial : nullptr, result.film.learned);

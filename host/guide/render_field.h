@@ -34,8 +34,10 @@ gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, bool
 // charge of 1.25 (until stop 44) kept most of sky-room's leaves off although guiding cut their second
 // moment by 10-20 % (64x64, 256 spp, the trial off: relative MSE 0.0051 against 0.0040 with leaves
 // charged 1), and the CPU bench (64x64, 4 s, 2 rounds, guide+nee against pt+nee) went corridor-1
-// 8.58x -> 10.26x, door-ajar 3.76x -> 4.07x, sky-room 1.86x -> 1.95x, hotel-room 1.23x -> 1.22x, the
-// Cornell box 0.98x -> 0.98x. The field trial still weighs what a guided sample costs.
+// 8.35x -> 9.96x, corridor-2 8.95x -> 10.44x, door-ajar 3.65x -> 3.95x, sky-room 1.85x -> 1.90x, the
+// Cornell box, hotel-room and dream-apartment within 0.01, but Sponza and sponza-sky 0.95x -> 0.92x:
+// their fields retire at the trial, and more leaves on made the samples before it dearer. The field
+// trial still weighs what a guided sample costs.
 std::optional<GuideField> renderField(const IntegratorSettings& settings, const SceneTables& tables);
 
 // The render's trial of its field (--sampler guide on the skeleton), or none; fieldVertexCost: the backend's

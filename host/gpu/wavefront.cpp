@@ -21,7 +21,7 @@ constexpr VkDeviceSize dispatchOffset(int stage) {
 // several times per sample.
 constexpr std::uint32_t kMinPassPaths = 65536;
 // The kernels' descriptor set (shared/layout.h's bindings).
-constexpr vk::Bindings kBindings{HOLLOW_BINDING_COUNT, BINDING_UNIFORM_BVH_NODES, HOLLOW_UNIFORM_BINDING_COUNT,
+constexpr vk::Bindings kBindings{HOLLOW_BINDING_COUNT, BINDING_FRAME, HOLLOW_UNIFORM_BINDING_COUNT,
                                  BINDING_TEXEL_BVH_NODES, HOLLOW_TEXEL_BINDING_COUNT};
 
 // Passes of a render that learns a guide field hold at most this many camera paths: each keeps up to
@@ -143,7 +143,7 @@ VkDeviceSize WavefrontIntegrator::copySlotCapacity() const {
 void WavefrontIntegrator::createBuffers() {
     const VkDeviceSize n = copySlotCapacity();
     const VkDeviceSize pixels = VkDeviceSize(settings_.width) * settings_.height;
-    frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameBlock));
+    frame_ = vk::createBuffer(ctx_, "frame uniforms", sizeof(gpu::FrameBlock), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     uploadFrame(frameUniforms(initialGuideStage(settings_)));
     counters_ = vk::createBuffer(ctx_, "queue counters", sizeof(gpu::QueueCounters),
                                  VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);

@@ -16,7 +16,7 @@ layout(scalar, binding = BINDING_UNIFORM_LIGHTS) uniform UniformLights {
     Light uniformLights[HOLLOW_UNIFORM_LIGHTS];
 };
 layout(scalar, binding = BINDING_TEXTURES) readonly buffer Textures { TextureInfo textures[]; };
-layout(scalar, binding = BINDING_FRAME) readonly buffer Frame {  // FrameBlock
+layout(scalar, binding = BINDING_FRAME) uniform Frame {  // FrameBlock
     FrameUniforms frame;
     Window frameWindows[HOLLOW_MAX_WINDOWS];
 };

@@ -23,7 +23,7 @@ HOLLOW_BEGIN
 #define BINDING_MATERIALS 8
 #define BINDING_LIGHTS 9
 #define BINDING_TEXTURES 10
-#define BINDING_FRAME 11
+#define BINDING_GUIDE_ROOT_GRID 11 // cell -> field root (nearest_node_lookup.h)
 // Wavefront queues and path state.
 #define BINDING_COUNTERS 12
 #define BINDING_RAY_QUEUE_0 13
@@ -47,23 +47,28 @@ HOLLOW_BEGIN
 #define BINDING_FIELD_VERTICES 28
 #define BINDING_PATH_FIELD_STATES 29
 #define BINDING_PATH_COPIES 30
-#define BINDING_GUIDE_ROOT_GRID 31 // cell -> field root (nearest_node_lookup.h)
 // The skeleton lobe's guides and guided roulette's split copies never meet in one render (the field
 // traces no lobe), and lavapipe binds at most 32 storage buffers per stage: they share a binding.
 #define BINDING_SPLIT_QUEUE BINDING_GUIDES
-#define HOLLOW_BINDING_COUNT 32 // storage buffers, bindings 0 .. 31
+#define HOLLOW_BINDING_COUNT 31 // storage buffers, bindings 0 .. 30
 
-// Uniform buffers, after the storage buffers, on CPU devices (host/gpu/gpu_scene.h): the two-wide BVH and
-// the triangles again, for a scene small enough for them (lib/scene_arrays.glsl), and the materials and
-// lights, where they fit (lib/scene_access.glsl). Mesa 22.3's llvmpipe reads a storage buffer one SIMD lane
-// at a time, in a loop that tests each lane's execution bit and the buffer's bound, but gathers a uniform
-// buffer's words without a branch: a Cornell box render's traversal kernels took 17 % less time from them,
-// its shade stage 9-14 % less from the materials and lights there.
+// Uniform buffers, after the storage buffers. First the frame's (FrameBlock: the render's settings and
+// the windows), on every device: every kernel reads it at every vertex, at addresses the same in all
+// lanes, which llvmpipe reads as one word for the row, where from a storage buffer it loops over the
+// lanes (lavapipe, 64x64, guide: sky-room's shade stage, with its window loops in light sampling, 3.50 ->
+// 3.08 s; corridor-1's 2.74-2.81 -> 2.57-2.69 s; the Cornell box with bsdf the same). Then, on CPU
+// devices (host/gpu/gpu_scene.h), copies of the two-wide BVH and the triangles, for a scene small enough
+// for them (lib/scene_arrays.glsl), and of the materials and lights, where they fit
+// (lib/scene_access.glsl). Mesa 22.3's llvmpipe reads a storage buffer one SIMD lane at a time, in a loop
+// that tests each lane's execution bit and the buffer's bound, but gathers a uniform buffer's words
+// without a branch: a Cornell box render's traversal kernels took 17 % less time from them, its shade
+// stage 9-14 % less from the materials and lights there.
+#define BINDING_FRAME 31
 #define BINDING_UNIFORM_BVH_NODES 32
 #define BINDING_UNIFORM_TRIANGLES 33
 #define BINDING_UNIFORM_MATERIALS 34
 #define BINDING_UNIFORM_LIGHTS 35
-#define HOLLOW_UNIFORM_BINDING_COUNT 4
+#define HOLLOW_UNIFORM_BINDING_COUNT 5  // the frame's and the four copies'
 #define HOLLOW_UNIFORM_ARRAY_BYTES 65536u  // each at most: the least maxUniformBufferRange of desktop GPUs
 // Each copy's element count, fixed (not a pipeline constant, so that every scene shares the compiled
 // kernels): its buffer is padded to it. Elements of 32, 36, 64 and 64 bytes (static_asserts in

@@ -72,12 +72,13 @@ vk::Buffer createTexelReadBuffer(vk::Context& ctx, const char* name, VkDeviceSiz
     return b;
 }
 
-// Buffers of at least `bytes`, grown by doubling: the descriptor set is rewritten only when one grows.
-bool ensureCapacity(vk::Context& ctx, vk::Buffer& buffer, const char* name, VkDeviceSize bytes) {
+// Buffers of at least `bytes`, from `initial`, grown by doubling: the descriptor set is rewritten only
+// when one grows.
+bool ensureCapacity(vk::Context& ctx, vk::Buffer& buffer, const char* name, VkDeviceSize bytes, VkDeviceSize initial) {
     if (buffer.buffer && buffer.size >= bytes) {
         return false;
     }
-    VkDeviceSize size = buffer.buffer ? buffer.size : VkDeviceSize(4096);
+    VkDeviceSize size = buffer.buffer ? buffer.size : initial;
     while (size < bytes) size *= 2;
     vk::destroyBuffer(ctx, buffer);
     buffer = createTexelReadBuffer(ctx, name, size);
@@ -187,7 +188,7 @@ void WavefrontIntegrator::createSkeletonBuffers() {
     nearestNodeGrid_ = vk::createBufferWith(ctx_, "nearest-node grid", k.nearestNodeBricks.words);
 }
 
-// The guide field's root grid and nodes (the nodes sized to the field, grown as it grows: uploadField),
+// The guide field's root grid and nodes (the nodes sized by uploadField),
 // and per path of a pass its field vertices and state; placeholders without a field.
 void WavefrontIntegrator::createFieldBuffers() {
     if (!field_ || field_->rootGridWords().empty()) {
@@ -214,8 +215,14 @@ void WavefrontIntegrator::uploadField() {
     const std::vector<gpu::GuideQuadNode>& quads = field_->quadNodes();
     const VkDeviceSize spatialBytes = spatial.size() * sizeof(gpu::GuideSpatialNode);
     const VkDeviceSize quadBytes = quads.size() * sizeof(gpu::GuideQuadNode);
-    bool grown = ensureCapacity(ctx_, guideSpatialNodes_, "guide field spatial nodes", spatialBytes);
-    grown = ensureCapacity(ctx_, guideQuadNodes_, "guide field quadtree nodes", quadBytes) || grown;
+    // Where the kernels read them through texel views, the buffers are the field's bound from the start:
+    // llvmpipe compiles a kernel again for a texel view of another size (Sponza 64x64, guide: two more
+    // variants of evaluate_materials and scatter_split_copies by sample 5 than an 8x8 render makes, 0.5 s
+    // each where Mesa's cache had none), so a growing field recompiled them mid-render, and a warm-up
+    // on a small film could not compile them. Memory a field does not fill is never touched.
+    const VkDeviceSize initial = readsFieldThroughTexels() ? VkDeviceSize(field_->maxBytes()) : VkDeviceSize(4096);
+    bool grown = ensureCapacity(ctx_, guideSpatialNodes_, "guide field spatial nodes", spatialBytes, initial);
+    grown = ensureCapacity(ctx_, guideQuadNodes_, "guide field quadtree nodes", quadBytes, initial) || grown;
     vk::uploadBuffer(ctx_, guideSpatialNodes_, spatial.data(), spatialBytes);
     vk::uploadBuffer(ctx_, guideQuadNodes_, quads.data(), quadBytes);
     if (grown && pipelines_.set) {

@@ -100,6 +100,7 @@ public:
     const std::vector<std::uint32_t>& rootGridWords() const { return rootGrid_.words; }
     const std::vector<gpu::GuideQuadNode>& quadNodes() const { return quads_; }
     std::size_t bytes() const;  // what the kernels read: nodes and root grid
+    std::size_t maxBytes() const { return options_.maxBytes; }  // ... at most
     std::uint32_t passes() const { return passes_; }
     std::size_t leafCount() const { return leaves_.size(); }
     std::uint32_t rootCount() const { return std::uint32_t(roots_.size()); }

@@ -25,7 +25,7 @@ constexpr vk::Bindings kBindings{HOLLOW_BINDING_COUNT, BINDING_FRAME, HOLLOW_UNI
                                  BINDING_TEXEL_BVH_NODES, HOLLOW_TEXEL_BINDING_COUNT};
 
 // Passes of a render that learns a guide field hold at most this many camera paths: each keeps up to
-// HOLLOW_FIELD_RECORDED_DEPTHS field vertices (104 bytes each, 82 MB in all), under lavapipe's 128 MiB
+// HOLLOW_FIELD_RECORDED_DEPTHS field vertices (100 bytes each, 79 MB in all), under lavapipe's 128 MiB
 // storage buffer range.
 constexpr std::uint32_t kFieldPassPaths = 65536;
 
@@ -219,8 +219,11 @@ void WavefrontIntegrator::uploadField() {
     // llvmpipe compiles a kernel again for a texel view of another size (Sponza 64x64, guide: two more
     // variants of evaluate_materials and scatter_split_copies by sample 5 than an 8x8 render makes, 0.5 s
     // each where Mesa's cache had none), so a growing field recompiled them mid-render, and a warm-up
-    // on a small film could not compile them. Memory a field does not fill is never touched.
-    const VkDeviceSize initial = readsFieldThroughTexels() ? VkDeviceSize(field_->maxBytes()) : VkDeviceSize(4096);
+    // on a small film could not compile them. Memory a field does not fill is never touched. (Within the
+    // storage range, as a bound buffer must be.)
+    const VkDeviceSize bound =
+        std::min<VkDeviceSize>(field_->maxBytes(), ctx_.properties.limits.maxStorageBufferRange);
+    const VkDeviceSize initial = readsFieldThroughTexels() ? bound : VkDeviceSize(4096);
     bool grown = ensureCapacity(ctx_, guideSpatialNodes_, "guide field spatial nodes", spatialBytes, initial);
     grown = ensureCapacity(ctx_, guideQuadNodes_, "guide field quadtree nodes", quadBytes, initial) || grown;
     vk::uploadBuffer(ctx_, guideSpatialNodes_, spatial.data(), spatialBytes);

@@ -25,9 +25,9 @@ Buffer createBuffer(Context& ctx, const std::string& name, VkDeviceSize size, Vk
 // size is bounded by maxMemoryAllocationSize (DeviceLimitError names both) and device memory alone. It
 // may also be read as a storage buffer, or through a texel view (createTexelView).
 Buffer createAddressedBuffer(Context& ctx, const std::string& name, VkDeviceSize size);
-// Gives a buffer made with the uniform texel buffer usage (every addressed one) a uniform texel view in `format` (texelBytes each, a format every device
-// supports for uniform texel buffers), of as much of it as maxTexelBufferElements allows; true where
-// that is all of it.
+// Gives a buffer made with the uniform texel buffer usage (every addressed one) a uniform texel view in
+// `format` (texelBytes each, a format every device supports for uniform texel buffers), of as much of it
+// as maxTexelBufferElements allows; true where that is all of it.
 bool createTexelView(Context& ctx, Buffer& buffer, VkFormat format, VkDeviceSize texelBytes);
 // Host-visible memory that copies land in (vk/pipelines.h recordReadback), read through `mapped` once the
 // commands have completed: no staging buffer or extra submission per read.

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "guide/field_trial.h"
+#include "guide/render_field.h"
 
 namespace hollow {
 
@@ -27,8 +27,8 @@ void warmUpSampler(const ConvergenceSetup& setup, const BenchSampler& sampler) {
     if (setup.backend != Backend::Gpu) return;  // nothing is compiled at run time
     RenderJob job = samplerJob(setup, sampler);
     job.settings.width = job.settings.height = kWarmUpFilmSide;
-    // The trial's end is where a guide render's kernels are compiled again, without the field.
-    const bool tries = sampler.spec.sampler == Sampler::Guide;
+    // The trial's end is where a render that tries its field compiles its kernels again, without it.
+    const bool tries = renderTrial(job.settings, kGpuFieldVertexCost).has_value();
     job.spp = tries ? FieldTrial::endSample(std::uint64_t(kWarmUpFilmSide) * kWarmUpFilmSide) + 1u : 1u;
     renderScene(setup.ctx, *setup.tables, job);
 }

@@ -104,10 +104,12 @@ GpuScene uploadScene(vk::Context& ctx, const SceneTables& t, SceneReach reach) {
         g.uniformMaterials =
             createUniformCopy(ctx, "materials (uniform)", t.materials, g.tablesInUniforms, HOLLOW_UNIFORM_MATERIALS);
         g.uniformLights = createUniformCopy(ctx, "lights (uniform)", t.lights, g.tablesInUniforms, HOLLOW_UNIFORM_LIGHTS);
-        // Every device gets both views (their bindings must be valid: `&`, not `&&`); a CPU device reads
+        // Every device gets every view (their bindings must be valid: `&`, not `&&`); a CPU device reads
         // through them.
         const bool viewed = vk::createTexelView(ctx, g.bvhNodes, VK_FORMAT_R32G32B32A32_UINT, 16) &
-                            vk::createTexelView(ctx, g.wideBvhNodes, VK_FORMAT_R32G32B32A32_UINT, 16);
+                            vk::createTexelView(ctx, g.wideBvhNodes, VK_FORMAT_R32G32B32A32_UINT, 16) &
+                            vk::createTexelView(ctx, g.environmentRadiance, VK_FORMAT_R32_SFLOAT, 4) &
+                            vk::createTexelView(ctx, g.environmentCdf, VK_FORMAT_R32_SFLOAT, 4);
         g.inTexels = readsAsCpuDevice(ctx, reach) && !g.byAddress && viewed;
     } catch (...) {
         destroyScene(ctx, g);
@@ -138,6 +140,8 @@ void bindSceneBuffers(const GpuScene& g, std::vector<const vk::Buffer*>& b) {
     b[BINDING_UNIFORM_LIGHTS] = &g.uniformLights;
     b[BINDING_TEXEL_BVH_NODES] = &g.bvhNodes;
     b[BINDING_TEXEL_WIDE_BVH_NODES] = &g.wideBvhNodes;
+    b[BINDING_TEXEL_ENVIRONMENT_RADIANCE] = &g.environmentRadiance;
+    b[BINDING_TEXEL_ENVIRONMENT_CDF] = &g.environmentCdf;
 }
 
 void specializeForScene(const GpuScene& g, std::vector<std::uint32_t>& s) {

@@ -1,7 +1,8 @@
 // The scene's large arrays: bound storage buffers, or, where the pipeline constant kSceneByAddress says
 // so (a scene with an array past maxStorageBufferRange), buffer references to the device addresses in
 // SceneArrays (shared/layout.h), whose size only device memory limits; the two-wide BVH and the
-// triangles of a small scene on a CPU device from uniform buffers (layout.h says why). Used by the
+// triangles of a small scene on a CPU device from uniform buffers, and its BVHs and environment map
+// there through uniform texel buffers (layout.h says why). Used by the
 // kernels and by the test-only traversal kernel, at the same binding numbers.
 #ifndef HOLLOW_SCENE_ARRAYS_GLSL
 #define HOLLOW_SCENE_ARRAYS_GLSL
@@ -23,6 +24,8 @@ layout(scalar, binding = BINDING_UNIFORM_TRIANGLES) uniform UniformTriangles {
 
 layout(binding = BINDING_TEXEL_BVH_NODES) uniform usamplerBuffer texelBvhNodes;
 layout(binding = BINDING_TEXEL_WIDE_BVH_NODES) uniform usamplerBuffer texelWideBvhNodes;
+layout(binding = BINDING_TEXEL_ENVIRONMENT_RADIANCE) uniform samplerBuffer texelEnvironmentRadiance;
+layout(binding = BINDING_TEXEL_ENVIRONMENT_CDF) uniform samplerBuffer texelEnvironmentCdf;
 
 layout(scalar, binding = BINDING_SCENE_ARRAYS) readonly buffer SceneArrayAddresses { SceneArrays sceneArrays; };
 layout(scalar, binding = BINDING_BVH_NODES) readonly buffer BvhNodes { BvhNode bvhNodes[]; };
@@ -124,7 +127,25 @@ WideBvhNode sceneWideBvhNode(uint i) {
 HOLLOW_SMALL_SCENE_ARRAY_READ(Triangle, sceneTriangle, TriangleArray, triangles, triangles, uniformTriangles)
 HOLLOW_SCENE_ARRAY_READ(TriangleShading, sceneShading, ShadingArray, shading, shading)
 HOLLOW_SCENE_ARRAY_READ(uint, sceneTexel, UintArray, texels, texels)
-HOLLOW_SCENE_ARRAY_READ(vec3, sceneEnvironmentRadiance, Vec3Array, environmentRadiance, environmentTexels)
-HOLLOW_SCENE_ARRAY_READ(float, sceneEnvironmentCdf, FloatArray, environmentCdf, environmentCdfTables)
+HOLLOW_SCENE_ARRAY_READ(vec3, storedEnvironmentRadiance, Vec3Array, environmentRadiance, environmentTexels)
+HOLLOW_SCENE_ARRAY_READ(float, storedEnvironmentCdf, FloatArray, environmentCdf, environmentCdfTables)
+
+// The environment's radiance and tables: through their texel buffers on a CPU device too, where the
+// map's two binary searches per light sample read a table entry per step.
+vec3 sceneEnvironmentRadiance(uint i) {
+    if (kSceneInTexels) {
+        int at = int(3u * i);
+        return vec3(texelFetch(texelEnvironmentRadiance, at).x, texelFetch(texelEnvironmentRadiance, at + 1).x,
+                    texelFetch(texelEnvironmentRadiance, at + 2).x);
+    }
+    return storedEnvironmentRadiance(i);
+}
+
+float sceneEnvironmentCdf(uint i) {
+    if (kSceneInTexels) {
+        return texelFetch(texelEnvironmentCdf, int(i)).x;
+    }
+    return storedEnvironmentCdf(i);
+}
 
 #endif

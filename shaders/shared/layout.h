@@ -83,14 +83,18 @@ HOLLOW_BEGIN
 // llvmpipe fetches a 16-byte texel per lane with one gather, where it reads a storage buffer word by word
 // and lane by lane: on Sponza the four-wide tree's closest-hit kernel took 0.52-0.61 s instead of
 // 1.04 s (the two-wide tree's from storage 0.87-0.89 s). Triangles read as texels were slower than as
-// storage (9 one-word or 3 three-word texels each), so they stay storage buffers.
+// storage (9 one-word or 3 three-word texels each), so they stay storage buffers. The environment's
+// radiance and sampling tables are read through them too (one-float texels, a format every device
+// views), where the map's binary searches read an entry per step: shade stage 3-8 % faster with a map.
 #define BINDING_TEXEL_BVH_NODES 36      // two 32-bit uvec4 texels a BvhNode
 #define BINDING_TEXEL_WIDE_BVH_NODES 37 // eight a WideBvhNode
-#define HOLLOW_SCENE_TEXEL_BINDING_COUNT 2
+#define BINDING_TEXEL_ENVIRONMENT_RADIANCE 38 // three 32-bit float texels a texel's radiance
+#define BINDING_TEXEL_ENVIRONMENT_CDF 39      // one a table entry
+#define HOLLOW_SCENE_TEXEL_BINDING_COUNT 4
 // And the guide field's nodes, on a CPU device (lib/scene_access.glsl).
-#define BINDING_TEXEL_GUIDE_SPATIAL_NODES 38 // four texels a GuideSpatialNode
-#define BINDING_TEXEL_GUIDE_QUAD_NODES 39    // two a GuideQuadNode
-#define HOLLOW_TEXEL_BINDING_COUNT 4
+#define BINDING_TEXEL_GUIDE_SPATIAL_NODES 40 // four texels a GuideSpatialNode
+#define BINDING_TEXEL_GUIDE_QUAD_NODES 41    // two a GuideQuadNode
+#define HOLLOW_TEXEL_BINDING_COUNT 6
 
 // Device addresses (low word, high word) of the scene's arrays that grow with its input, for scenes where
 // one of them is larger than maxStorageBufferRange (128 MiB on lavapipe: about 2M triangles' shading):
@@ -126,7 +130,7 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 #define HOLLOW_SPEC_WINDOWS 6            // environment light samples may go through windows (window_sampling.h)
 #define HOLLOW_SPEC_SCENE_IN_UNIFORMS 7  // the two-wide BVH and the triangles are read from uniform buffers
 #define HOLLOW_SPEC_TABLES_IN_UNIFORMS 8 // the materials and the lights are read from uniform buffers
-#define HOLLOW_SPEC_SCENE_IN_TEXELS 9  // both BVHs are read from uniform texel buffers
+#define HOLLOW_SPEC_SCENE_IN_TEXELS 9  // both BVHs and the environment are read from uniform texel buffers
 #define HOLLOW_SPEC_FIELD_IN_TEXELS 10 // the guide field's nodes are read from uniform texel buffers
 #define HOLLOW_SPEC_COUNT 11
 

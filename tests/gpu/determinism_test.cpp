@@ -112,7 +112,8 @@ TEST_F(Determinism, SameImageWithTheSceneBoundOrByAddress) {
 // On a CPU device a small scene's BVH and triangles, and its materials and lights, are read from uniform
 // copies, and the BVHs through texel buffers (gpu_scene.h): the same data, so the same image to the bit
 // as from the storage buffers, through either BVH (Cornell box, 32 triangles; corridor-1, 1414, near the
-// copies' bound; sky-room, whose sun and sky are lights; Sponza, whose BVH is past them but whose
+// copies' bound; sky-room, whose sun and sky are lights and whose environment map comes through texel
+// buffers too; Sponza, whose BVH is past them but whose
 // materials and lights are not, and whose two-wide BVH is read through a texel buffer).
 // bvhFits: whether the scene's BVH and triangles fit their copies (its materials and lights always do here).
 void expectSameImageWithUniformCopiesOrNot(vk::Context& ctx, const std::string& scene, bool wide,

@@ -41,6 +41,8 @@ std::vector<gpu::TestHit> traceRaysOnGpu(vk::Context& ctx, const GpuScene& scene
         bindings[BINDING_UNIFORM_TRIANGLES] = &scene.uniformTriangles;
         bindings[BINDING_TEXEL_BVH_NODES] = &scene.bvhNodes;
         bindings[BINDING_TEXEL_WIDE_BVH_NODES] = &scene.wideBvhNodes;
+        bindings[BINDING_TEXEL_ENVIRONMENT_RADIANCE] = &scene.environmentRadiance;  // unread, as the kernels' layout has it
+        bindings[BINDING_TEXEL_ENVIRONMENT_CDF] = &scene.environmentCdf;
         vk::bindBuffers(ctx, pipelines, bindings);
         vk::submitAndWait(ctx, [&](VkCommandBuffer cmd) {
             vk::bindPipeline(cmd, pipelines, 0);

@@ -101,19 +101,16 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
     });
 }
 
-// The candidates c and q of least second moment times cost, once the leaf has records enough to tell. A
-// leaf without a portal tries q = 0 alone; one that turns off (c = 0) keeps its q for the vertices that
+// The candidates c and q of least second moment, once the leaf has records enough to tell. A leaf
+// without a portal tries q = 0 alone; one that turns off (c = 0) keeps its q for the vertices that
 // explore.
 void GuideField::learnProbability(Leaf& leaf) const {
     if (leaf.records < options_.minRecordsForProbability) return;
     const std::size_t shares = portalShareCount(leaf);
-    auto costed = [&](std::size_t c, std::size_t q) {
-        return leaf.secondMoment[c][q] * (kGuideProbabilityCandidates[c] > 0.0f ? double(options_.guidedVertexCost) : 1.0);
-    };
     std::size_t bestC = 0, bestQ = 0;
     for (std::size_t c = 1; c < kGuideProbabilityCandidates.size(); ++c) {
         for (std::size_t q = 0; q < shares; ++q) {
-            if (costed(c, q) < costed(bestC, bestQ)) {
+            if (leaf.secondMoment[c][q] < leaf.secondMoment[bestC][bestQ]) {
                 bestC = c;
                 bestQ = q;
             }

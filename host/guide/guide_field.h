@@ -42,17 +42,12 @@ struct GuideFieldOptions {
     float guideProbability = 0.5f;     // c of every leaf until it has learned its own
     double minRecordsForProbability = 256.0;  // a leaf learns c from a pass with at least this many records
     double minRecordsForOutgoing = 32.0;      // ... and its L_o (guided roulette) from at least this many
-    // What a vertex whose leaf samples the field (c > 0) costs, relative to one whose leaf is off: its
-    // quadtree walks and its record (where off leaves explore, HOLLOW_FLAG_FIELD_EXPLORE, an off leaf
-    // takes records from HOLLOW_GUIDE_OFF_RECORD_SHARE of its vertices). A leaf turns guiding on only
-    // where that buys a larger cut of the second moment. Renders leave it at 1 (render_field.h says why).
-    float guidedVertexCost = 1.0f;
     bool directional = true;  // false: leaves learn only L_o, for guided roulette where nothing samples them
 };
 
 // The c a leaf chooses from: the one of least estimated second moment of the vertex's estimate
-// (f cos L_i / mixture density) over its pass's records, times its cost (guidedVertexCost). 0 turns the
-// field off there. Up to 0.7: a direction the field thinks dark is still drawn with at least 1 - c of the
+// (f cos L_i / mixture density) over its pass's records; a guided vertex is charged no more than an
+// unguided one (render_field.h says why), the trial weighs the field's cost. 0 turns the field off there. Up to 0.7: a direction the field thinks dark is still drawn with at least 1 - c of the
 // BSDF's density, so its weight is at most 1 / (1 - c) of the BSDF's, and that compounds over a path's
 // vertices in one leaf. With 0.9 (10x a vertex) a door-ajar path bouncing in a corner of the camera's
 // room reached the slit at 170000x its pixel (equal time: 0.47x of pt+nee over 5 rounds, one of them

@@ -111,8 +111,8 @@ TEST(GuideField, EveryPassesRecordsCountAlike) {
 
 // Records of an integrand that is 1 + background inside a cone around `light` and background elsewhere,
 // drawn with c = 0.5 from a guide uniform over a cone around `guided` and a uniform "BSDF"; the c the
-// leaf learns with `options`.
-float learnedProbability(glm::vec3 light, glm::vec3 guided, float background = 0.0f, GuideFieldOptions options = {}) {
+// leaf learns.
+float learnedProbability(glm::vec3 light, glm::vec3 guided, float background = 0.0f) {
     const float cosHalf = std::cos(glm::radians(15.0f));
     const float coneSolidAngle = 2.0f * HOLLOW_PI * (1.0f - cosHalf), uniform = 0.25f * HOLLOW_INV_PI;
     std::mt19937 rng(9);
@@ -131,7 +131,7 @@ float learnedProbability(glm::vec3 light, glm::vec3 guided, float background = 0
         r.bsdfCosine = 1.0f;
         records.push_back(r);
     }
-    GuideField field(unitCubeRoot(), options);
+    GuideField field(unitCubeRoot(), {});
     for (gpu::GuideFieldRecord& r : records) r.leaf = field.leafAt(0, glm::vec3(0.5f));  // all at the centre
     field.add(records.data(), records.size());
     field.endPass();
@@ -146,15 +146,10 @@ TEST(GuideField, EachLeafLearnsWhetherGuidingPays) {
 }
 
 // Over a background of 0.2, guiding the cone cuts the second moment to 0.74 of the BSDF's at best (c =
-// 0.1, computed in closed form): worth it when a guided vertex costs no more than an unguided one, not
-// when it costs twice as much.
-TEST(GuideField, GuidingStaysOffWhereItDoesNotPayForItsCost) {
+// 0.1, computed in closed form; 0.90 at c = 0.3, 2.1 at c = 0.7): the leaf takes that small c.
+TEST(GuideField, AWeakGuideGetsASmallShare) {
     const glm::vec3 up(0.0f, 0.0f, 1.0f);
-    GuideFieldOptions free, dear;
-    free.guidedVertexCost = 1.0f;
-    dear.guidedVertexCost = 2.0f;
-    EXPECT_GT(learnedProbability(up, up, 0.2f, free), 0.0f);
-    EXPECT_EQ(learnedProbability(up, up, 0.2f, dear), 0.0f);
+    EXPECT_EQ(learnedProbability(up, up, 0.2f), 0.1f);
 }
 
 // Records drawn with c = 0.5 and portal share 0.5 from a leaf whose root has a small portal straight

@@ -1,12 +1,12 @@
 #version 460
-// Closest hit for every ray of the current queue; hits go to the hit queue, misses end their path with
-// what the lights at infinity send along them (environment.h).
+// Closest hit for every ray of the current queue; hits go to the hit queue, and where the scene has
+// lights at infinity, misses to the miss queue (shade_misses adds what those lights send along them).
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/bvh.glsl"
+#include "lib/miss_queue.glsl"
 #include "lib/scene_access.glsl"
 #include "shared/guide_record.h"
-#include "shared/path_vertex.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -21,8 +21,7 @@ void main() {
     Hit hit = traceRay(ray.origin, ray.direction, 3.0e38, false);
     if (hit.triangle == HOLLOW_INVALID_INDEX) {
         if (kLightsAtInfinity) {
-            pathRadiance[ray.pixel] +=
-                pathThroughput[ray.pixel] * escapedAtMiss(frame, ray.origin, ray.direction, ray.mixturePdf, push.depth);
+            pushMiss(i);
         }
         return;
     }

@@ -28,4 +28,5 @@ void main() {
     setArgs(HOLLOW_DISPATCH_SHADE, counters.hitCount);
     setArgs(HOLLOW_DISPATCH_SHADOW, counters.shadowCount);
     setArgs(HOLLOW_DISPATCH_SPLIT, counters.splitCount);
+    setArgs(HOLLOW_DISPATCH_MISS, counters.missCount);
 }

@@ -56,6 +56,7 @@ std::vector<bool> kernelsDispatched(const std::vector<std::uint32_t>& spec) {
     std::vector<bool> used(kKernelCount, true);
     used[kTraceGuideRays] = spec[HOLLOW_SPEC_SKELETON_GUIDE] != 0;
     used[kScatterSplitCopies] = spec[HOLLOW_SPEC_GUIDE_FIELD] != 0;
+    used[kShadeMisses] = spec[HOLLOW_SPEC_LIGHTS_AT_INFINITY] != 0;
     return used;
 }
 
@@ -335,12 +336,16 @@ bool WavefrontIntegrator::traversesWideBvh() const {
     return settings_.bvh == BvhWidth::Four || (settings_.bvh == BvhWidth::Auto && scene_.inTexels);
 }
 
+// An environment or a sun: rays that leave the scene bring light back (shade_misses).
+bool WavefrontIntegrator::hasLightsAtInfinity() const {
+    return scene_.lightSummary.environment != HOLLOW_INVALID_INDEX || scene_.lightSummary.sun != HOLLOW_INVALID_INDEX;
+}
+
 // What the render may use (lib/bindings.glsl's pipeline constants): its kernels hold nothing else.
 std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
     std::vector<std::uint32_t> s(HOLLOW_SPEC_COUNT);
     s[HOLLOW_SPEC_WIDE_BVH] = traversesWideBvh();
-    s[HOLLOW_SPEC_LIGHTS_AT_INFINITY] =
-        scene_.lightSummary.environment != HOLLOW_INVALID_INDEX || scene_.lightSummary.sun != HOLLOW_INVALID_INDEX;
+    s[HOLLOW_SPEC_LIGHTS_AT_INFINITY] = hasLightsAtInfinity();
     s[HOLLOW_SPEC_GUIDE_FIELD] = field_ && !(trial_ && trial_->retired());
     s[HOLLOW_SPEC_SKELETON_GUIDE] = !field_ && settings_.guided();
     s[HOLLOW_SPEC_GUIDE_RECORDS] = adaptive_ && adaptive_->learning();
@@ -420,9 +425,16 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     std::uint32_t next = (push.depth + 1) & 1u;
     // The next ray queue was the input of the previous depth, which is finished: reuse it.
     vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, rayCount) + 4 * next, 4, 0);
-    vkCmdFillBuffer(cmd, counters_.buffer, offsetof(gpu::QueueCounters, hitCount), 12, 0);  // hits, shadows, splits
+    // Hits, shadows, splits and misses, adjacent counters.
+    constexpr VkDeviceSize kDepthCountersBegin = offsetof(gpu::QueueCounters, hitCount);
+    constexpr VkDeviceSize kDepthCountersEnd = offsetof(gpu::QueueCounters, missCount) + sizeof(std::uint32_t);
+    static_assert(kDepthCountersEnd - kDepthCountersBegin == 4 * sizeof(std::uint32_t));
+    vkCmdFillBuffer(cmd, counters_.buffer, kDepthCountersBegin, kDepthCountersEnd - kDepthCountersBegin, 0);
     vk::computeBarrier(cmd);
     dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
+    if (hasLightsAtInfinity()) {
+        dispatchIndirect(cmd, kShadeMisses, push, HOLLOW_DISPATCH_MISS);
+    }
     // The skeleton lobe's occlusion rays, off once adaptive guiding retires; the field traces none, and
     // the shade stage looks it up itself.
     if (!field_ && settings_.guided() && !(adaptive_ && adaptive_->retired())) {

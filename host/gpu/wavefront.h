@@ -79,6 +79,7 @@ private:
     void dispatch(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, std::uint32_t threads);
     void dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, int stage);
     void learnFromPass(std::uint32_t pathCount);
+    bool hasLightsAtInfinity() const;
     std::vector<std::uint32_t> specialization() const;
     void respecialize();
     void bindAll();

@@ -6,6 +6,7 @@
 HOLLOW_KERNEL(GenerateCameraRays, generate_camera_rays)
 HOLLOW_KERNEL(PrepareDispatch, prepare_dispatch)
 HOLLOW_KERNEL(IntersectClosest, intersect_closest)
+HOLLOW_KERNEL(ShadeMisses, shade_misses)
 HOLLOW_KERNEL(TraceGuideRays, trace_guide_rays)
 HOLLOW_KERNEL(EvaluateMaterials, evaluate_materials)
 HOLLOW_KERNEL(ScatterSplitCopies, scatter_split_copies)

@@ -342,6 +342,8 @@ struct DispatchArgs {
 #define HOLLOW_DISPATCH_SHADE 1
 #define HOLLOW_DISPATCH_SHADOW 2
 #define HOLLOW_DISPATCH_SPLIT 3
+#define HOLLOW_DISPATCH_MISS 4
+#define HOLLOW_DISPATCH_STAGES 5
 
 // Queue sizes, turned into indirect dispatch arguments by prepare_dispatch between stages.
 struct QueueCounters {
@@ -349,14 +351,15 @@ struct QueueCounters {
     uint hitCount;
     uint shadowCount;
     uint splitCount;      // copies the shade stage split off at this depth (SplitCopyWorkItem)
+    uint missCount;       // rays that left the scene at this depth (lib/miss_queue.glsl)
     uint nonFiniteCount;
     uint totalRays;       // closest-hit rays traced in this pass
     uint totalShadowRays; // shadow rays traced in this pass
     uint rouletteEnded;   // paths guided roulette ended at a vertex in this pass
-    DispatchArgs dispatch[4];
+    DispatchArgs dispatch[HOLLOW_DISPATCH_STAGES];
     uint splitCopies;     // copies guided roulette added by splitting in this pass
 };
-HOLLOW_STATIC_ASSERT_SIZE(QueueCounters, 88);
+HOLLOW_STATIC_ASSERT_SIZE(QueueCounters, 104);
 
 struct RayWorkItem {
     vec3 origin;

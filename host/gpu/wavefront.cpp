@@ -351,7 +351,7 @@ std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
     s[HOLLOW_SPEC_GUIDE_RECORDS] = adaptive_ && adaptive_->learning();
     specializeForScene(scene_, s);
     s[HOLLOW_SPEC_FIELD_IN_TEXELS] = readsFieldThroughTexels();
-    s[HOLLOW_SPEC_WINDOWS] = !frameWindows(settings_, scene_.lightSummary).empty();
+    s[HOLLOW_SPEC_WINDOWS] = std::uint32_t(frameWindows(settings_, scene_.lightSummary).size());  // the frame's windowCount
     return s;
 }
 

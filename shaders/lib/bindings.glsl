@@ -55,8 +55,9 @@ layout(constant_id = HOLLOW_SPEC_LIGHTS_AT_INFINITY) const bool kLightsAtInfinit
 layout(constant_id = HOLLOW_SPEC_GUIDE_FIELD) const bool kGuideField = false;
 layout(constant_id = HOLLOW_SPEC_SKELETON_GUIDE) const bool kSkeletonGuide = false;
 layout(constant_id = HOLLOW_SPEC_GUIDE_RECORDS) const bool kGuideRecords = false;
-layout(constant_id = HOLLOW_SPEC_WINDOWS) const bool kWindows = false;
-#define HOLLOW_WINDOWS_COMPILED kWindows  // shared/window_sampling.h
+layout(constant_id = HOLLOW_SPEC_WINDOWS) const uint kWindowCount = 0u;  // the frame's windowCount
+#define HOLLOW_WINDOWS_COMPILED (kWindowCount > 0u)  // shared/window_sampling.h
+#define HOLLOW_WINDOW_LOOP_COUNT(lights) kWindowCount
 
 // Adaptive guiding is still learning: paths write their GuideRecord.
 bool guideLearning() { return kGuideRecords && (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u; }

@@ -127,7 +127,7 @@ HOLLOW_STATIC_ASSERT_SIZE(BvhNode, 32);
 #define HOLLOW_SPEC_SKELETON_GUIDE 3     // the render may sample the skeleton lobe (HOLLOW_FLAG_GUIDE may be set)
 #define HOLLOW_SPEC_GUIDE_RECORDS 4      // adaptive guiding may record (HOLLOW_FLAG_GUIDE_LEARNING may be set)
 #define HOLLOW_SPEC_SCENE_BY_ADDRESS 5   // the scene's large arrays are read through SceneArrays' addresses
-#define HOLLOW_SPEC_WINDOWS 6            // environment light samples may go through windows (window_sampling.h)
+#define HOLLOW_SPEC_WINDOWS 6            // how many windows environment light samples may go through (window_sampling.h)
 #define HOLLOW_SPEC_SCENE_IN_UNIFORMS 7  // the two-wide BVH and the triangles are read from uniform buffers
 #define HOLLOW_SPEC_TABLES_IN_UNIFORMS 8 // the materials and the lights are read from uniform buffers
 #define HOLLOW_SPEC_SCENE_IN_TEXELS 9  // both BVHs and the environment are read from uniform texel buffers

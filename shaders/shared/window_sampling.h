@@ -16,11 +16,15 @@
 
 HOLLOW_BEGIN
 
-// Whether window sampling is compiled in: in the kernels, their specialization constant kWindows
-// (lib/bindings.glsl), so that renders without windows do not carry its code (on lavapipe it alone cost
-// the Cornell box's shade stage a fifth, never running); on the CPU always, and windowCount decides.
+// Whether window sampling is compiled in, and how many windows its loops visit: in the kernels, their
+// specialization constant kWindowCount, the render's window count (lib/bindings.glsl), so that renders
+// without windows do not carry its code (on lavapipe it alone cost the Cornell box's shade stage a
+// fifth, never running) and llvmpipe unrolls the loops (with the count read from the frame they cost
+// sky-room's shade stage, one window, a quarter of its time: mis 1.57-1.66 -> 1.17 s at 64x64, 256 spp);
+// on the CPU always, and the frame's windowCount decides.
 #ifndef HOLLOW_WINDOWS_COMPILED
 #define HOLLOW_WINDOWS_COMPILED true
+#define HOLLOW_WINDOW_LOOP_COUNT(lights) (lights).windowCount
 #endif
 
 // The share of environment light samples drawn through the windows where a point sees one from inside.
@@ -41,7 +45,7 @@ HOLLOW_FN float windowSampleShare(SceneLights lights) {
 
 HOLLOW_FN float windowWeightSum(SceneLights lights, vec3 x) {
     float sum = 0.0f;
-    for (uint k = 0u; k < lights.windowCount; ++k) {
+    for (uint k = 0u; k < HOLLOW_WINDOW_LOOP_COUNT(lights); ++k) {
         sum += windowWeight(sceneWindow(k), x);
     }
     return sum;
@@ -58,7 +62,7 @@ HOLLOW_FN WindowDensity windowDensity(SceneLights lights, vec3 x, vec3 d) {
     WindowDensity r;
     r.pdf = 0.0f;
     r.weightSum = 0.0f;
-    for (uint k = 0u; k < lights.windowCount; ++k) {
+    for (uint k = 0u; k < HOLLOW_WINDOW_LOOP_COUNT(lights); ++k) {
         Window q = sceneWindow(k);
         float w = windowWeight(q, x);
         if (w > 0.0f) {
@@ -81,7 +85,7 @@ HOLLOW_FN bool sampleWindows(SceneLights lights, vec3 x, float v, vec2 u, HOLLOW
     }
     float target = v * sum;
     uint chosen = 0u;
-    for (uint k = 0u; k < lights.windowCount; ++k) {
+    for (uint k = 0u; k < HOLLOW_WINDOW_LOOP_COUNT(lights); ++k) {
         float w = windowWeight(sceneWindow(k), x);
         if (w > 0.0f) {
             chosen = k;

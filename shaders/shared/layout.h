@@ -85,7 +85,7 @@ HOLLOW_BEGIN
 // 1.04 s (the two-wide tree's from storage 0.87-0.89 s). Triangles read as texels were slower than as
 // storage (9 one-word or 3 three-word texels each), so they stay storage buffers. The environment's
 // radiance and sampling tables are read through them too (one-float texels, a format every device
-// views), where the map's binary searches read an entry per step: shade stage 3-8 % faster with a map.
+// views), where the map's binary searches read an entry per step: shade stage 2-8 % faster with a map.
 #define BINDING_TEXEL_BVH_NODES 36      // two 32-bit uvec4 texels a BvhNode
 #define BINDING_TEXEL_WIDE_BVH_NODES 37 // eight a WideBvhNode
 #define BINDING_TEXEL_ENVIRONMENT_RADIANCE 38 // three 32-bit float texels a texel's radiance

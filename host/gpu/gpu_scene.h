@@ -36,7 +36,7 @@ enum class SceneReach {
 GpuScene uploadScene(vk::Context& ctx, const SceneTables& tables, SceneReach reach = SceneReach::Fitting);
 // The scene's buffers at their BINDING_* numbers (bindings[BINDING_SCENE_ARRAYS .. BINDING_TEXTURES], the
 // uniform copies at BINDING_UNIFORM_BVH_NODES .. BINDING_UNIFORM_LIGHTS and the texel ones at
-// BINDING_TEXEL_BVH_NODES .. BINDING_TEXEL_WIDE_BVH_NODES: `bindings` holds all of them).
+// BINDING_TEXEL_BVH_NODES .. BINDING_TEXEL_ENVIRONMENT_CDF: `bindings` holds all of them).
 void bindSceneBuffers(const GpuScene& scene, std::vector<const vk::Buffer*>& bindings);
 void destroyScene(vk::Context& ctx, GpuScene& scene);
 // The pipeline constants that say how the kernels reach the scene (HOLLOW_SPEC_SCENE_BY_ADDRESS, and

@@ -407,18 +407,29 @@ void WavefrontIntegrator::dispatch(VkCommandBuffer cmd, Kernel kernel, const gpu
     vk::computeBarrier(cmd);
 }
 
-// prepare_dispatch sizes the stage from its queue counter, then the stage runs indirectly.
-void WavefrontIntegrator::dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push,
-                                           int stage) {
+// prepare_dispatch sizes every stage from its queue counter (`stage`, the one to run next, picks which
+// totals it adds to).
+void WavefrontIntegrator::prepareStages(VkCommandBuffer cmd, const gpu::PushConstants& push, int stage) {
     gpu::PushConstants p = push;
     p.stage = std::uint32_t(stage);
     dispatch(cmd, kPrepareDispatch, p, 1);
+}
+
+// A stage as the last prepareStages sized it, run indirectly.
+void WavefrontIntegrator::dispatchPrepared(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push,
+                                           int stage) {
     vk::bindPipeline(cmd, pipelines_, kernel);
-    vk::pushConstants(cmd, pipelines_, &p, sizeof(p));
+    vk::pushConstants(cmd, pipelines_, &push, sizeof(push));
     timer_.begin(cmd, kernel);
     vkCmdDispatchIndirect(cmd, counters_.buffer, dispatchOffset(stage));
     timer_.end(cmd);
     vk::computeBarrier(cmd);
+}
+
+void WavefrontIntegrator::dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push,
+                                           int stage) {
+    prepareStages(cmd, push, stage);
+    dispatchPrepared(cmd, kernel, push, stage);
 }
 
 void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants push) {
@@ -432,15 +443,18 @@ void WavefrontIntegrator::recordDepth(VkCommandBuffer cmd, gpu::PushConstants pu
     vkCmdFillBuffer(cmd, counters_.buffer, kDepthCountersBegin, kDepthCountersEnd - kDepthCountersBegin, 0);
     vk::computeBarrier(cmd);
     dispatchIndirect(cmd, kIntersectClosest, push, HOLLOW_DISPATCH_INTERSECT);
+    // The misses, the lobe's rays and the shade stage all run on what intersect_closest queued, and none
+    // changes a count: sized once.
+    prepareStages(cmd, push, HOLLOW_DISPATCH_SHADE);
     if (hasLightsAtInfinity()) {
-        dispatchIndirect(cmd, kShadeMisses, push, HOLLOW_DISPATCH_MISS);
+        dispatchPrepared(cmd, kShadeMisses, push, HOLLOW_DISPATCH_MISS);
     }
     // The skeleton lobe's occlusion rays, off once adaptive guiding retires; the field traces none, and
     // the shade stage looks it up itself.
     if (!field_ && settings_.guided() && !(adaptive_ && adaptive_->retired())) {
-        dispatchIndirect(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
+        dispatchPrepared(cmd, kTraceGuideRays, push, HOLLOW_DISPATCH_SHADE);
     }
-    dispatchIndirect(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
+    dispatchPrepared(cmd, kEvaluateMaterials, push, HOLLOW_DISPATCH_SHADE);
     // Guided roulette's split copies (only while the field learns), before the shadow rays they add to.
     if (samplesUseField()) {
         dispatchIndirect(cmd, kScatterSplitCopies, push, HOLLOW_DISPATCH_SPLIT);

@@ -77,6 +77,8 @@ private:
     void submit(const std::function<void(VkCommandBuffer)>& record);
     void recordDepth(VkCommandBuffer cmd, gpu::PushConstants push);
     void dispatch(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, std::uint32_t threads);
+    void prepareStages(VkCommandBuffer cmd, const gpu::PushConstants& push, int stage);
+    void dispatchPrepared(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, int stage);
     void dispatchIndirect(VkCommandBuffer cmd, Kernel kernel, const gpu::PushConstants& push, int stage);
     void learnFromPass(std::uint32_t pathCount);
     bool hasLightsAtInfinity() const;

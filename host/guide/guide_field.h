@@ -47,7 +47,8 @@ struct GuideFieldOptions {
 
 // The c a leaf chooses from: the one of least estimated second moment of the vertex's estimate
 // (f cos L_i / mixture density) over its pass's records; a guided vertex is charged no more than an
-// unguided one (render_field.h says why), the trial weighs the field's cost. 0 turns the field off there. Up to 0.7: a direction the field thinks dark is still drawn with at least 1 - c of the
+// unguided one (render_field.h says why), the trial weighs the field's cost. 0 turns the field off
+// there. Up to 0.7: a direction the field thinks dark is still drawn with at least 1 - c of the
 // BSDF's density, so its weight is at most 1 / (1 - c) of the BSDF's, and that compounds over a path's
 // vertices in one leaf. With 0.9 (10x a vertex) a door-ajar path bouncing in a corner of the camera's
 // room reached the slit at 170000x its pixel (equal time: 0.47x of pt+nee over 5 rounds, one of them

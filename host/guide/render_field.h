@@ -30,7 +30,7 @@ inline constexpr bool kGpuOffLeavesExplore = false;
 gpu::FrameUniforms withField(gpu::FrameUniforms f, const GuideField* field, bool offLeavesExplore);
 
 // The render's field, or none where its sampler learns none. Its leaves charge a guided vertex no more
-// than an unguided one (kGuideProbabilityCandidates) on either backend: on the CPU backend a
+// than an unguided one (GuideField's choice of c, guide_field.h) on either backend: on the CPU backend a
 // charge of 1.25 (until stop 44) kept most of sky-room's leaves off although guiding cut their second
 // moment by 10-20 % (64x64, 256 spp, the trial off: relative MSE 0.0051 against 0.0040 with leaves
 // charged 1), and the CPU bench (64x64, 4 s, 2 rounds, guide+nee against pt+nee) went corridor-1

@@ -240,7 +240,7 @@ void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu:
     if (!r.continues) {
         return;
     }
-    const bool recorded = path.fieldRecords && gpu::fieldVertexRecorded(frame_, guide, r);
+    const bool recorded = path.fieldRecords && gpu::fieldVertexRecorded(frame_, hit, guide, r);
     gpu::FieldVertex vertex{};
     if (recorded) {
         vertex = gpu::beginFieldVertex(guide, hit, r, path.radiance, ownLight);
@@ -287,7 +287,7 @@ void CpuIntegrator::learnFromSample(std::uint32_t sampleIndex) {
         for (const std::vector<gpu::GuideFieldRecord>& block : fieldRecords_) {
             sampleFieldRecords_.insert(sampleFieldRecords_.end(), block.begin(), block.end());
         }
-        field_->add(sampleFieldRecords_.data(), sampleFieldRecords_.size());
+        field_->add(sampleFieldRecords_.data(), sampleFieldRecords_.size(), fieldRecordWeight(settings_, sampleIndex));
         if (endsFieldPass(sampleIndex)) {
             field_->endPass();
         }

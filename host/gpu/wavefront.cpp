@@ -236,7 +236,7 @@ void WavefrontIntegrator::uploadField() {
 
 // The pass's finished field vertices, path by path and bounce by bounce: the order does not depend on
 // how the pixels were split into passes.
-void WavefrontIntegrator::learnFieldFromPass(std::uint32_t pathCount) {
+void WavefrontIntegrator::learnFieldFromPass(std::uint32_t firstSample, std::uint32_t pathCount) {
     std::vector<gpu::PathFieldState> states(pathCount);
     vk::downloadBuffer(ctx_, pathFieldStates_, states.data(), states.size() * sizeof(gpu::PathFieldState));
     std::uint32_t depths = 0;  // layers holding any vertex
@@ -263,7 +263,7 @@ void WavefrontIntegrator::learnFieldFromPass(std::uint32_t pathCount) {
             }
         }
     }
-    field_->add(records.data(), records.size());
+    field_->add(records.data(), records.size(), fieldRecordWeight(settings_, firstSample));
 }
 
 // Adaptive guiding: every node's c and s, and one learning record per path of the pass (placeholders
@@ -591,7 +591,7 @@ std::uint32_t WavefrontIntegrator::renderSamples(std::uint32_t first, std::uint3
         stats_.splitCopies += counters.splitCopies;
         learnFromPass(paths);
         if (recordsField) {
-            learnFieldFromPass(paths);
+            learnFieldFromPass(first, paths);
         }
         double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if (seconds > 0.0) {

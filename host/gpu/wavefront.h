@@ -65,7 +65,7 @@ private:
     FilmSums downloadFilm();                // ... and back, without what the render learned (readFilm)
     void uploadFrame(const gpu::FrameUniforms& f);
     void uploadField();
-    void learnFieldFromPass(std::uint32_t pathCount);
+    void learnFieldFromPass(std::uint32_t firstSample, std::uint32_t pathCount);
     void destroyBuffers();
     bool fieldLearns() const;
     bool samplesUseField() const;

@@ -49,7 +49,7 @@ std::uint32_t GuideField::leafAt(std::uint32_t entry, glm::vec3 p) const {
 
 // Records go to their leaves in parallel, each leaf's in their given order: the sums, and so the field,
 // do not depend on the thread count. A record names the leaf its vertex found in this pass's field.
-void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
+void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count, double weight) {
     if (count >= HOLLOW_INVALID_INDEX) throw std::invalid_argument("too many guide field records in one call");
     // Counting sort by leaf, stable, in buffers kept between calls (a sample's records at a time).
     std::vector<std::uint32_t>& leafOf = sortScratch_.leafOfRecord;
@@ -78,12 +78,12 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
         for (std::uint32_t j = l == 0 ? 0u : start[l - 1]; j < start[l]; ++j) {
             if (j + kPrefetchAhead < start[l]) __builtin_prefetch(&records[order[j + kPrefetchAhead]]);
             const gpu::GuideFieldRecord& r = records[order[j]];
-            leaf.records += 1.0;
+            leaf.records += weight;
             const bool finite = std::isfinite(r.outgoing) && std::isfinite(r.direct);
-            leaf.outgoingSum += finite ? double(r.outgoing) : 0.0;
-            leaf.directSum += finite ? double(r.direct) : 0.0;
+            leaf.outgoingSum += finite ? weight * double(r.outgoing) : 0.0;
+            leaf.directSum += finite ? weight * double(r.direct) : 0.0;
             if (!options_.directional) continue;
-            leaf.collecting.splat(gpu::directionToSquare(r.direction), r.radiance / r.mixturePdf);
+            leaf.collecting.splat(gpu::directionToSquare(r.direction), float(weight) * (r.radiance / r.mixturePdf));
             // E[(f L)^2 / (p_drawn p_cq)] over the drawn directions is the second moment under (c, q).
             const double estimate = double(r.bsdfCosine) * double(r.radiance);
             const std::size_t shares = portalShareCount(leaf);
@@ -94,7 +94,7 @@ void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count) {
                     const double pq = kPortalShareCandidates[q];
                     const double guide = (1.0 - pq) * r.guidePdf + pq * r.portalPdf;
                     const double mixture = pc * guide + (1.0 - pc) * r.bsdfPdf;
-                    leaf.secondMoment[c][q] += mixture > 0.0 ? estimate * estimate / (double(r.mixturePdf) * mixture) : 0.0;
+                    leaf.secondMoment[c][q] += mixture > 0.0 ? weight * estimate * estimate / (double(r.mixturePdf) * mixture) : 0.0;
                 }
             }
         }

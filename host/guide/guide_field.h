@@ -84,8 +84,10 @@ public:
     GuideField(std::vector<FieldRoot> roots, const GuideFieldOptions& options)
         : GuideField(FieldRoots{std::move(roots), {}}, options) {}
 
-    // A pass's records, in a fixed order (the result depends on it only through float sums).
-    void add(const gpu::GuideFieldRecord* records, std::size_t count);
+    // A pass's records, in a fixed order (the result depends on it only through float sums), each
+    // counting as `weight` records: where the pass kept one record in n (shared/field_record_share.h's
+    // fieldRecordShare), n.
+    void add(const gpu::GuideFieldRecord* records, std::size_t count, double weight = 1.0);
     // The pass's records become the distribution the next pass samples.
     void endPass();
 

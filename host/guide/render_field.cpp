@@ -3,6 +3,7 @@
 #include "film/film.h"
 #include "guide/field_roots.h"
 #include "scene/byte_archive.h"
+#include "shared/field_record_share.h"
 
 namespace hollow {
 
@@ -82,5 +83,9 @@ void restoreFieldLearned(GuideField& field, FieldTrial* trial, const std::string
 }
 
 bool endsFieldPass(std::uint32_t sampleIndex) { return ((sampleIndex + 2u) & (sampleIndex + 1u)) == 0u; }
+
+double fieldRecordWeight(const IntegratorSettings& settings, std::uint32_t sampleIndex) {
+    return 1.0 / double(gpu::fieldRecordShare(settings.width * settings.height, sampleIndex));
+}
 
 }  // namespace hollow

@@ -63,4 +63,8 @@ GuideStage trialStage(FieldTrial& trial, std::uint32_t sampleIndex, ReadFilm rea
 // Whether sample sampleIndex ends a field pass: pass k holds samples 2^k - 1 .. 2^(k+1) - 2.
 bool endsFieldPass(std::uint32_t sampleIndex);
 
+// What each record of sample sampleIndex counts as when the field learns it (GuideField::add): 1 / the
+// share of its field pass's camera paths that give records (shared/field_record.h's fieldRecordShare).
+double fieldRecordWeight(const IntegratorSettings& settings, std::uint32_t sampleIndex);
+
 }  // namespace hollow

@@ -75,7 +75,7 @@ void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, float survival,
     if (guideLearning()) {
         recordVertex(guideRecords[slot], push.depth, guide, result);
     }
-    if (fieldLearning() && copyIndexOf(slot) == 0u && fieldVertexRecorded(frame, guide, result)) {
+    if (fieldLearning() && copyIndexOf(slot) == 0u && fieldVertexRecorded(frame, hit, guide, result)) {
         FieldVertex v = beginFieldVertex(guide, hit, result, pathRadiance[slot], vec3(0.0));
         v.spare = spare;
         storeFieldVertex(push.depth, cameraPathOf(slot), v);

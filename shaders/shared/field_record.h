@@ -8,15 +8,17 @@
 // end, or its copies' ends where it split).
 #ifndef HOLLOW_FIELD_RECORD_H
 #define HOLLOW_FIELD_RECORD_H
+#include "shared/field_record_share.h"
 #include "shared/path_vertex.h"
 
 HOLLOW_BEGIN
 
-// Whether the vertex gives the field a record: it found its leaf, its path goes on, and its leaf is on
-// or it is among the share of an off leaf's vertices that give records (VertexResult.fieldRecord).
-HOLLOW_FN bool fieldVertexRecorded(FrameUniforms frame, GuideWorkItem guide, VertexResult v) {
+// Whether the vertex gives the field a record: it found its leaf, its path goes on and is among those
+// that give records, and its leaf is on or it is among the share of an off leaf's vertices that give
+// records (VertexResult.fieldRecord).
+HOLLOW_FN bool fieldVertexRecorded(FrameUniforms frame, PathHit hit, GuideWorkItem guide, VertexResult v) {
     return (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u && guide.node != HOLLOW_INVALID_INDEX && v.continues &&
-           v.fieldRecord;
+           v.fieldRecord && fieldPathRecorded(frame, hit.pixel, hit.sampleIndex);
 }
 
 // pathRadiance: the path's radiance so far, the vertex's light sample (ownLight) included.

@@ -501,6 +501,10 @@ HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 100);
 // at d * pathCount + i); deeper vertices, and the copies splitting adds, give no record.
 #define HOLLOW_FIELD_RECORDED_DEPTHS 12u
 
+// A field pass (the field fixed; pass k holds samples 2^k - 1 .. 2^(k+1) - 2) takes records from about
+// this many of its camera paths, drawn at random, where it holds more (shared/field_record.h).
+#define HOLLOW_FIELD_RECORDED_PATHS 65536.0f
+
 // Per path of a pass, what the kernels keep of the guide field and guided roulette.
 struct PathFieldState {
     uint recordedDepths;  // bit d: the vertex of bounce d holds a field vertex

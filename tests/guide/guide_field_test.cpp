@@ -109,6 +109,49 @@ TEST(GuideField, EveryPassesRecordsCountAlike) {
     EXPECT_GT(pa, 10.0f * fieldPdf(field, p, n, n)) << "between the cones: the prior's share alone";
 }
 
+// A pass that kept one record in four, each weighed 4 (shared/field_record_share.h), learns what the pass
+// of all four would have: here the same records four times, so the same splits, L_o and distribution.
+TEST(GuideField, AWeightedRecordCountsAsThatManyRecords) {
+    GuideFieldOptions options;
+    options.spatialSplitRecords = 3000.0f;  // 4000 records split the leaf, 1000 would not
+    std::vector<gpu::GuideFieldRecord> records;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    const glm::vec3 axis = glm::normalize(glm::vec3(0.2f, 0.3f, 0.9f));
+    for (int i = 0; i < 1000; ++i) {
+        gpu::GuideFieldRecord r{};
+        r.leaf = 0;
+        r.direction = directionInCone(axis, std::cos(glm::radians(15.0f)), unit(rng), unit(rng));
+        r.radiance = 0.5f + unit(rng);
+        r.outgoing = 2.0f * r.radiance;
+        r.direct = 0.25f;
+        // Drawn half from a guide that covers the cone: a clear c (0.7), not a tie that rounding decides.
+        r.guidePdf = 1.0f / (2.0f * HOLLOW_PI * (1.0f - std::cos(glm::radians(15.0f))));
+        r.bsdfPdf = 0.25f * HOLLOW_INV_PI;
+        r.mixturePdf = 0.5f * r.guidePdf + 0.5f * r.bsdfPdf;
+        r.bsdfCosine = 1.0f;
+        records.push_back(r);
+    }
+    GuideField weighed(unitCubeRoot(), options), repeated(unitCubeRoot(), options);
+    weighed.add(records.data(), records.size(), 4.0);
+    for (int k = 0; k < 4; ++k) repeated.add(records.data(), records.size());
+    weighed.endPass();
+    repeated.endPass();
+    ASSERT_EQ(weighed.leafCount(), 2u);
+    ASSERT_EQ(repeated.leafCount(), 2u);
+    for (const glm::vec3 p : {glm::vec3(0.25f), glm::vec3(0.75f)}) {
+        const gpu::GuideSpatialNode& a = weighed.spatialNodes()[weighed.leafAt(0, p)];
+        const gpu::GuideSpatialNode& b = repeated.spatialNodes()[repeated.leafAt(0, p)];
+        EXPECT_NEAR(a.outgoingRadiance, b.outgoingRadiance, 1e-5f * b.outgoingRadiance);
+        EXPECT_NEAR(a.directRadiance, b.directRadiance, 1e-5f * b.directRadiance);
+        EXPECT_EQ(a.guideProbability, b.guideProbability);
+        const glm::vec3 n = axis;
+        for (const glm::vec3 w : {axis, glm::normalize(glm::vec3(1.0f, 0.0f, 0.3f))}) {
+            EXPECT_NEAR(fieldPdf(weighed, p, n, w), fieldPdf(repeated, p, n, w), 1e-4f * fieldPdf(repeated, p, n, w));
+        }
+    }
+}
+
 // Records of an integrand that is 1 + background inside a cone around `light` and background elsewhere,
 // drawn with c = 0.5 from a guide uniform over a cone around `guided` and a uniform "BSDF"; the c the
 // leaf learns.

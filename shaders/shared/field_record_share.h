@@ -1,0 +1,32 @@
+// Which camera paths give the guide field records (field_record.h): where a field pass holds many, a
+// share of them, the same on both backends and the host, which weighs their records by it.
+#ifndef HOLLOW_FIELD_RECORD_SHARE_H
+#define HOLLOW_FIELD_RECORD_SHARE_H
+#include "shared/layout.h"
+#include "shared/rng.h"
+
+HOLLOW_BEGIN
+
+// The share of the camera paths of sample sampleIndex's field pass, over a film of `pixels` pixels, that
+// give records: all of them up to HOLLOW_FIELD_RECORDED_PATHS paths in the pass, else that many in
+// expectation. Past that the field has records enough, and writing them cost more than learning from
+// them gained: on lavapipe a record costs a guided sample through the memory it is written to, not its
+// words (the 79-MB vertex buffer misses the cache), and records were about a third of what a guided
+// sample cost (the Cornell box at 64x64, 63 spp: 0.82 s against 0.53 s without them; README, "Where
+// lavapipe's time goes"). The host weighs each record by 1 / share (GuideField::add), so what a leaf
+// learns is the same in expectation.
+HOLLOW_FN float fieldRecordShare(uint pixels, uint sampleIndex) {
+    float passSamples = float(1u << uint(findMSB(sampleIndex + 1u)));
+    return min(1.0f, HOLLOW_FIELD_RECORDED_PATHS / (float(pixels) * passSamples));
+}
+
+// Whether the camera path of sample sampleIndex at pixel gives records: drawn from its own hash (not a
+// stream of the path's random numbers, which it leaves as they were), so the same paths on every backend
+// and whatever the pass split.
+HOLLOW_FN bool fieldPathRecorded(FrameUniforms frame, uint pixel, uint sampleIndex) {
+    float share = fieldRecordShare(frame.width * frame.height, sampleIndex);
+    return share >= 1.0f || uintToUnitFloat(pcg4d(uvec4(pixel, sampleIndex, frame.seed, 0xffffffffu)).x) < share;
+}
+
+HOLLOW_END
+#endif

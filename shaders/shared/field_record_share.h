@@ -8,16 +8,24 @@
 HOLLOW_BEGIN
 
 // The share of the camera paths of sample sampleIndex's field pass, over a film of `pixels` pixels, that
-// give records: all of them up to HOLLOW_FIELD_RECORDED_PATHS paths in the pass, else that many in
-// expectation. Past that the field has records enough, and writing them cost more than learning from
-// them gained: on lavapipe a record costs a guided sample through the memory it is written to, not its
-// words (the 79-MB vertex buffer misses the cache), and records were about a third of what a guided
-// sample cost (the Cornell box at 64x64, 63 spp: 0.82 s against 0.53 s without them; README, "Where
-// lavapipe's time goes"). The host weighs each record by 1 / share (GuideField::add), so what a leaf
-// learns is the same in expectation.
+// give records: all of them before pass HOLLOW_FIELD_THINNED_PASS (sample 127), and all of them up to
+// HOLLOW_FIELD_RECORDED_PATHS paths in a later pass, else that many in expectation but no fewer than
+// HOLLOW_FIELD_LEAST_RECORDED_SHARE of them. Past that the field has records enough, and writing them
+// costs more than learning from them gains: on lavapipe a record costs a guided sample through the
+// memory it is written to, not its words (the 79-MB vertex buffer misses the cache), and records were
+// about a third of what a guided sample cost (the Cornell box at 64x64, 63 spp: 0.82 s against 0.53 s
+// without them; README, "Where lavapipe's time goes"). The host weighs each record by 1 / share
+// (GuideField::add), so what a leaf learns is the same in expectation; its noise is not. Thinned from
+// the first pass on to 65536 paths a pass, 256x256 renders of corridor-1 and door-ajar had 1.3-1.4x
+// the relative variance per sample (15 s, lavapipe); at 64x64, thinned from sample 31 on (to 1/2 ..
+// 1/16 by sample 510), the same variance per sample.
 HOLLOW_FN float fieldRecordShare(uint pixels, uint sampleIndex) {
-    float passSamples = float(1u << uint(findMSB(sampleIndex + 1u)));
-    return min(1.0f, HOLLOW_FIELD_RECORDED_PATHS / (float(pixels) * passSamples));
+    uint pass = uint(findMSB(sampleIndex + 1u));
+    if (pass < HOLLOW_FIELD_THINNED_PASS) {
+        return 1.0f;
+    }
+    float passPaths = float(pixels) * float(1u << pass);
+    return clamp(HOLLOW_FIELD_RECORDED_PATHS / passPaths, HOLLOW_FIELD_LEAST_RECORDED_SHARE, 1.0f);
 }
 
 // Whether the camera path of sample sampleIndex at pixel gives records: drawn from its own hash (not a

@@ -501,9 +501,13 @@ HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 100);
 // at d * pathCount + i); deeper vertices, and the copies splitting adds, give no record.
 #define HOLLOW_FIELD_RECORDED_DEPTHS 12u
 
-// A field pass (the field fixed; pass k holds samples 2^k - 1 .. 2^(k+1) - 2) takes records from about
-// this many of its camera paths, drawn at random, where it holds more (shared/field_record.h).
+// From field pass HOLLOW_FIELD_THINNED_PASS on (the field fixed; pass k holds samples 2^k - 1 ..
+// 2^(k+1) - 2), a pass takes records from about HOLLOW_FIELD_RECORDED_PATHS of its camera paths where it
+// holds more, drawn at random, but from no fewer than HOLLOW_FIELD_LEAST_RECORDED_SHARE of them
+// (shared/field_record_share.h).
+#define HOLLOW_FIELD_THINNED_PASS 7u
 #define HOLLOW_FIELD_RECORDED_PATHS 65536.0f
+#define HOLLOW_FIELD_LEAST_RECORDED_SHARE 0.0625f
 
 // Per path of a pass, what the kernels keep of the guide field and guided roulette.
 struct PathFieldState {

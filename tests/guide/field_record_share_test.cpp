@@ -11,33 +11,39 @@
 namespace hollow::test {
 namespace {
 
-TEST(FieldRecordShare, EveryPathOfASmallPassGivesRecords) {
-    const std::uint32_t pixels = 64 * 64;  // pass 4 (samples 15-30) holds 16 * 4096 = 65536 paths
-    for (std::uint32_t s = 0; s <= 30; ++s) EXPECT_EQ(gpu::fieldRecordShare(pixels, s), 1.0f) << "sample " << s;
-    EXPECT_EQ(gpu::fieldRecordShare(pixels, 31), 0.5f);  // pass 5: 32 samples
-    EXPECT_EQ(gpu::fieldRecordShare(pixels, 62), 0.5f);
-    EXPECT_EQ(gpu::fieldRecordShare(pixels, 63), 0.25f);  // pass 6: 64 samples
-    EXPECT_EQ(gpu::fieldRecordShare(512 * 512, 0), 0.25f);
+TEST(FieldRecordShare, EveryPathGivesRecordsUntilTheFieldHasLearned) {
+    for (std::uint32_t pixels : {64u * 64u, 512u * 512u}) {
+        for (std::uint32_t s = 0; s < 127; ++s) EXPECT_EQ(gpu::fieldRecordShare(pixels, s), 1.0f) << "sample " << s;
+    }
+    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 127), 0.125f);  // pass 7: 128 samples of 4096 pixels
+    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 254), 0.125f);
+    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 255), 0.0625f);  // pass 8
+    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 511), 0.0625f);  // pass 9 would take 1/32: no fewer than 1/16
+    EXPECT_EQ(gpu::fieldRecordShare(16 * 16, 127), 1.0f);      // 32768 paths a pass: all of them
+    EXPECT_EQ(gpu::fieldRecordShare(32 * 32, 255), 0.25f);
 }
 
-// Over a 512x512 film, the paths that give records at samples 0 (share 1/4) and 1 (pass 1: 1/8) are that
-// share of the pixels, within 5 standard deviations of the binomial; the host weighs each record back.
+// The paths that give records over a 256x256 film at samples 127 and 255 (passes 7 and 8: share 1/16,
+// the least) and over a 32x32 one (1/2 and 1/4) are that share of the pixels, within 5 standard
+// deviations of the binomial; the host weighs each record back.
 TEST(FieldRecordShare, ThePathsThatGiveRecordsAreTheShare) {
+  for (std::uint32_t side : {256u, 32u}) {
     gpu::FrameUniforms frame{};
-    frame.width = 512;
-    frame.height = 512;
+    frame.width = side;
+    frame.height = side;
     frame.seed = 7;
     IntegratorSettings settings;
     settings.width = frame.width;
     settings.height = frame.height;
     const double pixels = double(frame.width) * frame.height;
-    for (std::uint32_t s : {0u, 1u}) {
+    for (std::uint32_t s : {127u, 255u}) {
         const double share = gpu::fieldRecordShare(frame.width * frame.height, s);
         double recorded = 0.0;
         for (std::uint32_t p = 0; p < frame.width * frame.height; ++p) recorded += gpu::fieldPathRecorded(frame, p, s) ? 1.0 : 0.0;
         EXPECT_NEAR(recorded, share * pixels, 5.0 * std::sqrt(pixels * share * (1.0 - share))) << "sample " << s;
         EXPECT_EQ(fieldRecordWeight(settings, s) * share, 1.0);
     }
+  }
 }
 
 }  // namespace

@@ -64,7 +64,8 @@ GuideStage trialStage(FieldTrial& trial, std::uint32_t sampleIndex, ReadFilm rea
 bool endsFieldPass(std::uint32_t sampleIndex);
 
 // What each record of sample sampleIndex counts as when the field learns it (GuideField::add): 1 / the
-// share of its field pass's camera paths that give records (shared/field_record.h's fieldRecordShare).
+// share of its field pass's camera paths that give records (shared/field_record_share.h's
+// fieldRecordShare).
 double fieldRecordWeight(const IntegratorSettings& settings, std::uint32_t sampleIndex);
 
 }  // namespace hollow

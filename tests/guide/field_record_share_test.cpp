@@ -27,23 +27,24 @@ TEST(FieldRecordShare, EveryPathGivesRecordsUntilTheFieldHasLearned) {
 // the least) and over a 32x32 one (1/2 and 1/4) are that share of the pixels, within 5 standard
 // deviations of the binomial; the host weighs each record back.
 TEST(FieldRecordShare, ThePathsThatGiveRecordsAreTheShare) {
-  for (std::uint32_t side : {256u, 32u}) {
-    gpu::FrameUniforms frame{};
-    frame.width = side;
-    frame.height = side;
-    frame.seed = 7;
-    IntegratorSettings settings;
-    settings.width = frame.width;
-    settings.height = frame.height;
-    const double pixels = double(frame.width) * frame.height;
-    for (std::uint32_t s : {127u, 255u}) {
-        const double share = gpu::fieldRecordShare(frame.width * frame.height, s);
-        double recorded = 0.0;
-        for (std::uint32_t p = 0; p < frame.width * frame.height; ++p) recorded += gpu::fieldPathRecorded(frame, p, s) ? 1.0 : 0.0;
-        EXPECT_NEAR(recorded, share * pixels, 5.0 * std::sqrt(pixels * share * (1.0 - share))) << "sample " << s;
-        EXPECT_EQ(fieldRecordWeight(settings, s) * share, 1.0);
+    for (std::uint32_t side : {256u, 32u}) {
+        gpu::FrameUniforms frame{};
+        frame.width = side;
+        frame.height = side;
+        frame.seed = 7;
+        IntegratorSettings settings;
+        settings.width = side;
+        settings.height = side;
+        const std::uint32_t pixels = side * side;
+        for (std::uint32_t s : {127u, 255u}) {
+            const double share = gpu::fieldRecordShare(pixels, s);
+            double recorded = 0.0;
+            for (std::uint32_t p = 0; p < pixels; ++p) recorded += gpu::fieldPathRecorded(frame, p, s) ? 1.0 : 0.0;
+            EXPECT_NEAR(recorded, share * pixels, 5.0 * std::sqrt(pixels * share * (1.0 - share)))
+                << side << "x" << side << ", sample " << s;
+            EXPECT_EQ(fieldRecordWeight(settings, s) * share, 1.0);
+        }
     }
-  }
 }
 
 }  // namespace

@@ -69,18 +69,9 @@ void mixPrior(FieldPrior& into, const FieldPrior& node, float share) {
     into.uniformWeight += share * node.uniformWeight;
 }
 
-gpu::GuidePortal guidePortal(const SkeletonPortal& p) {
-    gpu::GuidePortal g{};
-    g.corner = p.corner;
-    g.edgeU = p.edgeU;
-    g.edgeV = p.edgeV;
-    g.share = kPriorPortalShare;
-    return g;
-}
-
-// The portal of most of the members' void (none where no portal holds half of it).
-gpu::GuidePortal rootPortal(const SkeletonPrecompute& k, const std::vector<NodeRegion>& regions,
-                            const std::vector<std::uint32_t>& members) {
+// The portal of most of the members' void (none where no portal holds half of it), as the root's.
+void setRootPortal(FieldRoot& root, const SkeletonPrecompute& k, const std::vector<NodeRegion>& regions,
+                   const std::vector<std::uint32_t>& members) {
     std::map<std::uint32_t, double> cellsOfPortal;
     double cells = 0.0;
     for (std::uint32_t n : members) {
@@ -90,11 +81,22 @@ gpu::GuidePortal rootPortal(const SkeletonPrecompute& k, const std::vector<NodeR
     }
     auto most = std::max_element(cellsOfPortal.begin(), cellsOfPortal.end(),
                                  [](const auto& a, const auto& b) { return a.second < b.second; });
-    if (most == cellsOfPortal.end() || most->second < 0.5 * cells) return gpu::GuidePortal{};
-    return guidePortal(k.portals.portals[most->first]);
+    if (most == cellsOfPortal.end() || most->second < 0.5 * cells) return;
+    const SkeletonPortal& p = k.portals.portals[most->first];
+    root.portal = guidePortal(p);
+    root.portalOpening = p.openingNode;
 }
 
 }  // namespace
+
+gpu::GuidePortal guidePortal(const SkeletonPortal& p) {
+    gpu::GuidePortal g{};
+    g.corner = p.corner;
+    g.edgeU = p.edgeU;
+    g.edgeV = p.edgeV;
+    g.share = kPriorPortalShare;
+    return g;
+}
 
 FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots) {
     std::vector<FieldPrior> priors = skeletonFieldPriors(k);
@@ -103,8 +105,8 @@ FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots)
     out.entryCells = &k.nearestNode;
     if (regions.size() <= maxRoots) {
         for (std::size_t n = 0; n < regions.size(); ++n) {
-            out.roots.push_back(FieldRoot{regions[n].box.min, regions[n].box.max, std::move(priors[n]),
-                                          rootPortal(k, regions, {std::uint32_t(n)})});
+            out.roots.push_back(FieldRoot{regions[n].box.min, regions[n].box.max, std::move(priors[n])});
+            setRootPortal(out.roots.back(), k, regions, {std::uint32_t(n)});
         }
         return out;
     }
@@ -127,7 +129,8 @@ FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots)
             mixPrior(prior, priors[n], float(std::max(regions[n].cells, 1.0) / cells));
             out.rootOfEntry[n] = std::uint32_t(out.roots.size());
         }
-        out.roots.push_back(FieldRoot{box.min, box.max, std::move(prior), rootPortal(k, regions, members)});
+        out.roots.push_back(FieldRoot{box.min, box.max, std::move(prior)});
+        setRootPortal(out.roots.back(), k, regions, members);
         members.clear();
     };
     double filled = 0.0;

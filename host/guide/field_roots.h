@@ -15,6 +15,9 @@ namespace hollow {
 
 inline constexpr std::size_t kMaxSkeletonRoots = 64;
 
+// A portal as a root carries it, its leaves starting from kPriorPortalShare.
+gpu::GuidePortal guidePortal(const SkeletonPortal& portal);
+
 FieldRoots skeletonFieldRoots(const SkeletonPrecompute& skeleton, std::size_t maxRoots = kMaxSkeletonRoots);
 FieldRoots sceneFieldRoot(const SceneTables& tables);
 

@@ -11,9 +11,24 @@
 
 namespace hollow {
 
+namespace {
+
+// A portal's density (guide_portal.h) finds a point's place on it by projecting onto its edges, which
+// holds only where they are at right angles: a parallelogram would be drawn by one density and weighed
+// by another.
+bool portalIsRectangle(const gpu::GuidePortal& p) {
+    const float lengths = glm::length(p.edgeU) * glm::length(p.edgeV);
+    return !(lengths > 0.0f) || std::abs(glm::dot(p.edgeU, p.edgeV)) <= 1e-4f * lengths;
+}
+
+}  // namespace
+
 GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
     : roots_(std::move(roots.roots)), rootBase_(std::uint32_t(roots.rootOfEntry.size())), options_(options) {
     if (roots_.empty()) throw std::invalid_argument("a guide field needs at least one spatial root");
+    for (const FieldRoot& root : roots_) {
+        if (!portalIsRectangle(root.portal)) throw std::invalid_argument("a guide field portal's edges must be at right angles");
+    }
     for (std::uint32_t root : roots.rootOfEntry) {
         if (root >= roots_.size()) throw std::invalid_argument("a guide field entry leads to no root");
         spatial_.push_back({HOLLOW_GUIDE_SPATIAL_REDIRECT, 0.0f, rootBase_ + root, 0.0f, 0.0f, 0.0f, {}});

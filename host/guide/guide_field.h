@@ -66,6 +66,9 @@ struct FieldRoot {
     glm::vec3 lo, hi;
     FieldPrior prior;
     gpu::GuidePortal portal{};
+    // The skeleton opening (SkeletonPortal::openingNode) the portal spans, HOLLOW_INVALID_INDEX for none
+    // or one of the scene's own (sun_patch.h).
+    std::uint32_t portalOpening = HOLLOW_INVALID_INDEX;
 };
 
 // The roots, and what leads to them: entry e (a skeleton node) belongs to root rootOfEntry[e]; with no

@@ -2,6 +2,7 @@
 
 #include "film/film.h"
 #include "guide/field_roots.h"
+#include "guide/sun_patch.h"
 #include "scene/byte_archive.h"
 #include "shared/field_record_share.h"
 
@@ -23,6 +24,12 @@ std::optional<GuideField> renderField(const IntegratorSettings& settings, const 
     // uniform and learn where the bounced light is. The skeleton still shapes the cells.
     if (settings.guide.skeleton->light.outside && settings.sampler.nee) {
         for (FieldRoot& root : roots.roots) root.prior = FieldPrior{};
+    }
+    // With next-event estimation a window portal only duplicates the light samples through the window;
+    // the patch the sun lights through it is where the room's bounced light comes from (sun_patch.h).
+    if (settings.sampler.nee) {
+        const std::vector<SkeletonPortal>& windows = settings.guide.skeleton->windows;
+        giveRootsSunPatches(roots.roots, windows, sceneSunPatches(windows, tables));
     }
     return GuideField(std::move(roots), options);
 }

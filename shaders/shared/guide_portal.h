@@ -3,7 +3,8 @@
 // from the vertex itself, so its directions follow the vertex across the leaf (a leaf's quadtree holds
 // one distribution for all of its points, and a 10 cm slit seen from a room is a different direction
 // from every point). A point uniform on the rectangle: in solid angle the density toward a point at
-// distance t is t^2 / (A |cos theta|) = t^2 / |(edgeU x edgeV) . w|.
+// distance t is t^2 / (A |cos theta|) = t^2 / |(edgeU x edgeV) . w|. Its edges are at right angles
+// (rectangleRayPdf finds a point's place by projecting onto each; the field refuses other portals).
 #ifndef HOLLOW_GUIDE_PORTAL_H
 #define HOLLOW_GUIDE_PORTAL_H
 #include "shared/layout.h"

@@ -1,7 +1,7 @@
 // The guide field end to end (--sampler guide, ppg): on both backends the furnace stays exact, with
 // guided roulette and splitting or roulette by throughput, acting from the first bounce too;
 // corridor-1 converges to BSDF sampling's image on the CPU, and the GPU's to the CPU's; sky-room's light
-// samples through its window keep its image; and the image
+// samples through its window, and its field's draws toward the sun's patch, keep its image; and the image
 // depends neither on the thread count (CPU), though the field learns from every thread's paths and paths
 // split, nor on how the pixels are split into passes (GPU).
 #include <cstring>
@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 
 #include "guide/field_roots.h"
+#include "guide/sun_patch.h"
 #include "shared/guided_roulette.h"
 #include "skeleton/skeleton_precompute.h"
 #include "support/gpu_test.h"
@@ -172,6 +173,29 @@ TEST_F(GuideFieldRender, WindowsKeepTheSkyLitRoomsImage) {
     EXPECT_GT(blockStats(map.film, 0, 0, 32, 32, -1).mean, 0.01) << "the sky lights the room";
     BlockComparison z = compareBlocks(windows.film, map.film, 4);
     std::printf("sky-room: largest block z, windows vs the map alone: %.2f\n", z.largestZ);
+    EXPECT_LT(z.largestZ, z.threshold());
+}
+
+// Where the sun comes in through sky-room's window, the field's roots draw toward the patch it lights
+// on the floor (guide/sun_patch.h): with guided roulette from the first bounce, the image is BSDF
+// sampling's, per block, on the CPU backend.
+TEST_F(GuideFieldRender, TheSunPatchKeepsTheSkyLitRoomsImage) {
+    const std::string scene = repoScene("sky-room");
+    auto s = fieldSampler(Sampler::Guide, scene, 250);
+    std::vector<std::string> warnings;
+    const SceneTables tables = buildSceneTables(loadSceneFile(scene), warnings);
+    const std::vector<SkeletonPortal> patches = sceneSunPatches(s->skeleton.windows, tables);
+    ASSERT_EQ(patches.size(), 1u) << "the sun comes in through the window";
+    EXPECT_NEAR(patches[0].corner.y, 0.0f, 1e-3f) << "onto the floor";
+    FieldRoots roots = skeletonFieldRoots(s->skeleton);
+    EXPECT_EQ(giveRootsSunPatches(roots.roots, s->skeleton.windows, patches), roots.roots.size());
+    RenderResult bsdf = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 42, Backend::Cpu);
+    RenderResult guided = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 43, Backend::Cpu, s->sampler, 0,
+                                        rouletteFromBounceOne);
+    EXPECT_GT(guided.stats.splitCopies, 0u) << "splitting must have been tested";
+    EXPECT_GT(blockStats(bsdf.film, 0, 0, 32, 32, -1).mean, 0.01) << "the sun lights the room";
+    BlockComparison z = compareBlocks(bsdf.film, guided.film, 4);
+    std::printf("sky-room: largest block z, bsdf vs guide with the sun patch: %.2f\n", z.largestZ);
     EXPECT_LT(z.largestZ, z.threshold());
 }
 

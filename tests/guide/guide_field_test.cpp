@@ -34,6 +34,15 @@ TEST(GuideField, ThePriorGuidesBeforeAnyRecord) {
     EXPECT_GT(fieldPdf(field, glm::vec3(0.5f), n, down), 10.0f * fieldPdf(field, glm::vec3(0.5f), n, side));
 }
 
+// A portal's density projects a point onto its edges (guide_portal.h), right only for a rectangle: a
+// parallelogram portal would be drawn by one density and weighed by another, so the field refuses it.
+TEST(GuideField, RefusesAPortalWhoseEdgesAreNotAtRightAngles) {
+    const gpu::GuidePortal square = rootPortal(glm::vec3(0.0f, 0.0f, 3.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f));
+    EXPECT_NO_THROW(GuideField({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}, square}}, {}));
+    const gpu::GuidePortal slanted = rootPortal(glm::vec3(0.0f, 0.0f, 3.0f), glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(0.5f, 1.0f, 0.0f));
+    EXPECT_THROW(GuideField({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), FieldPrior{}, slanted}}, {}), std::invalid_argument);
+}
+
 TEST(GuideField, LeavesSplitWhereRecordsPileUpAndKernelsFindThem) {
     GuideFieldOptions options;
     options.spatialSplitRecords = 1000.0f;

@@ -1,0 +1,103 @@
+#include "guide/sun_patch.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "guide/field_roots.h"
+#include "scene/embree_scene.h"
+
+namespace hollow {
+namespace {
+
+glm::vec3 centreOf(const SkeletonPortal& p) { return p.corner + 0.5f * (p.edgeU + p.edgeV); }
+
+// The rectangle on the plane of unit normal n that bounds corner + s u + t v (s, t in [0, 1]), its edges
+// along the longer of u and v and across it.
+SkeletonPortal boundingRectangle(glm::vec3 corner, glm::vec3 u, glm::vec3 v, glm::vec3 n) {
+    const glm::vec3 along = glm::normalize(glm::dot(u, u) >= glm::dot(v, v) ? u : v);
+    const glm::vec3 across = glm::normalize(glm::cross(n, along));
+    glm::vec2 lo(0.0f), hi(0.0f);
+    for (glm::vec3 c : {u, v, u + v}) {
+        const glm::vec2 q(glm::dot(c, along), glm::dot(c, across));
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
+    }
+    SkeletonPortal r;
+    r.corner = corner + lo.x * along + lo.y * across;
+    r.edgeU = (hi.x - lo.x) * along;
+    r.edgeV = (hi.y - lo.y) * across;
+    return r;
+}
+
+// The solid angle a rectangle subtends from x, to first order (area x cosine / distance^2).
+float solidAngleFrom(const SkeletonPortal& p, glm::vec3 x) {
+    const glm::vec3 areaNormal = glm::cross(p.edgeU, p.edgeV);
+    const glm::vec3 d = centreOf(p) - x;
+    const float d2 = glm::dot(d, d);
+    return d2 > 0.0f ? std::abs(glm::dot(areaNormal, d)) / (d2 * std::sqrt(d2)) : 0.0f;
+}
+
+}  // namespace
+
+std::optional<SkeletonPortal> sunPatch(const SkeletonPortal& window, glm::vec3 sunTravel, const ClosestPlaneHit& hit,
+                                       const EscapeTest& escapes) {
+    if (!(glm::dot(glm::cross(window.edgeU, window.edgeV), sunTravel) < 0.0f)) return std::nullopt;
+    const glm::vec3 centre = centreOf(window);
+    if (!escapes(centre, -sunTravel)) return std::nullopt;
+    const std::optional<PlaneHit> landing = hit(centre, sunTravel);
+    if (!landing || !(glm::dot(landing->normal, landing->normal) > 0.0f)) return std::nullopt;
+    const glm::vec3 n = glm::normalize(landing->normal);
+    const float along = glm::dot(n, sunTravel);
+    if (!(std::abs(along) > 1e-3f)) return std::nullopt;
+    // x + s sunTravel lies on the plane for s = n . (landing - x) / (n . sunTravel); an edge loses its part
+    // along the sun.
+    const glm::vec3 corner = window.corner + (glm::dot(n, landing->point - window.corner) / along) * sunTravel;
+    const auto carried = [&](glm::vec3 e) { return e - (glm::dot(n, e) / along) * sunTravel; };
+    SkeletonPortal patch = boundingRectangle(corner, carried(window.edgeU), carried(window.edgeV), n);
+    patch.openingNode = window.openingNode;
+    return patch;
+}
+
+std::vector<SkeletonPortal> sceneSunPatches(const std::vector<SkeletonPortal>& windows, const SceneTables& tables) {
+    const std::uint32_t sun = tables.lightSummary.sun;
+    if (sun >= tables.lights.size() || windows.empty()) return {};
+    std::vector<glm::vec3> positions;
+    positions.reserve(3 * tables.triangles.size());
+    for (const gpu::Triangle& t : tables.triangles) positions.insert(positions.end(), {t.p0, t.p1, t.p2});
+    const EmbreeScene scene(positions);
+    const ClosestPlaneHit hit = [&](glm::vec3 o, glm::vec3 d) -> std::optional<PlaneHit> {
+        const std::optional<EmbreeHit> h = scene.intersect(o, d, 3.0e38f);
+        if (!h || h->triangle >= tables.triangles.size()) return std::nullopt;
+        const gpu::Triangle& t = tables.triangles[h->triangle];
+        return PlaneHit{o + h->t * d, glm::cross(t.p1 - t.p0, t.p2 - t.p0)};
+    };
+    const EscapeTest escapes = [&](glm::vec3 o, glm::vec3 d) { return !scene.occluded(o, d, 3.0e38f); };
+    const glm::vec3 sunTravel = glm::normalize(tables.lights[sun].direction);
+    std::vector<SkeletonPortal> patches;
+    for (const SkeletonPortal& w : windows) {
+        if (std::optional<SkeletonPortal> p = sunPatch(w, sunTravel, hit, escapes)) patches.push_back(*p);
+    }
+    return patches;
+}
+
+std::size_t giveRootsSunPatches(std::vector<FieldRoot>& roots, const std::vector<SkeletonPortal>& windows,
+                                const std::vector<SkeletonPortal>& patches) {
+    if (patches.empty()) return 0;
+    std::size_t given = 0;
+    for (FieldRoot& root : roots) {
+        const bool window = std::any_of(windows.begin(), windows.end(), [&](const SkeletonPortal& w) {
+            return w.openingNode == root.portalOpening;
+        });
+        if (root.portalOpening != HOLLOW_INVALID_INDEX && !window) continue;  // an inner door's
+        const glm::vec3 centre = 0.5f * (root.lo + root.hi);
+        const SkeletonPortal& best = *std::max_element(
+            patches.begin(), patches.end(),
+            [&](const SkeletonPortal& a, const SkeletonPortal& b) { return solidAngleFrom(a, centre) < solidAngleFrom(b, centre); });
+        root.portal = guidePortal(best);
+        root.portalOpening = HOLLOW_INVALID_INDEX;
+        ++given;
+    }
+    return given;
+}
+
+}  // namespace hollow

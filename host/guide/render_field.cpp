@@ -27,10 +27,7 @@ std::optional<GuideField> renderField(const IntegratorSettings& settings, const 
     }
     // With next-event estimation a window portal only duplicates the light samples through the window;
     // the patch the sun lights through it is where the room's bounced light comes from (sun_patch.h).
-    if (settings.sampler.nee) {
-        const std::vector<SkeletonPortal>& windows = settings.guide.skeleton->windows;
-        giveRootsSunPatches(roots.roots, windows, sceneSunPatches(windows, tables));
-    }
+    if (settings.sampler.nee) giveRootsSceneSunPatches(roots.roots, settings.guide.skeleton->windows, tables);
     return GuideField(std::move(roots), options);
 }
 

@@ -58,9 +58,36 @@ std::optional<SkeletonPortal> sunPatch(const SkeletonPortal& window, glm::vec3 s
     return patch;
 }
 
-std::vector<SkeletonPortal> sceneSunPatches(const std::vector<SkeletonPortal>& windows, const SceneTables& tables) {
+std::size_t giveRootsSunPatches(std::vector<FieldRoot>& roots, const std::vector<SkeletonPortal>& windows,
+                                const std::vector<SkeletonPortal>& patches, const SegmentClear& clear) {
+    std::size_t given = 0;
+    for (FieldRoot& root : roots) {
+        const bool window = std::any_of(windows.begin(), windows.end(), [&](const SkeletonPortal& w) {
+            return w.openingNode == root.portalOpening;
+        });
+        if (root.portalOpening != HOLLOW_INVALID_INDEX && !window) continue;  // an inner door's
+        const glm::vec3 centre = 0.5f * (root.lo + root.hi);
+        const SkeletonPortal* best = nullptr;
+        float bestSolidAngle = 0.0f;
+        for (const SkeletonPortal& p : patches) {
+            const float solidAngle = solidAngleFrom(p, centre);
+            if (solidAngle > bestSolidAngle && clear(centre, centreOf(p))) {
+                best = &p;
+                bestSolidAngle = solidAngle;
+            }
+        }
+        if (!best) continue;
+        root.portal = guidePortal(*best);
+        root.portalOpening = HOLLOW_INVALID_INDEX;
+        ++given;
+    }
+    return given;
+}
+
+std::size_t giveRootsSceneSunPatches(std::vector<FieldRoot>& roots, const std::vector<SkeletonPortal>& windows,
+                                     const SceneTables& tables) {
     const std::uint32_t sun = tables.lightSummary.sun;
-    if (sun >= tables.lights.size() || windows.empty()) return {};
+    if (sun >= tables.lights.size() || windows.empty()) return 0;
     std::vector<glm::vec3> positions;
     positions.reserve(3 * tables.triangles.size());
     for (const gpu::Triangle& t : tables.triangles) positions.insert(positions.end(), {t.p0, t.p1, t.p2});
@@ -72,32 +99,17 @@ std::vector<SkeletonPortal> sceneSunPatches(const std::vector<SkeletonPortal>& w
         return PlaneHit{o + h->t * d, glm::cross(t.p1 - t.p0, t.p2 - t.p0)};
     };
     const EscapeTest escapes = [&](glm::vec3 o, glm::vec3 d) { return !scene.occluded(o, d, 3.0e38f); };
+    const SegmentClear clear = [&](glm::vec3 a, glm::vec3 b) {
+        const glm::vec3 d = b - a;
+        const float length = glm::length(d);
+        return length > 0.0f && !scene.occluded(a, d / length, length * (1.0f - 1e-4f));
+    };
     const glm::vec3 sunTravel = glm::normalize(tables.lights[sun].direction);
     std::vector<SkeletonPortal> patches;
     for (const SkeletonPortal& w : windows) {
         if (std::optional<SkeletonPortal> p = sunPatch(w, sunTravel, hit, escapes)) patches.push_back(*p);
     }
-    return patches;
-}
-
-std::size_t giveRootsSunPatches(std::vector<FieldRoot>& roots, const std::vector<SkeletonPortal>& windows,
-                                const std::vector<SkeletonPortal>& patches) {
-    if (patches.empty()) return 0;
-    std::size_t given = 0;
-    for (FieldRoot& root : roots) {
-        const bool window = std::any_of(windows.begin(), windows.end(), [&](const SkeletonPortal& w) {
-            return w.openingNode == root.portalOpening;
-        });
-        if (root.portalOpening != HOLLOW_INVALID_INDEX && !window) continue;  // an inner door's
-        const glm::vec3 centre = 0.5f * (root.lo + root.hi);
-        const SkeletonPortal& best = *std::max_element(
-            patches.begin(), patches.end(),
-            [&](const SkeletonPortal& a, const SkeletonPortal& b) { return solidAngleFrom(a, centre) < solidAngleFrom(b, centre); });
-        root.portal = guidePortal(best);
-        root.portalOpening = HOLLOW_INVALID_INDEX;
-        ++given;
-    }
-    return given;
+    return giveRootsSunPatches(roots, windows, patches, clear);
 }
 
 }  // namespace hollow

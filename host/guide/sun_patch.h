@@ -33,13 +33,18 @@ using ClosestPlaneHit = std::function<std::optional<PlaneHit>(glm::vec3 origin, 
 std::optional<SkeletonPortal> sunPatch(const SkeletonPortal& window, glm::vec3 sunTravel, const ClosestPlaneHit& hit,
                                        const EscapeTest& escapes);
 
-// The patches of those of the windows the sun comes in through, found with rays through the scene's
-// triangles (Embree); none without a sun.
-std::vector<SkeletonPortal> sceneSunPatches(const std::vector<SkeletonPortal>& windows, const SceneTables& tables);
+// True where the segment from a to b crosses no surface.
+using SegmentClear = std::function<bool(glm::vec3 a, glm::vec3 b)>;
 
 // Gives each root whose portal is one of the windows, or that has none, the sun patch of largest solid
-// angle from its box's centre; returns how many took one.
+// angle from its box's centre among those whose centre it sees (clear: a patch behind a wall would only
+// waste the draws its leaves make before they learn to make none); returns how many took one.
 std::size_t giveRootsSunPatches(std::vector<FieldRoot>& roots, const std::vector<SkeletonPortal>& windows,
-                                const std::vector<SkeletonPortal>& patches);
+                                const std::vector<SkeletonPortal>& patches, const SegmentClear& clear);
+
+// Both with rays through the scene's triangles (Embree): the patches of the windows the sun comes in
+// through, given to the roots; none without a sun. Returns how many roots took one.
+std::size_t giveRootsSceneSunPatches(std::vector<FieldRoot>& roots, const std::vector<SkeletonPortal>& windows,
+                                     const SceneTables& tables);
 
 }  // namespace hollow

@@ -184,11 +184,25 @@ TEST_F(GuideFieldRender, TheSunPatchKeepsTheSkyLitRoomsImage) {
     auto s = fieldSampler(Sampler::Guide, scene, 250);
     std::vector<std::string> warnings;
     const SceneTables tables = buildSceneTables(loadSceneFile(scene), warnings);
-    const std::vector<SkeletonPortal> patches = sceneSunPatches(s->skeleton.windows, tables);
-    ASSERT_EQ(patches.size(), 1u) << "the sun comes in through the window";
-    EXPECT_NEAR(patches[0].corner.y, 0.0f, 1e-3f) << "onto the floor";
     FieldRoots roots = skeletonFieldRoots(s->skeleton);
-    EXPECT_EQ(giveRootsSunPatches(roots.roots, s->skeleton.windows, patches), roots.roots.size());
+    const std::vector<FieldRoot> before = roots.roots;
+    const std::size_t given = giveRootsSceneSunPatches(roots.roots, s->skeleton.windows, tables);
+    EXPECT_GT(given, roots.roots.size() / 2);
+    EXPECT_LT(given, roots.roots.size()) << "the roots out past the window, which the walls hide the patch from";
+    // The room is the scene's bounds: every root inside it takes the patch.
+    Bounds room;
+    for (const gpu::Triangle& t : tables.triangles) {
+        for (glm::vec3 p : {t.p0, t.p1, t.p2}) room.extend(p);
+    }
+    for (std::size_t r = 0; r < roots.roots.size(); ++r) {
+        const glm::vec3 centre = 0.5f * (roots.roots[r].lo + roots.roots[r].hi);
+        const bool inside = glm::all(glm::greaterThan(centre, room.min)) && glm::all(glm::lessThan(centre, room.max));
+        const bool took = roots.roots[r].portal.corner != before[r].portal.corner;
+        EXPECT_TRUE(took || !inside) << "root " << r;
+        if (took) {
+            EXPECT_NEAR(roots.roots[r].portal.corner.y, 0.0f, 1e-3f) << "the sun lands on the floor";
+        }
+    }
     RenderResult bsdf = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 42, Backend::Cpu);
     RenderResult guided = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 43, Backend::Cpu, s->sampler, 0,
                                         rouletteFromBounceOne);

@@ -3,7 +3,7 @@
 // rectangle on the floor that holds it, no larger than needed along its longer edge. No patch where the
 // sun meets the window from inside, where something outside shades the window, or where its ray lands
 // nowhere; the roots that take a patch are those with a window portal or none, each the patch it sees
-// largest.
+// largest of those it sees at all.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -90,14 +90,26 @@ TEST(SunPatch, RootsWithAWindowPortalOrNoneTakeThePatchTheySeeLargest) {
     roots[1].portal = guidePortal(door);
     roots[1].portalOpening = door.openingNode;  // an inner door's: kept
     // roots[2] near the first patch and roots[3] near the second have none.
-    EXPECT_EQ(giveRootsSunPatches(roots, {kWindow}, {near, far}), 3u);
-    EXPECT_EQ(roots[0].portal.corner, near.corner);
-    EXPECT_EQ(roots[0].portal.share, kPriorPortalShare);
-    EXPECT_EQ(roots[1].portal.corner, door.corner);
-    EXPECT_EQ(roots[2].portal.corner, near.corner);
-    EXPECT_EQ(roots[3].portal.corner, far.corner);
+    const SegmentClear clear = [](glm::vec3, glm::vec3) { return true; };
+    std::vector<FieldRoot> given = roots;
+    EXPECT_EQ(giveRootsSunPatches(given, {kWindow}, {near, far}, clear), 3u);
+    EXPECT_EQ(given[0].portal.corner, near.corner);
+    EXPECT_EQ(given[0].portal.share, kPriorPortalShare);
+    EXPECT_EQ(given[1].portal.corner, door.corner);
+    EXPECT_EQ(given[2].portal.corner, near.corner);
+    EXPECT_EQ(given[3].portal.corner, far.corner);
+    // A wall at x = 5 between the roots near the first patch and the second: a root takes only a patch
+    // it sees, and one that sees none keeps what it had.
+    const SegmentClear wallAtFive = [](glm::vec3 a, glm::vec3 b) { return (a.x < 5.0f) == (b.x < 5.0f); };
+    given = roots;
+    given[3].lo.x = 4.0f;
+    given[3].hi.x = 4.5f;  // on the first patch's side of the wall now
+    EXPECT_EQ(giveRootsSunPatches(given, {kWindow}, {far}, wallAtFive), 0u) << "none sees the far patch";
+    EXPECT_EQ(given[0].portal.corner, kWindow.corner);
+    EXPECT_EQ(giveRootsSunPatches(given, {kWindow}, {near, far}, wallAtFive), 3u);
+    EXPECT_EQ(given[3].portal.corner, near.corner);
     std::vector<FieldRoot> unchanged(1);
-    EXPECT_EQ(giveRootsSunPatches(unchanged, {kWindow}, {}), 0u) << "no patch, no change";
+    EXPECT_EQ(giveRootsSunPatches(unchanged, {kWindow}, {}, clear), 0u) << "no patch, no change";
     EXPECT_EQ(unchanged[0].portal.share, 0.0f);
 }
 

@@ -86,7 +86,7 @@ void restoreFieldLearned(GuideField& field, FieldTrial* trial, const std::string
     restoreLearned(both, learned);
 }
 
-bool endsFieldPass(std::uint32_t sampleIndex) { return ((sampleIndex + 2u) & (sampleIndex + 1u)) == 0u; }
+bool endsFieldPass(std::uint32_t sampleIndex) { return gpu::fieldPassOf(sampleIndex + 1u) != gpu::fieldPassOf(sampleIndex); }
 
 double fieldRecordWeight(const IntegratorSettings& settings, std::uint32_t sampleIndex) {
     return 1.0 / double(gpu::fieldRecordShare(settings.width * settings.height, sampleIndex));

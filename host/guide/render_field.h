@@ -60,7 +60,7 @@ GuideStage trialStage(FieldTrial& trial, std::uint32_t sampleIndex, ReadFilm rea
     return trial.guided(sampleIndex) ? GuideStage::Fixed : GuideStage::Unguided;
 }
 
-// Whether sample sampleIndex ends a field pass: pass k holds samples 2^k - 1 .. 2^(k+1) - 2.
+// Whether sample sampleIndex ends a field pass (shared/field_record_share.h's fieldPassOf).
 bool endsFieldPass(std::uint32_t sampleIndex);
 
 // What each record of sample sampleIndex counts as when the field learns it (GuideField::add): 1 / the

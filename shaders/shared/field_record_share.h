@@ -7,6 +7,10 @@
 
 HOLLOW_BEGIN
 
+// The guide field pass sample sampleIndex belongs to: pass k holds samples 2^k - 1 .. 2^(k+1) - 2 (the
+// field is fixed within a pass and rebuilt on the host at its end).
+HOLLOW_FN uint fieldPassOf(uint sampleIndex) { return uint(findMSB(sampleIndex + 1u)); }
+
 // The share of the camera paths of sample sampleIndex's field pass, over a film of `pixels` pixels, that
 // give records: all of them before pass HOLLOW_FIELD_THINNED_PASS (sample 127), and all of them up to
 // HOLLOW_FIELD_RECORDED_PATHS paths in a later pass, else that many in expectation but no fewer than
@@ -20,7 +24,7 @@ HOLLOW_BEGIN
 // the relative variance per sample (15 s, lavapipe); at 64x64, thinned from sample 31 on (to 1/2 ..
 // 1/16 by sample 510), the same variance per sample.
 HOLLOW_FN float fieldRecordShare(uint pixels, uint sampleIndex) {
-    uint pass = uint(findMSB(sampleIndex + 1u));
+    uint pass = fieldPassOf(sampleIndex);
     if (pass < HOLLOW_FIELD_THINNED_PASS) {
         return 1.0f;
     }

@@ -11,6 +11,20 @@
 namespace hollow::test {
 namespace {
 
+// Pass k holds samples 2^k - 1 .. 2^(k+1) - 2: the kernels' pass (fieldPassOf) and the host's pass ends
+// (endsFieldPass) are the same passes.
+TEST(FieldRecordShare, FieldPassesDoubleAndEndWhereTheHostRebuildsTheField) {
+    std::uint32_t first = 0;
+    for (std::uint32_t k = 0; k < 12; ++k) {
+        const std::uint32_t last = 2 * first;  // 2^(k+1) - 2
+        for (std::uint32_t s = first; s <= last; ++s) {
+            ASSERT_EQ(gpu::fieldPassOf(s), k) << "sample " << s;
+            ASSERT_EQ(endsFieldPass(s), s == last) << "sample " << s;
+        }
+        first = last + 1;
+    }
+}
+
 TEST(FieldRecordShare, EveryPathGivesRecordsUntilTheFieldHasLearned) {
     for (std::uint32_t pixels : {64u * 64u, 512u * 512u}) {
         for (std::uint32_t s = 0; s < 127; ++s) EXPECT_EQ(gpu::fieldRecordShare(pixels, s), 1.0f) << "sample " << s;

@@ -9,6 +9,10 @@
 namespace hollow {
 namespace {
 
+// A sun grazing the surface it lands on spreads the window over a patch up to 1 / cosine times its
+// cross-section, most of it dim: past 20x, none.
+constexpr float kLeastLandingCosine = 0.05f;
+
 glm::vec3 centreOf(const SkeletonPortal& p) { return p.corner + 0.5f * (p.edgeU + p.edgeV); }
 
 // The rectangle on the plane of unit normal n that bounds corner + s u + t v (s, t in [0, 1]), its edges
@@ -48,7 +52,7 @@ std::optional<SkeletonPortal> sunPatch(const SkeletonPortal& window, glm::vec3 s
     if (!landing || !(glm::dot(landing->normal, landing->normal) > 0.0f)) return std::nullopt;
     const glm::vec3 n = glm::normalize(landing->normal);
     const float along = glm::dot(n, sunTravel);
-    if (!(std::abs(along) > 1e-3f)) return std::nullopt;
+    if (!(std::abs(along) > kLeastLandingCosine)) return std::nullopt;
     // x + s sunTravel lies on the plane for s = n . (landing - x) / (n . sunTravel); an edge loses its part
     // along the sun.
     const glm::vec3 corner = window.corner + (glm::dot(n, landing->point - window.corner) / along) * sunTravel;

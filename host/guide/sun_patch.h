@@ -29,7 +29,7 @@ using ClosestPlaneHit = std::function<std::optional<PlaneHit>(glm::vec3 origin, 
 // centre's ray lands on, a parallelogram, within the rectangle that bounds it along its longer edge
 // (portals are rectangles: guide_portal.h's density tests a point against edges at right angles). None
 // where the sun meets the window from inside, the sun does not reach the window's centre from outside
-// (escapes, toward the sun), or the ray lands nowhere or along its plane.
+// (escapes, toward the sun), or the ray lands nowhere or grazes the surface it lands on (sun_patch.cpp).
 std::optional<SkeletonPortal> sunPatch(const SkeletonPortal& window, glm::vec3 sunTravel, const ClosestPlaneHit& hit,
                                        const EscapeTest& escapes);
 

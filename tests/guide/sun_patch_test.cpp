@@ -2,7 +2,7 @@
 // casts, for a sun coming down through it, a parallelogram on the floor y = 0; the portal is the
 // rectangle on the floor that holds it, no larger than needed along its longer edge. No patch where the
 // sun meets the window from inside, where something outside shades the window, or where its ray lands
-// nowhere; the roots that take a patch are those with a window portal or none, each the patch it sees
+// nowhere or grazes the floor; the roots that take a patch are those with a window portal or none, each the patch it sees
 // largest of those it sees at all.
 #include <gtest/gtest.h>
 
@@ -74,6 +74,10 @@ TEST(SunPatch, NoneWhereTheSunDoesNotComeInThroughTheWindow) {
     EXPECT_FALSE(sunPatch(kWindow, kSun, kFloor, shaded).has_value()) << "something outside shades the window";
     const ClosestPlaneHit nothing = [](glm::vec3, glm::vec3) -> std::optional<PlaneHit> { return std::nullopt; };
     EXPECT_FALSE(sunPatch(kWindow, kSun, nothing, kOpenSky).has_value()) << "its ray lands nowhere";
+    const glm::vec3 grazing = glm::normalize(glm::vec3(-1.0f, -0.02f, 0.0f));
+    EXPECT_FALSE(sunPatch(kWindow, grazing, kFloor, kOpenSky).has_value()) << "it grazes the floor: 50x the window";
+    const glm::vec3 low = glm::normalize(glm::vec3(-1.0f, -0.1f, 0.0f));
+    EXPECT_TRUE(sunPatch(kWindow, low, kFloor, kOpenSky).has_value()) << "10x the window";
 }
 
 TEST(SunPatch, RootsWithAWindowPortalOrNoneTakeThePatchTheySeeLargest) {

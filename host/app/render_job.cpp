@@ -143,7 +143,8 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
     }
     if constexpr (requires { integrator.guideField(); }) {
         if (const GuideField* field = integrator.guideField()) {
-            result.guideField = RenderResult::FieldSummary{field->leafCount(), field->bytes(), field->passes()};
+            result.guideField = RenderResult::FieldSummary{field->leafCount(), field->bytes(), field->passes(),
+                                                           field->rootCount(), field->sunPatchRootCount()};
         }
         if (const FieldTrial* trial = integrator.fieldTrial()) {
             result.fieldTrial = trial->verdict();

@@ -47,6 +47,8 @@ struct RenderResult {
         std::size_t leaves = 0;
         std::size_t bytes = 0;  // what the kernels read: spatial and quadtree nodes
         std::uint32_t passes = 0;
+        std::uint32_t roots = 0;
+        std::size_t sunPatchRoots = 0;  // roots drawing toward the sun's patch (guide/sun_patch.h)
     };
     std::optional<FieldSummary> guideField;  // --sampler guide, ppg: the learned field at the end
     std::optional<TrialVerdict> fieldTrial;  // --sampler guide: what the field's trial measured, once it has

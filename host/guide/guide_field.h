@@ -67,8 +67,9 @@ struct FieldRoot {
     FieldPrior prior;
     gpu::GuidePortal portal{};
     // The skeleton opening (SkeletonPortal::openingNode) the portal spans, HOLLOW_INVALID_INDEX for none
-    // or one of the scene's own (sun_patch.h).
+    // or the sun's patch.
     std::uint32_t portalOpening = HOLLOW_INVALID_INDEX;
+    bool portalIsSunPatch = false;  // the portal is the patch the sun lights through a window (sun_patch.h)
 };
 
 // The roots, and what leads to them: entry e (a skeleton node) belongs to root rootOfEntry[e]; with no
@@ -104,6 +105,7 @@ public:
     std::size_t maxBytes() const { return options_.maxBytes; }  // ... at most
     std::uint32_t passes() const { return passes_; }
     std::size_t leafCount() const { return leaves_.size(); }
+    std::size_t sunPatchRootCount() const;  // roots whose portal is the sun's patch
     std::uint32_t rootCount() const { return std::uint32_t(roots_.size()); }
     std::uint32_t entryCount() const { return rootBase_ ? rootBase_ : rootCount(); }
     // The leaf holding p under entry (what guideFieldLeaf finds), as an index into spatialNodes().

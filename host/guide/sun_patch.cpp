@@ -83,6 +83,7 @@ std::size_t giveRootsSunPatches(std::vector<FieldRoot>& roots, const std::vector
         if (!best) continue;
         root.portal = guidePortal(*best);
         root.portalOpening = HOLLOW_INVALID_INDEX;
+        root.portalIsSunPatch = true;
         ++given;
     }
     return given;

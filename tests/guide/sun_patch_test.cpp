@@ -102,6 +102,7 @@ TEST(SunPatch, RootsWithAWindowPortalOrNoneTakeThePatchTheySeeLargest) {
     EXPECT_EQ(given[1].portal.corner, door.corner);
     EXPECT_EQ(given[2].portal.corner, near.corner);
     EXPECT_EQ(given[3].portal.corner, far.corner);
+    for (std::size_t r = 0; r < given.size(); ++r) EXPECT_EQ(given[r].portalIsSunPatch, r != 1) << "root " << r;
     // A wall at x = 5 between the roots near the first patch and the second: a root takes only a patch
     // it sees, and one that sees none keeps what it had.
     const SegmentClear wallAtFive = [](glm::vec3 a, glm::vec3 b) { return (a.x < 5.0f) == (b.x < 5.0f); };

@@ -224,6 +224,10 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
     if (r.guideField) {
         std::fprintf(stderr, "guide field: %zu leaves after %u passes, %.2f MiB\n", r.guideField->leaves,
                      r.guideField->passes, double(r.guideField->bytes) / double(1 << 20));
+        if (r.guideField->sunPatchRoots > 0) {
+            std::fprintf(stderr, "guide field: %zu of its %u roots draw toward the patch the sun lights through a window\n",
+                         r.guideField->sunPatchRoots, r.guideField->roots);
+        }
     }
     if (r.fieldTrial) {
         const TrialVerdict& v = *r.fieldTrial;

@@ -41,16 +41,55 @@ float solidAngleFrom(const SkeletonPortal& p, glm::vec3 x) {
     return d2 > 0.0f ? std::abs(glm::dot(areaNormal, d)) / (d2 * std::sqrt(d2)) : 0.0f;
 }
 
+// Two landings lie on one plane where their normals are this close and each lies within 1 % of the
+// window's size of the other's plane.
+constexpr float kSamePlaneCosine = 0.995f;  // about 6 degrees
+
+// The plane most of the window's sunlight lands on: of the rays from a 3 x 3 grid over the window that
+// see the sun, the plane that most of them meet going on along it (the centre's where they tie), so that
+// a chair under the centre does not take the patch off the floor. None where under half of the grid
+// sees the sun.
+std::optional<PlaneHit> landingPlane(const SkeletonPortal& window, glm::vec3 sunTravel, const ClosestPlaneHit& hit,
+                                     const EscapeTest& escapes) {
+    constexpr int kGrid = 3, kPoints = kGrid * kGrid;
+    std::vector<PlaneHit> landings;
+    int lit = 0;
+    for (int k = 0; k < kPoints; ++k) {
+        const int i = (k + kPoints / 2) % kPoints;  // the centre first
+        const glm::vec3 x = window.corner + (float(i % kGrid) + 0.5f) / kGrid * window.edgeU +
+                            (float(i / kGrid) + 0.5f) / kGrid * window.edgeV;
+        if (!escapes(x, -sunTravel)) continue;
+        ++lit;
+        std::optional<PlaneHit> h = hit(x, sunTravel);
+        if (h && glm::dot(h->normal, h->normal) > 0.0f) landings.push_back({h->point, glm::normalize(h->normal)});
+    }
+    if (2 * lit < kPoints || landings.empty()) return std::nullopt;
+    const float tolerance = 0.01f * (glm::length(window.edgeU) + glm::length(window.edgeV));
+    const auto samePlane = [&](const PlaneHit& a, const PlaneHit& b) {
+        return std::abs(glm::dot(a.normal, b.normal)) >= kSamePlaneCosine &&
+               std::abs(glm::dot(a.normal, b.point - a.point)) <= tolerance &&
+               std::abs(glm::dot(b.normal, a.point - b.point)) <= tolerance;
+    };
+    std::size_t best = 0, bestCount = 0;
+    for (std::size_t a = 0; a < landings.size(); ++a) {
+        const std::size_t count = std::size_t(std::count_if(landings.begin(), landings.end(),
+                                                            [&](const PlaneHit& b) { return samePlane(landings[a], b); }));
+        if (count > bestCount) {
+            best = a;
+            bestCount = count;
+        }
+    }
+    return landings[best];
+}
+
 }  // namespace
 
 std::optional<SkeletonPortal> sunPatch(const SkeletonPortal& window, glm::vec3 sunTravel, const ClosestPlaneHit& hit,
                                        const EscapeTest& escapes) {
     if (!(glm::dot(glm::cross(window.edgeU, window.edgeV), sunTravel) < 0.0f)) return std::nullopt;
-    const glm::vec3 centre = centreOf(window);
-    if (!escapes(centre, -sunTravel)) return std::nullopt;
-    const std::optional<PlaneHit> landing = hit(centre, sunTravel);
-    if (!landing || !(glm::dot(landing->normal, landing->normal) > 0.0f)) return std::nullopt;
-    const glm::vec3 n = glm::normalize(landing->normal);
+    const std::optional<PlaneHit> landing = landingPlane(window, sunTravel, hit, escapes);
+    if (!landing) return std::nullopt;
+    const glm::vec3 n = landing->normal;
     const float along = glm::dot(n, sunTravel);
     if (!(std::abs(along) > kLeastLandingCosine)) return std::nullopt;
     // x + s sunTravel lies on the plane for s = n . (landing - x) / (n . sunTravel); an edge loses its part

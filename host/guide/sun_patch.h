@@ -25,11 +25,12 @@ struct PlaneHit {
 using ClosestPlaneHit = std::function<std::optional<PlaneHit>(glm::vec3 origin, glm::vec3 direction)>;
 
 // The patch a window (edgeU x edgeV pointing out, as windows.h orients them) casts for sunlight
-// travelling along sunTravel (unit): the window carried along the sun onto the plane of the surface its
-// centre's ray lands on, a parallelogram, within the rectangle that bounds it along its longer edge
-// (portals are rectangles: guide_portal.h's density tests a point against edges at right angles). None
-// where the sun meets the window from inside, the sun does not reach the window's centre from outside
-// (escapes, toward the sun), or the ray lands nowhere or grazes the surface it lands on (sun_patch.cpp).
+// travelling along sunTravel (unit): the window carried along the sun onto the plane most of its
+// sunlight lands on (rays from points over it), a parallelogram, within the rectangle that bounds it
+// along its longer edge (portals are rectangles: guide_portal.h's density tests a point against edges
+// at right angles). None where the sun meets the window from inside, the sun does not reach most of the
+// window from outside (escapes, toward the sun), or its rays land nowhere or graze the surface they
+// land on (sun_patch.cpp).
 std::optional<SkeletonPortal> sunPatch(const SkeletonPortal& window, glm::vec3 sunTravel, const ClosestPlaneHit& hit,
                                        const EscapeTest& escapes);
 

@@ -1,6 +1,7 @@
 // The sun's patch as a guide field portal (host/guide/sun_patch.h): a window in a room's x = 1 wall
 // casts, for a sun coming down through it, a parallelogram on the floor y = 0; the portal is the
-// rectangle on the floor that holds it, no larger than needed along its longer edge. No patch where the
+// rectangle on the floor that holds it, no larger than needed along its longer edge, on the plane most
+// of the window's sunlight lands on. No patch where the
 // sun meets the window from inside, where something outside shades the window, or where its ray lands
 // nowhere or grazes the floor; the roots that take a patch are those with a window portal or none, each the patch it sees
 // largest of those it sees at all.
@@ -65,6 +66,26 @@ TEST(SunPatch, IsTheRectangleOnTheFloorThatHoldsTheWindowCarriedAlongTheSun) {
     const float area = glm::length(glm::cross(patch->edgeU, patch->edgeV));
     EXPECT_GE(area, litArea * (1.0f - 1e-4f));
     EXPECT_LE(area, 2.0f * litArea);
+}
+
+// A chair under the window's centre: its seat (y = 0.3) takes the centre's ray, the floor the other
+// eight of the window's grid. The patch stays on the floor.
+TEST(SunPatch, LiesWhereMostOfTheSunlightLands) {
+    const glm::vec3 centre = kWindow.corner + 0.5f * (kWindow.edgeU + kWindow.edgeV);
+    const ClosestPlaneHit chairUnderTheCentre = [&](glm::vec3 o, glm::vec3 d) -> std::optional<PlaneHit> {
+        if (glm::length(o - centre) > 1e-4f) return kFloor(o, d);
+        return PlaneHit{o + ((0.3f - o.y) / d.y) * d, glm::vec3(0.0f, 1.0f, 0.0f)};
+    };
+    const std::optional<SkeletonPortal> patch = sunPatch(kWindow, kSun, chairUnderTheCentre, kOpenSky);
+    ASSERT_TRUE(patch.has_value());
+    EXPECT_NEAR(patch->corner.y, 0.0f, 1e-5f) << "on the floor, not the seat";
+    // Most of the window in shade outside: no patch; the centre alone shaded: the same patch.
+    const EscapeTest onlyTheCentreSeesTheSun = [&](glm::vec3 o, glm::vec3) { return glm::length(o - centre) < 1e-4f; };
+    EXPECT_FALSE(sunPatch(kWindow, kSun, kFloor, onlyTheCentreSeesTheSun).has_value());
+    const EscapeTest theCentreShaded = [&](glm::vec3 o, glm::vec3) { return glm::length(o - centre) >= 1e-4f; };
+    const std::optional<SkeletonPortal> shadedCentre = sunPatch(kWindow, kSun, kFloor, theCentreShaded);
+    ASSERT_TRUE(shadedCentre.has_value());
+    EXPECT_NEAR(glm::length(shadedCentre->corner - sunPatch(kWindow, kSun, kFloor, kOpenSky)->corner), 0.0f, 1e-4f);
 }
 
 TEST(SunPatch, NoneWhereTheSunDoesNotComeInThroughTheWindow) {

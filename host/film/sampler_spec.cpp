@@ -16,7 +16,9 @@ const std::vector<SamplerInfo>& samplers() {
          kProbabilityFromSpec},
         {Sampler::Guide, "guide",
          "a guide field learned from the render's own paths in passes of doubling length, one cell tree per "
-         "skeleton node region, starting from the skeleton's prior; mixed with the BSDF. Samples 63-78 render "
+         "skeleton node region, starting from the skeleton's prior, drawing toward the skeleton's narrow "
+         "openings and (with NEE) toward the patch the sun lights through a window; mixed with the BSDF. "
+         "Samples 63-78 render "
          "with the field and the next 4 to 32 without it (BSDF sampling, roulette by throughput; 32 on films "
          "of up to 2048 pixels, 16 at 64x64, 4 from 128x128 up), and from there the render keeps whichever had "
          "the smaller relative variance times rays per sample, and the field wherever it cut the variance "

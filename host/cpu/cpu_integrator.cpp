@@ -11,15 +11,6 @@
 namespace hollow {
 namespace {
 
-std::vector<glm::vec3> tablePositions(const SceneTables& t) {
-    std::vector<glm::vec3> p;
-    p.reserve(3 * t.triangles.size());
-    for (const gpu::Triangle& tri : t.triangles) {
-        p.insert(p.end(), {tri.p0, tri.p1, tri.p2});
-    }
-    return p;
-}
-
 // Pixels are rendered in blocks of this many, each block's records kept apart so that the field
 // learns them in pixel order whatever the schedule.
 constexpr std::uint32_t kPixelBlock = 256;

@@ -132,22 +132,15 @@ std::size_t giveRootsSceneSunPatches(std::vector<FieldRoot>& roots, const std::v
                                      const SceneTables& tables) {
     const std::uint32_t sun = tables.lightSummary.sun;
     if (sun >= tables.lights.size() || windows.empty()) return 0;
-    std::vector<glm::vec3> positions;
-    positions.reserve(3 * tables.triangles.size());
-    for (const gpu::Triangle& t : tables.triangles) positions.insert(positions.end(), {t.p0, t.p1, t.p2});
-    const EmbreeScene scene(positions);
+    const EmbreeScene scene(tablePositions(tables));
     const ClosestPlaneHit hit = [&](glm::vec3 o, glm::vec3 d) -> std::optional<PlaneHit> {
         const std::optional<EmbreeHit> h = scene.intersect(o, d, 3.0e38f);
         if (!h || h->triangle >= tables.triangles.size()) return std::nullopt;
         const gpu::Triangle& t = tables.triangles[h->triangle];
         return PlaneHit{o + h->t * d, glm::cross(t.p1 - t.p0, t.p2 - t.p0)};
     };
-    const EscapeTest escapes = [&](glm::vec3 o, glm::vec3 d) { return !scene.occluded(o, d, 3.0e38f); };
-    const SegmentClear clear = [&](glm::vec3 a, glm::vec3 b) {
-        const glm::vec3 d = b - a;
-        const float length = glm::length(d);
-        return length > 0.0f && !scene.occluded(a, d / length, length * (1.0f - 1e-4f));
-    };
+    const EscapeTest escapes = [&](glm::vec3 o, glm::vec3 d) { return scene.escapes(o, d); };
+    const SegmentClear clear = [&](glm::vec3 a, glm::vec3 b) { return scene.segmentClear(a, b); };
     const glm::vec3 sunTravel = glm::normalize(tables.lights[sun].direction);
     std::vector<SkeletonPortal> patches;
     for (const SkeletonPortal& w : windows) {

@@ -74,4 +74,10 @@ bool EmbreeScene::occluded(glm::vec3 o, glm::vec3 d, float tMax) const {
     return ray.tfar < 0.0f;
 }
 
+bool EmbreeScene::segmentClear(glm::vec3 a, glm::vec3 b) const {
+    const glm::vec3 d = b - a;
+    const float length = glm::length(d);
+    return length <= 0.0f || !occluded(a, d / length, length * (1.0f - 1e-4f));
+}
+
 }  // namespace hollow

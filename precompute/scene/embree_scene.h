@@ -27,6 +27,11 @@ public:
 
     std::optional<EmbreeHit> intersect(glm::vec3 origin, glm::vec3 direction, float tMax) const;
     bool occluded(glm::vec3 origin, glm::vec3 direction, float tMax) const;
+    // True where a ray from origin along direction meets nothing: it leaves the scene.
+    bool escapes(glm::vec3 origin, glm::vec3 direction) const { return !occluded(origin, direction, 3.0e38f); }
+    // True where nothing lies between a and b (their own surfaces aside: the segment stops short of b
+    // by a 10^-4 of its length); a point sees itself.
+    bool segmentClear(glm::vec3 a, glm::vec3 b) const;
 
 private:
     RTCDevice device_ = nullptr;

@@ -206,4 +206,13 @@ SceneTables buildSceneTables(const Scene& scene, std::vector<std::string>& warni
     return t;
 }
 
+std::vector<glm::vec3> tablePositions(const SceneTables& tables) {
+    std::vector<glm::vec3> p;
+    p.reserve(3 * tables.triangles.size());
+    for (const gpu::Triangle& tri : tables.triangles) {
+        p.insert(p.end(), {tri.p0, tri.p1, tri.p2});
+    }
+    return p;
+}
+
 }  // namespace hollow

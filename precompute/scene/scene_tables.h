@@ -30,6 +30,10 @@ struct SceneTables {
 // A summary of `count` lights, none at infinity.
 gpu::SceneLights finiteLights(std::uint32_t count);
 
+// The tables' triangle corners, three per triangle in table order (what EmbreeScene takes: its hits then
+// name table triangles).
+std::vector<glm::vec3> tablePositions(const SceneTables& tables);
+
 // Throws InputError when the scene has no light with positive power.
 SceneTables buildSceneTables(const Scene& scene, std::vector<std::string>& warnings);
 

@@ -289,16 +289,13 @@ SkeletonPrecompute precomputeSkeleton(const Scene& scene, const SkeletonOptions&
     r.stages.push_back({"nearest-node grid", clock.lap(), r.nearestNode.node.size() * sizeof(std::uint32_t)});
 
     EmbreeScene embree(scene);
-    r.importance = computeImportancePoints(r.graph, r.light.position, [&](glm::vec3 a, glm::vec3 b) {
-        glm::vec3 d = b - a;
-        float len = glm::length(d);
-        return len <= 0.0f || !embree.occluded(a, d / len, len * (1.0f - 1e-4f));
-    });
+    r.importance = computeImportancePoints(r.graph, r.light.position,
+                                           [&](glm::vec3 a, glm::vec3 b) { return embree.segmentClear(a, b); });
     r.stages.push_back({"importance points", clock.lap(), r.importance.points.size() * sizeof(glm::vec3)});
     const std::optional<Bounds> inside = r.light.outside ? std::optional<Bounds>(sceneBounds(scene)) : std::nullopt;
     r.portals = findPortals(r.graph, r.importance, v.voidCells, r.dilation, inside ? &*inside : nullptr);
     if (r.light.outside) {
-        const EscapeTest escapes = [&](glm::vec3 o, glm::vec3 d) { return !embree.occluded(o, d, 3.0e38f); };
+        const EscapeTest escapes = [&](glm::vec3 o, glm::vec3 d) { return embree.escapes(o, d); };
         r.windows = findWindows(r.portals.portals, escapes, HOLLOW_MAX_WINDOWS);
         r.windowCoverage = windowCoverage(r.windows, nodesInside(r.graph, *inside), escapes);
     }

@@ -32,6 +32,7 @@ add_library(hollow_guide STATIC
   guide/field_roots.cpp
   guide/field_trial.cpp
   guide/guide_field.cpp
+  guide/pass_records.cpp
   guide/render_field.cpp
   guide/sun_patch.cpp)
 target_include_directories(hollow_guide PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

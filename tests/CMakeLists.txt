@@ -38,7 +38,7 @@ add_executable(hollow_host_tests app/bench/image_metrics_test.cpp film/adaptive_
   film/sampler_spec_test.cpp cpu/cpu_integrator_test.cpp
   app/film_resume_test.cpp app/guide_picture_test.cpp corpus/malformed_input_test.cpp fuzz/fuzz_regressions_test.cpp
   guide/directional_quadtree_test.cpp guide/field_record_share_test.cpp guide/field_trial_test.cpp guide/guide_field_test.cpp guide/guide_field_sampling_test.cpp
-  guide/sun_patch_test.cpp
+  guide/pass_records_test.cpp guide/sun_patch_test.cpp
   guide/guided_roulette_test.cpp scene/byte_archive_test.cpp scene/environment_sampling_test.cpp shared/light_groups_test.cpp
   support/chi_square.cpp)
 target_link_libraries(hollow_host_tests PRIVATE hollow_app hollow_warnings GTest::gtest_main nlohmann_json::nlohmann_json)

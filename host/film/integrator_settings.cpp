@@ -64,8 +64,10 @@ gpu::FrameBlock frameBlock(const gpu::FrameUniforms& frame, const std::vector<gp
     return b;
 }
 
+static_assert(kGuidedRouletteCopySlots == HOLLOW_MAX_PATH_SPLITS + 1u, "a slot per copy a camera path may split off");
+
 std::uint32_t copySlots(const IntegratorSettings& settings) {
-    return settings.sampler.guidedRoulette ? HOLLOW_MAX_PATH_SPLITS + 1u : 1u;
+    return settings.sampler.guidedRoulette ? kGuidedRouletteCopySlots : 1u;
 }
 
 SkeletonGuide skeletonGuide(const SkeletonPrecompute& skeleton) {

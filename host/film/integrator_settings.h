@@ -20,6 +20,16 @@ inline constexpr std::uint32_t kDefaultMaxDepth = 64;
 inline constexpr float kDefaultRouletteFloor = 0.8f;
 inline constexpr std::uint32_t kDefaultRouletteFloorDepth = 16;
 
+// GPU passes. A render that learns a guide field holds at most kFieldPassPaths camera paths a pass (its
+// field vertices: 79 MB, under lavapipe's 128 MiB storage range), and guided roulette gives each camera
+// path kGuidedRouletteCopySlots copy slots (copySlots). The default bound on a pass's slots holds that
+// many camera paths: with 2^20 a pass held 61680 of them, a 64x64 film's 16-sample field passes took
+// two (15 samples and 1), and the pass of one sample cost its bounces' fixed costs again (lavapipe,
+// 64x64, 95 spp, guide: 13 passes -> 10, Sponza 3.12 -> 3.05 s, the Cornell box 0.95 -> 0.92 s).
+inline constexpr std::uint32_t kFieldPassPaths = 65536;
+inline constexpr std::uint32_t kGuidedRouletteCopySlots = 17;
+inline constexpr std::uint32_t kDefaultMaxPathsPerPass = kFieldPassPaths * kGuidedRouletteCopySlots;
+
 // Which BVH the GPU kernels traverse. Auto: the four-wide one where its nodes are read through texel
 // buffers (a CPU device: gpu_scene.h), else the two-wide one.
 enum class BvhWidth { Auto, Two, Four };
@@ -45,7 +55,7 @@ struct IntegratorSettings {
     std::uint32_t rouletteDepth = 3;           // Russian roulette from this bounce on
     float rouletteFloor = kDefaultRouletteFloor;  // ... surviving with at least this probability
     std::uint32_t rouletteFloorDepth = kDefaultRouletteFloorDepth;  // ... at bounces before this one
-    std::uint32_t maxPathsPerPass = 1u << 20;  // GPU: bounds the queue buffers
+    std::uint32_t maxPathsPerPass = kDefaultMaxPathsPerPass;  // GPU: bounds the queue buffers
     bool timeTraversal = false;  // CPU: time every Embree call (RenderStats::traversalThreadSeconds)
     BvhWidth bvh = BvhWidth::Auto;  // GPU: the BVH the kernels traverse (--bvh)
     // GPU: read the scene's large arrays through device addresses even where they fit a binding (tests of

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstring>
 
+#include "guide/pass_records.h"
 #include "guide/render_field.h"
 #include "vk/check.h"
 
@@ -23,11 +24,6 @@ constexpr std::uint32_t kMinPassPaths = 65536;
 // The kernels' descriptor set (shared/layout.h's bindings).
 constexpr vk::Bindings kBindings{HOLLOW_BINDING_COUNT, BINDING_FRAME, HOLLOW_UNIFORM_BINDING_COUNT,
                                  BINDING_TEXEL_BVH_NODES, HOLLOW_TEXEL_BINDING_COUNT};
-
-// Passes of a render that learns a guide field hold at most this many camera paths: each keeps up to
-// HOLLOW_FIELD_RECORDED_DEPTHS field vertices (100 bytes each, 79 MB in all), under lavapipe's 128 MiB
-// storage buffer range.
-constexpr std::uint32_t kFieldPassPaths = 65536;
 
 // A pass holds at most this many samples of each pixel (where the film is small enough for several).
 constexpr std::uint32_t kMaxPassSamples = 64;
@@ -235,35 +231,31 @@ void WavefrontIntegrator::uploadField() {
 }
 
 // The pass's finished field vertices, path by path and bounce by bounce: the order does not depend on
-// how the pixels were split into passes.
+// how the pixels were split into passes. Read in place where the device shares memory with the host.
 void WavefrontIntegrator::learnFieldFromPass(std::uint32_t firstSample, std::uint32_t pathCount) {
-    std::vector<gpu::PathFieldState> states(pathCount);
-    vk::downloadBuffer(ctx_, pathFieldStates_, states.data(), states.size() * sizeof(gpu::PathFieldState));
+    std::vector<gpu::PathFieldState> copiedStates;
+    const auto* states = static_cast<const gpu::PathFieldState*>(pathFieldStates_.mapped);
+    if (!states) {
+        copiedStates.resize(pathCount);
+        vk::downloadBuffer(ctx_, pathFieldStates_, copiedStates.data(), pathCount * sizeof(gpu::PathFieldState));
+        states = copiedStates.data();
+    }
     std::uint32_t depths = 0;  // layers holding any vertex
-    for (const gpu::PathFieldState& s : states) {
-        depths = std::max<std::uint32_t>(depths, std::bit_width(s.recordedDepths));
+    for (std::uint32_t p = 0; p < pathCount; ++p) {
+        depths = std::max<std::uint32_t>(depths, std::bit_width(states[p].recordedDepths));
     }
     if (depths == 0) {
         return;
     }
-    // Read in place where the device shares memory with the host: only the recorded vertices are touched.
     std::vector<gpu::FieldVertex> copied;
-    const gpu::FieldVertex* vertices = static_cast<const gpu::FieldVertex*>(fieldVertices_.mapped);
+    const auto* vertices = static_cast<const gpu::FieldVertex*>(fieldVertices_.mapped);
     if (!vertices) {
         copied.resize(std::size_t(depths) * pathCount);
         vk::downloadBuffer(ctx_, fieldVertices_, copied.data(), copied.size() * sizeof(gpu::FieldVertex));
         vertices = copied.data();
     }
-    std::vector<gpu::GuideFieldRecord> records;
-    records.reserve(pathCount);
-    for (std::uint32_t p = 0; p < pathCount; ++p) {
-        for (std::uint32_t d = 0; d < depths; ++d) {
-            if ((states[p].recordedDepths >> d) & 1u) {
-                records.push_back(vertices[std::size_t(d) * pathCount + p].record);
-            }
-        }
-    }
-    field_->add(records.data(), records.size(), fieldRecordWeight(settings_, firstSample));
+    gatherPassRecords(states, vertices, pathCount, passRecords_);
+    field_->add(passRecords_.data(), passRecords_.size(), fieldRecordWeight(settings_, firstSample));
 }
 
 // Adaptive guiding: every node's c and s, and one learning record per path of the pass (placeholders

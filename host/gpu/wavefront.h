@@ -100,6 +100,7 @@ private:
     vk::Buffer guideSpatialNodes_, guideQuadNodes_, guideRootGrid_, fieldVertices_, pathFieldStates_;
     std::optional<AdaptiveGuide> adaptive_;
     std::optional<GuideField> field_;
+    std::vector<gpu::GuideFieldRecord> passRecords_;  // the last pass's, kept for its capacity
     std::optional<FieldTrial> trial_;
     GuideStage fieldStage_ = GuideStage::Fixed;  // what the frame renders a field render's samples at
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;

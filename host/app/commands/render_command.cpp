@@ -65,7 +65,7 @@ struct RenderArgs {
     bool deviceGiven = false;
     bool validate = false;
     bool quiet = false;
-    std::uint32_t maxPathsPerPass = 1u << 20;
+    std::uint32_t maxPathsPerPass = kDefaultMaxPathsPerPass;
     std::string samples;  // A:B
     std::string film;
     std::string resume;
@@ -593,7 +593,8 @@ Action addRenderCommand(CLI::App& app) {
                     "Paths in flight per pass, copies guided roulette may split off included (17 slots per "
                     "camera path); bounds the queue buffers. A pass takes about a quarter second: part of a "
                     "sample's pixels on a large film, up to 64 samples of every pixel on a small one; the "
-                    "image is the same either way (default 1048576)")
+                    "image is the same either way (default " + std::to_string(kDefaultMaxPathsPerPass) +
+                    ": 65536 camera paths of 17 slots, what a guide field render's pass holds at most)")
         ->check(CLI::Range(1024u, 1u << 24));
     cmd->add_option("--samples", args->samples,
                     "Render only the sample indices A to B - 1 (A:B), e.g. one shard of a render split across "

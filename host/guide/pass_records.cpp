@@ -1,0 +1,38 @@
+#include "guide/pass_records.h"
+
+#include <algorithm>
+#include <bit>
+
+#include <tbb/parallel_for.h>
+
+namespace hollow {
+
+void gatherPassRecords(const gpu::PathFieldState* states, const gpu::FieldVertex* vertices, std::uint32_t pathCount,
+                       std::vector<gpu::GuideFieldRecord>& records) {
+    // Where each path's records begin, and how many layers hold any vertex.
+    std::vector<std::uint32_t> first(std::size_t(pathCount) + 1u);
+    std::uint32_t depths = 0;
+    for (std::uint32_t p = 0; p < pathCount; ++p) {
+        const std::uint32_t recorded = states[p].recordedDepths;
+        first[p + 1] = first[p] + std::uint32_t(std::popcount(recorded));
+        depths = std::max<std::uint32_t>(depths, std::bit_width(recorded));
+    }
+    records.resize(first[pathCount]);
+    // Blocks of paths on the threads (the device idles meanwhile), each read layer by layer.
+    constexpr std::uint32_t kBlock = 8192;
+    tbb::parallel_for(std::uint32_t(0), (pathCount + kBlock - 1) / kBlock, [&](std::uint32_t block) {
+        const std::uint32_t begin = block * kBlock, end = std::min(pathCount, begin + kBlock);
+        for (std::uint32_t d = 0; d < depths; ++d) {
+            const gpu::FieldVertex* layer = vertices + std::size_t(d) * pathCount;
+            const std::uint32_t below = (1u << d) - 1u;
+            for (std::uint32_t p = begin; p < end; ++p) {
+                const std::uint32_t recorded = states[p].recordedDepths;
+                if ((recorded >> d) & 1u) {
+                    records[first[p] + std::uint32_t(std::popcount(recorded & below))] = layer[p].record;
+                }
+            }
+        }
+    });
+}
+
+}  // namespace hollow

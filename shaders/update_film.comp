@@ -5,15 +5,12 @@
 #extension GL_GOOGLE_include_directive : require
 #include "lib/bindings.glsl"
 #include "lib/copy_slots.glsl"
-#include "lib/field_vertices.glsl"
 #include "shared/guide_record.h"
 #include "shared/guided_roulette.h"
 
 void addPath(uint path, uint pixel) {
-    // through[k]: what copy slots 0 .. k gathered, what a field vertex of spare k finishes with, up to
-    // the last slot a copy took (slot 0 always): past it, through[k] is the whole path's. Most paths
-    // never split, and the array lives in memory on lavapipe: one slot, not all 17, costs a pass over it.
-    vec3 through[HOLLOW_MAX_PATH_SPLITS + 1u];
+    // Most paths never split: one slot to read. (The host finishes the field's vertices from the same
+    // slots: guide/pass_records.h.)
     uint used = (fieldLearning() ? pathFieldStates[path].usedSlots : 0u) | 1u;
     uint lastUsed = uint(findMSB(used));
     vec3 radiance = vec3(0.0);
@@ -21,14 +18,10 @@ void addPath(uint path, uint pixel) {
         if (((used >> c) & 1u) != 0u) {
             radiance += pathRadiance[copySlot(path, c)];
         }
-        through[c] = radiance;
     }
     // Non-finite records are skipped by the learner, as non-finite samples are here.
     if (guideLearning()) {
         finishGuideRecord(guideRecords[path], radiance, pixelMeanLuminance(filmSum[pixel]));
-    }
-    if (fieldLearning()) {
-        finishFieldVertices(path, through, lastUsed);
     }
     if (any(isnan(radiance)) || any(isinf(radiance))) {
         atomicAdd(counters.nonFiniteCount, 1u);

@@ -230,31 +230,24 @@ void WavefrontIntegrator::uploadField() {
     }
 }
 
-// The pass's finished field vertices, path by path and bounce by bounce: the order does not depend on
-// how the pixels were split into passes. Read in place where the device shares memory with the host.
+// The pass's field vertices, finished with what their paths gathered, path by path and bounce by bounce:
+// the order does not depend on how the pixels were split into passes.
 void WavefrontIntegrator::learnFieldFromPass(std::uint32_t firstSample, std::uint32_t pathCount) {
-    std::vector<gpu::PathFieldState> copiedStates;
-    const auto* states = static_cast<const gpu::PathFieldState*>(pathFieldStates_.mapped);
-    if (!states) {
-        copiedStates.resize(pathCount);
-        vk::downloadBuffer(ctx_, pathFieldStates_, copiedStates.data(), pathCount * sizeof(gpu::PathFieldState));
-        states = copiedStates.data();
-    }
-    std::uint32_t depths = 0;  // layers holding any vertex
+    std::vector<gpu::PathFieldState> statesCopy;
+    const gpu::PathFieldState* states = vk::hostView(ctx_, pathFieldStates_, pathCount, statesCopy);
+    std::uint32_t depths = 0, slots = 0;  // layers holding any vertex, copy slots holding any radiance
     for (std::uint32_t p = 0; p < pathCount; ++p) {
         depths = std::max<std::uint32_t>(depths, std::bit_width(states[p].recordedDepths));
+        slots = std::max<std::uint32_t>(slots, std::bit_width(states[p].usedSlots));
     }
     if (depths == 0) {
         return;
     }
-    std::vector<gpu::FieldVertex> copied;
-    const auto* vertices = static_cast<const gpu::FieldVertex*>(fieldVertices_.mapped);
-    if (!vertices) {
-        copied.resize(std::size_t(depths) * pathCount);
-        vk::downloadBuffer(ctx_, fieldVertices_, copied.data(), copied.size() * sizeof(gpu::FieldVertex));
-        vertices = copied.data();
-    }
-    gatherPassRecords(states, vertices, pathCount, passRecords_);
+    std::vector<gpu::FieldVertex> verticesCopy;
+    std::vector<glm::vec3> radianceCopy;
+    const gpu::FieldVertex* vertices = vk::hostView(ctx_, fieldVertices_, std::size_t(depths) * pathCount, verticesCopy);
+    const glm::vec3* slotRadiance = vk::hostView(ctx_, radiance_, std::size_t(slots) * pathCount, radianceCopy);
+    gatherPassRecords(states, vertices, slotRadiance, pathCount, passRecords_);
     field_->add(passRecords_.data(), passRecords_.size(), fieldRecordWeight(settings_, firstSample));
 }
 

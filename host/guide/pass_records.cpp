@@ -5,10 +5,27 @@
 
 #include <tbb/parallel_for.h>
 
-namespace hollow {
+#include "shared/field_vertex_finish.h"
 
-void gatherPassRecords(const gpu::PathFieldState* states, const gpu::FieldVertex* vertices, std::uint32_t pathCount,
-                       std::vector<gpu::GuideFieldRecord>& records) {
+namespace hollow {
+namespace {
+
+// What path p's used copy slots 0 .. last gathered, added in slot order.
+glm::vec3 gatheredThrough(const glm::vec3* slotRadiance, std::uint32_t pathCount, std::uint32_t p,
+                          std::uint32_t usedSlots, std::uint32_t last) {
+    glm::vec3 radiance(0.0f);
+    for (std::uint32_t c = 0; c <= last; ++c) {
+        if ((usedSlots >> c) & 1u) {
+            radiance += slotRadiance[std::size_t(c) * pathCount + p];
+        }
+    }
+    return radiance;
+}
+
+}  // namespace
+
+void gatherPassRecords(const gpu::PathFieldState* states, const gpu::FieldVertex* vertices,
+                       const glm::vec3* slotRadiance, std::uint32_t pathCount, std::vector<gpu::GuideFieldRecord>& records) {
     // Where each path's records begin, and how many layers hold any vertex.
     std::vector<std::uint32_t> first(std::size_t(pathCount) + 1u);
     std::uint32_t depths = 0;
@@ -26,10 +43,14 @@ void gatherPassRecords(const gpu::PathFieldState* states, const gpu::FieldVertex
             const gpu::FieldVertex* layer = vertices + std::size_t(d) * pathCount;
             const std::uint32_t below = (1u << d) - 1u;
             for (std::uint32_t p = begin; p < end; ++p) {
-                const std::uint32_t recorded = states[p].recordedDepths;
-                if ((recorded >> d) & 1u) {
-                    records[first[p] + std::uint32_t(std::popcount(recorded & below))] = layer[p].record;
-                }
+                const gpu::PathFieldState& s = states[p];
+                if (((s.recordedDepths >> d) & 1u) == 0u) continue;
+                const gpu::FieldVertex& v = layer[p];
+                const std::uint32_t used = s.usedSlots | 1u;
+                const glm::vec3 through = gatheredThrough(slotRadiance, pathCount, p, used,
+                                                          std::min<std::uint32_t>(v.spare, std::bit_width(used) - 1u));
+                records[first[p] + std::uint32_t(std::popcount(s.recordedDepths & below))] =
+                    gpu::finishFieldVertex(v, through);
             }
         }
     });

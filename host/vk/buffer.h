@@ -37,6 +37,18 @@ void destroyBuffer(Context& ctx, Buffer& buffer);
 void uploadBuffer(Context& ctx, Buffer& buffer, const void* data, VkDeviceSize size);
 void downloadBuffer(Context& ctx, const Buffer& buffer, void* data, VkDeviceSize size);
 
+// The buffer's first `count` elements as the host reads them: in place where it is mapped, else
+// downloaded into `copy`.
+template <typename T>
+const T* hostView(Context& ctx, const Buffer& buffer, std::size_t count, std::vector<T>& copy) {
+    if (buffer.mapped) {
+        return static_cast<const T*>(buffer.mapped);
+    }
+    copy.resize(count);
+    downloadBuffer(ctx, buffer, copy.data(), count * sizeof(T));
+    return copy.data();
+}
+
 // A buffer made by `create` (createBuffer's signature) holding `data`; one element when it is empty.
 template <typename T, typename Create>
 Buffer createFilled(Context& ctx, const std::string& name, const std::vector<T>& data, Create&& create) {

@@ -1,7 +1,8 @@
 // The guide field's records in the wavefront (shared/field_record.h), from each camera path's first copy:
-// the shade stage begins a field vertex per recorded bounce, the shadow stage adds the vertex's own light
-// sample to it, and the film update finishes every one with what the copy slots its continuation owned
-// (its own and its spare ones: every copy split off below it) gathered.
+// the shade stage begins a field vertex per recorded bounce and the shadow stage adds the vertex's own
+// light sample to it; after the pass the host finishes every one with what the copy slots its
+// continuation owned (its own and its spare ones: every copy split off below it) gathered
+// (guide/pass_records.h).
 #ifndef HOLLOW_FIELD_VERTICES_GLSL
 #define HOLLOW_FIELD_VERTICES_GLSL
 #include "lib/bindings.glsl"
@@ -29,17 +30,6 @@ void addOwnLight(uint depth, uint path, vec3 radiance) {
         uint i = fieldVertexIndex(depth, path);
         fieldVertices[i].radianceBefore += radiance;
         fieldVertices[i].ownLight += radiance;
-    }
-}
-
-// through[k]: the radiance of the path's copy slots 0 .. k, for k up to lastUsed (the path's last used
-// slot; beyond it, the same as at it).
-void finishFieldVertices(uint path, vec3 through[HOLLOW_MAX_PATH_SPLITS + 1u], uint lastUsed) {
-    // Only the recorded depths: a row of lanes loops as often as its lane with the most of them.
-    for (uint depths = pathFieldStates[path].recordedDepths; depths != 0u; depths &= depths - 1u) {
-        uint i = fieldVertexIndex(uint(findLSB(depths)), path);
-        FieldVertex v = fieldVertices[i];
-        fieldVertices[i].record = finishFieldVertex(v, through[min(v.spare, lastUsed)]);
     }
 }
 

@@ -9,6 +9,7 @@
 #ifndef HOLLOW_FIELD_RECORD_H
 #define HOLLOW_FIELD_RECORD_H
 #include "shared/field_record_share.h"
+#include "shared/field_vertex_finish.h"
 #include "shared/path_vertex.h"
 
 HOLLOW_BEGIN
@@ -41,25 +42,6 @@ HOLLOW_FN FieldVertex beginFieldVertex(GuideWorkItem guide, PathHit hit, VertexR
     f.throughputIn = hit.throughput;
     f.spare = 0u;
     return f;
-}
-
-HOLLOW_FN float perThroughput(float gathered, float throughput) {
-    return throughput > 0.0f ? gathered / throughput : 0.0f;
-}
-
-HOLLOW_FN float luminancePerThroughput(vec3 gathered, vec3 throughput) {
-    return max(0.0f, luminance(vec3(perThroughput(gathered.x, throughput.x), perThroughput(gathered.y, throughput.y),
-                                    perThroughput(gathered.z, throughput.z))));
-}
-
-// The record once the path has ended with radiance pathRadiance.
-HOLLOW_FN GuideFieldRecord finishFieldVertex(FieldVertex f, vec3 pathRadiance) {
-    vec3 gathered = pathRadiance - f.radianceBefore;
-    GuideFieldRecord r = f.record;
-    r.radiance = luminancePerThroughput(gathered, f.throughputAfter);
-    r.outgoing = luminancePerThroughput(gathered + f.ownLight, f.throughputIn);
-    r.direct = luminancePerThroughput(f.ownLight, f.throughputIn);
-    return r;
 }
 
 HOLLOW_END

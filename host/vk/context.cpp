@@ -247,6 +247,12 @@ void destroyContext(Context& ctx) {
         if (ctx.commandPool) {
             vkDestroyCommandPool(ctx.device, ctx.commandPool, nullptr);
         }
+        for (auto& [key, compiled] : ctx.compiledPipelines) {
+            for (VkPipeline p : compiled.pipelines) vkDestroyPipeline(ctx.device, p, nullptr);
+            vkDestroyPipelineLayout(ctx.device, compiled.layout, nullptr);
+            vkDestroyDescriptorSetLayout(ctx.device, compiled.setLayout, nullptr);
+        }
+        ctx.compiledPipelines.clear();
         vkDestroyDevice(ctx.device, nullptr);
     }
     if (ctx.messenger) {

@@ -2,6 +2,7 @@
 #pragma once
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,13 @@ struct DeviceInfo {
     int rank = 0;           // discrete > integrated > virtual > CPU
 };
 
+// Compute pipelines and their layouts as vk/pipelines.h's createPipelineSet made them.
+struct CompiledPipelines {
+    VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout layout = VK_NULL_HANDLE;
+    std::vector<VkPipeline> pipelines;
+};
+
 struct Context {
     VkInstance instance = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
@@ -39,6 +47,11 @@ struct Context {
     VkDeviceSize maxMemoryAllocationSize = 0;  // VkPhysicalDeviceMaintenance3Properties: one buffer's bound
     bool timestampsSupported = false;
     DeviceInfo info;
+    // Every pipeline set made so far, by what it was made from (createPipelineSet), kept until the context
+    // is destroyed: a render that makes one made before (a bench run after its warm-up, the kernels a
+    // field trial compiles again once it retires the field) takes it from here. Lavapipe took 0.15 s to
+    // make the wavefront's set each time, and its VkPipelineCache keeps nothing between calls.
+    std::map<std::string, CompiledPipelines> compiledPipelines;
     // Validation-layer warnings and errors seen so far; any is a failure in tests and with --validate.
     std::atomic<std::uint32_t> validationMessages{0};
 

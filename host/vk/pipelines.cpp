@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "vk/check.h"
 
@@ -50,6 +51,54 @@ VkDescriptorType descriptorType(const Bindings& b, std::uint32_t binding) {
     return VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
 }
 
+// What a set is made from, as bytes: the shaders (their code is the program's, so its address names it),
+// the specialization, which are compiled, the bindings and the push constants.
+std::string pipelineKey(Bindings b, std::uint32_t pushConstantBytes, const std::vector<ShaderCode>& shaders,
+                        const std::vector<std::uint32_t>& specialization, const std::vector<bool>& compiled) {
+    std::string key;
+    auto add = [&key](const auto& value) { key.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
+    add(b.storage), add(b.uniformFirst), add(b.uniform), add(b.texelFirst), add(b.texel), add(pushConstantBytes);
+    for (std::size_t i = 0; i < shaders.size(); ++i) {
+        add(shaders[i].words), add(shaders[i].bytes);
+        add(compiled.empty() || compiled[i]);
+    }
+    for (std::uint32_t v : specialization) add(v);
+    return key;
+}
+
+CompiledPipelines compilePipelines(Context& ctx, Bindings bindingCounts, std::uint32_t pushConstantBytes,
+                                   const std::vector<ShaderCode>& shaders,
+                                   const std::vector<std::uint32_t>& specialization, const std::vector<bool>& compiled) {
+    CompiledPipelines c;
+    try {
+        std::vector<VkDescriptorSetLayoutBinding> bindings;
+        for (std::uint32_t i : bindingNumbers(bindingCounts)) {
+            bindings.push_back({i, descriptorType(bindingCounts, i), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+        }
+        VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+        setInfo.bindingCount = std::uint32_t(bindings.size());
+        setInfo.pBindings = bindings.data();
+        HOLLOW_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &c.setLayout));
+        VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
+        VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+        layoutInfo.setLayoutCount = 1;
+        layoutInfo.pSetLayouts = &c.setLayout;
+        layoutInfo.pushConstantRangeCount = 1;
+        layoutInfo.pPushConstantRanges = &range;
+        HOLLOW_VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &c.layout));
+        for (std::size_t i = 0; i < shaders.size(); ++i) {
+            const bool compile = compiled.empty() || compiled[i];
+            c.pipelines.push_back(compile ? createPipeline(ctx, c.layout, shaders[i], specialization) : VK_NULL_HANDLE);
+        }
+    } catch (...) {
+        for (VkPipeline p : c.pipelines) vkDestroyPipeline(ctx.device, p, nullptr);
+        if (c.layout) vkDestroyPipelineLayout(ctx.device, c.layout, nullptr);
+        if (c.setLayout) vkDestroyDescriptorSetLayout(ctx.device, c.setLayout, nullptr);
+        throw;
+    }
+    return c;
+}
+
 }  // namespace
 
 PipelineSet createPipelineSet(Context& ctx, Bindings bindingCounts, std::uint32_t pushConstantBytes,
@@ -65,23 +114,19 @@ PipelineSet createPipelineSet(Context& ctx, Bindings bindingCounts, std::uint32_
                                                                          bindingCounts.uniformFirst + bindingCounts.uniform)) {
         throw std::logic_error("createPipelineSet: texel bindings among the buffer ones");
     }
+    const std::string key = pipelineKey(bindingCounts, pushConstantBytes, shaders, specialization, compiled);
+    auto found = ctx.compiledPipelines.find(key);
+    if (found == ctx.compiledPipelines.end()) {
+        found = ctx.compiledPipelines
+                    .emplace(key, compilePipelines(ctx, bindingCounts, pushConstantBytes, shaders, specialization, compiled))
+                    .first;
+    }
     PipelineSet set;
     set.bindings = bindingCounts;
-    std::vector<VkDescriptorSetLayoutBinding> bindings;
-    for (std::uint32_t i : bindingNumbers(bindingCounts)) {
-        bindings.push_back({i, descriptorType(bindingCounts, i), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-    }
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = std::uint32_t(bindings.size());
-    setInfo.pBindings = bindings.data();
-    HOLLOW_VK_CHECK(vkCreateDescriptorSetLayout(ctx.device, &setInfo, nullptr, &set.setLayout));
-    VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushConstantBytes};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &set.setLayout;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &range;
-    HOLLOW_VK_CHECK(vkCreatePipelineLayout(ctx.device, &layoutInfo, nullptr, &set.layout));
+    set.setLayout = found->second.setLayout;
+    set.layout = found->second.layout;
+    set.pipelines = found->second.pipelines;
+    for (const ShaderCode& shader : shaders) set.names.push_back(shader.name);
     std::vector<VkDescriptorPoolSize> poolSizes{{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, bindingCounts.storage}};
     if (bindingCounts.uniform > 0) poolSizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, bindingCounts.uniform});
     if (bindingCounts.texel > 0) poolSizes.push_back({VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, bindingCounts.texel});
@@ -94,22 +139,17 @@ PipelineSet createPipelineSet(Context& ctx, Bindings bindingCounts, std::uint32_
     alloc.descriptorPool = set.pool;
     alloc.descriptorSetCount = 1;
     alloc.pSetLayouts = &set.setLayout;
-    HOLLOW_VK_CHECK(vkAllocateDescriptorSets(ctx.device, &alloc, &set.set));
-    for (std::size_t i = 0; i < shaders.size(); ++i) {
-        const bool compile = compiled.empty() || compiled[i];
-        set.pipelines.push_back(compile ? createPipeline(ctx, set.layout, shaders[i], specialization) : VK_NULL_HANDLE);
-        set.names.push_back(shaders[i].name);
+    VkResult r = vkAllocateDescriptorSets(ctx.device, &alloc, &set.set);
+    if (r != VK_SUCCESS) {
+        vkDestroyDescriptorPool(ctx.device, set.pool, nullptr);
+        HOLLOW_VK_CHECK(r);
     }
     return set;
 }
 
+// The pipelines and layouts stay with the context (Context::compiledPipelines).
 void destroyPipelineSet(Context& ctx, PipelineSet& set) {
-    for (VkPipeline p : set.pipelines) {
-        vkDestroyPipeline(ctx.device, p, nullptr);
-    }
     if (set.pool) vkDestroyDescriptorPool(ctx.device, set.pool, nullptr);
-    if (set.layout) vkDestroyPipelineLayout(ctx.device, set.layout, nullptr);
-    if (set.setLayout) vkDestroyDescriptorSetLayout(ctx.device, set.setLayout, nullptr);
     set = PipelineSet{};
 }
 

@@ -30,6 +30,8 @@ struct Bindings {
     }
 };
 
+// The set owns its descriptor pool and set; its layouts and pipelines are the context's
+// (Context::compiledPipelines), shared by every set made from the same shaders and constants.
 struct PipelineSet {
     Bindings bindings;
     VkDescriptorSetLayout setLayout = VK_NULL_HANDLE;
@@ -40,7 +42,8 @@ struct PipelineSet {
     std::vector<std::string> names;
 };
 
-// specialization[i] is the value of every shader's constant_id i (32-bit: uint, or 0/1 for bool).
+// specialization[i] is the value of every shader's constant_id i (32-bit: uint, or 0/1 for bool). The
+// pipelines are compiled once per context for the same shaders, constants, compiled flags and bindings.
 // compiled[i] false leaves shader i's pipeline VK_NULL_HANDLE (one its user never binds: compiling
 // costs lavapipe up to a fifth of a second a kernel); empty compiles them all.
 PipelineSet createPipelineSet(Context& ctx, Bindings bindingCounts, std::uint32_t pushConstantBytes,

@@ -29,6 +29,7 @@ void main() {
     }
     if (fieldLearning()) {
         pathFieldStates[i].recordedDepths = 0u;
+        pathFieldStates[i].litDepths = 0u;
         pathFieldStates[i].estimate = 0.0;  // until the first vertex: what a miss brings
         pathFieldStates[i].usedSlots = 1u;  // the copies splitting adds mark theirs
     }

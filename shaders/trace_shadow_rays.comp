@@ -20,7 +20,7 @@ void main() {
             recordDirectLight(guideRecords[item.pixel], push.depth, item.radiance);
         }
         if (fieldLearning() && copyIndexOf(item.pixel) == 0u) {  // the camera path's first copy
-            addOwnLight(push.depth, cameraPathOf(item.pixel), item.radiance);
+            markOwnLightArrived(push.depth, cameraPathOf(item.pixel));
         }
     }
 }

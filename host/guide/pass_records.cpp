@@ -45,7 +45,13 @@ void gatherPassRecords(const gpu::PathFieldState* states, const gpu::FieldVertex
             for (std::uint32_t p = begin; p < end; ++p) {
                 const gpu::PathFieldState& s = states[p];
                 if (((s.recordedDepths >> d) & 1u) == 0u) continue;
-                const gpu::FieldVertex& v = layer[p];
+                gpu::FieldVertex v = layer[p];
+                // Its light sample as field_vertices.glsl left it: in the vertex, marked where it arrived.
+                if ((s.litDepths >> d) & 1u) {
+                    v.radianceBefore += v.ownLight;
+                } else {
+                    v.ownLight = glm::vec3(0.0f);
+                }
                 const std::uint32_t used = s.usedSlots | 1u;
                 const glm::vec3 through = gatheredThrough(slotRadiance, pathCount, p, used,
                                                           std::min<std::uint32_t>(v.spare, std::bit_width(used) - 1u));

@@ -1,7 +1,7 @@
 // The guide field's records in the wavefront (shared/field_record.h), from each camera path's first copy:
-// the shade stage begins a field vertex per recorded bounce and the shadow stage adds the vertex's own
-// light sample to it; after the pass the host finishes every one with what the copy slots its
-// continuation owned (its own and its spare ones: every copy split off below it) gathered
+// the shade stage begins a field vertex per recorded bounce, with its light sample as that would arrive,
+// and the shadow stage marks whether it did; after the pass the host finishes every one with what the
+// copy slots its continuation owned (its own and its spare ones: every copy split off below it) gathered
 // (guide/pass_records.h).
 #ifndef HOLLOW_FIELD_VERTICES_GLSL
 #define HOLLOW_FIELD_VERTICES_GLSL
@@ -23,13 +23,12 @@ void storeFieldVertex(uint depth, uint path, FieldVertex v) {
     pathFieldStates[path].recordedDepths |= 1u << depth;
 }
 
-// The vertex's light sample arrived: it is part of what the vertex sent back, not of what its
-// continuation gathered.
-void addOwnLight(uint depth, uint path, vec3 radiance) {
+// The vertex's light sample arrived: the host adds it (FieldVertex.ownLight, written when the vertex
+// began) to what the vertex sent back, not to what its continuation gathered. A bit in the path's state,
+// not a read and write of the vertex, whose layer is megabytes wide and out of the cache by then.
+void markOwnLightArrived(uint depth, uint path) {
     if (holdsFieldVertex(depth, path)) {
-        uint i = fieldVertexIndex(depth, path);
-        fieldVertices[i].radianceBefore += radiance;
-        fieldVertices[i].ownLight += radiance;
+        pathFieldStates[path].litDepths |= 1u << depth;
     }
 }
 

@@ -41,13 +41,18 @@ GuideWorkItem guideOfHit(uint hitIndex, Surface surf) {
     return noGuide(frame, vec3(0.0, 0.0, 1.0));
 }
 
+// What the vertex's light sample brings where its shadow ray is not occluded.
+vec3 shadowLight(VertexResult result, GuideWorkItem guide) {
+    return result.shadowRay ? result.shadowRadiance * shadowWeight(guide, result) : vec3(0.0);
+}
+
 void pushShadow(VertexResult result, GuideWorkItem guide, uint slot) {
     ShadowWorkItem shadow;
     shadow.origin = result.shadowOrigin;
     shadow.direction = result.shadowDirection;
     shadow.tMax = result.shadowTMax;
     shadow.pixel = slot;
-    shadow.radiance = result.shadowRadiance * shadowWeight(guide, result);
+    shadow.radiance = shadowLight(result, guide);
     uint at = atomicAdd(counters.shadowCount, 1u);
     shadowQueue[at] = shadow;
 }
@@ -76,7 +81,8 @@ void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, float survival,
         recordVertex(guideRecords[slot], push.depth, guide, result);
     }
     if (fieldLearning() && copyIndexOf(slot) == 0u && fieldVertexRecorded(frame, hit, guide, result)) {
-        FieldVertex v = beginFieldVertex(guide, hit, result, pathRadiance[slot], vec3(0.0));
+        // Its light sample as it will arrive if unoccluded; the shadow stage marks whether it did.
+        FieldVertex v = beginFieldVertex(guide, hit, result, pathRadiance[slot], shadowLight(result, guide));
         v.spare = spare;
         storeFieldVertex(push.depth, cameraPathOf(slot), v);
     }

@@ -487,9 +487,10 @@ HOLLOW_STATIC_ASSERT_SIZE(GuideFieldRecord, 48);
 // what finishing it needs.
 struct FieldVertex {
     GuideFieldRecord record;
-    vec3 radianceBefore;  // the path's radiance after the vertex's own emission and light sample
+    vec3 radianceBefore;  // the path's radiance after the vertex's own emission and light sample (the
+                          // kernels: before the light sample, which the host adds where it arrived)
     vec3 throughputAfter; // the continuation's throughput
-    vec3 ownLight;        // what the vertex's light sample added
+    vec3 ownLight;        // what the vertex's light sample added (the kernels: would add, unoccluded)
     vec3 throughputIn;    // the throughput that reached the vertex
     uint spare;           // kernels: the copy slots after the vertex's own that its continuation's copies
                           // may take (guided_roulette.h): what it gathers is in all of them
@@ -514,8 +515,9 @@ struct PathFieldState {
     uint recordedDepths;  // bit d: the vertex of bounce d holds a field vertex
     float estimate;       // guided roulette's I (pathEstimate)
     uint usedSlots;       // bit c: copy slot c of the camera path holds a copy's radiance
+    uint litDepths;       // bit d: the light sample of bounce d's field vertex arrived (was not occluded)
 };
-HOLLOW_STATIC_ASSERT_SIZE(PathFieldState, 12);
+HOLLOW_STATIC_ASSERT_SIZE(PathFieldState, 16);
 
 // Per copy slot of a pass (copy slot c of camera path i at c * pathCount + i: lib/copy_slots.glsl): the copy's
 // random-number branch and the slots after its own that its own copies may take (guided_roulette.h).

@@ -1,6 +1,7 @@
 // A pass's field vertices, laid out by bounce, finished and gathered into the field's order
 // (guide/pass_records.h): path by path, bounce by bounce, whatever the layers and thread blocks they were
-// read in, each finished with what its path's copy slots up to its spare one gathered.
+// read in, each finished with what its path's copy slots up to its spare one gathered and with its light
+// sample where that arrived.
 #include <random>
 
 #include <gtest/gtest.h>
@@ -29,6 +30,7 @@ Pass randomPass(std::uint32_t pathCount, std::uint32_t seed) {
     for (gpu::PathFieldState& s : pass.states) {
         s.recordedDepths = rng() % 4 == 0 ? 0u : std::uint32_t(rng()) & ((1u << HOLLOW_FIELD_RECORDED_DEPTHS) - 1u);
         s.usedSlots = rng() % 8 == 0 ? (std::uint32_t(rng()) & ((1u << kSlots) - 1u)) | 1u : 1u;
+        s.litDepths = std::uint32_t(rng()) & ((1u << HOLLOW_FIELD_RECORDED_DEPTHS) - 1u);
     }
     pass.vertices.resize(std::size_t(HOLLOW_FIELD_RECORDED_DEPTHS) * pathCount);
     for (std::uint32_t d = 0; d < HOLLOW_FIELD_RECORDED_DEPTHS; ++d) {
@@ -58,29 +60,35 @@ glm::vec3 expectedThrough(const Pass& pass, std::uint32_t pathCount, std::uint32
 }
 
 // Across several of the gather's thread blocks.
-TEST(PassRecords, ArePathByPathAndBounceByBounceFinishedWithTheirContinuationsSlots) {
+TEST(PassRecords, ArePathByPathAndBounceByBounceFinishedWithTheirContinuationsSlotsAndLightSamples) {
     const std::uint32_t pathCount = 20000;
     const Pass pass = randomPass(pathCount, 7);
     std::vector<gpu::GuideFieldRecord> records(3 * std::size_t(pathCount) * HOLLOW_FIELD_RECORDED_DEPTHS);  // a larger pass's
     gatherPassRecords(pass.states.data(), pass.vertices.data(), pass.slotRadiance.data(), pathCount, records);
-    std::size_t i = 0, split = 0;
+    std::size_t i = 0, split = 0, unlit = 0;
     for (std::uint32_t p = 0; p < pathCount; ++p) {
         for (std::uint32_t d = 0; d < HOLLOW_FIELD_RECORDED_DEPTHS; ++d) {
             if (((pass.states[p].recordedDepths >> d) & 1u) == 0u) continue;
             ASSERT_LT(i, records.size());
             ASSERT_EQ(records[i].leaf, p) << "record " << i;
             ASSERT_EQ(records[i].direction.x, float(d)) << "record " << i;
-            const gpu::FieldVertex& v = pass.vertices[std::size_t(d) * pathCount + p];
+            // As the CPU backend begins it: the light sample in both sums where it arrived, else in neither.
+            gpu::FieldVertex v = pass.vertices[std::size_t(d) * pathCount + p];
+            const bool lit = (pass.states[p].litDepths >> d) & 1u;
+            v.radianceBefore = lit ? v.radianceBefore + v.ownLight : v.radianceBefore;
+            v.ownLight = lit ? v.ownLight : glm::vec3(0.0f);
             const gpu::GuideFieldRecord want = gpu::finishFieldVertex(v, expectedThrough(pass, pathCount, p, v.spare));
             ASSERT_EQ(records[i].radiance, want.radiance) << "record " << i;
             ASSERT_EQ(records[i].outgoing, want.outgoing) << "record " << i;
             ASSERT_EQ(records[i].direct, want.direct) << "record " << i;
             split += pass.states[p].usedSlots != 1u && v.spare > 0u;
+            unlit += !lit;
             ++i;
         }
     }
     EXPECT_EQ(records.size(), i);
     EXPECT_GT(split, 1000u);  // the copies' slots were exercised
+    EXPECT_GT(unlit, 10000u);  // and occluded light samples
 }
 
 TEST(PassRecords, NoneWhereNoPathRecorded) {

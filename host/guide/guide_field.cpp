@@ -62,12 +62,12 @@ std::uint32_t GuideField::leafAt(std::uint32_t entry, glm::vec3 p) const {
     return i;
 }
 
-// Records go to their leaves in parallel, each leaf's in their given order: the sums, and so the field,
-// do not depend on the thread count. A record names the leaf its vertex found in this pass's field.
 std::size_t GuideField::sunPatchRootCount() const {
     return std::size_t(std::count_if(roots_.begin(), roots_.end(), [](const FieldRoot& r) { return r.portalIsSunPatch; }));
 }
 
+// Records go to their leaves in parallel, each leaf's in their given order: the sums, and so the field,
+// do not depend on the thread count. A record names the leaf its vertex found in this pass's field.
 void GuideField::add(const gpu::GuideFieldRecord* records, std::size_t count, double weight) {
     if (count >= HOLLOW_INVALID_INDEX) throw std::invalid_argument("too many guide field records in one call");
     // Counting sort by leaf, stable, in buffers kept between calls (a sample's records at a time).

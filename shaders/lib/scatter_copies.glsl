@@ -46,13 +46,14 @@ vec3 shadowLight(VertexResult result, GuideWorkItem guide) {
     return result.shadowRay ? result.shadowRadiance * shadowWeight(guide, result) : vec3(0.0);
 }
 
-void pushShadow(VertexResult result, GuideWorkItem guide, uint slot) {
+// light: shadowLight's, what the ray carries.
+void pushShadow(VertexResult result, vec3 light, uint slot) {
     ShadowWorkItem shadow;
     shadow.origin = result.shadowOrigin;
     shadow.direction = result.shadowDirection;
     shadow.tMax = result.shadowTMax;
     shadow.pixel = slot;
-    shadow.radiance = shadowLight(result, guide);
+    shadow.radiance = light;
     uint at = atomicAdd(counters.shadowCount, 1u);
     shadowQueue[at] = shadow;
 }
@@ -77,17 +78,18 @@ void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, float survival,
         atomicAdd(counters.rouletteEnded, 1u);
     }
     result.emitted = emitted;
+    const vec3 light = shadowLight(result, guide);
     if (guideLearning()) {
         recordVertex(guideRecords[slot], push.depth, guide, result);
     }
     if (fieldLearning() && copyIndexOf(slot) == 0u && fieldVertexRecorded(frame, hit, guide, result)) {
         // Its light sample as it will arrive if unoccluded; the shadow stage marks whether it did.
-        FieldVertex v = beginFieldVertex(guide, hit, result, pathRadiance[slot], shadowLight(result, guide));
+        FieldVertex v = beginFieldVertex(guide, hit, result, pathRadiance[slot], light);
         v.spare = spare;
         storeFieldVertex(push.depth, cameraPathOf(slot), v);
     }
     if (result.shadowRay) {
-        pushShadow(result, guide, slot);
+        pushShadow(result, light, slot);
     }
     if (result.continues) {
         pushContinuation(result, slot, hit.branch, spare);

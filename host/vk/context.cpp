@@ -241,17 +241,20 @@ void createContext(Context& ctx, const ContextOptions& options) {
     }
 }
 
+void destroyCompiledPipelines(VkDevice device, CompiledPipelines& compiled) {
+    for (VkPipeline p : compiled.pipelines) vkDestroyPipeline(device, p, nullptr);
+    if (compiled.layout) vkDestroyPipelineLayout(device, compiled.layout, nullptr);
+    if (compiled.setLayout) vkDestroyDescriptorSetLayout(device, compiled.setLayout, nullptr);
+    compiled = CompiledPipelines{};
+}
+
 void destroyContext(Context& ctx) {
     if (ctx.device) {
         vkDeviceWaitIdle(ctx.device);
         if (ctx.commandPool) {
             vkDestroyCommandPool(ctx.device, ctx.commandPool, nullptr);
         }
-        for (auto& [key, compiled] : ctx.compiledPipelines) {
-            for (VkPipeline p : compiled.pipelines) vkDestroyPipeline(ctx.device, p, nullptr);
-            vkDestroyPipelineLayout(ctx.device, compiled.layout, nullptr);
-            vkDestroyDescriptorSetLayout(ctx.device, compiled.setLayout, nullptr);
-        }
+        for (auto& [key, compiled] : ctx.compiledPipelines) destroyCompiledPipelines(ctx.device, compiled);
         ctx.compiledPipelines.clear();
         vkDestroyDevice(ctx.device, nullptr);
     }

@@ -33,6 +33,8 @@ struct CompiledPipelines {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     std::vector<VkPipeline> pipelines;
 };
+// Destroys what `compiled` holds (null handles skipped).
+void destroyCompiledPipelines(VkDevice device, CompiledPipelines& compiled);
 
 struct Context {
     VkInstance instance = VK_NULL_HANDLE;

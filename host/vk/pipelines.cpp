@@ -91,9 +91,7 @@ CompiledPipelines compilePipelines(Context& ctx, Bindings bindingCounts, std::ui
             c.pipelines.push_back(compile ? createPipeline(ctx, c.layout, shaders[i], specialization) : VK_NULL_HANDLE);
         }
     } catch (...) {
-        for (VkPipeline p : c.pipelines) vkDestroyPipeline(ctx.device, p, nullptr);
-        if (c.layout) vkDestroyPipelineLayout(ctx.device, c.layout, nullptr);
-        if (c.setLayout) vkDestroyDescriptorSetLayout(ctx.device, c.setLayout, nullptr);
+        destroyCompiledPipelines(ctx.device, c);
         throw;
     }
     return c;

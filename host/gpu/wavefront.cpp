@@ -268,9 +268,8 @@ void WavefrontIntegrator::learnFromPass(std::uint32_t pathCount) {
     if (!adaptive_ || !adaptive_->learning()) {
         return;
     }
-    std::vector<gpu::GuideRecord> records(pathCount);
-    vk::downloadBuffer(ctx_, guideRecords_, records.data(), records.size() * sizeof(gpu::GuideRecord));
-    adaptive_->add(records.data(), records.size());  // in path order: deterministic
+    std::vector<gpu::GuideRecord> copy;
+    adaptive_->add(vk::hostView(ctx_, guideRecords_, pathCount, copy), pathCount);  // in path order: deterministic
 }
 
 // Adaptive guiding's node guides as the next sample reads them (between samples).

@@ -504,9 +504,9 @@ HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 100);
 
 // From field pass HOLLOW_FIELD_THINNED_PASS on (the field fixed; pass k holds samples 2^k - 1 ..
 // 2^(k+1) - 2), a pass takes records from about HOLLOW_FIELD_RECORDED_PATHS of its camera paths where it
-// holds more, drawn at random, but from no fewer than HOLLOW_FIELD_LEAST_RECORDED_SHARE of them
-// (shared/field_record_share.h).
-#define HOLLOW_FIELD_THINNED_PASS 7u
+// holds more, drawn at random, but from no fewer than the pass before it did, nor fewer than
+// HOLLOW_FIELD_LEAST_RECORDED_SHARE of them (shared/field_record_share.h).
+#define HOLLOW_FIELD_THINNED_PASS 5u
 #define HOLLOW_FIELD_RECORDED_PATHS 65536.0f
 #define HOLLOW_FIELD_LEAST_RECORDED_SHARE 0.0625f
 

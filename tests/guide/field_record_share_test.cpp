@@ -27,18 +27,31 @@ TEST(FieldRecordShare, FieldPassesDoubleAndEndWhereTheHostRebuildsTheField) {
 
 TEST(FieldRecordShare, EveryPathGivesRecordsUntilTheFieldHasLearned) {
     for (std::uint32_t pixels : {64u * 64u, 512u * 512u}) {
-        for (std::uint32_t s = 0; s < 127; ++s) EXPECT_EQ(gpu::fieldRecordShare(pixels, s), 1.0f) << "sample " << s;
+        for (std::uint32_t s = 0; s < 31; ++s) EXPECT_EQ(gpu::fieldRecordShare(pixels, s), 1.0f) << "sample " << s;
     }
-    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 127), 0.125f);  // pass 7: 128 samples of 4096 pixels
-    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 254), 0.125f);
+    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 31), 0.5f);  // pass 5: 32 samples of 4096 pixels
+    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 62), 0.5f);
+    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 63), 0.25f);  // pass 6
+    EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 127), 0.125f);
     EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 255), 0.0625f);  // pass 8
     EXPECT_EQ(gpu::fieldRecordShare(64 * 64, 511), 0.0625f);  // pass 9 would take 1/32: no fewer than 1/16
     EXPECT_EQ(gpu::fieldRecordShare(16 * 16, 127), 1.0f);      // 32768 paths a pass: all of them
-    EXPECT_EQ(gpu::fieldRecordShare(32 * 32, 255), 0.25f);
+    EXPECT_EQ(gpu::fieldRecordShare(32 * 32, 255), 0.25f);    // 65536 of 262144
 }
 
-// The paths that give records over a 256x256 film at samples 127 and 255 (passes 7 and 8: share 1/16,
-// the least) and over a 32x32 one (1/2 and 1/4) are that share of the pixels, within 5 standard
+// A thinned pass keeps no fewer paths than the pass before it, however large the film, until the least
+// share: the field never learns from fewer paths than it did at 16 samples.
+TEST(FieldRecordShare, APassKeepsTheRecordsOfThePassBeforeIt) {
+    const std::uint32_t pixels = 512 * 512;
+    EXPECT_EQ(gpu::fieldRecordShare(pixels, 31), 0.5f);
+    EXPECT_EQ(gpu::fieldRecordShare(pixels, 63), 0.25f);
+    EXPECT_EQ(gpu::fieldRecordShare(pixels, 127), 0.125f);
+    EXPECT_EQ(gpu::fieldRecordShare(pixels, 255), 0.0625f);
+    EXPECT_EQ(gpu::fieldRecordShare(pixels, 1u << 30), 0.0625f);
+}
+
+// The paths that give records over a 256x256 film at samples 127 and 255 (passes 7 and 8: shares 1/8
+// and 1/16, the least) and over a 32x32 one (1/2 and 1/4) are that share of the pixels, within 5 standard
 // deviations of the binomial; the host weighs each record back.
 TEST(FieldRecordShare, ThePathsThatGiveRecordsAreTheShare) {
     for (std::uint32_t side : {256u, 32u}) {

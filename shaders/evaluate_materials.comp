@@ -34,18 +34,20 @@ void main() {
     PathCopy copy = pathCopies[slot];
     PathHit hit = pathHitOf(item, ray, pathThroughput[slot], copy);
     Surface surf = makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
-    GuideWorkItem guide = guideOfHit(i, surf);
-    vec3 emitted = emissionAtHit(frame, hit, surf);
+    const FrameUniforms f = pathFrame(frame, hit.pixel);  // the frame, but at the field trial's unguided pixels
+    const bool learns = fieldLearningIn(f);
+    GuideWorkItem guide = guideOfHit(f, i, surf);
+    vec3 emitted = emissionAtHit(f, hit, surf);
     pathRadiance[slot] += emitted;
-    if (fieldLearning() && hit.depth == 0u) {
+    if (learns && hit.depth == 0u) {
         pathFieldStates[path].estimate = pathEstimate(emitted, guide);
     }
     if (hit.depth >= frame.maxDepth) {
         return;  // the vertex only emits: nothing to decide or scatter
     }
     RouletteDecision d = oneCopy();  // unless guided roulette, which only field renders use
-    if (fieldLearning()) {
-        d = vertexRoulette(frame, hit, guide, pathFieldStates[path].estimate, copy.spare + 1u);
+    if (learns) {
+        d = vertexRoulette(f, hit, guide, pathFieldStates[path].estimate, copy.spare + 1u);
     }
     if (d.copies == 0u) {
         atomicAdd(counters.rouletteEnded, 1u);
@@ -55,5 +57,5 @@ void main() {
         atomicAdd(counters.splitCopies, d.copies - 1u);
         queueSplitCopies(i, hit, copy, d);
     }
-    scatterCopyOfDecision(hit, surf, guide, d, slot, copy.spare, 0u, emitted);
+    scatterCopyOfDecision(f, hit, surf, guide, d, slot, copy.spare, 0u, emitted);
 }

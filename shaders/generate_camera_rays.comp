@@ -7,6 +7,7 @@
 #include "lib/pass_paths.glsl"
 #include "shared/camera.h"
 #include "shared/guide_record.h"
+#include "shared/trial_pixels.h"
 
 void main() {
     uint i = gl_GlobalInvocationID.x;
@@ -20,6 +21,10 @@ void main() {
     ray.pixel = slot;
     ray.mixturePdf = 0.0;
     rayQueue0[i] = ray;
+    if (trialPixelUnguided(frame.trialPixelShare, frame.seed, pixelOfPath(i))) {  // counted for the field trial
+        atomicAdd(counters.trialPixelPaths, 1u);
+        atomicAdd(counters.trialPixelRays, 1u);
+    }
     pathThroughput[slot] = vec3(1.0);
     pathCopies[slot].branch = 0u;
     pathCopies[slot].spare = frame.copySlots - 1u;

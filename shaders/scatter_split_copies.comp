@@ -19,6 +19,7 @@ void main() {
     d.copies = split.copies;
     d.weight = split.weight;
     d.survival = split.survival;
-    scatterCopyOfDecision(hit, surf, guideOfHit(split.hit, surf), d, ray.pixel, split.arrived.spare, split.copy,
-                          vec3(0.0));
+    // Only paths with the field split (never those at the field trial's unguided pixels): the frame is theirs.
+    scatterCopyOfDecision(frame, hit, surf, guideOfHit(frame, split.hit, surf), d, ray.pixel, split.arrived.spare,
+                          split.copy, vec3(0.0));
 }

@@ -148,6 +148,7 @@ RenderResult runSamples(Integrator& integrator, const RenderJob& job) {
         }
         if (const FieldTrial* trial = integrator.fieldTrial()) {
             result.fieldTrial = trial->verdict();
+            result.pixelTrial = trial->pixelVerdict();
         }
     }
     return result;

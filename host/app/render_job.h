@@ -51,7 +51,8 @@ struct RenderResult {
         std::size_t sunPatchRoots = 0;  // roots drawing toward the sun's patch (guide/sun_patch.h)
     };
     std::optional<FieldSummary> guideField;  // --sampler guide, ppg: the learned field at the end
-    std::optional<TrialVerdict> fieldTrial;  // --sampler guide: what the field's trial measured, once it has
+    std::optional<TrialVerdict> fieldTrial;  // --sampler guide: the field trial's verdict, once it has one ...
+    std::optional<TrialVerdict> pixelTrial;  // ... and what its pixel trial measured
     struct DeviceScene {
         std::uint64_t bytes = 0;  // the scene's buffers on the device
         bool byAddress = false;   // its large arrays read through device addresses (gpu_scene.h)

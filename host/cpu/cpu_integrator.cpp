@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include "guide/render_field.h"
+#include "shared/trial_pixels.h"
 
 namespace hollow {
 namespace {
@@ -24,6 +25,7 @@ struct CpuIntegrator::PathCounts {
     std::uint64_t nonFinite = 0;
     std::uint64_t splitCopies = 0;
     std::uint64_t rouletteEnded = 0;
+    PathRayCounts trialPixels;  // the paths at the field trial's unguided pixels (shared/trial_pixels.h)
 };
 
 CpuIntegrator::CpuIntegrator(const SceneTables& tables, const IntegratorSettings& settings)
@@ -75,26 +77,27 @@ void CpuIntegrator::loadFilm(const FilmSums& film) {
     }
 }
 
-// The trace_guide_rays kernel on the CPU (the same guideAtVertex): c at this vertex, zero unless the
-// importance point is visible. `node` (for the AOVs) receives the nearest node, even where the guide
-// falls back, and asks for the lobe even at nodes of c = 0.
-gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::Surface& surf, std::uint32_t depth, std::uint32_t* node) const {
-    if ((frame_.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u) {
-        gpu::GuideWorkItem g = gpu::fieldGuideAtVertex(frame_, surf);
+// The trace_guide_rays kernel on the CPU (the same guideAtVertex), on a path with frame `frame`: c at
+// this vertex, zero unless the importance point is visible. `node` (for the AOVs) receives the nearest
+// node, even where the guide falls back, and asks for the lobe even at nodes of c = 0.
+gpu::GuideWorkItem CpuIntegrator::guideAt(const gpu::FrameUniforms& frame, const gpu::Surface& surf, std::uint32_t depth,
+                                          std::uint32_t* node) const {
+    if ((frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u) {
+        gpu::GuideWorkItem g = gpu::fieldGuideAtVertex(frame, surf);
         if (node) *node = g.node;
         return g;
     }
-    if ((frame_.flags & HOLLOW_FLAG_GUIDE) == 0u) {
-        return gpu::noGuide(frame_, glm::vec3(0.0f, 0.0f, 1.0f));
+    if ((frame.flags & HOLLOW_FLAG_GUIDE) == 0u) {
+        return gpu::noGuide(frame, glm::vec3(0.0f, 0.0f, 1.0f));
     }
     if (!node) {
-        return gpu::guideAtVertex(frame_, surf, depth);
+        return gpu::guideAtVertex(frame, surf, depth);
     }
-    gpu::FrameUniforms inspecting = frame_;
+    gpu::FrameUniforms inspecting = frame;
     inspecting.flags |= HOLLOW_FLAG_GUIDE_LEARNING;
     gpu::GuideCandidate c = gpu::skeletonGuideCandidate(inspecting, surf, depth);
     *node = c.node;
-    return gpu::guideOfCandidate(frame_, surf, c);
+    return gpu::guideOfCandidate(frame, surf, c);
 }
 
 // A path's state before its camera ray is traced.
@@ -124,7 +127,7 @@ std::vector<PrimaryGuide> CpuIntegrator::primaryGuides(std::uint32_t sampleIndex
         hit.t = h->t;
         PrimaryGuide& out = guides[p];
         gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
-        gpu::GuideWorkItem g = guideAt(surf, 0, &out.node);
+        gpu::GuideWorkItem g = guideAt(frame_, surf, 0, &out.node);
         if (out.node != HOLLOW_INVALID_INDEX) {
             out.axis = g.axis;
             out.probability = g.probability;
@@ -139,6 +142,7 @@ std::vector<PrimaryGuide> CpuIntegrator::primaryGuides(std::uint32_t sampleIndex
 // One camera sample's path, and the copies guided roulette splits it into: depth first, so that what a
 // vertex's continuation gathers is everything added to `radiance` while its subtree is traced.
 struct CpuIntegrator::PathState {
+    const gpu::FrameUniforms& frame;  // the render's, but at the field trial's unguided pixels (pathFrame)
     PathCounts& counts;
     gpu::GuideRecord* record;  // adaptive guiding's record of the path (never split), or null
     std::vector<gpu::GuideFieldRecord>* fieldRecords;  // the guide field's records, or null
@@ -154,8 +158,15 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
     if (record) {
         *record = gpu::noGuideRecord();
     }
-    PathState path{counts, record, fieldRecords};
+    const gpu::FrameUniforms frame = gpu::pathFrame(frame_, pixel);
+    const PathRayCounts before{0, counts.rays, counts.shadowRays};
+    PathState path{frame, counts, record, fieldRecords};
     traceRay(path, cameraHit(pixel, sampleIndex), frame_.cameraPosition, HOLLOW_MAX_PATH_SPLITS);
+    if (gpu::trialPixelUnguided(frame_.trialPixelShare, frame_.seed, pixel)) {
+        counts.trialPixels.cameraPaths++;
+        counts.trialPixels.rays += counts.rays - before.rays;
+        counts.trialPixels.shadowRays += counts.shadowRays - before.shadowRays;
+    }
     return path.radiance;
 }
 
@@ -181,15 +192,15 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     }
     std::optional<EmbreeHit> h = timed(path.counts, [&] { return embree_->intersect(origin, hit.rayDirection, 3.0e38f); });
     if (!h) {
-        path.radiance += hit.throughput * gpu::escapedAtMiss(frame_, origin, hit.rayDirection, hit.mixturePdf, hit.depth);
+        path.radiance += hit.throughput * gpu::escapedAtMiss(path.frame, origin, hit.rayDirection, hit.mixturePdf, hit.depth);
         return;
     }
     hit.triangle = h->triangle;
     hit.barycentrics = h->barycentrics;
     hit.t = h->t;
     gpu::Surface surf = gpu::makeSurface(hit.triangle, hit.barycentrics, hit.rayDirection);
-    gpu::GuideWorkItem guide = guideAt(surf, hit.depth);
-    glm::vec3 emitted = gpu::emissionAtHit(frame_, hit, surf);
+    gpu::GuideWorkItem guide = guideAt(path.frame, surf, hit.depth);
+    glm::vec3 emitted = gpu::emissionAtHit(path.frame, hit, surf);
     path.radiance += emitted;
     if (hit.depth == 0) {
         path.estimate = gpu::pathEstimate(emitted, guide);
@@ -197,7 +208,7 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
     if (hit.depth >= settings_.maxDepth) {
         return;  // the vertex only emits: nothing to decide or scatter
     }
-    gpu::RouletteDecision d = gpu::vertexRoulette(frame_, hit, guide, path.estimate, spare + 1u);
+    gpu::RouletteDecision d = gpu::vertexRoulette(path.frame, hit, guide, path.estimate, spare + 1u);
     path.counts.splitCopies += d.copies > 1u ? d.copies - 1u : 0u;
     path.counts.rouletteEnded += d.copies == 0u ? 1u : 0u;
     for (std::uint32_t c = 0; c < d.copies; ++c) {
@@ -211,7 +222,7 @@ void CpuIntegrator::traceRay(PathState& path, gpu::PathHit hit, glm::vec3 origin
 void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu::Surface& surf,
                             const gpu::GuideWorkItem& guide, float survival, glm::vec3 emitted,
                             std::uint32_t spare) const {
-    gpu::VertexResult r = gpu::scatterAtVertex(frame_, hit, surf, guide, survival);
+    gpu::VertexResult r = gpu::scatterAtVertex(path.frame, hit, surf, guide, survival);
     path.counts.rouletteEnded += r.rouletteEnded ? 1u : 0u;
     r.emitted = emitted;
     if (path.record) {
@@ -231,7 +242,7 @@ void CpuIntegrator::scatter(PathState& path, const gpu::PathHit& hit, const gpu:
     if (!r.continues) {
         return;
     }
-    const bool recorded = path.fieldRecords && gpu::fieldVertexRecorded(frame_, hit, guide, r);
+    const bool recorded = path.fieldRecords && gpu::fieldVertexRecorded(path.frame, hit, guide, r);
     gpu::FieldVertex vertex{};
     if (recorded) {
         vertex = gpu::beginFieldVertex(guide, hit, r, path.radiance, ownLight);
@@ -278,7 +289,7 @@ void CpuIntegrator::learnFromSample(std::uint32_t sampleIndex) {
         for (const std::vector<gpu::GuideFieldRecord>& block : fieldRecords_) {
             sampleFieldRecords_.insert(sampleFieldRecords_.end(), block.begin(), block.end());
         }
-        field_->add(sampleFieldRecords_.data(), sampleFieldRecords_.size(), fieldRecordWeight(settings_, sampleIndex));
+        field_->add(sampleFieldRecords_.data(), sampleFieldRecords_.size(), fieldRecordWeight(settings_, fieldTrial(), sampleIndex));
         if (endsFieldPass(sampleIndex)) {
             field_->endPass();
         }
@@ -320,6 +331,9 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
         stats_.splitCopies += c.splitCopies;
         stats_.rouletteEnded += c.rouletteEnded;
         stats_.traversalThreadSeconds += double(c.traversalNs) * 1e-9;
+        stats_.trialPixels.cameraPaths += c.trialPixels.cameraPaths;
+        stats_.trialPixels.rays += c.trialPixels.rays;
+        stats_.trialPixels.shadowRays += c.trialPixels.shadowRays;
     });
     stats_.cameraPaths += pixels;
     if (trial_) trial_->afterSample(sampleIndex, before, stats_);

@@ -68,7 +68,8 @@ private:
                       std::vector<gpu::GuideFieldRecord>* fieldRecords);
     void learnFromSample(std::uint32_t sampleIndex);
     gpu::FrameUniforms frameUniforms(GuideStage stage) const;
-    gpu::GuideWorkItem guideAt(const gpu::Surface& surf, std::uint32_t depth, std::uint32_t* node = nullptr) const;
+    gpu::GuideWorkItem guideAt(const gpu::FrameUniforms& frame, const gpu::Surface& surf, std::uint32_t depth,
+                               std::uint32_t* node = nullptr) const;
     gpu::PathHit cameraHit(std::uint32_t pixel, std::uint32_t sampleIndex) const;
 
     const SceneTables& tables_;

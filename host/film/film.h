@@ -24,6 +24,13 @@ struct FilmSums {
     std::string learned;  // bytes
 };
 
+// Camera paths and the rays they traced.
+struct PathRayCounts {
+    std::uint64_t cameraPaths = 0;
+    std::uint64_t rays = 0;  // closest-hit rays, camera rays included
+    std::uint64_t shadowRays = 0;
+};
+
 struct RenderStats {
     std::uint64_t cameraPaths = 0;
     std::uint64_t rays = 0;  // closest-hit rays, camera rays included
@@ -37,6 +44,7 @@ struct RenderStats {
     // CPU with IntegratorSettings::timeTraversal: seconds spent in Embree's closest-hit and occlusion
     // calls, summed over the threads.
     double traversalThreadSeconds = 0.0;
+    PathRayCounts trialPixels;  // of the above, those at the guide field trial's unguided pixels (shared/trial_pixels.h)
 };
 
 // Continues a learner (the guide field, adaptive guiding) from a film's learned state (empty: it learns

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "shared/guided_roulette.h"
+#include "shared/trial_pixels.h"
 #include "shared/window.h"
 
 namespace hollow {
@@ -104,7 +105,11 @@ gpu::FrameUniforms makeFrameUniforms(const IntegratorSettings& s, const gpu::Sce
     f.lights.skyBesideWindows = f.lights.windowCount > 0u ? 1.0f - s.guide.skeleton->windowCoverage : 1.0f;
     f.maxDepth = s.maxDepth;
     f.seed = s.seed;
-    f.flags = frameFlags(s, stage);
+    f.flags = frameFlags(s, stage == GuideStage::PixelTrial ? GuideStage::Fixed : stage);
+    if (stage == GuideStage::PixelTrial) {
+        f.trialPixelShare = gpu::trialPixelShare(s.width * s.height);
+        f.trialPixelFlags = frameFlags(s, GuideStage::Unguided);
+    }
     f.rouletteDepth = s.rouletteDepth;
     f.rouletteFloor = s.rouletteFloor;
     f.rouletteFloorDepth = s.rouletteFloorDepth;

@@ -79,7 +79,8 @@ std::uint32_t copySlots(const IntegratorSettings& settings);
 // Where adaptive guiding is: learning writes records; fixed uses its node guides; retired is plain BSDF
 // sampling with NEE (no lookups, no records). Unguided: a guide field render's samples without the
 // field (guide/field_trial.h): BSDF sampling, NEE with the windows, roulette by throughput.
-enum class GuideStage { Learning, Fixed, Retired, Unguided };
+// PixelTrial: Fixed, but the guide field trial's unguided pixels render Unguided (shared/trial_pixels.h).
+enum class GuideStage { Learning, Fixed, Retired, Unguided, PixelTrial };
 
 // Where a render starts: learning from the prior, unless it was given its node guides.
 GuideStage initialGuideStage(const IntegratorSettings& settings);

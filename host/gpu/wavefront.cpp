@@ -248,7 +248,7 @@ void WavefrontIntegrator::learnFieldFromPass(std::uint32_t firstSample, std::uin
     const gpu::FieldVertex* vertices = vk::hostView(ctx_, fieldVertices_, std::size_t(depths) * pathCount, verticesCopy);
     const glm::vec3* slotRadiance = vk::hostView(ctx_, radiance_, std::size_t(slots) * pathCount, radianceCopy);
     gatherPassRecords(states, vertices, slotRadiance, pathCount, passRecords_);
-    field_->add(passRecords_.data(), passRecords_.size(), fieldRecordWeight(settings_, firstSample));
+    field_->add(passRecords_.data(), passRecords_.size(), fieldRecordWeight(settings_, fieldTrial(), firstSample));
 }
 
 // Adaptive guiding: every node's c and s, and one learning record per path of the pass (placeholders
@@ -573,6 +573,9 @@ std::uint32_t WavefrontIntegrator::renderSamples(std::uint32_t first, std::uint3
         stats_.nonFiniteSamples += counters.nonFiniteCount;
         stats_.rouletteEnded += counters.rouletteEnded;
         stats_.splitCopies += counters.splitCopies;
+        stats_.trialPixels.cameraPaths += counters.trialPixelPaths;
+        stats_.trialPixels.rays += counters.trialPixelRays;
+        stats_.trialPixels.shadowRays += counters.trialPixelShadowRays;
         learnFromPass(paths);
         if (recordsField) {
             learnFieldFromPass(first, paths);

@@ -5,6 +5,7 @@
 
 #include "scene/byte_archive.h"
 #include "shared/sampling.h"
+#include "shared/trial_pixels.h"
 
 namespace hollow {
 namespace {
@@ -22,6 +23,23 @@ constexpr double kMeanExposed = 0.18;
 // at 128x128 on lavapipe (until stop 42 the share was 0.8, and the Cornell box kept its field in 4 of 8
 // renders there: 0.73x of pt+nee in the bench's 30 s, against 0.96x retired).
 constexpr double kRetireVarianceShare = 0.7;
+// The pixel trial retires the field only where a guided sample cost less than this many unguided ones.
+// Where guided paths cost far more, guided roulette is splitting them into light that unguided paths
+// seldom reach, and the field is still learning there: at samples 15-22 corridor-2's field had 1.05-1.13
+// times the unguided variance per sample, its guided samples 2.4-2.6 times the cost (corridor-1 2.4-2.6,
+// door-ajar 1.8), and by samples 63-78 0.5 times the variance; the Cornell box's 1.20, Sponza's 1.17,
+// hotel-room's 1.26, sky-room's 1.05 (64x64, lavapipe).
+constexpr double kPixelRetireCostShare = 1.5;
+
+PathRayCounts minus(const PathRayCounts& a, const PathRayCounts& b) {
+    return {a.cameraPaths - b.cameraPaths, a.rays - b.rays, a.shadowRays - b.shadowRays};
+}
+
+void add(PathRayCounts& to, const PathRayCounts& counts) {
+    to.cameraPaths += counts.cameraPaths;
+    to.rays += counts.rays;
+    to.shadowRays += counts.shadowRays;
+}
 
 double exposureOf(const FilmSums& film) {
     double sum = 0.0;
@@ -39,10 +57,24 @@ std::uint32_t FieldTrial::measuredPerPixel(std::uint64_t pixels) {
     return std::uint32_t(std::clamp<std::uint64_t>(perPixel, 2, 16));
 }
 
-bool FieldTrial::guided(std::uint32_t sampleIndex) const {
-    if (sampleIndex >= endSample()) return !verdict_ || verdict_->keepsField;
-    // The second half renders unguided only where the trial is under way (not in a shard begun within it).
-    return sampleIndex < kHalfSample || !start_;
+FieldTrial::FieldTrial(double fieldVertexCost, std::uint64_t filmPixels, std::uint32_t seed)
+    : fieldVertexCost_(fieldVertexCost),
+      measured_(measuredPerPixel(filmPixels)),
+      pixelShare_(gpu::trialPixelShare(std::uint32_t(std::min<std::uint64_t>(filmPixels, HOLLOW_INVALID_INDEX)))),
+      seed_(seed) {}
+
+GuideStage FieldTrial::stage(std::uint32_t sampleIndex) const {
+    if (verdict_ && sampleIndex >= verdict_->sample) return verdict_->keepsField ? GuideStage::Fixed : GuideStage::Unguided;
+    // A trial's unguided samples render only where it is under way (not in a shard begun within it).
+    if (!start_) return GuideStage::Fixed;
+    if (sampleIndex >= kPixelFirstSample && sampleIndex < kPixelEndSample) return GuideStage::PixelTrial;
+    return sampleIndex >= kHalfSample && sampleIndex < endSample() ? GuideStage::Unguided : GuideStage::Fixed;
+}
+
+bool FieldTrial::unguidedPixel(std::size_t p) const { return gpu::trialPixelUnguided(pixelShare_, seed_, std::uint32_t(p)); }
+
+double FieldTrial::recordWeight(std::uint32_t sampleIndex) const {
+    return stage(sampleIndex) == GuideStage::PixelTrial ? 1.0 / (1.0 - double(pixelShare_)) : 1.0;
 }
 
 void FieldTrial::halfSamplesAt(const FilmSums& film, std::size_t p, bool measured, glm::dvec4& sum,
@@ -61,13 +93,14 @@ void FieldTrial::halfSamplesAt(const FilmSums& film, std::size_t p, bool measure
     squares = (*toSquares)[p] - (*fromSquares)[p];
 }
 
-TrialHalf FieldTrial::measure(const FilmSums& film, bool guidedHalf) const {
+template <typename SamplesAt>
+std::optional<double> FieldTrial::relativeVariance(const FilmSums& film, SamplesAt samplesAt) {
     const double exposure = exposureOf(film);
     double total = 0.0;
     std::size_t terms = 0;
     for (std::size_t p = 0; p < film.sum.size(); ++p) {
         glm::dvec4 sum, squares;
-        halfSamplesAt(film, p, true, sum, squares);
+        if (!samplesAt(p, sum, squares)) continue;
         const double n = sum.w;
         if (n < 2.0) continue;  // a pixel whose samples were not finite tells nothing
         const glm::dvec3 s = glm::dvec3(sum);
@@ -80,33 +113,79 @@ TrialHalf FieldTrial::measure(const FilmSums& film, bool guidedHalf) const {
             ++terms;
         }
     }
+    if (!terms) return std::nullopt;
+    return total / double(terms);
+}
+
+double FieldTrial::costOf(const PathRayCounts& counts, bool guided) const {
+    const double paths = double(counts.cameraPaths);
+    const double rays = double(counts.rays) * (1.0 + (guided ? fieldVertexCost_ : 0.0));
+    return paths > 0.0 ? (rays + 0.5 * double(counts.shadowRays)) / paths : 0.0;
+}
+
+TrialHalf FieldTrial::measure(const FilmSums& film, bool guidedHalf) const {
     TrialHalf half;
-    half.variance = terms ? total / double(terms) : 0.0;
-    const double paths = double(start_->counts.cameraPaths);
-    const double rays = double(start_->counts.rays);
-    const double shadowRays = double(start_->counts.shadowRays);
-    half.cost = paths > 0.0 ? (rays * (1.0 + (guidedHalf ? fieldVertexCost_ : 0.0)) + 0.5 * shadowRays) / paths : 0.0;
+    half.variance = relativeVariance(film, [&](std::size_t p, glm::dvec4& sum, glm::dvec4& squares) {
+                        halfSamplesAt(film, p, true, sum, squares);
+                        return true;
+                    }).value_or(0.0);
+    half.cost = costOf(start_->counts, guidedHalf);
     return half;
 }
 
+// Each way's pixels since sample 15, and the verdict; the film goes on without the unguided pixels' samples.
+FilmSums FieldTrial::endPixelTrial(const FilmSums& film) {
+    const auto samplesOf = [&](bool unguided) {
+        return [&, unguided](std::size_t p, glm::dvec4& sum, glm::dvec4& squares) {
+            sum = film.sum[p] - start_->at.sum[p];
+            squares = film.squares[p] - start_->at.squares[p];
+            return unguidedPixel(p) == unguided;
+        };
+    };
+    const std::optional<double> guided = relativeVariance(film, samplesOf(false));
+    const std::optional<double> unguided = relativeVariance(film, samplesOf(true));
+    TrialVerdict v;
+    v.guided = {guided.value_or(0.0), costOf(minus(start_->counts, start_->trialPixels), true)};
+    v.unguided = {unguided.value_or(0.0), costOf(start_->trialPixels, false)};
+    v.sample = kPixelEndSample;
+    const bool clearWin = v.guided.variance < kRetireVarianceShare * v.unguided.variance;
+    const bool pays = v.guided.variance * v.guided.cost <= v.unguided.variance * v.unguided.cost;
+    v.keepsField = clearWin || pays;  // where it does not decide, what it would have chosen
+    v.decides = guided && unguided && (clearWin || (!pays && v.guided.cost < kPixelRetireCostShare * v.unguided.cost));
+    pixelVerdict_ = v;
+    if (v.decides) verdict_ = v;
+    FilmSums goOnFrom = emptyFilm(film.width, film.height);
+    goOnFrom.sum = film.sum;
+    goOnFrom.squares = film.squares;
+    for (std::size_t p = 0; p < film.sum.size(); ++p) {
+        if (!unguidedPixel(p)) continue;
+        goOnFrom.sum[p] = start_->at.sum[p];
+        goOnFrom.squares[p] = start_->at.squares[p];
+    }
+    start_.reset();
+    return goOnFrom;
+}
+
 void FieldTrial::afterSample(std::uint32_t sampleIndex, const RenderStats& before, const RenderStats& after) {
-    if (!start_ || sampleIndex < kFirstSample || sampleIndex >= endSample()) return;
-    start_->counts.cameraPaths += after.cameraPaths - before.cameraPaths;
-    start_->counts.rays += after.rays - before.rays;
-    start_->counts.shadowRays += after.shadowRays - before.shadowRays;
+    const bool pixelTrial = sampleIndex >= kPixelFirstSample && sampleIndex < kPixelEndSample;
+    if (!start_ || (!pixelTrial && (sampleIndex < kFirstSample || sampleIndex >= endSample()))) return;
+    add(start_->counts, {after.cameraPaths - before.cameraPaths, after.rays - before.rays,
+                         after.shadowRays - before.shadowRays});
+    add(start_->trialPixels, minus(after.trialPixels, before.trialPixels));
 }
 
 std::optional<FilmSums> FieldTrial::beforeSample(std::uint32_t sampleIndex, const FilmSums& film) {
     if (!readsFilm(sampleIndex) || verdict_) return std::nullopt;
-    if (sampleIndex == kFirstSample) {
-        start_ = Start{{film.sum, film.squares}, std::nullopt, {}};
+    if (sampleIndex == kPixelFirstSample || sampleIndex == kFirstSample) {
+        start_ = Start{{film.sum, film.squares}, std::nullopt, {}, {}};
         return std::nullopt;
     }
     if (!start_) return std::nullopt;  // the render began within the trial (a shard, or a film resumed without it)
     if (start_->at.sum.size() != film.sum.size()) throw std::runtime_error("the field trial's film changed size");
+    if (sampleIndex == kPixelEndSample) return endPixelTrial(film);
     if (sampleIndex == kHalfSample) {
         guidedHalf_ = measure(film, true);
-        start_ = Start{{film.sum, film.squares}, std::nullopt, {}};
+        start_ = Start{{film.sum, film.squares}, std::nullopt, {}, {}};
         return std::nullopt;
     }
     if (!guidedHalf_) return std::nullopt;
@@ -118,6 +197,7 @@ std::optional<FilmSums> FieldTrial::beforeSample(std::uint32_t sampleIndex, cons
     TrialVerdict v;
     v.guided = *guidedHalf_;
     v.unguided = measure(film, false);
+    v.sample = endSample();
     v.keepsField = v.guided.variance < kRetireVarianceShare * v.unguided.variance ||
                    v.guided.variance * v.guided.cost <= v.unguided.variance * v.unguided.cost;
     verdict_ = v;
@@ -136,40 +216,54 @@ std::optional<FilmSums> FieldTrial::beforeSample(std::uint32_t sampleIndex, cons
     return goOnFrom;
 }
 
-template <typename Archive, typename Half>
-static void transferHalf(Archive& a, Half& h) {
-    a.field(h.variance);
-    a.field(h.cost);
+template <typename Archive, typename Verdict>
+static void transferVerdict(Archive& a, Verdict& v) {
+    a.field(v.guided.variance);
+    a.field(v.guided.cost);
+    a.field(v.unguided.variance);
+    a.field(v.unguided.cost);
+    a.field(v.keepsField);
 }
 
-// Which parts follow (bits: the half's start, the guided half, the verdict, the unguided half's middle),
-// then the parts.
+// Which parts follow (bits: the half's start, the second trial's guided half, the verdict, the unguided
+// half's middle, the pixel trial's verdict, the start's counts at the trial's pixels; films written
+// before the pixel trial have none of the last two), then the parts.
 template <typename Archive, typename Trial>
 void FieldTrial::transfer(Archive& a, Trial& t) {
     const bool middle = t.start_ && t.start_->middle;
-    std::uint8_t parts = (t.start_ ? 1u : 0u) | (t.guidedHalf_ ? 2u : 0u) | (t.verdict_ ? 4u : 0u) | (middle ? 8u : 0u);
+    std::uint8_t parts = (t.start_ ? 33u : 0u) | (t.guidedHalf_ ? 2u : 0u) | (t.verdict_ ? 4u : 0u) | (middle ? 8u : 0u) |
+                         (t.pixelVerdict_ ? 16u : 0u);
     a.field(parts);
     if constexpr (Archive::reading) {
-        if (parts > 15u || ((parts & 8u) && !(parts & 1u))) throw std::runtime_error("a field trial state with unknown parts");
+        if (parts > 63u || ((parts & 40u) && !(parts & 1u))) throw std::runtime_error("a field trial state with unknown parts");
         if (parts & 1u) t.start_.emplace();
         if (parts & 2u) t.guidedHalf_.emplace();
         if (parts & 4u) t.verdict_.emplace();
         if (parts & 8u) t.start_->middle.emplace();
+        if (parts & 16u) t.pixelVerdict_.emplace();
     }
     if (t.start_) {
         a.field(t.start_->at.sum);
         a.field(t.start_->at.squares);
         a.field(t.start_->counts);
+        if (parts & 32u) a.field(t.start_->trialPixels);
         if (t.start_->middle) {
             a.field(t.start_->middle->sum);
             a.field(t.start_->middle->squares);
         }
     }
-    if (t.guidedHalf_) transferHalf(a, *t.guidedHalf_);
-    if (t.verdict_) {
-        transferHalf(a, t.verdict_->guided);
-        transferHalf(a, t.verdict_->unguided);
-        a.field(t.verdict_->keepsField);
+    if (t.guidedHalf_) {
+        a.field(t.guidedHalf_->variance);
+        a.field(t.guidedHalf_->cost);
+    }
+    if (t.pixelVerdict_) {
+        transferVerdict(a, *t.pixelVerdict_);
+        a.field(t.pixelVerdict_->decides);
+    }
+    if (t.verdict_) transferVerdict(a, *t.verdict_);
+    if constexpr (Archive::reading) {
+        if (t.pixelVerdict_) t.pixelVerdict_->sample = kPixelEndSample;
+        if (t.verdict_) t.verdict_->sample = t.pixelVerdict_ && t.pixelVerdict_->decides ? kPixelEndSample : t.endSample();
     }
 }
 
@@ -180,8 +274,11 @@ std::string FieldTrial::state() const {
 }
 
 void FieldTrial::restore(const std::string& state) {
-    FieldTrial restored(fieldVertexCost_, 0);  // nothing measured yet, and this trial's schedule:
-    restored.measured_ = measured_;
+    FieldTrial restored = *this;  // this trial's schedule, nothing measured yet
+    restored.start_.reset();
+    restored.guidedHalf_.reset();
+    restored.pixelVerdict_.reset();
+    restored.verdict_.reset();
     ArchiveReader r(state);
     transfer(r, restored);
     if (!r.atEnd()) throw std::runtime_error("a field trial state with bytes after its end");

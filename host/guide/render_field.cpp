@@ -45,7 +45,7 @@ std::optional<FieldTrial> renderTrial(const IntegratorSettings& settings, double
     if (!settings.guided() || settings.sampler.sampler != Sampler::Guide) {
         return std::nullopt;
     }
-    return FieldTrial(fieldVertexCost, std::uint64_t(settings.width) * settings.height);
+    return FieldTrial(fieldVertexCost, std::uint64_t(settings.width) * settings.height, settings.seed);
 }
 
 std::string fieldLearnedState(const GuideField& field, const FieldTrial* trial) {
@@ -88,8 +88,9 @@ void restoreFieldLearned(GuideField& field, FieldTrial* trial, const std::string
 
 bool endsFieldPass(std::uint32_t sampleIndex) { return gpu::fieldPassOf(sampleIndex + 1u) != gpu::fieldPassOf(sampleIndex); }
 
-double fieldRecordWeight(const IntegratorSettings& settings, std::uint32_t sampleIndex) {
-    return 1.0 / double(gpu::fieldRecordShare(settings.width * settings.height, sampleIndex));
+double fieldRecordWeight(const IntegratorSettings& settings, const FieldTrial* trial, std::uint32_t sampleIndex) {
+    const double trialWeight = trial ? trial->recordWeight(sampleIndex) : 1.0;
+    return trialWeight / double(gpu::fieldRecordShare(settings.width * settings.height, sampleIndex));
 }
 
 }  // namespace hollow

@@ -51,13 +51,13 @@ void restoreFieldLearned(GuideField& field, FieldTrial* trial, const std::string
 
 // Before sample sampleIndex of a render with a field trial: the trial reads the film where it needs it
 // (readFilm(): the film of the samples before it) and, where it ends, gives the render the film to go on
-// from (loadFilm); then the stage the sample renders at (unguided where the trial says so, else fixed).
+// from (loadFilm); then the stage the sample renders at (FieldTrial::stage).
 template <typename ReadFilm, typename LoadFilm>
 GuideStage trialStage(FieldTrial& trial, std::uint32_t sampleIndex, ReadFilm readFilm, LoadFilm loadFilm) {
     if (trial.readsFilm(sampleIndex)) {
         if (std::optional<FilmSums> goOnFrom = trial.beforeSample(sampleIndex, readFilm())) loadFilm(*goOnFrom);
     }
-    return trial.guided(sampleIndex) ? GuideStage::Fixed : GuideStage::Unguided;
+    return trial.stage(sampleIndex);
 }
 
 // Whether sample sampleIndex ends a field pass (shared/field_record_share.h's fieldPassOf).
@@ -65,7 +65,7 @@ bool endsFieldPass(std::uint32_t sampleIndex);
 
 // What each record of sample sampleIndex counts as when the field learns it (GuideField::add): 1 / the
 // share of its field pass's camera paths that give records (shared/field_record_share.h's
-// fieldRecordShare).
-double fieldRecordWeight(const IntegratorSettings& settings, std::uint32_t sampleIndex);
+// fieldRecordShare, and the field trial's: trial may be null).
+double fieldRecordWeight(const IntegratorSettings& settings, const FieldTrial* trial, std::uint32_t sampleIndex);
 
 }  // namespace hollow

@@ -61,8 +61,10 @@ layout(constant_id = HOLLOW_SPEC_WINDOWS) const uint kWindowCount = 0u;  // the 
 
 // Adaptive guiding is still learning: paths write their GuideRecord.
 bool guideLearning() { return kGuideRecords && (frame.flags & HOLLOW_FLAG_GUIDE_LEARNING) != 0u; }
-// The render learns a guide field: paths keep their field vertices and guided roulette's estimate.
-bool fieldLearning() { return kGuideField && (frame.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u; }
+// The render learns a guide field: paths keep their field vertices and guided roulette's estimate; a
+// path with frame f (shared/trial_pixels.h's pathFrame) does.
+bool fieldLearningIn(FrameUniforms f) { return kGuideField && (f.flags & HOLLOW_FLAG_GUIDE_FIELD) != 0u; }
+bool fieldLearning() { return fieldLearningIn(frame); }
 // The skeleton lobe is sampled now.
 bool skeletonGuide() { return kSkeletonGuide && (frame.flags & HOLLOW_FLAG_GUIDE) != 0u; }
 

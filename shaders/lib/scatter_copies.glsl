@@ -9,6 +9,7 @@
 #include "lib/field_vertices.glsl"
 #include "lib/pass_paths.glsl"
 #include "shared/guide_record.h"
+#include "shared/trial_pixels.h"
 #include "shared/vertex_guide.h"
 
 // The vertex of hit queue entry `item` (its ray `ray`), reached by a copy with `throughput` and state
@@ -29,11 +30,11 @@ PathHit pathHitOf(HitWorkItem item, RayWorkItem ray, vec3 throughput, PathCopy c
     return hit;
 }
 
-// The guide at hit queue entry `hitIndex`: the field's leaf there (no ray to trace: looked up here, not
-// in its own stage), the skeleton lobe trace_guide_rays found, or none.
-GuideWorkItem guideOfHit(uint hitIndex, Surface surf) {
-    if (fieldLearning()) {
-        return fieldGuideAtVertex(frame, surf);
+// The guide at hit queue entry `hitIndex` of a path with frame f: the field's leaf there (no ray to
+// trace: looked up here, not in its own stage), the skeleton lobe trace_guide_rays found, or none.
+GuideWorkItem guideOfHit(FrameUniforms f, uint hitIndex, Surface surf) {
+    if (fieldLearningIn(f)) {
+        return fieldGuideAtVertex(f, surf);
     }
     if (skeletonGuide()) {
         return guides[hitIndex];
@@ -70,10 +71,21 @@ void pushContinuation(VertexResult result, uint slot, uint branch, uint spare) {
     pushRay((push.depth + 1u) & 1u, next);
 }
 
-// One copy's light sample and continuation at the vertex. The field learns from each camera path's first
-// copy (copy slot 0, never split off); what its continuation gathers lies in its slot and its spare ones.
-void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, float survival, uint slot, uint spare, vec3 emitted) {
-    VertexResult result = scatterAtVertex(frame, hit, surf, guide, survival);
+// The rays a path at the field trial's unguided pixels traces, counted for the trial (host/guide/field_trial.h).
+void countTrialPixelRays(uint pixel, VertexResult result) {
+    if (trialPixelUnguided(frame.trialPixelShare, frame.seed, pixel)) {
+        atomicAdd(counters.trialPixelShadowRays, result.shadowRay ? 1u : 0u);
+        atomicAdd(counters.trialPixelRays, result.continues ? 1u : 0u);
+    }
+}
+
+// One copy's light sample and continuation at the vertex, on a path with frame f. The field learns from
+// each camera path's first copy (copy slot 0, never split off); what its continuation gathers lies in its
+// slot and its spare ones.
+void scatterCopy(FrameUniforms f, PathHit hit, Surface surf, GuideWorkItem guide, float survival, uint slot, uint spare,
+                 vec3 emitted) {
+    VertexResult result = scatterAtVertex(f, hit, surf, guide, survival);
+    countTrialPixelRays(hit.pixel, result);
     if (result.rouletteEnded) {
         atomicAdd(counters.rouletteEnded, 1u);
     }
@@ -82,7 +94,7 @@ void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, float survival,
     if (guideLearning()) {
         recordVertex(guideRecords[slot], push.depth, guide, result);
     }
-    if (fieldLearning() && copyIndexOf(slot) == 0u && fieldVertexRecorded(frame, hit, guide, result)) {
+    if (fieldLearningIn(f) && copyIndexOf(slot) == 0u && fieldVertexRecorded(f, hit, guide, result)) {
         // Its light sample as it will arrive if unoccluded; the shadow stage marks whether it did.
         FieldVertex v = beginFieldVertex(guide, hit, result, pathRadiance[slot], light);
         v.spare = spare;
@@ -98,8 +110,8 @@ void scatterCopy(PathHit hit, Surface surf, GuideWorkItem guide, float survival,
 
 // Copy c of those roulette decision d made of the copy in `slot` with spare slots `spare` that arrived
 // at hit: it takes its block of the spare slots (copy 0 the arriving copy's own slot).
-void scatterCopyOfDecision(PathHit hit, Surface surf, GuideWorkItem guide, RouletteDecision d, uint slot,
-                           uint spare, uint c, vec3 emitted) {
+void scatterCopyOfDecision(FrameUniforms f, PathHit hit, Surface surf, GuideWorkItem guide, RouletteDecision d,
+                           uint slot, uint spare, uint c, vec3 emitted) {
     const uint path = cameraPathOf(slot);
     uint index = copyIndexOf(slot) + copyOffset(spare, d.copies, c);
     uint at = copySlot(path, index);
@@ -107,7 +119,7 @@ void scatterCopyOfDecision(PathHit hit, Surface surf, GuideWorkItem guide, Roule
         pathRadiance[at] = vec3(0.0);
         atomicOr(pathFieldStates[path].usedSlots, 1u << index);
     }
-    scatterCopy(copyOfHit(hit, d, c), surf, guide, d.survival, at, copyShare(spare, d.copies, c), emitted);
+    scatterCopy(f, copyOfHit(hit, d, c), surf, guide, d.survival, at, copyShare(spare, d.copies, c), emitted);
 }
 
 #endif

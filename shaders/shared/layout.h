@@ -307,8 +307,10 @@ struct FrameUniforms {
     float rouletteFloor;     // Russian roulette survives with at least this probability ...
     uint rouletteFloorDepth; // ... at bounces before this one
     uint copySlots;          // kernels: path state slots per camera path, one per copy splitting may make
+    float trialPixelShare;   // the guide field trial's pass: the share of pixels rendering unguided, else 0 ...
+    uint trialPixelFlags;    // ... with these flags (shared/trial_pixels.h)
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 172);
+HOLLOW_STATIC_ASSERT_SIZE(FrameUniforms, 180);
 
 // The frame's storage buffer: the frame, then the windows its environment light samples go through
 // (frame.lights.windowCount of them), read through sceneWindow (scene_access.h) and not kept in the
@@ -317,7 +319,7 @@ struct FrameBlock {
     FrameUniforms frame;
     Window windows[HOLLOW_MAX_WINDOWS];
 };
-HOLLOW_STATIC_ASSERT_SIZE(FrameBlock, 716);
+HOLLOW_STATIC_ASSERT_SIZE(FrameBlock, 724);
 
 // Per-dispatch values. A pass traces pixels pixelOffset .. pixelOffset + pixelCount - 1 for one sample, or
 // for several where the film is small (pathCount / pixelCount samples from sampleIndex on): its camera
@@ -358,8 +360,11 @@ struct QueueCounters {
     uint rouletteEnded;   // paths guided roulette ended at a vertex in this pass
     DispatchArgs dispatch[HOLLOW_DISPATCH_STAGES];
     uint splitCopies;     // copies guided roulette added by splitting in this pass
+    uint trialPixelPaths;      // of the pass's camera paths, those at the field trial's unguided pixels ...
+    uint trialPixelRays;       // ... their closest-hit rays ...
+    uint trialPixelShadowRays; // ... and shadow rays (shared/trial_pixels.h)
 };
-HOLLOW_STATIC_ASSERT_SIZE(QueueCounters, 104);
+HOLLOW_STATIC_ASSERT_SIZE(QueueCounters, 116);
 
 struct RayWorkItem {
     vec3 origin;
@@ -509,6 +514,8 @@ HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 100);
 #define HOLLOW_FIELD_THINNED_PASS 5u
 #define HOLLOW_FIELD_RECORDED_PATHS 65536.0f
 #define HOLLOW_FIELD_LEAST_RECORDED_SHARE 0.0625f
+// The guide field trial's pass renders about this many camera paths unguided (shared/trial_pixels.h).
+#define HOLLOW_TRIAL_PIXEL_SAMPLES 32768.0f
 
 // Per path of a pass, what the kernels keep of the guide field and guided roulette.
 struct PathFieldState {

@@ -278,12 +278,13 @@ TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
         << "the comparison must be able to fail";
 }
 
-// Through the field's trial (guide/field_trial.h) the furnace stays exact on both backends, whatever the
-// render keeps after it, the unguided half's measured samples left out of the image (and the rest too where
-// the field stays): on a film of 8x8 pixels (unguided samples 79-110, 16 of them measured) and of 64x64 (79-94,
-// 8 measured). A render resumed inside the trial's second half (16x16: from the film 5 samples into it, and
-// from 4 past the unguided half's middle) or after it (3 past its end: where the field retired, the GPU's
-// kernels are compiled without it from the resumed render's first sample, and from the trial's end in the
+// Through the field's trials (guide/field_trial.h) the furnace stays exact on both backends, whatever the
+// render keeps after them, the pixel trial's unguided pixels' samples 15-30 and the second trial's measured
+// unguided samples left out of the image (and the rest too where the field stays): on a film of 8x8 pixels
+// (unguided samples 79-110, 16 of them measured) and of 64x64 (79-94, 8 measured). A render resumed inside
+// the pixel trial (16x16: 5 samples into it) or the second trial's second half (5 samples into it, and 4
+// past the unguided half's middle) or after it (3 past its end: where the field retired, the GPU's kernels
+// are compiled without it from the resumed render's first sample, and from the trial's end in the
 // uninterrupted one) goes on exactly as the uninterrupted one.
 TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
     const std::string furnace = repoScene("furnace");
@@ -293,10 +294,17 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
             const std::uint32_t end = FieldTrial::endSample(side * side);
             RenderResult r = renderForTest(ctx(), furnace, side, side, end + 13, 64, true, 41, backend, f->sampler);
             ASSERT_TRUE(r.fieldTrial.has_value()) << "the render must have gone through the trial";
+            ASSERT_TRUE(r.pixelTrial.has_value()) << "the render must have gone through the pixel trial";
             const std::uint32_t unguided = end - FieldTrial::kHalfSample;
-            const std::uint32_t left = r.fieldTrial->keepsField ? unguided : unguided / 2;
-            EXPECT_EQ(r.film.sum[0].w, double(end + 13 - left))
-                << "the measured unguided samples are not in the image, nor, where the field stays, the others";
+            const std::uint32_t left = r.pixelTrial->decides ? 0u : r.fieldTrial->keepsField ? unguided : unguided / 2;
+            const FieldTrial trial(kGpuFieldVertexCost, side * side, 41);
+            for (std::uint32_t p = 0; p < side * side; ++p) {
+                const std::uint32_t pixelTrialLeft = trial.unguidedPixel(p) ? 16u : 0u;
+                ASSERT_EQ(r.film.sum[p].w, double(end + 13 - left - pixelTrialLeft))
+                    << "the measured unguided samples are not in the image, nor, where the field stays, the others, "
+                       "nor the pixel trial's unguided pixels' samples 15-30: pixel "
+                    << p;
+            }
             FilmStats stats = blockStats(r.film, 0, 0, side, side, -1);
             EXPECT_NEAR(stats.mean, 2.0, sidakZThreshold(4) * stats.standardError)
                 << (backend == Backend::Gpu ? "GPU " : "CPU ") << side;
@@ -314,10 +322,10 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
             }, backend);
         };
         const std::uint32_t trialEnd = FieldTrial::endSample(16 * 16);
-        const std::uint32_t middle = FieldTrial(kGpuFieldVertexCost, 16 * 16).unguidedMiddle();
+        const std::uint32_t middle = FieldTrial(kGpuFieldVertexCost, 16 * 16, 12).unguidedMiddle();
         const std::uint32_t end = trialEnd + 5;
         FilmSums whole = render(0, end, nullptr);
-        for (std::uint32_t stop : {FieldTrial::kHalfSample + 5, middle + 4, trialEnd + 3}) {
+        for (std::uint32_t stop : {FieldTrial::kPixelFirstSample + 5, FieldTrial::kHalfSample + 5, middle + 4, trialEnd + 3}) {
             FilmSums firstPart = render(0, stop, nullptr);
             FilmSums resumed = render(stop, end - stop, &firstPart);
             EXPECT_TRUE(sameSums(whole, resumed)) << (backend == Backend::Gpu ? "GPU " : "CPU ") << stop;

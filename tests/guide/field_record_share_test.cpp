@@ -69,7 +69,7 @@ TEST(FieldRecordShare, ThePathsThatGiveRecordsAreTheShare) {
             for (std::uint32_t p = 0; p < pixels; ++p) recorded += gpu::fieldPathRecorded(frame, p, s) ? 1.0 : 0.0;
             EXPECT_NEAR(recorded, share * pixels, 5.0 * std::sqrt(pixels * share * (1.0 - share)))
                 << side << "x" << side << ", sample " << s;
-            EXPECT_EQ(fieldRecordWeight(settings, s) * share, 1.0);
+            EXPECT_EQ(fieldRecordWeight(settings, nullptr, s) * share, 1.0);
         }
     }
 }

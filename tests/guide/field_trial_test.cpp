@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "guide/field_trial.h"
+#include "shared/trial_pixels.h"
 
 namespace hollow {
 namespace {
@@ -11,42 +12,65 @@ namespace {
 constexpr std::uint32_t kPixels = 16;     // a film of one row: 16 unguided samples measured per pixel
 constexpr std::uint32_t kWidePixels = 4096;  // 8 per pixel
 constexpr double kFieldVertexCost = 0.6;
+constexpr std::uint32_t kSeed = 3;
 
 // One trial driven through samples first .. end - 1: every pixel of a guided sample gets mean +- guidedSpread
 // (alternating by sample), of an unguided one mean +- unguidedSpread, plus lateShift from the unguided
-// half's middle on; each sample counts its rays.
+// half's middle on, and in the pixel trial a guided pixel mean +- pixelGuidedSpread; each sample counts its
+// rays. Samples before the pixel trial are all the mean, so that every pixel's mean is the mean whichever
+// samples leave the film. By default the pixel trial leaves the verdict to the second trial: its guided
+// pixels are no better per sample, at twice the cost.
 struct TrialRun {
-    explicit TrialRun(std::uint32_t pixels = kPixels) : trial(kFieldVertexCost, pixels), film(emptyFilm(pixels, 1)) {}
+    explicit TrialRun(std::uint32_t pixels = kPixels) : trial(kFieldVertexCost, pixels, kSeed), film(emptyFilm(pixels, 1)) {}
 
     FieldTrial trial;
     FilmSums film;
     RenderStats stats;
-    double mean = 0.5, guidedSpread = 0.1, unguidedSpread = 0.2, lateShift = 0.0;
+    double mean = 0.5, guidedSpread = 0.1, unguidedSpread = 0.2, pixelGuidedSpread = 0.2, lateShift = 0.0;
     std::uint64_t guidedRays = 7, unguidedRays = 5, shadowRays = 2;
-    double meanAtHalf = 0.0, meanAtEnd = 0.0;  // the film's pixel mean where the halves end
+    double meanAtPixelEnd = 0.0, meanAtHalf = 0.0, meanAtEnd = 0.0;  // the film's pixel mean where the halves end
+
+    double valueAt(std::uint32_t i, std::uint32_t p, GuideStage stage) const {
+        if (i < FieldTrial::kPixelFirstSample) return mean;
+        const bool guided = stage == GuideStage::Fixed || (stage == GuideStage::PixelTrial && !trial.unguidedPixel(p));
+        const double spread = !guided ? unguidedSpread : stage == GuideStage::PixelTrial ? pixelGuidedSpread : guidedSpread;
+        return mean + ((i & 1u) ? spread : -spread) + (!guided && i >= trial.unguidedMiddle() ? lateShift : 0.0);
+    }
 
     void run(std::uint32_t first, std::uint32_t end) {
         for (std::uint32_t i = first; i < end; ++i) {
+            if (i == FieldTrial::kPixelEndSample) meanAtPixelEnd = film.sum[0].x / film.sum[0].w;
             if (i == FieldTrial::kHalfSample) meanAtHalf = film.sum[0].x / film.sum[0].w;
             if (i == trial.endSample()) meanAtEnd = film.sum[0].x / film.sum[0].w;
             if (trial.readsFilm(i)) {
                 if (std::optional<FilmSums> goOnFrom = trial.beforeSample(i, film)) film = *goOnFrom;
             }
-            const bool guided = trial.guided(i);
-            const double spread = guided ? guidedSpread : unguidedSpread;
-            const double x = mean + ((i & 1u) ? spread : -spread) +
-                             (!guided && i >= trial.unguidedMiddle() ? lateShift : 0.0);
+            const GuideStage stage = trial.stage(i);
             const RenderStats before = stats;
-            const std::uint64_t pixels = film.sum.size();
+            const std::uint32_t pixels = std::uint32_t(film.sum.size());
             for (std::uint32_t p = 0; p < pixels; ++p) {
                 std::uint64_t nonFinite = 0;
-                addSample(film, p, glm::vec3(float(x)), nonFinite);
+                addSample(film, p, glm::vec3(float(valueAt(i, p, stage))), nonFinite);
+                const bool unguidedPixel = stage == GuideStage::PixelTrial && trial.unguidedPixel(p);
+                const bool guided = stage == GuideStage::Fixed || (stage == GuideStage::PixelTrial && !unguidedPixel);
+                const std::uint64_t rays = guided ? guidedRays : unguidedRays;
+                stats.cameraPaths++;
+                stats.rays += rays;
+                stats.shadowRays += shadowRays;
+                if (unguidedPixel) {
+                    stats.trialPixels.cameraPaths++;
+                    stats.trialPixels.rays += rays;
+                    stats.trialPixels.shadowRays += shadowRays;
+                }
             }
-            stats.cameraPaths += pixels;
-            stats.rays += pixels * (guided ? guidedRays : unguidedRays);
-            stats.shadowRays += pixels * shadowRays;
             trial.afterSample(i, before, stats);
         }
+    }
+
+    std::uint32_t unguidedPixels() const {
+        std::uint32_t n = 0;
+        for (std::size_t p = 0; p < film.sum.size(); ++p) n += trial.unguidedPixel(p) ? 1u : 0u;
+        return n;
     }
 };
 
@@ -70,7 +94,103 @@ TEST(FieldTrial, MeasuresMoreSamplesPerPixelOnSmallerFilms) {
     EXPECT_EQ(FieldTrial::measuredPerPixel(128 * 128), 2u);
     EXPECT_EQ(FieldTrial::measuredPerPixel(3840 * 2160), 2u);
     EXPECT_EQ(FieldTrial::endSample(64 * 64), FieldTrial::kHalfSample + 16u);
-    EXPECT_EQ(FieldTrial(kFieldVertexCost, 64 * 64).unguidedMiddle(), FieldTrial::kHalfSample + 8u);
+    EXPECT_EQ(FieldTrial(kFieldVertexCost, 64 * 64, kSeed).unguidedMiddle(), FieldTrial::kHalfSample + 8u);
+}
+
+// The pixel trial renders about 32768 samples unguided (16 per pixel), at most half the pixels, drawn by a
+// hash: the share of pixels drawn is within 4 standard deviations of it.
+TEST(FieldTrial, DrawsItsUnguidedPixelsByTheirShare) {
+    EXPECT_EQ(gpu::trialPixelShare(1), 0.5f);
+    EXPECT_EQ(gpu::trialPixelShare(64 * 64), 0.5f);
+    EXPECT_EQ(gpu::trialPixelShare(128 * 128), 0.125f);
+    EXPECT_FLOAT_EQ(gpu::trialPixelShare(1920 * 1080), 32768.0f / (16.0f * 1920.0f * 1080.0f));
+    for (std::uint32_t side : {64u, 256u}) {
+        const std::uint32_t pixels = side * side;
+        const double share = gpu::trialPixelShare(pixels);
+        const FieldTrial trial(kFieldVertexCost, pixels, kSeed);
+        std::uint32_t drawn = 0;
+        for (std::uint32_t p = 0; p < pixels; ++p) drawn += trial.unguidedPixel(p) ? 1u : 0u;
+        EXPECT_NEAR(double(drawn), share * pixels, 4.0 * std::sqrt(pixels * share * (1.0 - share))) << side;
+        EXPECT_EQ(gpu::trialPixelUnguided(float(share), kSeed, 7u), trial.unguidedPixel(7)) << "the kernels' draw";
+    }
+    EXPECT_FALSE(gpu::trialPixelUnguided(0.0f, kSeed, 7u)) << "no trial, no unguided pixel";
+}
+
+// Each set of the pixel trial's pixels measured on its 16 samples: guided at a quarter of the unguided
+// variance, which keeps the field from sample 31 on without a second trial.
+TEST(FieldTrial, PixelTrialMeasuresBothSetsAndKeepsAClearCut) {
+    for (std::uint32_t pixels : {kPixels, kWidePixels}) {
+        TrialRun run(pixels);
+        ASSERT_GT(run.unguidedPixels(), 0u);
+        ASSERT_LT(run.unguidedPixels(), pixels);
+        run.pixelGuidedSpread = 0.1;
+        run.run(0, FieldTrial::kPixelEndSample + 1);
+        ASSERT_TRUE(run.trial.pixelVerdict().has_value());
+        const TrialVerdict& v = *run.trial.pixelVerdict();
+        EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtPixelEnd, 0.5, 0.1, 16.0), 1.0, 1e-6) << pixels;
+        EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtPixelEnd, 0.5, 0.2, 16.0), 1.0, 1e-6) << pixels;
+        EXPECT_DOUBLE_EQ(v.guided.cost, 7.0 * (1.0 + kFieldVertexCost) + 0.5 * 2.0);
+        EXPECT_DOUBLE_EQ(v.unguided.cost, 5.0 + 0.5 * 2.0);
+        EXPECT_TRUE(v.keepsField && v.decides);
+        ASSERT_TRUE(run.trial.verdict().has_value());
+        EXPECT_EQ(run.trial.verdict()->sample, FieldTrial::kPixelEndSample);
+        run.run(FieldTrial::kPixelEndSample + 1, 200);
+        EXPECT_EQ(run.trial.verdict()->sample, FieldTrial::kPixelEndSample) << "no second trial";
+        for (std::uint32_t i : {31u, 63u, FieldTrial::kHalfSample, 199u}) EXPECT_EQ(run.trial.stage(i), GuideStage::Fixed) << i;
+    }
+}
+
+// No better per sample at 1.23x the cost (4 rays a guided sample against 5 unguided): the field retires at
+// sample 31, and the unguided pixels' samples 15-30 leave the film.
+TEST(FieldTrial, PixelTrialRetiresWhereGuidingDoesNotPayAndCostsLittleMore) {
+    TrialRun run;
+    run.guidedRays = 4;
+    run.run(0, FieldTrial::kPixelFirstSample);
+    const FilmSums beforeTrial = run.film;
+    run.run(FieldTrial::kPixelFirstSample, FieldTrial::kPixelEndSample);
+    const FilmSums atEnd = run.film;
+    std::optional<FilmSums> goOnFrom = run.trial.beforeSample(FieldTrial::kPixelEndSample, run.film);
+    ASSERT_TRUE(goOnFrom.has_value());
+    ASSERT_TRUE(run.trial.retired());
+    EXPECT_TRUE(run.trial.pixelVerdict()->decides);
+    for (std::uint32_t p = 0; p < kPixels; ++p) {
+        const FilmSums& expected = run.trial.unguidedPixel(p) ? beforeTrial : atEnd;
+        EXPECT_EQ(goOnFrom->sum[p], expected.sum[p]) << p;
+        EXPECT_EQ(goOnFrom->squares[p], expected.squares[p]) << p;
+    }
+    EXPECT_EQ(run.trial.stage(FieldTrial::kPixelEndSample), GuideStage::Unguided);
+    EXPECT_EQ(run.trial.stage(100000), GuideStage::Unguided);
+}
+
+// Where guided samples cost far more (twice, with no cut in variance; or 3.4x with a 10 % cut), the pixel
+// trial leaves the verdict to the second trial, and still drops its unguided pixels' samples.
+TEST(FieldTrial, PixelTrialLeavesDearGuidingToTheSecondTrial) {
+    for (std::uint64_t guidedRays : {7u, 12u}) {
+        TrialRun run;
+        run.guidedRays = guidedRays;
+        run.pixelGuidedSpread = guidedRays == 7u ? 0.2 : 0.2 * std::sqrt(0.9);
+        run.run(0, FieldTrial::kPixelEndSample + 1);
+        ASSERT_TRUE(run.trial.pixelVerdict().has_value());
+        EXPECT_FALSE(run.trial.pixelVerdict()->decides) << guidedRays;
+        EXPECT_FALSE(run.trial.verdict().has_value()) << guidedRays;
+        for (std::uint32_t p = 0; p < kPixels; ++p) {
+            const double samples = FieldTrial::kPixelEndSample + 1 - (run.trial.unguidedPixel(p) ? 16.0 : 0.0);
+            EXPECT_EQ(run.film.sum[p].w, samples) << p;
+        }
+        run.run(FieldTrial::kPixelEndSample + 1, run.trial.endSample() + 1);
+        ASSERT_TRUE(run.trial.verdict().has_value());
+        EXPECT_EQ(run.trial.verdict()->sample, run.trial.endSample());
+    }
+}
+
+// The pixel trial's unguided pixels give no records: the others' count for them too.
+TEST(FieldTrial, PixelTrialRecordsCountForItsUnguidedPixels) {
+    TrialRun run;
+    run.run(0, FieldTrial::kPixelFirstSample + 1);
+    EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelFirstSample - 1), 1.0);
+    EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelFirstSample), 2.0);  // half the pixels at 16 pixels
+    EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelEndSample - 1), 2.0);
+    EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelEndSample), 1.0);
 }
 
 TEST(FieldTrial, MeasuresBothHalvesAndKeepsTheCheaperError) {
@@ -90,7 +210,8 @@ TEST(FieldTrial, MeasuresBothHalvesAndKeepsTheCheaperError) {
         EXPECT_DOUBLE_EQ(v.unguided.cost, 5.0 + 0.5 * 2.0);
         // Guided: a quarter of the variance at 12.2 / 6 of the cost.
         EXPECT_TRUE(v.keepsField);
-        EXPECT_TRUE(run.trial.guided(end));
+        EXPECT_EQ(v.sample, end);
+        EXPECT_EQ(run.trial.stage(end), GuideStage::Fixed);
 
         // Guided at 3.2x the cost (12 rays a sample against 5) and this share of the unguided variance.
         auto costlyAt = [&](double varianceShare) {
@@ -103,8 +224,8 @@ TEST(FieldTrial, MeasuresBothHalvesAndKeepsTheCheaperError) {
         TrialRun costly = costlyAt(0.9);
         ASSERT_TRUE(costly.trial.verdict().has_value());
         EXPECT_FALSE(costly.trial.verdict()->keepsField);
-        EXPECT_FALSE(costly.trial.guided(end));
-        EXPECT_FALSE(costly.trial.guided(100000));
+        EXPECT_EQ(costly.trial.stage(end), GuideStage::Unguided);
+        EXPECT_EQ(costly.trial.stage(100000), GuideStage::Unguided);
 
         TrialRun cut = costlyAt(0.65);  // a cut too large to retire on
         ASSERT_TRUE(cut.trial.verdict().has_value());
@@ -155,29 +276,36 @@ TEST(FieldTrial, WhereTheFieldRetiresKeepsTheUnguidedSamplesItDidNotMeasure) {
     }
 }
 
-TEST(FieldTrial, RendersItsSecondHalfUnguidedOnlyWhenItSawTheFirst) {
+TEST(FieldTrial, RendersItsUnguidedSamplesOnlyWhenItSawWhereTheyBegan) {
     TrialRun run;
-    run.run(0, FieldTrial::kHalfSample + 1);
-    for (std::uint32_t i : {0u, 62u, FieldTrial::kFirstSample, FieldTrial::kHalfSample - 1}) {
-        EXPECT_TRUE(run.trial.guided(i)) << i;
+    run.run(0, FieldTrial::kPixelFirstSample + 1);
+    EXPECT_EQ(run.trial.stage(FieldTrial::kPixelFirstSample), GuideStage::PixelTrial);
+    run.run(FieldTrial::kPixelFirstSample + 1, FieldTrial::kHalfSample + 1);
+    for (std::uint32_t i : {0u, 14u, 31u, 62u, FieldTrial::kFirstSample, FieldTrial::kHalfSample - 1}) {
+        EXPECT_EQ(run.trial.stage(i), GuideStage::Fixed) << i;
     }
-    EXPECT_FALSE(run.trial.guided(FieldTrial::kHalfSample));
-    EXPECT_FALSE(run.trial.guided(run.trial.endSample() - 1));
+    EXPECT_EQ(run.trial.stage(FieldTrial::kHalfSample), GuideStage::Unguided);
+    EXPECT_EQ(run.trial.stage(run.trial.endSample() - 1), GuideStage::Unguided);
 
-    TrialRun shard;  // begun within the trial: never sees sample 63, so nothing to compare
+    TrialRun pixelShard;  // begun within the pixel trial: never sees sample 15
+    pixelShard.run(20, 40);
+    EXPECT_EQ(pixelShard.trial.stage(20), GuideStage::Fixed);
+    EXPECT_FALSE(pixelShard.trial.pixelVerdict().has_value());
+
+    TrialRun shard;  // begun within the second trial: never sees sample 63, so nothing to compare
     shard.run(70, shard.trial.endSample() + 1);
-    EXPECT_TRUE(shard.trial.guided(FieldTrial::kHalfSample));
+    EXPECT_EQ(shard.trial.stage(FieldTrial::kHalfSample), GuideStage::Fixed);
     EXPECT_FALSE(shard.trial.verdict().has_value());
-    EXPECT_TRUE(shard.trial.guided(shard.trial.endSample()));
+    EXPECT_EQ(shard.trial.stage(shard.trial.endSample()), GuideStage::Fixed);
 }
 
 // Stops before, inside and after each half (the film is 16 pixels: 2 x 16 unguided samples).
 TEST(FieldTrial, GoesOnExactlyFromItsState) {
-    const FieldTrial trial(kFieldVertexCost, kPixels);
+    const FieldTrial trial(kFieldVertexCost, kPixels, kSeed);
     const std::uint32_t middle = trial.unguidedMiddle(), end = trial.endSample();
     ASSERT_EQ(middle, FieldTrial::kHalfSample + 16u);
-    for (std::uint32_t stop : {FieldTrial::kFirstSample + 1, FieldTrial::kHalfSample, FieldTrial::kHalfSample + 5,
-                               middle, middle + 4, end}) {
+    for (std::uint32_t stop : {FieldTrial::kPixelFirstSample + 3, FieldTrial::kPixelEndSample, FieldTrial::kFirstSample + 1,
+                               FieldTrial::kHalfSample, FieldTrial::kHalfSample + 5, middle, middle + 4, end}) {
         TrialRun whole, first;
         whole.guidedSpread = first.guidedSpread = 0.15;
         whole.run(0, end + 13);
@@ -192,6 +320,10 @@ TEST(FieldTrial, GoesOnExactlyFromItsState) {
         EXPECT_EQ(whole.trial.verdict()->guided.variance, resumed.trial.verdict()->guided.variance) << stop;
         EXPECT_EQ(whole.trial.verdict()->unguided.variance, resumed.trial.verdict()->unguided.variance) << stop;
         EXPECT_EQ(whole.trial.verdict()->unguided.cost, resumed.trial.verdict()->unguided.cost) << stop;
+        ASSERT_TRUE(whole.trial.pixelVerdict() && resumed.trial.pixelVerdict()) << stop;
+        EXPECT_EQ(whole.trial.pixelVerdict()->unguided.variance, resumed.trial.pixelVerdict()->unguided.variance) << stop;
+        EXPECT_EQ(whole.trial.pixelVerdict()->guided.cost, resumed.trial.pixelVerdict()->guided.cost) << stop;
+        EXPECT_EQ(whole.film.sum, resumed.film.sum) << stop;
         EXPECT_EQ(whole.trial.state(), resumed.trial.state()) << stop;
     }
 }
@@ -200,11 +332,13 @@ TEST(FieldTrial, RefusesBytesThatAreNotItsState) {
     TrialRun run;
     run.run(0, 100);
     const std::string state = run.trial.state();
-    FieldTrial trial(kFieldVertexCost, kPixels);
+    FieldTrial trial(kFieldVertexCost, kPixels, kSeed);
     EXPECT_THROW(trial.restore(state.substr(0, state.size() - 1)), std::runtime_error);
     EXPECT_THROW(trial.restore(state + "x"), std::runtime_error);
-    EXPECT_THROW(trial.restore(std::string(1, char(16))), std::runtime_error);
-    EXPECT_THROW(trial.restore(std::string(1, char(8))), std::runtime_error);  // a middle without a start
+    EXPECT_THROW(trial.restore(std::string(1, char(64))), std::runtime_error);  // unknown parts
+    EXPECT_THROW(trial.restore(std::string(1, char(16))), std::runtime_error);  // a pixel verdict without its bytes
+    EXPECT_THROW(trial.restore(std::string(1, char(8))), std::runtime_error);   // a middle without a start
+    EXPECT_THROW(trial.restore(std::string(1, char(32))), std::runtime_error);  // trial pixel counts without a start
     EXPECT_FALSE(trial.verdict().has_value()) << "a refused state leaves the trial as it was";
     trial.restore(state);
     EXPECT_EQ(trial.state(), state);

@@ -15,6 +15,7 @@
 #include "cpu/guide_aov.h"
 #include "app/guide_picture.h"
 #include "guide/render_field.h"
+#include "shared/trial_pixels.h"
 #include "gpu/kernels.h"
 #include "app/render_job.h"
 #include "scene/scene_descriptor.h"
@@ -183,6 +184,35 @@ RenderJob makeJob(const RenderArgs& a, const Scene& scene) {
     return job;
 }
 
+// What the guide field's trials measured and chose (guide/field_trial.h).
+void printFieldTrial(const RenderJob& job, const RenderResult& r) {
+    const auto measured = [](const TrialVerdict& v) {
+        std::fprintf(stderr, "guided %.3g relative variance x %.2f rays per sample, unguided %.3g x %.2f: ",
+                     v.guided.variance, v.guided.cost, v.unguided.variance, v.unguided.cost);
+    };
+    if (const std::optional<TrialVerdict>& v = r.pixelTrial) {
+        std::fprintf(stderr, "guide field pixel trial (samples %u-%u, %.1f %% of the pixels unguided, their samples "
+                             "not in the image): ",
+                     FieldTrial::kPixelFirstSample, FieldTrial::kPixelEndSample - 1,
+                     100.0 * double(gpu::trialPixelShare(job.settings.width * job.settings.height)));
+        measured(*v);
+        std::fprintf(stderr, "%s\n", !v->decides     ? "the second trial decides"
+                                     : v->keepsField ? "the field stays"
+                                                     : "the field retired (BSDF sampling and roulette by throughput since)");
+    }
+    if (!r.fieldTrial || r.fieldTrial->sample == FieldTrial::kPixelEndSample) return;
+    const TrialVerdict& v = *r.fieldTrial;
+    const std::uint64_t pixels = std::uint64_t(job.settings.width) * job.settings.height;
+    std::fprintf(stderr, "guide field trial (samples %u-%u guided, %u-%u not, %u of those measured per pixel): ",
+                 FieldTrial::kFirstSample, FieldTrial::kHalfSample - 1, FieldTrial::kHalfSample,
+                 FieldTrial::endSample(pixels) - 1, FieldTrial::measuredPerPixel(pixels));
+    measured(v);
+    std::fprintf(stderr, "%s\n",
+                 v.keepsField ? "the field stays (none of the unguided samples is in the image)"
+                              : "the field retired (BSDF sampling and roulette by throughput since; of the unguided "
+                                "samples, the half not measured is in the image)");
+}
+
 // What --c-skel auto did: how many nodes it guides, and whether it retired or settled.
 void printAdaptiveGuide(const RenderJob& job, const RenderResult& r) {
     if (!job.settings.sampler.adaptive || r.nodeGuides.empty() || !job.settings.guide.startNodeGuides.empty()) {
@@ -229,19 +259,7 @@ void printSummary(const RenderJob& job, const RenderResult& r, const SceneTables
                          r.guideField->sunPatchRoots, r.guideField->roots);
         }
     }
-    if (r.fieldTrial) {
-        const TrialVerdict& v = *r.fieldTrial;
-        const std::uint64_t pixels = std::uint64_t(job.settings.width) * job.settings.height;
-        std::fprintf(stderr,
-                     "guide field trial (samples %u-%u guided, %u-%u not, %u of those measured per pixel): guided "
-                     "%.3g relative variance x %.2f rays per sample, unguided %.3g x %.2f: %s\n",
-                     FieldTrial::kFirstSample, FieldTrial::kHalfSample - 1, FieldTrial::kHalfSample,
-                     FieldTrial::endSample(pixels) - 1, FieldTrial::measuredPerPixel(pixels), v.guided.variance,
-                     v.guided.cost, v.unguided.variance, v.unguided.cost,
-                     v.keepsField ? "the field stays (none of the unguided samples is in the image)"
-                                  : "the field retired (BSDF sampling and roulette by throughput since; of the unguided "
-                                    "samples, the half not measured is in the image)");
-    }
+    printFieldTrial(job, r);
     if (job.settings.sampler.guidedRoulette) {
         std::fprintf(stderr, "guided roulette: %.3f copies split off and %.3f paths ended per camera path\n",
                      double(r.stats.splitCopies) / double(r.stats.cameraPaths),

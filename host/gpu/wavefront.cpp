@@ -334,7 +334,9 @@ std::vector<std::uint32_t> WavefrontIntegrator::specialization() const {
     s[HOLLOW_SPEC_SKELETON_GUIDE] = !field_ && settings_.guided();
     s[HOLLOW_SPEC_GUIDE_RECORDS] = adaptive_ && adaptive_->learning();
     specializeForScene(scene_, s);
-    s[HOLLOW_SPEC_FIELD_IN_TEXELS] = readsFieldThroughTexels();
+    // Only where the kernels read the field: a retired field's kernels are then a bsdf render's, which
+    // the bench's warm-up of pt+nee has compiled (a Vulkan context compiles a set once).
+    s[HOLLOW_SPEC_FIELD_IN_TEXELS] = s[HOLLOW_SPEC_GUIDE_FIELD] && readsFieldThroughTexels();
     s[HOLLOW_SPEC_WINDOWS] = std::uint32_t(frameWindows(settings_, scene_.lightSummary).size());  // the frame's windowCount
     return s;
 }

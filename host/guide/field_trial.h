@@ -44,6 +44,7 @@
 
 #include "film/film.h"
 #include "film/integrator_settings.h"
+#include "shared/layout.h"
 
 namespace hollow {
 
@@ -75,8 +76,8 @@ struct TrialVerdict {
 
 class FieldTrial {
 public:
-    static constexpr std::uint32_t kPixelFirstSample = 15;  // the pixel trial: pass 4, samples 15 .. 30
-    static constexpr std::uint32_t kPixelEndSample = 31;
+    static constexpr std::uint32_t kPixelFirstSample = HOLLOW_TRIAL_PIXEL_FIRST_SAMPLE;  // the pixel trial: pass 4,
+    static constexpr std::uint32_t kPixelEndSample = HOLLOW_TRIAL_PIXEL_END_SAMPLE;      // samples 15 .. 30
     static constexpr std::uint32_t kFirstSample = 63;  // the second trial: in pass 6, samples 63 .. 126
     // 16 guided samples, the field as learned from samples 0-62: a guided sample costs lavapipe about
     // 1.6x an unguided one, and where the field retires these are most of what guiding cost the render

@@ -10,9 +10,10 @@
 HOLLOW_BEGIN
 
 // The share of a film of `pixels` pixels that renders unguided in the trial's pass: HOLLOW_TRIAL_PIXEL_SAMPLES
-// of its 16 samples in expectation, but at most half the pixels, so that the guided ones are measured as well.
+// of its samples in expectation, but at most half the pixels, so that the guided ones are measured as well.
 HOLLOW_FN float trialPixelShare(uint pixels) {
-    return min(0.5f, HOLLOW_TRIAL_PIXEL_SAMPLES / (16.0f * float(max(pixels, 1u))));
+    float passSamples = float(HOLLOW_TRIAL_PIXEL_END_SAMPLE - HOLLOW_TRIAL_PIXEL_FIRST_SAMPLE);
+    return min(HOLLOW_TRIAL_PIXEL_MOST_SHARE, HOLLOW_TRIAL_PIXEL_SAMPLES / (passSamples * float(max(pixels, 1u))));
 }
 
 // Whether pixel `pixel` is among the share `share` of the film's pixels that render unguided.

@@ -25,10 +25,10 @@ constexpr double kMeanExposed = 0.18;
 constexpr double kRetireVarianceShare = 0.7;
 // The pixel trial retires the field only where a guided sample cost less than this many unguided ones.
 // Where guided paths cost far more, guided roulette is splitting them into light that unguided paths
-// seldom reach, and the field is still learning there: at samples 15-22 corridor-2's field had 1.05-1.13
-// times the unguided variance per sample, its guided samples 2.4-2.6 times the cost (corridor-1 2.4-2.6,
-// door-ajar 1.8), and by samples 63-78 0.5 times the variance; the Cornell box's 1.20, Sponza's 1.17,
-// hotel-room's 1.26, sky-room's 1.05 (64x64, lavapipe).
+// seldom reach, and the field is still learning there: at samples 7-14 corridor-2's field had 3.5 times
+// the unguided variance per sample (at 15-22 1.05-1.13), its guided samples 2.4 times the cost
+// (corridor-1 2.4, door-ajar 1.8), and by samples 63-78 0.5 times the variance; the Cornell box's 1.18,
+// Sponza's 1.19, sky-room's 1.06 (64x64, lavapipe).
 constexpr double kPixelRetireCostShare = 1.5;
 
 PathRayCounts minus(const PathRayCounts& a, const PathRayCounts& b) {

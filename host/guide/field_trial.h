@@ -12,12 +12,14 @@
 // the backend's field vertex cost more.
 //
 // It measures twice, the second time only where the first did not decide:
-// - The pixel trial, in the field's pass 4 (samples 15-30): a share of the pixels (shared/trial_pixels.h,
-//   about 32768 samples in all) render unguided, the others guided, the field learning from those. At
-//   sample 31 guiding stays where it cut the variance by 30 % or more, and retires where it did not pay
-//   and a guided sample cost less than 1.5 times an unguided one (field_trial.cpp says why); else the
-//   second trial decides. Either way the unguided pixels' samples 15-30 leave the image: which way the
-//   render goes depends on their values.
+// - The pixel trial, in the field's pass 3 (samples 7-14): a share of the pixels (shared/trial_pixels.h,
+//   about 32768 samples in all, at most half the pixels) render unguided, the others guided, the field
+//   learning from those. At sample 15 guiding stays where it cut the variance by 30 % or more, and
+//   retires where it did not pay and a guided sample cost less than 1.5 times an unguided one
+//   (field_trial.cpp says why); else the second trial decides. Either way the unguided pixels' samples
+//   7-14 leave the image: which way the render goes depends on their values. (In pass 4, samples 15-30,
+//   Sponza's field retired 16 samples later and its unguided pixels lost twice the samples: 0.93x of
+//   pt+nee in the lavapipe bench, against 0.96x.)
 // - The second trial, in pass 6 (samples 63-126): samples 63-78 render guided, the next 2 m unguided,
 //   and from sample 79 + 2 m on the render goes the way the rule says. The unguided half is measured on
 //   half its samples, fixed in advance: of pixels whose x + y is even its first m, of the others its last
@@ -76,8 +78,8 @@ struct TrialVerdict {
 
 class FieldTrial {
 public:
-    static constexpr std::uint32_t kPixelFirstSample = HOLLOW_TRIAL_PIXEL_FIRST_SAMPLE;  // the pixel trial: pass 4,
-    static constexpr std::uint32_t kPixelEndSample = HOLLOW_TRIAL_PIXEL_END_SAMPLE;      // samples 15 .. 30
+    static constexpr std::uint32_t kPixelFirstSample = HOLLOW_TRIAL_PIXEL_FIRST_SAMPLE;  // the pixel trial: pass 3,
+    static constexpr std::uint32_t kPixelEndSample = HOLLOW_TRIAL_PIXEL_END_SAMPLE;      // samples 7 .. 14
     static constexpr std::uint32_t kFirstSample = 63;  // the second trial: in pass 6, samples 63 .. 126
     // 16 guided samples, the field as learned from samples 0-62: a guided sample costs lavapipe about
     // 1.6x an unguided one, and where the field retires these are most of what guiding cost the render
@@ -111,9 +113,9 @@ public:
         return sampleIndex == kPixelFirstSample || sampleIndex == kPixelEndSample || sampleIndex == kFirstSample ||
                sampleIndex == kHalfSample || sampleIndex == unguidedMiddle() || sampleIndex == endSample();
     }
-    // Before sample sampleIndex: the film of the samples before it. Where a trial ends (samples 31 and
-    // endSample()), the film the render goes on from: at 31 the film without the unguided pixels'
-    // samples 15-30; at endSample() the one before the unguided half, plus, where the field retires, each
+    // Before sample sampleIndex: the film of the samples before it. Where a trial ends (samples 15 and
+    // endSample()), the film the render goes on from: at 15 the film without the unguided pixels'
+    // samples 7-14; at endSample() the one before the unguided half, plus, where the field retires, each
     // pixel's unguided samples that were not measured. (All unguided samples in where the field stays
     // gave a corridor's image 3x the error at 20 s, their variance among a few hundred guided samples';
     // the measured ones in only where it retires would enter depending on their values.)

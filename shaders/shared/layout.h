@@ -514,10 +514,10 @@ HOLLOW_STATIC_ASSERT_SIZE(FieldVertex, 100);
 #define HOLLOW_FIELD_THINNED_PASS 5u
 #define HOLLOW_FIELD_RECORDED_PATHS 65536.0f
 #define HOLLOW_FIELD_LEAST_RECORDED_SHARE 0.0625f
-// The guide field trial's pixel trial: field pass 4, samples 15-30, of which about this many camera paths
+// The guide field trial's pixel trial: field pass 3, samples 7-14, of which about this many camera paths
 // render unguided (shared/trial_pixels.h).
-#define HOLLOW_TRIAL_PIXEL_FIRST_SAMPLE 15u
-#define HOLLOW_TRIAL_PIXEL_END_SAMPLE 31u
+#define HOLLOW_TRIAL_PIXEL_FIRST_SAMPLE 7u
+#define HOLLOW_TRIAL_PIXEL_END_SAMPLE 15u
 #define HOLLOW_TRIAL_PIXEL_SAMPLES 32768.0f
 #define HOLLOW_TRIAL_PIXEL_MOST_SHARE 0.5f
 

@@ -1,4 +1,4 @@
-// The guide field trial's pixels (host/guide/field_trial.h): in the field's pass 4 (samples 15-30) the
+// The guide field trial's pixels (host/guide/field_trial.h): in the field's pass 3 (samples 7-14) the
 // camera paths of a share of the film's pixels render unguided while the others render with the field,
 // so that the trial measures both ways within one pass, the field learning from the guided ones. Which
 // pixels: a hash of the pixel and the seed, the same on both backends and the host.

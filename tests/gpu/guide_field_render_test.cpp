@@ -279,7 +279,7 @@ TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
 }
 
 // Through the field's trials (guide/field_trial.h) the furnace stays exact on both backends, whatever the
-// render keeps after them, the pixel trial's unguided pixels' samples 15-30 and the second trial's measured
+// render keeps after them, the pixel trial's unguided pixels' samples 7-14 and the second trial's measured
 // unguided samples left out of the image (and the rest too where the field stays): on a film of 8x8 pixels
 // (unguided samples 79-110, 16 of them measured) and of 64x64 (79-94, 8 measured). A render resumed inside
 // the pixel trial (16x16: 5 samples into it) or the second trial's second half (5 samples into it, and 4
@@ -299,10 +299,11 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
             const std::uint32_t left = r.pixelTrial->decides ? 0u : r.fieldTrial->keepsField ? unguided : unguided / 2;
             const FieldTrial trial(kGpuFieldVertexCost, side * side, 41);
             for (std::uint32_t p = 0; p < side * side; ++p) {
-                const std::uint32_t pixelTrialLeft = trial.unguidedPixel(p) ? 16u : 0u;
+                const std::uint32_t pixelTrialLeft =
+                    trial.unguidedPixel(p) ? FieldTrial::kPixelEndSample - FieldTrial::kPixelFirstSample : 0u;
                 ASSERT_EQ(r.film.sum[p].w, double(end + 13 - left - pixelTrialLeft))
                     << "the measured unguided samples are not in the image, nor, where the field stays, the others, "
-                       "nor the pixel trial's unguided pixels' samples 15-30: pixel "
+                       "nor the pixel trial's unguided pixels' samples 7-14: pixel "
                     << p;
             }
             FilmStats stats = blockStats(r.film, 0, 0, side, side, -1);

@@ -13,6 +13,7 @@ constexpr std::uint32_t kPixels = 16;     // a film of one row: 16 unguided samp
 constexpr std::uint32_t kWidePixels = 4096;  // 8 per pixel
 constexpr double kFieldVertexCost = 0.6;
 constexpr std::uint32_t kSeed = 3;
+constexpr std::uint32_t kPixelTrialSamples = FieldTrial::kPixelEndSample - FieldTrial::kPixelFirstSample;
 
 // One trial driven through samples first .. end - 1: every pixel of a guided sample gets mean +- guidedSpread
 // (alternating by sample), of an unguided one mean +- unguidedSpread, plus lateShift from the unguided
@@ -97,13 +98,15 @@ TEST(FieldTrial, MeasuresMoreSamplesPerPixelOnSmallerFilms) {
     EXPECT_EQ(FieldTrial(kFieldVertexCost, 64 * 64, kSeed).unguidedMiddle(), FieldTrial::kHalfSample + 8u);
 }
 
-// The pixel trial renders about 32768 samples unguided (16 per pixel), at most half the pixels, drawn by a
+// The pixel trial renders about 32768 samples unguided (8 per pixel), at most half the pixels, drawn by a
 // hash: the share of pixels drawn is within 4 standard deviations of it.
 TEST(FieldTrial, DrawsItsUnguidedPixelsByTheirShare) {
+    ASSERT_EQ(kPixelTrialSamples, 8u);
     EXPECT_EQ(gpu::trialPixelShare(1), 0.5f);
     EXPECT_EQ(gpu::trialPixelShare(64 * 64), 0.5f);
-    EXPECT_EQ(gpu::trialPixelShare(128 * 128), 0.125f);
-    EXPECT_FLOAT_EQ(gpu::trialPixelShare(1920 * 1080), 32768.0f / (16.0f * 1920.0f * 1080.0f));
+    EXPECT_EQ(gpu::trialPixelShare(128 * 128), 0.25f);
+    EXPECT_EQ(gpu::trialPixelShare(256 * 256), 0.0625f);
+    EXPECT_FLOAT_EQ(gpu::trialPixelShare(1920 * 1080), 32768.0f / (8.0f * 1920.0f * 1080.0f));
     for (std::uint32_t side : {64u, 256u}) {
         const std::uint32_t pixels = side * side;
         const double share = gpu::trialPixelShare(pixels);
@@ -116,8 +119,8 @@ TEST(FieldTrial, DrawsItsUnguidedPixelsByTheirShare) {
     EXPECT_FALSE(gpu::trialPixelUnguided(0.0f, kSeed, 7u)) << "no trial, no unguided pixel";
 }
 
-// Each set of the pixel trial's pixels measured on its 16 samples: guided at a quarter of the unguided
-// variance, which keeps the field from sample 31 on without a second trial.
+// Each set of the pixel trial's pixels measured on its 8 samples: guided at a quarter of the unguided
+// variance, which keeps the field from sample 15 on without a second trial.
 TEST(FieldTrial, PixelTrialMeasuresBothSetsAndKeepsAClearCut) {
     for (std::uint32_t pixels : {kPixels, kWidePixels}) {
         TrialRun run(pixels);
@@ -127,8 +130,10 @@ TEST(FieldTrial, PixelTrialMeasuresBothSetsAndKeepsAClearCut) {
         run.run(0, FieldTrial::kPixelEndSample + 1);
         ASSERT_TRUE(run.trial.pixelVerdict().has_value());
         const TrialVerdict& v = *run.trial.pixelVerdict();
-        EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtPixelEnd, 0.5, 0.1, 16.0), 1.0, 1e-6) << pixels;
-        EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtPixelEnd, 0.5, 0.2, 16.0), 1.0, 1e-6) << pixels;
+        EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtPixelEnd, 0.5, 0.1, kPixelTrialSamples), 1.0, 1e-6)
+            << pixels;
+        EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtPixelEnd, 0.5, 0.2, kPixelTrialSamples), 1.0, 1e-6)
+            << pixels;
         EXPECT_DOUBLE_EQ(v.guided.cost, 7.0 * (1.0 + kFieldVertexCost) + 0.5 * 2.0);
         EXPECT_DOUBLE_EQ(v.unguided.cost, 5.0 + 0.5 * 2.0);
         EXPECT_TRUE(v.keepsField && v.decides);
@@ -136,12 +141,14 @@ TEST(FieldTrial, PixelTrialMeasuresBothSetsAndKeepsAClearCut) {
         EXPECT_EQ(run.trial.verdict()->sample, FieldTrial::kPixelEndSample);
         run.run(FieldTrial::kPixelEndSample + 1, 200);
         EXPECT_EQ(run.trial.verdict()->sample, FieldTrial::kPixelEndSample) << "no second trial";
-        for (std::uint32_t i : {31u, 63u, FieldTrial::kHalfSample, 199u}) EXPECT_EQ(run.trial.stage(i), GuideStage::Fixed) << i;
+        for (std::uint32_t i : {FieldTrial::kPixelEndSample, 63u, FieldTrial::kHalfSample, 199u}) {
+            EXPECT_EQ(run.trial.stage(i), GuideStage::Fixed) << i;
+        }
     }
 }
 
 // No better per sample at 1.23x the cost (4 rays a guided sample against 5 unguided): the field retires at
-// sample 31, and the unguided pixels' samples 15-30 leave the film.
+// sample 15, and the unguided pixels' samples 7-14 leave the film.
 TEST(FieldTrial, PixelTrialRetiresWhereGuidingDoesNotPayAndCostsLittleMore) {
     TrialRun run;
     run.guidedRays = 4;
@@ -174,7 +181,7 @@ TEST(FieldTrial, PixelTrialLeavesDearGuidingToTheSecondTrial) {
         EXPECT_FALSE(run.trial.pixelVerdict()->decides) << guidedRays;
         EXPECT_FALSE(run.trial.verdict().has_value()) << guidedRays;
         for (std::uint32_t p = 0; p < kPixels; ++p) {
-            const double samples = FieldTrial::kPixelEndSample + 1 - (run.trial.unguidedPixel(p) ? 16.0 : 0.0);
+            const double samples = FieldTrial::kPixelEndSample + 1 - (run.trial.unguidedPixel(p) ? kPixelTrialSamples : 0.0);
             EXPECT_EQ(run.film.sum[p].w, samples) << p;
         }
         run.run(FieldTrial::kPixelEndSample + 1, run.trial.endSample() + 1);
@@ -188,8 +195,10 @@ TEST(FieldTrial, PixelTrialRecordsCountForItsUnguidedPixels) {
     TrialRun run;
     run.run(0, FieldTrial::kPixelFirstSample + 1);
     EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelFirstSample - 1), 1.0);
-    EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelFirstSample), 2.0);  // half the pixels at 16 pixels
-    EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelEndSample - 1), 2.0);
+    const double weight = 1.0 / (1.0 - double(gpu::trialPixelShare(kPixels)));
+    EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelFirstSample), weight);
+    EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelEndSample - 1), weight);
+    EXPECT_GT(weight, 1.0);
     EXPECT_EQ(run.trial.recordWeight(FieldTrial::kPixelEndSample), 1.0);
 }
 
@@ -281,15 +290,16 @@ TEST(FieldTrial, RendersItsUnguidedSamplesOnlyWhenItSawWhereTheyBegan) {
     run.run(0, FieldTrial::kPixelFirstSample + 1);
     EXPECT_EQ(run.trial.stage(FieldTrial::kPixelFirstSample), GuideStage::PixelTrial);
     run.run(FieldTrial::kPixelFirstSample + 1, FieldTrial::kHalfSample + 1);
-    for (std::uint32_t i : {0u, 14u, 31u, 62u, FieldTrial::kFirstSample, FieldTrial::kHalfSample - 1}) {
+    for (std::uint32_t i : {0u, FieldTrial::kPixelFirstSample - 1, FieldTrial::kPixelEndSample, 62u, FieldTrial::kFirstSample,
+                            FieldTrial::kHalfSample - 1}) {
         EXPECT_EQ(run.trial.stage(i), GuideStage::Fixed) << i;
     }
     EXPECT_EQ(run.trial.stage(FieldTrial::kHalfSample), GuideStage::Unguided);
     EXPECT_EQ(run.trial.stage(run.trial.endSample() - 1), GuideStage::Unguided);
 
-    TrialRun pixelShard;  // begun within the pixel trial: never sees sample 15
-    pixelShard.run(20, 40);
-    EXPECT_EQ(pixelShard.trial.stage(20), GuideStage::Fixed);
+    TrialRun pixelShard;  // begun within the pixel trial: never sees its first sample
+    pixelShard.run(FieldTrial::kPixelFirstSample + 2, 40);
+    EXPECT_EQ(pixelShard.trial.stage(FieldTrial::kPixelFirstSample + 2), GuideStage::Fixed);
     EXPECT_FALSE(pixelShard.trial.pixelVerdict().has_value());
 
     TrialRun shard;  // begun within the second trial: never sees sample 63, so nothing to compare

@@ -133,7 +133,8 @@ TrialHalf FieldTrial::measure(const FilmSums& film, bool guidedHalf) const {
     return half;
 }
 
-// Each way's pixels since sample 15, and the verdict; the film goes on without the unguided pixels' samples.
+// Each way's pixels since the pixel trial began, and the verdict; the film goes on without the unguided
+// pixels' samples.
 FilmSums FieldTrial::endPixelTrial(const FilmSums& film) {
     const auto samplesOf = [&](bool unguided) {
         return [&, unguided](std::size_t p, glm::dvec4& sum, glm::dvec4& squares) {

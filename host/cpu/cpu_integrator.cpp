@@ -163,9 +163,7 @@ glm::vec3 CpuIntegrator::tracePath(std::uint32_t pixel, std::uint32_t sampleInde
     PathState path{frame, counts, record, fieldRecords};
     traceRay(path, cameraHit(pixel, sampleIndex), frame_.cameraPosition, HOLLOW_MAX_PATH_SPLITS);
     if (gpu::trialPixelUnguided(frame_.trialPixelShare, frame_.seed, pixel)) {
-        counts.trialPixels.cameraPaths++;
-        counts.trialPixels.rays += counts.rays - before.rays;
-        counts.trialPixels.shadowRays += counts.shadowRays - before.shadowRays;
+        counts.trialPixels += PathRayCounts{1, counts.rays, counts.shadowRays} - before;
     }
     return path.radiance;
 }
@@ -331,9 +329,7 @@ void CpuIntegrator::renderSample(std::uint32_t sampleIndex, const std::function<
         stats_.splitCopies += c.splitCopies;
         stats_.rouletteEnded += c.rouletteEnded;
         stats_.traversalThreadSeconds += double(c.traversalNs) * 1e-9;
-        stats_.trialPixels.cameraPaths += c.trialPixels.cameraPaths;
-        stats_.trialPixels.rays += c.trialPixels.rays;
-        stats_.trialPixels.shadowRays += c.trialPixels.shadowRays;
+        stats_.trialPixels += c.trialPixels;
     });
     stats_.cameraPaths += pixels;
     if (trial_) trial_->afterSample(sampleIndex, before, stats_);

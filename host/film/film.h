@@ -29,6 +29,16 @@ struct PathRayCounts {
     std::uint64_t cameraPaths = 0;
     std::uint64_t rays = 0;  // closest-hit rays, camera rays included
     std::uint64_t shadowRays = 0;
+
+    PathRayCounts& operator+=(const PathRayCounts& c) {
+        cameraPaths += c.cameraPaths;
+        rays += c.rays;
+        shadowRays += c.shadowRays;
+        return *this;
+    }
+    friend PathRayCounts operator-(const PathRayCounts& a, const PathRayCounts& b) {
+        return {a.cameraPaths - b.cameraPaths, a.rays - b.rays, a.shadowRays - b.shadowRays};
+    }
 };
 
 struct RenderStats {

@@ -575,9 +575,7 @@ std::uint32_t WavefrontIntegrator::renderSamples(std::uint32_t first, std::uint3
         stats_.nonFiniteSamples += counters.nonFiniteCount;
         stats_.rouletteEnded += counters.rouletteEnded;
         stats_.splitCopies += counters.splitCopies;
-        stats_.trialPixels.cameraPaths += counters.trialPixelPaths;
-        stats_.trialPixels.rays += counters.trialPixelRays;
-        stats_.trialPixels.shadowRays += counters.trialPixelShadowRays;
+        stats_.trialPixels += {counters.trialPixelPaths, counters.trialPixelRays, counters.trialPixelShadowRays};
         learnFromPass(paths);
         if (recordsField) {
             learnFieldFromPass(first, paths);

@@ -31,16 +31,6 @@ constexpr double kRetireVarianceShare = 0.7;
 // Sponza's 1.19, sky-room's 1.06 (64x64, lavapipe).
 constexpr double kPixelRetireCostShare = 1.5;
 
-PathRayCounts minus(const PathRayCounts& a, const PathRayCounts& b) {
-    return {a.cameraPaths - b.cameraPaths, a.rays - b.rays, a.shadowRays - b.shadowRays};
-}
-
-void add(PathRayCounts& to, const PathRayCounts& counts) {
-    to.cameraPaths += counts.cameraPaths;
-    to.rays += counts.rays;
-    to.shadowRays += counts.shadowRays;
-}
-
 double exposureOf(const FilmSums& film) {
     double sum = 0.0;
     for (const glm::dvec4& s : film.sum) {
@@ -146,7 +136,7 @@ FilmSums FieldTrial::endPixelTrial(const FilmSums& film) {
     const std::optional<double> guided = relativeVariance(film, samplesOf(false));
     const std::optional<double> unguided = relativeVariance(film, samplesOf(true));
     TrialVerdict v;
-    v.guided = {guided.value_or(0.0), costOf(minus(start_->counts, start_->trialPixels), true)};
+    v.guided = {guided.value_or(0.0), costOf(start_->counts - start_->trialPixels, true)};
     v.unguided = {unguided.value_or(0.0), costOf(start_->trialPixels, false)};
     v.sample = kPixelEndSample;
     const bool clearWin = v.guided.variance < kRetireVarianceShare * v.unguided.variance;
@@ -170,9 +160,9 @@ FilmSums FieldTrial::endPixelTrial(const FilmSums& film) {
 void FieldTrial::afterSample(std::uint32_t sampleIndex, const RenderStats& before, const RenderStats& after) {
     const bool pixelTrial = sampleIndex >= kPixelFirstSample && sampleIndex < kPixelEndSample;
     if (!start_ || (!pixelTrial && (sampleIndex < kFirstSample || sampleIndex >= endSample()))) return;
-    add(start_->counts, {after.cameraPaths - before.cameraPaths, after.rays - before.rays,
-                         after.shadowRays - before.shadowRays});
-    add(start_->trialPixels, minus(after.trialPixels, before.trialPixels));
+    start_->counts += PathRayCounts{after.cameraPaths, after.rays, after.shadowRays} -
+                      PathRayCounts{before.cameraPaths, before.rays, before.shadowRays};
+    start_->trialPixels += after.trialPixels - before.trialPixels;
 }
 
 std::optional<FilmSums> FieldTrial::beforeSample(std::uint32_t sampleIndex, const FilmSums& film) {

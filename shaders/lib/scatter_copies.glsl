@@ -73,9 +73,14 @@ void pushContinuation(VertexResult result, uint slot, uint branch, uint spare) {
 
 // The rays a path at the field trial's unguided pixels traces, counted for the trial (host/guide/field_trial.h).
 void countTrialPixelRays(uint pixel, VertexResult result) {
-    if (trialPixelUnguided(frame.trialPixelShare, frame.seed, pixel)) {
-        atomicAdd(counters.trialPixelShadowRays, result.shadowRay ? 1u : 0u);
-        atomicAdd(counters.trialPixelRays, result.continues ? 1u : 0u);
+    if (!trialPixelUnguided(frame.trialPixelShare, frame.seed, pixel)) {
+        return;
+    }
+    if (result.shadowRay) {
+        atomicAdd(counters.trialPixelShadowRays, 1u);
+    }
+    if (result.continues) {
+        atomicAdd(counters.trialPixelRays, 1u);
     }
 }
 

@@ -123,13 +123,15 @@ TrialHalf FieldTrial::measure(const FilmSums& film, bool guidedHalf) const {
     return half;
 }
 
-// Each way's pixels since the pixel trial began, and the verdict; the film goes on without the unguided
-// pixels' samples.
+// Each way's pixels since the pixel trial began (the guided ones on all their samples, the unguided ones
+// on those measured), and the verdict; the film goes on without the unguided pixels' samples, but for
+// those not measured where the field retires.
 FilmSums FieldTrial::endPixelTrial(const FilmSums& film) {
     const auto samplesOf = [&](bool unguided) {
         return [&, unguided](std::size_t p, glm::dvec4& sum, glm::dvec4& squares) {
             sum = film.sum[p] - start_->at.sum[p];
             squares = film.squares[p] - start_->at.squares[p];
+            if (unguidedPixel(p)) halfSamplesAt(film, p, true, sum, squares);
             return unguidedPixel(p) == unguided;
         };
     };
@@ -152,6 +154,12 @@ FilmSums FieldTrial::endPixelTrial(const FilmSums& film) {
         if (!unguidedPixel(p)) continue;
         goOnFrom.sum[p] = start_->at.sum[p];
         goOnFrom.squares[p] = start_->at.squares[p];
+        if (retired() && start_->middle) {
+            glm::dvec4 sum, squares;
+            halfSamplesAt(film, p, false, sum, squares);
+            goOnFrom.sum[p] += sum;
+            goOnFrom.squares[p] += squares;
+        }
     }
     start_.reset();
     return goOnFrom;
@@ -173,6 +181,10 @@ std::optional<FilmSums> FieldTrial::beforeSample(std::uint32_t sampleIndex, cons
     }
     if (!start_) return std::nullopt;  // the render began within the trial (a shard, or a film resumed without it)
     if (start_->at.sum.size() != film.sum.size()) throw std::runtime_error("the field trial's film changed size");
+    if (sampleIndex == kPixelMiddleSample) {
+        start_->middle = Snapshot{film.sum, film.squares};
+        return std::nullopt;
+    }
     if (sampleIndex == kPixelEndSample) return endPixelTrial(film);
     if (sampleIndex == kHalfSample) {
         guidedHalf_ = measure(film, true);

@@ -16,10 +16,14 @@
 //   about 32768 samples in all, at most half the pixels) render unguided, the others guided, the field
 //   learning from those. At sample 15 guiding stays where it cut the variance by 30 % or more, and
 //   retires where it did not pay and a guided sample cost less than 1.5 times an unguided one
-//   (field_trial.cpp says why); else the second trial decides. Either way the unguided pixels' samples
-//   7-14 leave the image: which way the render goes depends on their values. (In pass 4, samples 15-30,
-//   Sponza's field retired 16 samples later and its unguided pixels lost twice the samples: 0.93x of
-//   pt+nee in the lavapipe bench, against 0.96x.)
+//   (field_trial.cpp says why); else the second trial decides. The unguided pixels are measured on half
+//   their samples, as in the second trial (of pixels whose x + y is even 7-10, of the others 11-14):
+//   those leave the image, and the others enter it only where the field retires at sample 15. (Until
+//   stop 51 all of them left it, and at 16 spp the Cornell box's guide+nee was 0.58x of pt+nee; all of
+//   them in gave 0.95x there, but corridor-1 7.2x of pt+nee at equal time, against 9.5x: where the field
+//   stays, an unguided sample may be a firefly among guided ones.) (In pass 4, samples 15-30, Sponza's
+//   field retired 16 samples later and its unguided pixels lost twice the samples: 0.93x of pt+nee in
+//   the lavapipe bench, against 0.96x.)
 // - The second trial, in pass 6 (samples 63-126): samples 63-78 render guided, the next 2 m unguided,
 //   and from sample 79 + 2 m on the render goes the way the rule says. The unguided half is measured on
 //   half its samples, fixed in advance: of pixels whose x + y is even its first m, of the others its last
@@ -80,6 +84,7 @@ class FieldTrial {
 public:
     static constexpr std::uint32_t kPixelFirstSample = HOLLOW_TRIAL_PIXEL_FIRST_SAMPLE;  // the pixel trial: pass 3,
     static constexpr std::uint32_t kPixelEndSample = HOLLOW_TRIAL_PIXEL_END_SAMPLE;      // samples 7 .. 14
+    static constexpr std::uint32_t kPixelMiddleSample = (kPixelFirstSample + kPixelEndSample) / 2;  // 11
     static constexpr std::uint32_t kFirstSample = 63;  // the second trial: in pass 6, samples 63 .. 126
     // 16 guided samples, the field as learned from samples 0-62: a guided sample costs lavapipe about
     // 1.6x an unguided one, and where the field retires these are most of what guiding cost the render
@@ -110,12 +115,13 @@ public:
     double recordWeight(std::uint32_t sampleIndex) const;
     // Whether before sample sampleIndex the trial reads the film (beforeSample's film must be current).
     bool readsFilm(std::uint32_t sampleIndex) const {
-        return sampleIndex == kPixelFirstSample || sampleIndex == kPixelEndSample || sampleIndex == kFirstSample ||
+        return sampleIndex == kPixelFirstSample || sampleIndex == kPixelMiddleSample || sampleIndex == kPixelEndSample ||
+               sampleIndex == kFirstSample ||
                sampleIndex == kHalfSample || sampleIndex == unguidedMiddle() || sampleIndex == endSample();
     }
     // Before sample sampleIndex: the film of the samples before it. Where a trial ends (samples 15 and
     // endSample()), the film the render goes on from: at 15 the film without the unguided pixels'
-    // samples 7-14; at endSample() the one before the unguided half, plus, where the field retires, each
+    // samples 7-14, but for those not measured where the field retires; at endSample() the one before the unguided half, plus, where the field retires, each
     // pixel's unguided samples that were not measured. (All unguided samples in where the field stays
     // gave a corridor's image 3x the error at 20 s, their variance among a few hundred guided samples';
     // the measured ones in only where it retires would enter depending on their values.)

@@ -227,8 +227,9 @@ TEST_F(GuideFieldRender, GpuImageDoesNotDependOnThePassSplit) {
     ASSERT_TRUE(whole.guideField && split.guideField);
     EXPECT_EQ(whole.guideField->passes, 4u);
     EXPECT_EQ(whole.guideField->leaves, split.guideField->leaves);
-    // Samples 0, 1-2, 3-6, 7-14 (a field pass each: the field changes only between them) and 15.
-    EXPECT_EQ(whole.stats.wavefrontPasses, 5u);
+    // Samples 0, 1-2, 3-6, 7-14 (a field pass each: the field changes only between them; the pixel trial
+    // reads the film at 11, which splits 7-14) and 15.
+    EXPECT_EQ(whole.stats.wavefrontPasses, 6u);
     EXPECT_EQ(split.stats.wavefrontPasses, 16u * 7u);  // 1600 pixels, 240 per pass
     EXPECT_TRUE(sameSums(whole.film, split.film));
 }
@@ -279,8 +280,9 @@ TEST_F(GuideFieldRender, GpuResumedRenderEqualsUninterrupted) {
 }
 
 // Through the field's trials (guide/field_trial.h) the furnace stays exact on both backends, whatever the
-// render keeps after them, the pixel trial's unguided pixels' samples 7-14 and the second trial's measured
-// unguided samples left out of the image (and the rest too where the field stays): on a film of 8x8 pixels
+// render keeps after them, the pixel trial's unguided pixels' measured samples of 7-14 and the second
+// trial's measured unguided samples left out of the image (and the rest too where the field does not
+// retire there): on a film of 8x8 pixels
 // (unguided samples 79-110, 16 of them measured) and of 64x64 (79-94, 8 measured). A render resumed inside
 // the pixel trial (16x16: 5 samples into it) or the second trial's second half (5 samples into it, and 4
 // past the unguided half's middle) or after it (3 past its end: where the field retired, the GPU's kernels
@@ -298,12 +300,15 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
             const std::uint32_t unguided = end - FieldTrial::kHalfSample;
             const std::uint32_t left = r.pixelTrial->decides ? 0u : r.fieldTrial->keepsField ? unguided : unguided / 2;
             const FieldTrial trial(kGpuFieldVertexCost, side * side, 41);
+            const std::uint32_t pixelTrialSamples = FieldTrial::kPixelEndSample - FieldTrial::kPixelFirstSample;
+            const bool retiredAt15 = r.pixelTrial->decides && !r.pixelTrial->keepsField;
             for (std::uint32_t p = 0; p < side * side; ++p) {
                 const std::uint32_t pixelTrialLeft =
-                    trial.unguidedPixel(p) ? FieldTrial::kPixelEndSample - FieldTrial::kPixelFirstSample : 0u;
+                    trial.unguidedPixel(p) ? (retiredAt15 ? pixelTrialSamples / 2 : pixelTrialSamples) : 0u;
                 ASSERT_EQ(r.film.sum[p].w, double(end + 13 - left - pixelTrialLeft))
                     << "the measured unguided samples are not in the image, nor, where the field stays, the others, "
-                       "nor the pixel trial's unguided pixels' samples 7-14: pixel "
+                       "nor the pixel trial's unguided pixels' samples 7-14 it measured (nor the others, where the "
+                       "field does not retire at 15): pixel "
                     << p;
             }
             FilmStats stats = blockStats(r.film, 0, 0, side, side, -1);

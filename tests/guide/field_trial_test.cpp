@@ -119,8 +119,9 @@ TEST(FieldTrial, DrawsItsUnguidedPixelsByTheirShare) {
     EXPECT_FALSE(gpu::trialPixelUnguided(0.0f, kSeed, 7u)) << "no trial, no unguided pixel";
 }
 
-// Each set of the pixel trial's pixels measured on its 8 samples: guided at a quarter of the unguided
-// variance, which keeps the field from sample 15 on without a second trial.
+// Each set of the pixel trial's pixels measured, the guided ones on their 8 samples, the unguided ones on 4
+// of them: guided at a quarter of the unguided variance, which keeps the field from sample 15 on without a
+// second trial.
 TEST(FieldTrial, PixelTrialMeasuresBothSetsAndKeepsAClearCut) {
     for (std::uint32_t pixels : {kPixels, kWidePixels}) {
         TrialRun run(pixels);
@@ -132,7 +133,7 @@ TEST(FieldTrial, PixelTrialMeasuresBothSetsAndKeepsAClearCut) {
         const TrialVerdict& v = *run.trial.pixelVerdict();
         EXPECT_NEAR(v.guided.variance / expectedVariance(run.meanAtPixelEnd, 0.5, 0.1, kPixelTrialSamples), 1.0, 1e-6)
             << pixels;
-        EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtPixelEnd, 0.5, 0.2, kPixelTrialSamples), 1.0, 1e-6)
+        EXPECT_NEAR(v.unguided.variance / expectedVariance(run.meanAtPixelEnd, 0.5, 0.2, kPixelTrialSamples / 2), 1.0, 1e-6)
             << pixels;
         EXPECT_DOUBLE_EQ(v.guided.cost, 7.0 * (1.0 + kFieldVertexCost) + 0.5 * 2.0);
         EXPECT_DOUBLE_EQ(v.unguided.cost, 5.0 + 0.5 * 2.0);
@@ -147,23 +148,33 @@ TEST(FieldTrial, PixelTrialMeasuresBothSetsAndKeepsAClearCut) {
     }
 }
 
-// No better per sample at 1.23x the cost (4 rays a guided sample against 5 unguided): the field retires at
-// sample 15, and the unguided pixels' samples 7-14 leave the film.
+// No better per sample at 1.23x the cost (4 rays a guided sample against 5): the field retires at
+// sample 15, and of the unguided pixels' samples 7-14 those not measured stay in the film (of pixels with
+// x + y even 11-14, of the others 7-10).
 TEST(FieldTrial, PixelTrialRetiresWhereGuidingDoesNotPayAndCostsLittleMore) {
     TrialRun run;
     run.guidedRays = 4;
     run.run(0, FieldTrial::kPixelFirstSample);
     const FilmSums beforeTrial = run.film;
-    run.run(FieldTrial::kPixelFirstSample, FieldTrial::kPixelEndSample);
+    run.run(FieldTrial::kPixelFirstSample, FieldTrial::kPixelMiddleSample);
+    const FilmSums atMiddle = run.film;
+    run.run(FieldTrial::kPixelMiddleSample, FieldTrial::kPixelEndSample);
     const FilmSums atEnd = run.film;
     std::optional<FilmSums> goOnFrom = run.trial.beforeSample(FieldTrial::kPixelEndSample, run.film);
     ASSERT_TRUE(goOnFrom.has_value());
     ASSERT_TRUE(run.trial.retired());
     EXPECT_TRUE(run.trial.pixelVerdict()->decides);
     for (std::uint32_t p = 0; p < kPixels; ++p) {
-        const FilmSums& expected = run.trial.unguidedPixel(p) ? beforeTrial : atEnd;
-        EXPECT_EQ(goOnFrom->sum[p], expected.sum[p]) << p;
-        EXPECT_EQ(goOnFrom->squares[p], expected.squares[p]) << p;
+        const FilmSums& keptFrom = p % 2 == 0 ? atMiddle : beforeTrial;  // one row: x + y = p
+        const FilmSums& keptTo = p % 2 == 0 ? atEnd : atMiddle;
+        glm::dvec4 sum = atEnd.sum[p], squares = atEnd.squares[p];
+        if (run.trial.unguidedPixel(p)) {
+            sum = beforeTrial.sum[p] + (keptTo.sum[p] - keptFrom.sum[p]);
+            squares = beforeTrial.squares[p] + (keptTo.squares[p] - keptFrom.squares[p]);
+            EXPECT_EQ(goOnFrom->sum[p].w, FieldTrial::kPixelEndSample - kPixelTrialSamples / 2) << p;
+        }
+        EXPECT_EQ(goOnFrom->sum[p], sum) << p;
+        EXPECT_EQ(goOnFrom->squares[p], squares) << p;
     }
     EXPECT_EQ(run.trial.stage(FieldTrial::kPixelEndSample), GuideStage::Unguided);
     EXPECT_EQ(run.trial.stage(100000), GuideStage::Unguided);
@@ -314,7 +325,8 @@ TEST(FieldTrial, GoesOnExactlyFromItsState) {
     const FieldTrial trial(kFieldVertexCost, kPixels, kSeed);
     const std::uint32_t middle = trial.unguidedMiddle(), end = trial.endSample();
     ASSERT_EQ(middle, FieldTrial::kHalfSample + 16u);
-    for (std::uint32_t stop : {FieldTrial::kPixelFirstSample + 3, FieldTrial::kPixelEndSample, FieldTrial::kFirstSample + 1,
+    for (std::uint32_t stop : {FieldTrial::kPixelFirstSample + 3, FieldTrial::kPixelMiddleSample,
+                               FieldTrial::kPixelMiddleSample + 2, FieldTrial::kPixelEndSample, FieldTrial::kFirstSample + 1,
                                FieldTrial::kHalfSample, FieldTrial::kHalfSample + 5, middle, middle + 4, end}) {
         TrialRun whole, first;
         whole.guidedSpread = first.guidedSpread = 0.15;

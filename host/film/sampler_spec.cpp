@@ -18,11 +18,13 @@ const std::vector<SamplerInfo>& samplers() {
          "a guide field learned from the render's own paths in passes of doubling length, one cell tree per "
          "skeleton node region, starting from the skeleton's prior, drawing toward the skeleton's narrow "
          "openings and (with NEE) toward the patch the sun lights through a window; mixed with the BSDF. "
-         "Samples 63-78 render "
-         "with the field and the next 4 to 32 without it (BSDF sampling, roulette by throughput; 32 on films "
-         "of up to 2048 pixels, 16 at 64x64, 4 from 128x128 up), and from there the render keeps whichever had "
-         "the smaller relative variance times rays per sample, and the field wherever it cut the variance "
-         "per sample by 30 % or more",
+         "It tries itself against BSDF sampling with roulette by throughput, and keeps whichever had the "
+         "smaller relative variance times rays per sample, and the field wherever it cut the variance per "
+         "sample by 30 % or more: first in samples 7-14, where a share of the pixels renders without the "
+         "field (about 32768 samples, at most half the pixels; the field retires at sample 15 where it did "
+         "not pay and a guided sample cost under 1.5x an unguided one); where that does not decide, "
+         "samples 63-78 render with the field and the next 4 to 32 without it (32 on films of up to 2048 "
+         "pixels, 16 at 64x64, 4 from 128x128 up), and the render goes on the way chosen. Unbiased either way",
          true, 0.0f},
         {Sampler::Ppg, "ppg",
          "practical path guiding (Mueller 2017) as a baseline: the same learning on one spatial tree over the "

@@ -191,8 +191,8 @@ void printFieldTrial(const RenderJob& job, const RenderResult& r) {
                      v.guided.variance, v.guided.cost, v.unguided.variance, v.unguided.cost);
     };
     if (const std::optional<TrialVerdict>& v = r.pixelTrial) {
-        std::fprintf(stderr, "guide field pixel trial (samples %u-%u, %.1f %% of the pixels unguided, their samples "
-                             "not in the image): ",
+        std::fprintf(stderr, "guide field pixel trial (samples %u-%u, %.1f %% of the pixels unguided, half their "
+                             "samples not in the image, all where the field does not retire): ",
                      FieldTrial::kPixelFirstSample, FieldTrial::kPixelEndSample - 1,
                      100.0 * double(gpu::trialPixelShare(job.settings.width * job.settings.height)));
         measured(*v);

@@ -83,6 +83,13 @@ void FieldTrial::halfSamplesAt(const FilmSums& film, std::size_t p, bool measure
     squares = (*toSquares)[p] - (*fromSquares)[p];
 }
 
+void FieldTrial::addUnmeasuredSamples(const FilmSums& film, std::size_t p, FilmSums& to) const {
+    glm::dvec4 sum, squares;
+    halfSamplesAt(film, p, false, sum, squares);
+    to.sum[p] += sum;
+    to.squares[p] += squares;
+}
+
 template <typename SamplesAt>
 std::optional<double> FieldTrial::relativeVariance(const FilmSums& film, SamplesAt samplesAt) {
     const double exposure = exposureOf(film);
@@ -129,10 +136,14 @@ TrialHalf FieldTrial::measure(const FilmSums& film, bool guidedHalf) const {
 FilmSums FieldTrial::endPixelTrial(const FilmSums& film) {
     const auto samplesOf = [&](bool unguided) {
         return [&, unguided](std::size_t p, glm::dvec4& sum, glm::dvec4& squares) {
-            sum = film.sum[p] - start_->at.sum[p];
-            squares = film.squares[p] - start_->at.squares[p];
-            if (unguidedPixel(p)) halfSamplesAt(film, p, true, sum, squares);
-            return unguidedPixel(p) == unguided;
+            const bool unguidedAt = unguidedPixel(p);
+            if (unguidedAt) {
+                halfSamplesAt(film, p, true, sum, squares);
+            } else {
+                sum = film.sum[p] - start_->at.sum[p];
+                squares = film.squares[p] - start_->at.squares[p];
+            }
+            return unguidedAt == unguided;
         };
     };
     const std::optional<double> guided = relativeVariance(film, samplesOf(false));
@@ -154,12 +165,7 @@ FilmSums FieldTrial::endPixelTrial(const FilmSums& film) {
         if (!unguidedPixel(p)) continue;
         goOnFrom.sum[p] = start_->at.sum[p];
         goOnFrom.squares[p] = start_->at.squares[p];
-        if (retired() && start_->middle) {
-            glm::dvec4 sum, squares;
-            halfSamplesAt(film, p, false, sum, squares);
-            goOnFrom.sum[p] += sum;
-            goOnFrom.squares[p] += squares;
-        }
+        if (retired() && start_->middle) addUnmeasuredSamples(film, p, goOnFrom);
     }
     start_.reset();
     return goOnFrom;
@@ -208,12 +214,7 @@ std::optional<FilmSums> FieldTrial::beforeSample(std::uint32_t sampleIndex, cons
     goOnFrom.sum = start_->at.sum;
     goOnFrom.squares = start_->at.squares;
     if (!v.keepsField) {
-        for (std::size_t p = 0; p < film.sum.size(); ++p) {
-            glm::dvec4 sum, squares;
-            halfSamplesAt(film, p, false, sum, squares);
-            goOnFrom.sum[p] += sum;
-            goOnFrom.squares[p] += squares;
-        }
+        for (std::size_t p = 0; p < film.sum.size(); ++p) addUnmeasuredSamples(film, p, goOnFrom);
     }
     start_.reset();
     return goOnFrom;

@@ -116,13 +116,13 @@ public:
     // Whether before sample sampleIndex the trial reads the film (beforeSample's film must be current).
     bool readsFilm(std::uint32_t sampleIndex) const {
         return sampleIndex == kPixelFirstSample || sampleIndex == kPixelMiddleSample || sampleIndex == kPixelEndSample ||
-               sampleIndex == kFirstSample ||
-               sampleIndex == kHalfSample || sampleIndex == unguidedMiddle() || sampleIndex == endSample();
+               sampleIndex == kFirstSample || sampleIndex == kHalfSample || sampleIndex == unguidedMiddle() ||
+               sampleIndex == endSample();
     }
     // Before sample sampleIndex: the film of the samples before it. Where a trial ends (samples 15 and
     // endSample()), the film the render goes on from: at 15 the film without the unguided pixels'
-    // samples 7-14, but for those not measured where the field retires; at endSample() the one before the unguided half, plus, where the field retires, each
-    // pixel's unguided samples that were not measured. (All unguided samples in where the field stays
+    // samples 7-14, but for those not measured where the field retires; at endSample() the one before the
+    // unguided half, plus, where the field retires, each pixel's unguided samples that were not measured. (All unguided samples in where the field stays
     // gave a corridor's image 3x the error at 20 s, their variance among a few hundred guided samples';
     // the measured ones in only where it retires would enter depending on their values.)
     std::optional<FilmSums> beforeSample(std::uint32_t sampleIndex, const FilmSums& film);
@@ -152,10 +152,12 @@ private:
         PathRayCounts counts;
         PathRayCounts trialPixels;
     };
-    // Pixel p's samples of the second trial's half under way that are measured (measured true) or not,
-    // as their sums and squares: all of them in the guided half, and as the class comment says in the
-    // unguided one.
+    // Pixel p's samples since start_ that are measured (measured true) or not, as their sums and squares:
+    // all of them where start_ has no middle (the second trial's guided half), and as the class comment
+    // says where it has (the pixel trial's unguided pixels, the second trial's unguided half).
     void halfSamplesAt(const FilmSums& film, std::size_t p, bool measured, glm::dvec4& sum, glm::dvec4& squares) const;
+    // Adds pixel p's samples that were not measured to `to`.
+    void addUnmeasuredSamples(const FilmSums& film, std::size_t p, FilmSums& to) const;
     // The relative variance of one sample, over the pixels where samplesAt(p, sum, squares) gives the
     // samples measured; none where no pixel has two.
     template <typename SamplesAt>

@@ -65,6 +65,7 @@ add_executable(hollow
   app/main.cpp
   app/commands/bench_command.cpp
   app/commands/merge_command.cpp
+  app/commands/compare_command.cpp
   app/commands/render_command.cpp
   app/commands/devices_command.cpp
   app/commands/throughput_command.cpp

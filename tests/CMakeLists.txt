@@ -125,6 +125,11 @@ add_test(NAME cli.render_smoke COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_sm
   ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/smoke)
 set_tests_properties(cli.render_smoke PROPERTIES LABELS "cli;gpu" TIMEOUT 300 ENVIRONMENT "${HOLLOW_TEST_ENV}")
 
+# `hollow compare`: the bench's metrics of a render against a reference; a reference of another size refused.
+add_test(NAME cli.compare COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/compare.sh ${HOLLOW_BIN}
+  ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/compare)
+set_tests_properties(cli.compare PROPERTIES LABELS cli TIMEOUT 120 ENVIRONMENT "${HOLLOW_TEST_ENV}")
+
 # SIGINT writes the image and a film; --resume and `hollow merge` of shards equal the uninterrupted render.
 add_test(NAME cli.interrupt_resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/interrupt_resume.sh ${HOLLOW_BIN}
   ${PROJECT_SOURCE_DIR}/scenes/cornell-box/cornell-box.json ${CMAKE_CURRENT_BINARY_DIR}/interrupt)

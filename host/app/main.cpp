@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
     std::vector<hollow::Action> actions = {
         hollow::addRenderCommand(app),     hollow::addDevicesCommand(app),  hollow::addThroughputCommand(app),
         hollow::addPrecomputeCommand(app), hollow::addSkeletonCommand(app), hollow::addBenchCommand(app),
-        hollow::addMergeCommand(app)};
+        hollow::addMergeCommand(app),     hollow::addCompareCommand(app)};
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

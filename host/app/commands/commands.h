@@ -17,6 +17,7 @@ Action addPrecomputeCommand(CLI::App& app);
 Action addSkeletonCommand(CLI::App& app);
 Action addBenchCommand(CLI::App& app);
 Action addMergeCommand(CLI::App& app);
+Action addCompareCommand(CLI::App& app);
 
 struct SkeletonPrecompute;
 // Warns on stderr where the camera is not in the void the light reaches (SkeletonPrecompute::cameraCutOff):

@@ -34,11 +34,15 @@ std::optional<PriorCone> coneToward(glm::vec3 from, glm::vec3 to, float radius, 
 
 }  // namespace
 
-std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& k) {
+std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& k, bool nee) {
     std::vector<FieldPrior> priors(k.graph.nodes.size());
     for (std::uint32_t n = 0; n < priors.size(); ++n) {
         const SkeletonNode& node = k.graph.nodes[n];
         FieldPrior& p = priors[n];
+        if (nee && k.importance.seesLight[n]) {
+            p.guideProbability = 0.0f;
+            continue;
+        }
         if (auto c = coneToward(node.position, k.importance.points[n], node.radius, kImportanceConeShare)) {
             p.cones.push_back(*c);
             p.uniformWeight = 1.0f - kImportanceConeShare;

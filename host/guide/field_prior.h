@@ -17,16 +17,21 @@ struct PriorCone {
     float weight;  // share of the prior
 };
 
+inline constexpr float kPriorGuideProbability = 0.5f;
+
 struct FieldPrior {
     std::vector<PriorCone> cones;
     float uniformWeight = 1.0f;  // the rest of the prior, spread over the sphere
+    float guideProbability = kPriorGuideProbability;  // c of the cell's leaves until they learn their own
 };
 
 // Per skeleton node, seen from the node: a cone toward its importance point (the disk of the node's
 // radius around it) with half of the prior, the other half uniform; uniform alone where the point is
 // the node's own position. The opening on its way to the light enters as its root's portal instead
-// (field_roots.h), where the skeleton finds one.
-std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& skeleton);
+// (field_roots.h), where the skeleton finds one. With next-event estimation (nee) a node that sees the
+// light starts uniform and off (c = 0): its light is what NEE samples, so the cone would only
+// duplicate it.
+std::vector<FieldPrior> skeletonFieldPriors(const SkeletonPrecompute& skeleton, bool nee);
 
 // The prior as it is splatted: each cone as a fixed spiral of directions on the equal-area square, each
 // with its cone's share. Made once per prior, since a field splats it into every leaf at every pass (a

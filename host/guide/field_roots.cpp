@@ -67,6 +67,7 @@ void mixPrior(FieldPrior& into, const FieldPrior& node, float share) {
         into.cones.push_back(c);
     }
     into.uniformWeight += share * node.uniformWeight;
+    into.guideProbability += share * node.guideProbability;
 }
 
 // The portal of most of the members' void (none where no portal holds half of it), as the root's.
@@ -98,8 +99,8 @@ gpu::GuidePortal guidePortal(const SkeletonPortal& p) {
     return g;
 }
 
-FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots) {
-    std::vector<FieldPrior> priors = skeletonFieldPriors(k);
+FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, bool nee, std::size_t maxRoots) {
+    std::vector<FieldPrior> priors = skeletonFieldPriors(k, nee);
     std::vector<NodeRegion> regions = nodeRegions(k);
     FieldRoots out;
     out.entryCells = &k.nearestNode;
@@ -125,6 +126,7 @@ FieldRoots skeletonFieldRoots(const SkeletonPrecompute& k, std::size_t maxRoots)
         }
         FieldPrior prior;
         prior.uniformWeight = 0.0f;
+        prior.guideProbability = 0.0f;
         for (std::uint32_t n : members) {
             mixPrior(prior, priors[n], float(std::max(regions[n].cells, 1.0) / cells));
             out.rootOfEntry[n] = std::uint32_t(out.roots.size());

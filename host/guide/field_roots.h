@@ -18,7 +18,8 @@ inline constexpr std::size_t kMaxSkeletonRoots = 64;
 // A portal as a root carries it, its leaves starting from kPriorPortalShare.
 gpu::GuidePortal guidePortal(const SkeletonPortal& portal);
 
-FieldRoots skeletonFieldRoots(const SkeletonPrecompute& skeleton, std::size_t maxRoots = kMaxSkeletonRoots);
+// nee: whether the render samples lights, for the priors (skeletonFieldPriors).
+FieldRoots skeletonFieldRoots(const SkeletonPrecompute& skeleton, bool nee, std::size_t maxRoots = kMaxSkeletonRoots);
 FieldRoots sceneFieldRoot(const SceneTables& tables);
 
 }  // namespace hollow

@@ -36,9 +36,10 @@ GuideField::GuideField(FieldRoots roots, const GuideFieldOptions& options)
     }
     for (std::uint32_t r = 0; r < roots_.size(); ++r) {
         priorSplats_.push_back(priorSplats(roots_[r].prior));
-        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, options_.guideProbability, 0.0f, 0.0f, {}});
+        const float c = roots_[r].prior.guideProbability;
+        spatial_.push_back({HOLLOW_GUIDE_SPATIAL_LEAF, 0.0f, 0u, c, 0.0f, 0.0f, {}});
         leafOfNode_.push_back(r);
-        Leaf leaf{rootBase_ + r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, options_.guideProbability,
+        Leaf leaf{rootBase_ + r, r, roots_[r].lo, roots_[r].hi, {}, {}, 0.0, c,
                   roots_[r].portal.share};
         leaf.sampling = priorTree(priorSplats_[r], options_.quadSplitFraction, options_.maxQuadDepth,
                                   options_.maxQuadNodes);

@@ -39,7 +39,6 @@ struct GuideFieldOptions {
     std::uint32_t maxQuadNodes = 1024; // per leaf
     float spatialSplitRecords = 2000.0f;  // c of the S-tree rule
     std::size_t maxBytes = std::size_t(64) << 20;  // spatial and quadtree nodes and the root grid together
-    float guideProbability = 0.5f;     // c of every leaf until it has learned its own
     double minRecordsForProbability = 256.0;  // a leaf learns c from a pass with at least this many records
     double minRecordsForOutgoing = 32.0;      // ... and its L_o (guided roulette) from at least this many
     bool directional = true;  // false: leaves learn only L_o, for guided roulette where nothing samples them

@@ -17,7 +17,7 @@ std::optional<GuideField> renderField(const IntegratorSettings& settings, const 
     if (!settings.guided()) {
         return GuideField(sceneFieldRoot(tables), options);
     }
-    FieldRoots roots = skeletonFieldRoots(*settings.guide.skeleton);
+    FieldRoots roots = skeletonFieldRoots(*settings.guide.skeleton, settings.sampler.nee);
     // Where the skeleton's light is the outside, its cones lead through the openings to the sky, which
     // next-event estimation samples itself: with NEE they only duplicate it (sky-room: 0.52x of pt+nee
     // at 1 spp with them, ppg's uniform prior 0.90x; hotel-room 0.43x and 1.00x), so those cells start

@@ -74,10 +74,14 @@ TEST_F(GuideFieldRender, FurnaceExactWithGuideAndPpgOnBothBackends) {
 }
 
 // Guided roulette and splitting from the first bounce (guide, ppg, and bsdf with a field for L_o alone),
-// and roulette by throughput (guide).
+// and roulette by throughput (guide). The bsdf side has 16x the samples: around the corridor's bends
+// its light comes by rare paths, so at 64 spp a bsdf block misses them, low, with a standard error
+// that does not show it (against a 2048-spp bsdf render, seeds 32-36 had block z of -4.3, -5.7, -5.0,
+// -1.6 and -2.5, and guide at seeds 33-44 against the 64-spp one 3.8-5.1 against the threshold 4.04:
+// this test passed at seed 33 alone, at 3.93; guide at 33-36 against the 2048-spp one at most 2.2).
 TEST_F(GuideFieldRender, CorridorMatchesBsdf) {
     const std::string scene = repoScene("corridor-1");
-    RenderResult bsdf = renderForTest(ctx(), scene, 48, 48, 64, 64, true, 32, Backend::Cpu);
+    RenderResult bsdf = renderForTest(ctx(), scene, 48, 48, 1024, 64, true, 32, Backend::Cpu);
     ASSERT_GT(blockStats(bsdf.film, 0, 0, 48, 48, -1).mean, 0.0) << "nothing to compare";
     const std::size_t renders = 4;
     for (auto [which, guidedRoulette] : {std::pair{Sampler::Guide, true}, {Sampler::Ppg, true}, {Sampler::Guide, false},
@@ -148,7 +152,7 @@ TEST_F(GuideFieldRender, GpuMatchesCpuInTheSkyLitRoom) {
     const std::string scene = repoScene("sky-room");
     auto s = fieldSampler(Sampler::Guide, scene, 250);
     ASSERT_TRUE(s->skeleton.light.outside) << s->skeleton.light.description;
-    ASSERT_FALSE(skeletonFieldRoots(s->skeleton).rootOfEntry.empty()) << "the nodes must be grouped into roots";
+    ASSERT_FALSE(skeletonFieldRoots(s->skeleton, true).rootOfEntry.empty()) << "the nodes must be grouped into roots";
     ASSERT_EQ(s->skeleton.windows.size(), 1u) << "the light samples go through the window on both backends";
     RenderResult cpu = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 38, Backend::Cpu, s->sampler);
     RenderResult gpu = renderForTest(ctx(), scene, 32, 32, 64, 64, true, 39, Backend::Gpu, s->sampler);
@@ -184,7 +188,7 @@ TEST_F(GuideFieldRender, TheSunPatchKeepsTheSkyLitRoomsImage) {
     auto s = fieldSampler(Sampler::Guide, scene, 250);
     std::vector<std::string> warnings;
     const SceneTables tables = buildSceneTables(loadSceneFile(scene), warnings);
-    FieldRoots roots = skeletonFieldRoots(s->skeleton);
+    FieldRoots roots = skeletonFieldRoots(s->skeleton, true);
     const std::vector<FieldRoot> before = roots.roots;
     const std::size_t given = giveRootsSceneSunPatches(roots.roots, s->skeleton.windows, tables);
     EXPECT_GT(given, roots.roots.size() / 2);

@@ -1,6 +1,7 @@
 // How the guide field learns (guide/guide_field.h): the prior guides before any record, leaves split
 // where records pile up and stay within the memory bound, each leaf picks its guide probability by its
 // records' second moments, and the result does not depend on the thread count.
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -322,7 +323,7 @@ TEST(FieldRoots, ManyNodesAreGroupedIntoFewRoots) {
         precomputeSkeleton(loadSceneFile(std::string(HOLLOW_SOURCE_DIR) + "/scenes/corridor-1/corridor-1.json"), o);
     const std::size_t maxRoots = 6;
     ASSERT_GT(k.graph.nodes.size(), 2 * maxRoots) << "the corridor's skeleton must have nodes enough to group";
-    FieldRoots grouped = skeletonFieldRoots(k, maxRoots);
+    FieldRoots grouped = skeletonFieldRoots(k, true, maxRoots);
     ASSERT_EQ(grouped.rootOfEntry.size(), k.graph.nodes.size());
     EXPECT_LE(grouped.roots.size(), maxRoots);
     std::vector<int> members(grouped.roots.size(), 0);
@@ -337,7 +338,7 @@ TEST(FieldRoots, ManyNodesAreGroupedIntoFewRoots) {
         EXPECT_NEAR(weight, 1.0f, 1e-4f) << "root " << r << "'s prior mixes its nodes' by share";
     }
     EXPECT_GT(*std::max_element(members.begin(), members.end()), 1) << "nodes were grouped";
-    EXPECT_TRUE(skeletonFieldRoots(k, 10000).rootOfEntry.empty()) << "few nodes: one root each";
+    EXPECT_TRUE(skeletonFieldRoots(k, true, 10000).rootOfEntry.empty()) << "few nodes: one root each";
 
     GuideField field(grouped, {});
     EXPECT_EQ(field.entryCount(), k.graph.nodes.size());
@@ -364,6 +365,56 @@ TEST(FieldRoots, ManyNodesAreGroupedIntoFewRoots) {
     EXPECT_EQ(wrong, 0u) << "of " << k.nearestNode.node.size() << " cells";
     EXPECT_GT(rooted, 0u);
     EXPECT_GE(field.bytes(), field.rootGridWords().size() * 4) << "the field's memory counts its root grid";
+}
+
+// With next-event estimation a node that sees the light starts uniform and off, since its light is
+// NEE's to sample; the others keep their cone and c = 0.5, and a grouped root starts from its nodes' c
+// mixed by share. Without NEE every node guides from the start.
+TEST(FieldRoots, WithNeeNodesThatSeeTheLightStartOff) {
+    SkeletonOptions o;
+    o.voxelize.gridMax = 96;
+    const SkeletonPrecompute k =
+        precomputeSkeleton(loadSceneFile(std::string(HOLLOW_SOURCE_DIR) + "/scenes/corridor-1/corridor-1.json"), o);
+    const std::vector<FieldPrior> withNee = skeletonFieldPriors(k, true), without = skeletonFieldPriors(k, false);
+    std::size_t lit = 0;
+    for (std::size_t n = 0; n < k.graph.nodes.size(); ++n) {
+        EXPECT_EQ(without[n].guideProbability, kPriorGuideProbability) << "node " << n;
+        if (k.importance.seesLight[n]) {
+            ++lit;
+            EXPECT_EQ(withNee[n].guideProbability, 0.0f) << "node " << n;
+            EXPECT_TRUE(withNee[n].cones.empty()) << "node " << n;
+            EXPECT_EQ(withNee[n].uniformWeight, 1.0f) << "node " << n;
+        } else {
+            EXPECT_EQ(withNee[n].guideProbability, kPriorGuideProbability) << "node " << n;
+            EXPECT_EQ(withNee[n].cones.size(), without[n].cones.size()) << "node " << n;
+        }
+    }
+    ASSERT_GT(lit, 0u) << "the corridor's end sees its light";
+    ASSERT_LT(lit, k.graph.nodes.size()) << "its bends hide the light from the rest";
+
+    const FieldRoots grouped = skeletonFieldRoots(k, true, 6);
+    const GuideField field(grouped, {});
+    std::vector<double> cells(k.graph.nodes.size(), 0.0);
+    for (std::uint32_t node : k.nearestNode.node) {
+        if (node < cells.size()) cells[node] += 1.0;
+    }
+    std::vector<double> cSum(grouped.roots.size(), 0.0), weight(grouped.roots.size(), 0.0);
+    for (std::uint32_t n = 0; n < k.graph.nodes.size(); ++n) {
+        const double w = std::max(cells[n], 1.0);  // a node no cell chose counts as one cell (field_roots.cpp)
+        cSum[grouped.rootOfEntry[n]] += w * withNee[n].guideProbability;
+        weight[grouped.rootOfEntry[n]] += w;
+    }
+    for (std::uint32_t n = 0; n < k.graph.nodes.size(); ++n) {
+        const std::uint32_t r = grouped.rootOfEntry[n];
+        EXPECT_NEAR(grouped.roots[r].prior.guideProbability, cSum[r] / weight[r], 1e-5) << "root " << r;
+        EXPECT_EQ(field.spatialNodes()[field.leafAt(n, grouped.roots[r].lo)].guideProbability,
+                  grouped.roots[r].prior.guideProbability) << "node " << n << "'s leaf starts at its root's c";
+    }
+    // A root's leaf starts at its prior's c.
+    FieldPrior off;
+    off.guideProbability = 0.0f;
+    const GuideField single({FieldRoot{glm::vec3(0.0f), glm::vec3(1.0f), off, gpu::GuidePortal{}}}, {});
+    EXPECT_EQ(single.spatialNodes()[single.leafAt(0, glm::vec3(0.5f))].guideProbability, 0.0f);
 }
 
 }  // namespace

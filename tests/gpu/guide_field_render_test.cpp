@@ -74,11 +74,13 @@ TEST_F(GuideFieldRender, FurnaceExactWithGuideAndPpgOnBothBackends) {
 }
 
 // Guided roulette and splitting from the first bounce (guide, ppg, and bsdf with a field for L_o alone),
-// and roulette by throughput (guide). The bsdf side has 16x the samples: around the corridor's bends
-// its light comes by rare paths, so at 64 spp a bsdf block misses them, low, with a standard error
-// that does not show it (against a 2048-spp bsdf render, seeds 32-36 had block z of -4.3, -5.7, -5.0,
-// -1.6 and -2.5, and guide at seeds 33-44 against the 64-spp one 3.8-5.1 against the threshold 4.04:
-// this test passed at seed 33 alone, at 3.93; guide at 33-36 against the 2048-spp one at most 2.2).
+// and roulette by throughput (guide). Around the corridor's bends the light comes by rare paths, so at
+// 64 spp a block of an unguided render misses them, low, with a standard error that does not show it:
+// the bsdf side has 1024 spp (at 64 its blocks had z of -4.3, -5.7, -5.0, -1.6 and -2.5 against a
+// 2048-spp one at seeds 32-36, and guide at seeds 33-44 3.8-5.1 against it, the threshold 4.04: this
+// test passed at seed 33 alone, at 3.93), and guide with roulette by throughput, which ends many of
+// those paths, 256 (at 64, -2.5 to -4.7 against the 1024-spp bsdf at seeds 33-40, at 256 -1.6 to -2.5;
+// at 4096 spp each, guide and bsdf agree within 2.5: no bias, a heavy tail; HOLLOW_TEST_SEED_OFFSET).
 TEST_F(GuideFieldRender, CorridorMatchesBsdf) {
     const std::string scene = repoScene("corridor-1");
     RenderResult bsdf = renderForTest(ctx(), scene, 48, 48, 1024, 64, true, 32, Backend::Cpu);
@@ -87,7 +89,7 @@ TEST_F(GuideFieldRender, CorridorMatchesBsdf) {
     for (auto [which, guidedRoulette] : {std::pair{Sampler::Guide, true}, {Sampler::Ppg, true}, {Sampler::Guide, false},
                                          {Sampler::Bsdf, true}}) {
         auto s = fieldSampler(which, scene, 96, guidedRoulette);
-        RenderResult guided = renderForTest(ctx(), scene, 48, 48, 64, 64, true, 33, Backend::Cpu, s->sampler, 0,
+        RenderResult guided = renderForTest(ctx(), scene, 48, 48, guidedRoulette ? 64 : 256, 64, true, 33, Backend::Cpu, s->sampler, 0,
                                             guidedRoulette ? rouletteFromBounceOne : [](IntegratorSettings&) {});
         if (guidedRoulette) {
             EXPECT_GT(guided.stats.splitCopies, 0u) << "splitting must have been tested";
@@ -303,7 +305,7 @@ TEST_F(GuideFieldRender, TrialKeepsTheFurnaceExactAndResumesExactly) {
             ASSERT_TRUE(r.pixelTrial.has_value()) << "the render must have gone through the pixel trial";
             const std::uint32_t unguided = end - FieldTrial::kHalfSample;
             const std::uint32_t left = r.pixelTrial->decides ? 0u : r.fieldTrial->keepsField ? unguided : unguided / 2;
-            const FieldTrial trial(kGpuFieldVertexCost, side * side, 41);
+            const FieldTrial trial(kGpuFieldVertexCost, side * side, 41 + testSeedOffset());
             const std::uint32_t pixelTrialSamples = FieldTrial::kPixelEndSample - FieldTrial::kPixelFirstSample;
             const bool retiredAt15 = r.pixelTrial->decides && !r.pixelTrial->keepsField;
             for (std::uint32_t p = 0; p < side * side; ++p) {

@@ -71,8 +71,11 @@ void expectMisMatchesBsdf(vk::Context& ctx, const std::string& scene, int gridMa
 
 TEST_F(SkeletonSampling, CorridorMisMatchesBsdfWithNee) { expectMisMatchesBsdf(ctx(), repoScene("corridor-1"), 96, true, 64); }
 
+// Without NEE the corridor's light is found only by paths that hit it around the bends: at 256 spp some
+// of bsdf's blocks held no such path, or one (a mean of 0 with a standard error of 0: z 4.3 and 6.6 at
+// HOLLOW_TEST_SEED_OFFSET 2 and 5, the threshold 3.71), so both sides take 1024.
 TEST_F(SkeletonSampling, CorridorMisMatchesBsdfWithoutNee) {
-    expectMisMatchesBsdf(ctx(), repoScene("corridor-1"), 96, false, 256);
+    expectMisMatchesBsdf(ctx(), repoScene("corridor-1"), 96, false, 1024);
 }
 
 TEST_F(SkeletonSampling, CornellMisMatchesBsdfWithoutNee) {

@@ -1,6 +1,8 @@
 #include "support/gpu_test.h"
 
 #include <cmath>
+#include <cstdlib>
+#include <stdexcept>
 #include <filesystem>
 
 namespace hollow::test {
@@ -106,6 +108,17 @@ BlockComparison compareBlocks(const FilmSums& a, const FilmSums& b, std::uint32_
     return result;
 }
 
+std::uint32_t testSeedOffset() {
+    const char* text = std::getenv("HOLLOW_TEST_SEED_OFFSET");
+    if (!text || !*text) return 0;
+    char* end = nullptr;
+    const unsigned long offset = std::strtoul(text, &end, 10);
+    if (*end != '\0' || offset > 0xffffu) {
+        throw std::invalid_argument(std::string("HOLLOW_TEST_SEED_OFFSET=") + text + ": expected an integer in [0, 65535]");
+    }
+    return std::uint32_t(offset);
+}
+
 RenderJob testJob(const Scene& scene, std::uint32_t width, std::uint32_t height, std::uint32_t spp,
                   std::uint32_t maxDepth, bool nee, std::uint32_t seed, Backend backend) {
     RenderJob job;
@@ -113,7 +126,7 @@ RenderJob testJob(const Scene& scene, std::uint32_t width, std::uint32_t height,
     job.settings.height = height;
     job.settings.maxDepth = maxDepth;
     job.settings.sampler.nee = nee;
-    job.settings.seed = seed;
+    job.settings.seed = seed + testSeedOffset();
     job.settings.camera = scene.camera.value_or(defaultCamera(scene));
     job.spp = spp;
     job.backend = backend;

@@ -57,7 +57,12 @@ struct TestSampler {
     SkeletonGuide guide;
 };
 
-// A quiet BSDF-sampling job for the scene's camera; renderForTest's starting point.
+// HOLLOW_TEST_SEED_OFFSET=k (default 0) adds k to the seed of every test render (testJob), keeping
+// which renders share a seed: a statistical test that passes at its own seeds alone passes by luck.
+std::uint32_t testSeedOffset();
+
+// A quiet BSDF-sampling job for the scene's camera (seed: plus testSeedOffset()); renderForTest's
+// starting point.
 RenderJob testJob(const Scene& scene, std::uint32_t width, std::uint32_t height, std::uint32_t spp,
                   std::uint32_t maxDepth, bool nee, std::uint32_t seed, Backend backend);
 

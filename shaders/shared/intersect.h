@@ -31,7 +31,32 @@ HOLLOW_FN WatertightRay makeWatertightRay(vec3 origin, vec3 dir) {
     return r;
 }
 
-// Hit in (tMin, tMax): writes t and barycentrics (b1, b2) of p1 and p2.
+// gamma(n) of floating-point error analysis: n roundings of unit roundoff 2^-24 bound a relative error.
+HOLLOW_FN float roundingGamma(float n) {
+    const float unitRoundoff = 5.96046448e-08f;
+    return (n * unitRoundoff) / (1.0f - n * unitRoundoff);
+}
+
+// A bound on the rounding error of the watertight test's t (Pharr, Jakob & Humphreys, Physically Based
+// Rendering 4th ed., 6.8.7), from the sheared vertices' largest coordinates and edge functions. A hit
+// closer than it may be the ray's own surface: offsetRayOrigin moves a spawned ray by ulps of each
+// coordinate, which does not cover the error where the surface lies near a coordinate plane of a scene far
+// from the origin (hotel-room's floor at y = 0, x and z near 1e4 mm: shadow rays hit it again at t = 3e-5
+// to 2.5e-4 mm, a third of the sunlit floor's light samples on the GPU, while Embree saw none).
+HOLLOW_FN float triangleHitErrorBound(vec3 xs, vec3 ys, vec3 zs, vec3 edges, float invDet) {
+    float maxX = max(max(abs(xs.x), abs(xs.y)), abs(xs.z));
+    float maxY = max(max(abs(ys.x), abs(ys.y)), abs(ys.z));
+    float maxZ = max(max(abs(zs.x), abs(zs.y)), abs(zs.z));
+    float maxE = max(max(abs(edges.x), abs(edges.y)), abs(edges.z));
+    float deltaX = roundingGamma(5.0f) * (maxX + maxZ);
+    float deltaY = roundingGamma(5.0f) * (maxY + maxZ);
+    float deltaZ = roundingGamma(3.0f) * maxZ;
+    float deltaE = 2.0f * (roundingGamma(2.0f) * maxX * maxY + deltaY * maxX + deltaX * maxY);
+    return 3.0f * (roundingGamma(3.0f) * maxE * maxZ + deltaE * maxZ + deltaZ * maxE) * abs(invDet);
+}
+
+// Hit in (tMin, tMax), and past the test's own rounding error: writes t and barycentrics (b1, b2) of p1
+// and p2.
 HOLLOW_FN bool intersectTriangle(WatertightRay r, vec3 p0, vec3 p1, vec3 p2, float tMin, float tMax,
                                  HOLLOW_OUT(float) t, HOLLOW_OUT(vec2) barycentrics) {
     vec3 a = p0 - r.origin;
@@ -60,6 +85,9 @@ HOLLOW_FN bool intersectTriangle(WatertightRay r, vec3 p0, vec3 p1, vec3 p2, flo
     float invDet = 1.0f / det;
     t = scaledT * invDet;
     if (!(t > tMin && t < tMax)) {
+        return false;
+    }
+    if (t <= triangleHitErrorBound(vec3(ax, bx, cx), vec3(ay, by, cy), vec3(az, bz, cz), vec3(u, v, w), invDet)) {
         return false;
     }
     barycentrics = vec2(v * invDet, w * invDet);

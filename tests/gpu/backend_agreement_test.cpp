@@ -20,19 +20,31 @@ TEST_F(BackendAgreement, CornellBox) { expectSameImage(ctx(), repoScene("cornell
 
 TEST_F(BackendAgreement, CorridorOne) { expectSameImage(ctx(), repoScene("corridor-1"), 64, 12); }
 
-TEST_F(BackendAgreement, SameRandomNumbersSamePaths) {
-    const std::string scene = repoScene("cornell-box");
-    RenderResult g = renderForTest(ctx(), scene, 64, 64, 1, 8, true, 5, Backend::Gpu);
-    RenderResult c = renderForTest(ctx(), scene, 64, 64, 1, 8, true, 5, Backend::Cpu);
+// The share of pixels whose 1-spp values agree to 1e-3 between the backends at the same seed. Paths diverge
+// only where Embree's and our intersection rounding differ enough to flip a decision.
+double samePixelShare(vk::Context& ctx, const std::string& scene, std::uint32_t maxDepth) {
+    RenderResult g = renderForTest(ctx, scene, 64, 64, 1, maxDepth, true, 5, Backend::Gpu);
+    RenderResult c = renderForTest(ctx, scene, 64, 64, 1, maxDepth, true, 5, Backend::Cpu);
     std::size_t close = 0;
     for (std::size_t i = 0; i < g.film.sum.size(); ++i) {
         glm::vec3 a(g.film.sum[i]), b(c.film.sum[i]);
         close += glm::length(a - b) <= 1e-3f * (1.0f + glm::length(a));
     }
     double fraction = double(close) / double(g.film.sum.size());
-    std::printf("pixels equal to 1e-3 at 1 spp: %.1f%%\n", 100.0 * fraction);
-    // Paths diverge only where Embree's and our intersection rounding differ enough to flip a decision.
-    EXPECT_GT(fraction, 0.9);
+    std::printf("%s: pixels equal to 1e-3 at 1 spp: %.1f%%\n", scene.c_str(), 100.0 * fraction);
+    return fraction;
+}
+
+TEST_F(BackendAgreement, SameRandomNumbersSamePaths) { EXPECT_GT(samePixelShare(ctx(), repoScene("cornell-box"), 8), 0.9); }
+
+// Hotel-room's floor lies at y = 0 with x and z near 1e4 mm: a light sample spawned from it, moved by
+// ulps of each coordinate, sits 1.5e-5 mm above it, within the watertight test's rounding, and until
+// intersectTriangle bounded that error the GPU's shadow rays hit the floor again (at t = 3e-5 to 2.5e-4
+// mm) in a third of the sunlit floor's samples while Embree's did not: the GPU's sunlit floor was 30 %
+// darker, and every lavapipe error on hotel-room carried it (pt+nee 64 spp 0.060 -> 0.045).
+TEST_F(BackendAgreement, SameRandomNumbersSameLightOnAFloorFarFromTheOrigin) {
+    if (sharedScene("hotel_room/hotel_room.gltf").empty()) GTEST_SKIP() << "../shared/scenes/hotel_room is absent";
+    EXPECT_GT(samePixelShare(ctx(), repoScene("hotel-room"), 1), 0.99);
 }
 
 }  // namespace

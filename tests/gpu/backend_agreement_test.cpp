@@ -35,7 +35,9 @@ double samePixelShare(vk::Context& ctx, const std::string& scene, std::uint32_t 
     return fraction;
 }
 
-TEST_F(BackendAgreement, SameRandomNumbersSamePaths) { EXPECT_GT(samePixelShare(ctx(), repoScene("cornell-box"), 8), 0.9); }
+TEST_F(BackendAgreement, SameRandomNumbersSamePaths) {
+    EXPECT_GT(samePixelShare(ctx(), repoScene("cornell-box"), 8), 0.9);
+}
 
 // Hotel-room's floor lies at y = 0 with x and z near 1e4 mm: a light sample spawned from it, moved by
 // ulps of each coordinate, sits 1.5e-5 mm above it, within the watertight test's rounding, and until

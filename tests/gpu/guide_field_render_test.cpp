@@ -89,8 +89,9 @@ TEST_F(GuideFieldRender, CorridorMatchesBsdf) {
     for (auto [which, guidedRoulette] : {std::pair{Sampler::Guide, true}, {Sampler::Ppg, true}, {Sampler::Guide, false},
                                          {Sampler::Bsdf, true}}) {
         auto s = fieldSampler(which, scene, 96, guidedRoulette);
-        RenderResult guided = renderForTest(ctx(), scene, 48, 48, guidedRoulette ? 64 : 256, 64, true, 33, Backend::Cpu, s->sampler, 0,
-                                            guidedRoulette ? rouletteFromBounceOne : [](IntegratorSettings&) {});
+        RenderResult guided = renderForTest(
+            ctx(), scene, 48, 48, guidedRoulette ? 64 : 256, 64, true, 33, Backend::Cpu, s->sampler, 0,
+            guidedRoulette ? rouletteFromBounceOne : [](IntegratorSettings&) {});
         if (guidedRoulette) {
             EXPECT_GT(guided.stats.splitCopies, 0u) << "splitting must have been tested";
             EXPECT_GT(guided.stats.rouletteEnded, 0u) << "and the roulette";

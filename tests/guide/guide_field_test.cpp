@@ -408,7 +408,8 @@ TEST(FieldRoots, WithNeeNodesThatSeeTheLightStartOff) {
         const std::uint32_t r = grouped.rootOfEntry[n];
         EXPECT_NEAR(grouped.roots[r].prior.guideProbability, cSum[r] / weight[r], 1e-5) << "root " << r;
         EXPECT_EQ(field.spatialNodes()[field.leafAt(n, grouped.roots[r].lo)].guideProbability,
-                  grouped.roots[r].prior.guideProbability) << "node " << n << "'s leaf starts at its root's c";
+                  grouped.roots[r].prior.guideProbability)
+            << "node " << n << "'s leaf starts at its root's c";
     }
     // A root's leaf starts at its prior's c.
     FieldPrior off;

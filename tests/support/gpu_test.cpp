@@ -2,8 +2,8 @@
 
 #include <cmath>
 #include <cstdlib>
-#include <stdexcept>
 #include <filesystem>
+#include <stdexcept>
 
 namespace hollow::test {
 
@@ -114,7 +114,8 @@ std::uint32_t testSeedOffset() {
     char* end = nullptr;
     const unsigned long offset = std::strtoul(text, &end, 10);
     if (*end != '\0' || offset > 0xffffu) {
-        throw std::invalid_argument(std::string("HOLLOW_TEST_SEED_OFFSET=") + text + ": expected an integer in [0, 65535]");
+        throw std::invalid_argument(std::string("HOLLOW_TEST_SEED_OFFSET=") + text +
+                                    ": expected an integer in [0, 65535]");
     }
     return std::uint32_t(offset);
 }

@@ -19,30 +19,32 @@ struct CompareArgs {
     std::vector<std::string> halves;
 };
 
-Image readSized(const std::string& path, const Image* like, const std::string& likePath) {
+// The EXR at path, refused naming both files unless it has the reference's size (the metrics would
+// refuse it too, but without the names).
+Image readSized(const std::string& path, const Image& reference, const std::string& referencePath) {
     Image image = readExr(path);
-    if (like && (image.width != like->width || image.height != like->height)) {
-        throw InputError(path, "size", std::to_string(image.width) + "x" + std::to_string(image.height) + ", but " +
-                                           likePath + " is " + std::to_string(like->width) + "x" +
-                                           std::to_string(like->height));
+    if (image.width != reference.width || image.height != reference.height) {
+        throw InputError(path, "size",
+                         std::to_string(image.width) + "x" + std::to_string(image.height) + ", but " + referencePath +
+                             " is " + std::to_string(reference.width) + "x" + std::to_string(reference.height));
     }
     return image;
 }
 
 int runCompare(const CompareArgs& a) {
-    const Image reference = readSized(a.reference, nullptr, "");
+    const Image reference = readExr(a.reference);
     const Tonemap tonemap = tonemapFor(reference);
     NoiseFloor floor;
     if (!a.halves.empty()) {
-        floor = noiseFloorFromHalves(readSized(a.halves[0], &reference, a.reference),
-                                     readSized(a.halves[1], &reference, a.reference), tonemap);
+        floor = noiseFloorFromHalves(readSized(a.halves[0], reference, a.reference),
+                                     readSized(a.halves[1], reference, a.reference), tonemap);
     }
     std::printf("reference %s: %ux%u, exposure %.4g", a.reference.c_str(), reference.width, reference.height,
                 tonemap.exposure);
     if (!a.halves.empty()) std::printf(", noise floor 8-bit MSE %.4g, rel. MSE %.4g", floor.mse8Bit, floor.relativeMse);
     std::printf("\n");
     for (const std::string& path : a.images) {
-        const Image image = readSized(path, &reference, a.reference);
+        const Image image = readSized(path, reference, a.reference);
         const double mse = mse8Bit(image, reference, tonemap), relative = relativeMse(image, reference, tonemap);
         std::printf("%s: 8-bit MSE %.6g, rel. MSE %.6g", path.c_str(), mse, relative);
         if (!a.halves.empty()) {
